@@ -1,0 +1,36 @@
+# The library, one folder per pipeline stage (see docs/architecture.md).
+add_library(d3d9emu SHARED
+  api/buffer9.cpp
+  api/device9.cpp
+  api/device9_draw.cpp
+  api/device9_resources.cpp
+  api/device9_state.cpp
+  api/device9_unsupported.cpp
+  api/direct3d9.cpp
+  api/guids.cpp
+  api/query9.cpp
+  api/surface9.cpp
+  backends/factory.cpp
+  backends/cpu/clipper.cpp
+  backends/cpu/cpu_backend.cpp
+  backends/cpu/cpu_resources.cpp
+  backends/cpu/rasterizer.cpp
+  backends/cpu/vertex_processor.cpp
+  d3dx/d3dx_image.cpp
+  d3dx/d3dx_math.cpp
+  ffp/ffp_reduce.cpp
+  ffp/fvf.cpp
+  present/capture.cpp
+  present/image_file.cpp
+  state/device_state.cpp
+  util/config.cpp
+  util/log.cpp
+  util/thread_pool.cpp
+  util/win32_time.cpp
+)
+target_include_directories(d3d9emu
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/d3d9emu-api>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(d3d9emu PRIVATE -Wall -Wextra)
+target_link_libraries(d3d9emu PRIVATE glm::glm PkgConfig::OIIO Threads::Threads)
+set_target_properties(d3d9emu PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)

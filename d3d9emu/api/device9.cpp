@@ -1,0 +1,331 @@
+// Device9: creation, lifetime, caps, Reset and Present.
+#include "api/device9.h"
+#include "api/direct3d9.h"
+#include "util/log.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+namespace d3d9emu::api {
+
+void retainDevice(Device9 *device) { device->retain(); }
+void releaseDevice(Device9 *device) { device->release(); }
+IDirect3DDevice9 *deviceInterface(Device9 *device) { return device; }
+
+namespace {
+
+// Checks and completes presentation parameters as CreateDevice and Reset do.
+HRESULT validatePresentParameters(D3DPRESENT_PARAMETERS &p, HWND focusWindow)
+{
+    if (p.BackBufferCount > D3DPRESENT_BACK_BUFFERS_MAX) {
+        p.BackBufferCount = D3DPRESENT_BACK_BUFFERS_MAX;
+        return D3DERR_INVALIDCALL;
+    }
+    if (p.BackBufferCount == 0) p.BackBufferCount = 1;
+    if (p.SwapEffect < D3DSWAPEFFECT_DISCARD || p.SwapEffect > D3DSWAPEFFECT_COPY) return D3DERR_INVALIDCALL;
+    if (p.SwapEffect == D3DSWAPEFFECT_COPY && p.BackBufferCount > 1) return D3DERR_INVALIDCALL;
+    if (p.MultiSampleType != D3DMULTISAMPLE_NONE) return D3DERR_INVALIDCALL;
+    if (p.BackBufferFormat == D3DFMT_UNKNOWN) {
+        if (!p.Windowed) return D3DERR_INVALIDCALL;
+        p.BackBufferFormat = D3DFMT_X8R8G8B8; // windowed: the display's format
+    }
+    if (!backend::isRenderTargetFormat(p.BackBufferFormat)) return D3DERR_INVALIDCALL;
+    if (p.EnableAutoDepthStencil && !backend::isDepthFormat(p.AutoDepthStencilFormat)) return D3DERR_INVALIDCALL;
+    if (p.BackBufferWidth == 0 || p.BackBufferHeight == 0) {
+        // Windowed devices take the window's client size; without a window there is none.
+        if (!p.hDeviceWindow && !focusWindow) {
+            logError("CreateDevice: a device without a window needs BackBufferWidth and BackBufferHeight");
+            return D3DERR_INVALIDCALL;
+        }
+        if (p.BackBufferWidth == 0) p.BackBufferWidth = 640;
+        if (p.BackBufferHeight == 0) p.BackBufferHeight = 480;
+    }
+    if (p.BackBufferWidth > 16384 || p.BackBufferHeight > 16384) return D3DERR_INVALIDCALL;
+    return D3D_OK;
+}
+
+} // namespace
+
+HRESULT Device9::create(Direct3D9 *parent, const Config &config, D3DDEVTYPE type, HWND focusWindow,
+                        DWORD behaviorFlags, D3DPRESENT_PARAMETERS *params, Device9 **out)
+{
+    const DWORD vertexProcessing = behaviorFlags & (D3DCREATE_SOFTWARE_VERTEXPROCESSING |
+                                                    D3DCREATE_HARDWARE_VERTEXPROCESSING |
+                                                    D3DCREATE_MIXED_VERTEXPROCESSING);
+    if (vertexProcessing != D3DCREATE_SOFTWARE_VERTEXPROCESSING &&
+        vertexProcessing != D3DCREATE_HARDWARE_VERTEXPROCESSING && vertexProcessing != D3DCREATE_MIXED_VERTEXPROCESSING)
+        return D3DERR_INVALIDCALL; // exactly one vertex processing flag, as D3D9 requires
+    D3DPRESENT_PARAMETERS p = *params;
+    HRESULT hr = validatePresentParameters(p, focusWindow);
+    if (FAILED(hr)) {
+        params->BackBufferCount = p.BackBufferCount;
+        return hr;
+    }
+    std::unique_ptr<backend::Backend> backend = backend::createBackend(config.backend, config.threads);
+    if (!backend) return D3DERR_NOTAVAILABLE;
+    Device9 *device = new Device9(parent, config, std::move(backend), type, focusWindow, behaviorFlags);
+    hr = device->createSwapChainSurfaces(p);
+    if (FAILED(hr)) {
+        device->Release();
+        return hr;
+    }
+    *params = p;
+    *out = device;
+    return D3D_OK;
+}
+
+Device9::Device9(Direct3D9 *parent, const Config &config, std::unique_ptr<backend::Backend> backend, D3DDEVTYPE type,
+                 HWND focusWindow, DWORD behaviorFlags)
+    : parent_(parent), config_(config), backend_(std::move(backend))
+{
+    parent_->AddRef();
+    creation_.AdapterOrdinal = 0;
+    creation_.DeviceType = type;
+    creation_.hFocusWindow = focusWindow;
+    creation_.BehaviorFlags = behaviorFlags;
+    if (!config_.captureDir.empty()) capture_ = std::make_unique<FrameCapture>(config_.captureDir);
+}
+
+Device9::~Device9()
+{
+    if (config_.stats) printStatistics();
+    delete backBuffer_;
+    delete autoDepthStencil_;
+    parent_->Release();
+}
+
+void Device9::printStatistics() const
+{
+    const backend::Statistics s = backend_->statistics();
+    std::fprintf(stderr,
+                 "d3d9emu stats: backend=%s presents=%llu draws=%llu vertices=%llu primitives=%llu "
+                 "ffp-reductions=%llu ffp-reuses=%llu keys=%llu routine-cache-hits=%llu\n",
+                 backend_->name(), (unsigned long long)presents_, (unsigned long long)s.draws,
+                 (unsigned long long)s.vertices, (unsigned long long)s.primitives, (unsigned long long)ffpReductions_,
+                 (unsigned long long)ffpReuses_, (unsigned long long)s.keysSeen,
+                 (unsigned long long)s.routineCacheHits);
+}
+
+HRESULT Device9::createSwapChainSurfaces(const D3DPRESENT_PARAMETERS &p)
+{
+    backend::SurfaceDesc color{p.BackBufferWidth, p.BackBufferHeight, p.BackBufferFormat, false};
+    const bool lockable = (p.Flags & D3DPRESENTFLAG_LOCKABLE_BACKBUFFER) != 0;
+    Surface9 *backBuffer = new Surface9(this, true, backend_->createSurface(color), D3DUSAGE_RENDERTARGET,
+                                        D3DPOOL_DEFAULT, lockable);
+    Surface9 *depth = nullptr;
+    if (p.EnableAutoDepthStencil) {
+        backend::SurfaceDesc dd{p.BackBufferWidth, p.BackBufferHeight, p.AutoDepthStencilFormat, true};
+        depth = new Surface9(this, true, backend_->createSurface(dd), D3DUSAGE_DEPTHSTENCIL, D3DPOOL_DEFAULT, false);
+    }
+    presentParams_ = p;
+    backBuffer_ = backBuffer;
+    autoDepthStencil_ = depth;
+    resetState();
+    // The back buffer starts black, as a cleared swap chain would.
+    const D3DRECT all = {0, 0, LONG(p.BackBufferWidth), LONG(p.BackBufferHeight)};
+    backend::ClearCall clear;
+    clear.renderTarget = &backBuffer_->surface();
+    clear.depthStencil = depth ? &depth->surface() : nullptr;
+    clear.rects = &all;
+    clear.rectCount = 1;
+    clear.flags = D3DCLEAR_TARGET | (depth ? D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL : 0);
+    clear.color = 0;
+    backend_->clear(clear);
+    return D3D_OK;
+}
+
+void Device9::releaseBindings()
+{
+    for (StreamSource &s : state_.streams) rebind<VertexBuffer9>(s.buffer, nullptr);
+    rebind<IndexBuffer9>(state_.indices, nullptr);
+    for (Surface9 *&rt : state_.renderTargets) rebind<Surface9>(rt, nullptr);
+    rebind<Surface9>(state_.depthStencil, nullptr);
+}
+
+void Device9::resetState()
+{
+    releaseBindings();
+    state_.setDefaults(presentParams_.EnableAutoDepthStencil != 0);
+    rebind<Surface9>(state_.renderTargets[0], backBuffer_);
+    rebind<Surface9>(state_.depthStencil, autoDepthStencil_);
+    state_.viewport = D3DVIEWPORT9{0, 0, presentParams_.BackBufferWidth, presentParams_.BackBufferHeight, 0.0f, 1.0f};
+    state_.scissorRect = RECT{0, 0, LONG(presentParams_.BackBufferWidth), LONG(presentParams_.BackBufferHeight)};
+    inScene_ = false;
+    ffpDirty_ = true;
+}
+
+void Device9::countResource(D3DPOOL pool, int delta)
+{
+    if (pool == D3DPOOL_DEFAULT) defaultPoolResources_ += delta;
+}
+
+void Device9::beginOcclusionQuery(Query9 *query)
+{
+    if (std::find(occlusionQueries_.begin(), occlusionQueries_.end(), query) == occlusionQueries_.end())
+        occlusionQueries_.push_back(query);
+}
+
+void Device9::endOcclusionQuery(Query9 *query)
+{
+    occlusionQueries_.erase(std::remove(occlusionQueries_.begin(), occlusionQueries_.end(), query),
+                            occlusionQueries_.end());
+}
+
+HRESULT Device9::QueryInterface(REFIID riid, void **object)
+{
+    if (!object) return E_POINTER;
+    if (IsEqualGUID(riid, IID_IUnknown) || IsEqualGUID(riid, IID_IDirect3DDevice9)) {
+        AddRef();
+        *object = static_cast<IDirect3DDevice9 *>(this);
+        return S_OK;
+    }
+    *object = nullptr;
+    return E_NOINTERFACE;
+}
+
+ULONG Device9::AddRef() { return ++refs_; }
+
+ULONG Device9::Release()
+{
+    if (refs_ == 0) return 0;
+    const ULONG r = --refs_;
+    if (r == 0) {
+        // Bound objects may hold the last private reference to themselves; dropping the
+        // bindings frees them, and they no longer hold the device.
+        refs_ = 1; // keep the device alive while its children let go
+        releaseBindings();
+        refs_ = 0;
+        delete this;
+    }
+    return r;
+}
+
+HRESULT Device9::TestCooperativeLevel() { return D3D_OK; }
+
+UINT Device9::GetAvailableTextureMem() { return 512u * 1024u * 1024u; }
+
+HRESULT Device9::EvictManagedResources() { return D3D_OK; }
+
+HRESULT Device9::GetDirect3D(IDirect3D9 **d3d9)
+{
+    if (!d3d9) return D3DERR_INVALIDCALL;
+    parent_->AddRef();
+    *d3d9 = parent_;
+    return D3D_OK;
+}
+
+HRESULT Device9::GetDeviceCaps(D3DCAPS9 *caps)
+{
+    if (!caps) return D3DERR_INVALIDCALL;
+    fillCaps(*caps, creation_.DeviceType);
+    return D3D_OK;
+}
+
+HRESULT Device9::GetDisplayMode(UINT swapChain, D3DDISPLAYMODE *mode)
+{
+    if (swapChain != 0) return D3DERR_INVALIDCALL;
+    return parent_->GetAdapterDisplayMode(0, mode);
+}
+
+HRESULT Device9::GetCreationParameters(D3DDEVICE_CREATION_PARAMETERS *params)
+{
+    if (!params) return D3DERR_INVALIDCALL;
+    *params = creation_;
+    return D3D_OK;
+}
+
+UINT Device9::GetNumberOfSwapChains() { return 1; }
+
+HRESULT Device9::Reset(D3DPRESENT_PARAMETERS *params)
+{
+    if (!params) return D3DERR_INVALIDCALL;
+    // D3D9 refuses to reset while the application still holds D3DPOOL_DEFAULT resources,
+    // or holds the implicit surfaces.
+    if (defaultPoolResources_ > 0 || backBuffer_->publicRefs() > 0 ||
+        (autoDepthStencil_ && autoDepthStencil_->publicRefs() > 0))
+        return D3DERR_INVALIDCALL;
+    D3DPRESENT_PARAMETERS p = *params;
+    HRESULT hr = validatePresentParameters(p, creation_.hFocusWindow);
+    if (FAILED(hr)) return hr;
+    releaseBindings();
+    delete backBuffer_;
+    delete autoDepthStencil_;
+    backBuffer_ = nullptr;
+    autoDepthStencil_ = nullptr;
+    hr = createSwapChainSurfaces(p);
+    if (SUCCEEDED(hr)) *params = p;
+    return hr;
+}
+
+HRESULT Device9::Present(const RECT *, const RECT *, HWND, const RGNDATA *)
+{
+    backend_->wait();
+    if (capture_) capture_->write(backBuffer_->surface(), presents_);
+    ++presents_;
+    return D3D_OK;
+}
+
+HRESULT Device9::GetBackBuffer(UINT swapChain, UINT index, D3DBACKBUFFER_TYPE type, IDirect3DSurface9 **surface)
+{
+    if (!surface) return D3DERR_INVALIDCALL;
+    *surface = nullptr;
+    if (swapChain != 0 || index >= presentParams_.BackBufferCount || type != D3DBACKBUFFER_TYPE_MONO)
+        return D3DERR_INVALIDCALL;
+    // Every back buffer of the chain is the same surface: frames are rendered in place.
+    backBuffer_->AddRef();
+    *surface = backBuffer_;
+    return D3D_OK;
+}
+
+HRESULT Device9::GetRasterStatus(UINT swapChain, D3DRASTER_STATUS *status)
+{
+    if (swapChain != 0 || !status) return D3DERR_INVALIDCALL;
+    status->InVBlank = FALSE;
+    status->ScanLine = 0;
+    return D3D_OK;
+}
+
+HRESULT Device9::SetDialogBoxMode(BOOL) { return D3D_OK; }
+
+void Device9::SetGammaRamp(UINT, DWORD, const D3DGAMMARAMP *) {}
+
+void Device9::GetGammaRamp(UINT, D3DGAMMARAMP *ramp)
+{
+    if (!ramp) return;
+    for (int i = 0; i < 256; ++i) ramp->red[i] = ramp->green[i] = ramp->blue[i] = WORD(i * 257);
+}
+
+HRESULT Device9::SetCursorProperties(UINT, UINT, IDirect3DSurface9 *bitmap)
+{
+    return bitmap ? D3D_OK : D3DERR_INVALIDCALL;
+}
+
+void Device9::SetCursorPosition(int, int, DWORD) {}
+
+BOOL Device9::ShowCursor(BOOL) { return FALSE; }
+
+HRESULT Device9::BeginScene()
+{
+    if (inScene_) return D3DERR_INVALIDCALL;
+    inScene_ = true;
+    return D3D_OK;
+}
+
+HRESULT Device9::EndScene()
+{
+    if (!inScene_) return D3DERR_INVALIDCALL;
+    inScene_ = false;
+    return D3D_OK;
+}
+
+HRESULT Device9::CreateQuery(D3DQUERYTYPE type, IDirect3DQuery9 **query)
+{
+    // D3D9 answers a NULL out-pointer with whether the type is supported.
+    if (type != D3DQUERYTYPE_EVENT && type != D3DQUERYTYPE_OCCLUSION) return D3DERR_NOTAVAILABLE;
+    if (!query) return D3D_OK;
+    *query = new Query9(this, type);
+    return D3D_OK;
+}
+
+} // namespace d3d9emu::api

@@ -1,0 +1,272 @@
+// Device9: Clear and the Draw* calls. Each draw is validated as D3D9 does it (an invalid
+// call draws nothing and returns D3DERR_INVALIDCALL), reduced to an FfpKey, and handed
+// to the backend as one DrawCall.
+#include "api/device9.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+namespace d3d9emu::api {
+
+namespace {
+
+// Vertices (or indices) a primitive count reads; 0 for an unknown primitive type.
+uint64_t verticesFor(D3DPRIMITIVETYPE type, uint64_t count)
+{
+    switch (type) {
+    case D3DPT_POINTLIST: return count;
+    case D3DPT_LINELIST: return count * 2;
+    case D3DPT_LINESTRIP: return count + 1;
+    case D3DPT_TRIANGLELIST: return count * 3;
+    case D3DPT_TRIANGLESTRIP: case D3DPT_TRIANGLEFAN: return count + 2;
+    default: return 0;
+    }
+}
+
+float floatState(DWORD bits)
+{
+    float f;
+    std::memcpy(&f, &bits, sizeof f);
+    return f;
+}
+
+template <typename T>
+T enumState(DWORD value, DWORD min, DWORD max, T fallback)
+{
+    return value >= min && value <= max ? T(value) : fallback;
+}
+
+struct IndexRange {
+    uint32_t min = std::numeric_limits<uint32_t>::max();
+    uint32_t max = 0;
+};
+
+IndexRange scanIndices(const uint8_t *data, bool index32, uint32_t first, uint32_t count)
+{
+    IndexRange r;
+    if (index32) {
+        const uint32_t *p = reinterpret_cast<const uint32_t *>(data) + first;
+        for (uint32_t i = 0; i < count; ++i) { r.min = std::min(r.min, p[i]); r.max = std::max(r.max, p[i]); }
+    } else {
+        const uint16_t *p = reinterpret_cast<const uint16_t *>(data) + first;
+        for (uint32_t i = 0; i < count; ++i) {
+            r.min = std::min<uint32_t>(r.min, p[i]);
+            r.max = std::max<uint32_t>(r.max, p[i]);
+        }
+    }
+    return r;
+}
+
+} // namespace
+
+void Device9::updateFfp(const FvfLayout &layout)
+{
+    if (!ffpDirty_ && layout.fvf == ffpFvf_) {
+        ++ffpReuses_;
+        return;
+    }
+    reduceFfp(state_, layout, ffpKey_, ffpConstants_);
+    ffpFvf_ = layout.fvf;
+    ffpDirty_ = false;
+    ++ffpReductions_;
+}
+
+HRESULT Device9::prepareDraw(D3DPRIMITIVETYPE type, UINT count, backend::DrawCall &call, uint32_t &indexCount)
+{
+    if (!inScene_) return D3DERR_INVALIDCALL; // draws belong between BeginScene and EndScene
+    const uint64_t n = verticesFor(type, count);
+    if (n == 0 && count != 0) return D3DERR_INVALIDCALL;
+    if (count > 0x00FFFFFF) return D3DERR_INVALIDCALL; // D3DCAPS9::MaxPrimitiveCount
+    indexCount = uint32_t(n);
+    if (state_.fvf == 0 || !parseFvf(state_.fvf, call.layout) || !call.layout.hasPosition) return D3DERR_INVALIDCALL;
+    updateFfp(call.layout);
+    call.key = ffpKey_;
+    call.constants = &ffpConstants_;
+    call.primitive = type;
+    call.primitiveCount = count;
+
+    const DWORD *rs = state_.renderStates.data();
+    backend::OutputState &o = call.output;
+    o.renderTarget = &state_.renderTargets[0]->surface();
+    o.depthStencil = state_.depthStencil ? &state_.depthStencil->surface() : nullptr;
+    o.viewport = state_.viewport;
+    o.scissorEnable = rs[D3DRS_SCISSORTESTENABLE] != 0;
+    o.scissor = state_.scissorRect;
+    o.zEnable = rs[D3DRS_ZENABLE] != D3DZB_FALSE && o.depthStencil;
+    o.zWriteEnable = rs[D3DRS_ZWRITEENABLE] != 0;
+    o.zFunc = enumState(rs[D3DRS_ZFUNC], D3DCMP_NEVER, D3DCMP_ALWAYS, D3DCMP_ALWAYS);
+    o.blendEnable = rs[D3DRS_ALPHABLENDENABLE] != 0;
+    o.srcBlend = enumState(rs[D3DRS_SRCBLEND], D3DBLEND_ZERO, D3DBLEND_INVBLENDFACTOR, D3DBLEND_ONE);
+    o.destBlend = enumState(rs[D3DRS_DESTBLEND], D3DBLEND_ZERO, D3DBLEND_INVBLENDFACTOR, D3DBLEND_ZERO);
+    o.blendOp = enumState(rs[D3DRS_BLENDOP], D3DBLENDOP_ADD, D3DBLENDOP_MAX, D3DBLENDOP_ADD);
+    o.blendFactor = rs[D3DRS_BLENDFACTOR];
+    o.colorWriteMask = rs[D3DRS_COLORWRITEENABLE] & 0xF;
+    o.cull = enumState(rs[D3DRS_CULLMODE], D3DCULL_NONE, D3DCULL_CCW, D3DCULL_NONE);
+    o.fill = enumState(rs[D3DRS_FILLMODE], D3DFILL_POINT, D3DFILL_SOLID, D3DFILL_SOLID);
+    o.shade = rs[D3DRS_SHADEMODE] == D3DSHADE_FLAT ? D3DSHADE_FLAT : D3DSHADE_GOURAUD;
+    o.specularEnable = rs[D3DRS_SPECULARENABLE] != 0;
+    o.lastPixel = rs[D3DRS_LASTPIXEL] != 0;
+    float size = floatState(rs[D3DRS_POINTSIZE]);
+    const float minSize = floatState(rs[D3DRS_POINTSIZE_MIN]);
+    const float maxSize = std::min(floatState(rs[D3DRS_POINTSIZE_MAX]), 64.0f);
+    if (!(size >= minSize)) size = minSize;
+    if (!(size <= maxSize)) size = maxSize;
+    o.pointSize = std::isfinite(size) && size > 0.0f ? size : 1.0f;
+    return D3D_OK;
+}
+
+HRESULT Device9::submitDraw(backend::DrawCall &call)
+{
+    uint64_t samples = 0;
+    if (!occlusionQueries_.empty()) call.occlusionCounter = &samples;
+    backend_->draw(call);
+    for (Query9 *q : occlusionQueries_) q->samples += samples;
+    return D3D_OK;
+}
+
+HRESULT Device9::DrawPrimitive(D3DPRIMITIVETYPE type, UINT startVertex, UINT count)
+{
+    backend::DrawCall call;
+    uint32_t vertices = 0;
+    HRESULT hr = prepareDraw(type, count, call, vertices);
+    if (FAILED(hr)) return hr;
+    const StreamSource &s = state_.streams[0];
+    if (!s.buffer || s.stride < call.layout.stride || s.stride == 0) return D3DERR_INVALIDCALL;
+    if (count == 0) return D3D_OK;
+    const uint64_t end = uint64_t(s.offset) + (uint64_t(startVertex) + vertices - 1) * s.stride + call.layout.stride;
+    if (end > s.buffer->buffer().size()) return D3DERR_INVALIDCALL; // would read past the buffer
+    call.stream = backend::VertexStream{&s.buffer->buffer(), nullptr, s.offset, s.stride};
+    call.startVertex = startVertex;
+    call.minIndex = startVertex;
+    call.vertexCount = vertices;
+    return submitDraw(call);
+}
+
+HRESULT Device9::DrawIndexedPrimitive(D3DPRIMITIVETYPE type, INT baseVertex, UINT, UINT, UINT startIndex, UINT count)
+{
+    backend::DrawCall call;
+    uint32_t indexCount = 0;
+    HRESULT hr = prepareDraw(type, count, call, indexCount);
+    if (FAILED(hr)) return hr;
+    const StreamSource &s = state_.streams[0];
+    if (!s.buffer || s.stride < call.layout.stride || s.stride == 0 || !state_.indices) return D3DERR_INVALIDCALL;
+    if (count == 0) return D3D_OK;
+    backend::Buffer &ib = state_.indices->buffer();
+    const bool index32 = state_.indices->format() == D3DFMT_INDEX32;
+    const uint64_t indexSize = index32 ? 4 : 2;
+    if ((uint64_t(startIndex) + indexCount) * indexSize > ib.size()) return D3DERR_INVALIDCALL;
+    // The real range of the indices decides which vertices are read (MinVertexIndex and
+    // NumVertices are hints that programs often get wrong); all of them must be in the buffer.
+    const IndexRange range = scanIndices(ib.lock(0, ib.size(), D3DLOCK_READONLY), index32, startIndex, indexCount);
+    ib.unlock();
+    const int64_t first = int64_t(baseVertex) + range.min, last = int64_t(baseVertex) + range.max;
+    if (first < 0) return D3DERR_INVALIDCALL;
+    if (uint64_t(s.offset) + uint64_t(last) * s.stride + call.layout.stride > s.buffer->buffer().size())
+        return D3DERR_INVALIDCALL;
+    call.stream = backend::VertexStream{&s.buffer->buffer(), nullptr, s.offset, s.stride};
+    call.indexed = true;
+    call.indices = backend::IndexStream{&ib, nullptr, index32};
+    call.baseVertex = baseVertex;
+    call.startIndex = startIndex;
+    call.minIndex = uint32_t(first);
+    call.vertexCount = uint32_t(last - first + 1);
+    return submitDraw(call);
+}
+
+HRESULT Device9::DrawPrimitiveUP(D3DPRIMITIVETYPE type, UINT count, const void *data, UINT stride)
+{
+    backend::DrawCall call;
+    uint32_t vertices = 0;
+    HRESULT hr = prepareDraw(type, count, call, vertices);
+    if (FAILED(hr)) return hr;
+    if (!data || stride == 0 || stride < call.layout.stride) return D3DERR_INVALIDCALL;
+    // As documented, stream 0 is unset after a DrawPrimitiveUP.
+    StreamSource &s = state_.streams[0];
+    rebind<VertexBuffer9>(s.buffer, nullptr);
+    s.offset = 0;
+    s.stride = 0;
+    if (count == 0) return D3D_OK;
+    call.stream = backend::VertexStream{nullptr, static_cast<const uint8_t *>(data), 0, stride};
+    call.minIndex = 0;
+    call.vertexCount = vertices;
+    return submitDraw(call);
+}
+
+HRESULT Device9::DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE type, UINT minIndex, UINT numVertices, UINT count,
+                                        const void *indexData, D3DFORMAT indexFormat, const void *data, UINT stride)
+{
+    backend::DrawCall call;
+    uint32_t indexCount = 0;
+    HRESULT hr = prepareDraw(type, count, call, indexCount);
+    if (FAILED(hr)) return hr;
+    if (!data || !indexData || stride == 0 || stride < call.layout.stride) return D3DERR_INVALIDCALL;
+    if (indexFormat != D3DFMT_INDEX16 && indexFormat != D3DFMT_INDEX32) return D3DERR_INVALIDCALL;
+    StreamSource &s = state_.streams[0];
+    rebind<VertexBuffer9>(s.buffer, nullptr);
+    s.offset = 0;
+    s.stride = 0;
+    rebind<IndexBuffer9>(state_.indices, nullptr);
+    if (count == 0) return D3D_OK;
+    const bool index32 = indexFormat == D3DFMT_INDEX32;
+    const IndexRange range = scanIndices(static_cast<const uint8_t *>(indexData), index32, 0, indexCount);
+    // The caller's vertex memory is known to hold [0, minIndex + numVertices): an index
+    // beyond it would read memory that is not there.
+    if (uint64_t(range.max) >= uint64_t(minIndex) + numVertices) return D3DERR_INVALIDCALL;
+    call.stream = backend::VertexStream{nullptr, static_cast<const uint8_t *>(data), 0, stride};
+    call.indexed = true;
+    call.indices = backend::IndexStream{nullptr, static_cast<const uint8_t *>(indexData), index32};
+    call.minIndex = range.min;
+    call.vertexCount = range.max - range.min + 1;
+    return submitDraw(call);
+}
+
+HRESULT Device9::Clear(DWORD count, const D3DRECT *rects, DWORD flags, D3DCOLOR color, float z, DWORD stencil)
+{
+    if (flags & ~DWORD(D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL)) return D3DERR_INVALIDCALL;
+    if (count > 0 && !rects) return D3DERR_INVALIDCALL;
+    Surface9 *ds = state_.depthStencil;
+    if ((flags & (D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL)) && !ds) return D3DERR_INVALIDCALL;
+    if ((flags & D3DCLEAR_STENCIL) && ds->desc().format != D3DFMT_D24S8) return D3DERR_INVALIDCALL;
+    if (flags == 0) return D3D_OK;
+
+    // Clear touches the viewport only (and the scissor rectangle when the test is on);
+    // each rectangle is cut to that area and empty or inverted ones are skipped.
+    const D3DVIEWPORT9 &vp = state_.viewport;
+    LONG left = LONG(vp.X), top = LONG(vp.Y), right = LONG(vp.X + vp.Width), bottom = LONG(vp.Y + vp.Height);
+    if (state_.renderStates[D3DRS_SCISSORTESTENABLE]) {
+        left = std::max(left, state_.scissorRect.left);
+        top = std::max(top, state_.scissorRect.top);
+        right = std::min(right, state_.scissorRect.right);
+        bottom = std::min(bottom, state_.scissorRect.bottom);
+    }
+    std::vector<D3DRECT> clipped;
+    if (count == 0) {
+        clipped.push_back(D3DRECT{left, top, right, bottom});
+    } else {
+        for (DWORD i = 0; i < count; ++i) {
+            const D3DRECT &r = rects[i];
+            D3DRECT c = {std::max(r.x1, left), std::max(r.y1, top), std::min(r.x2, right), std::min(r.y2, bottom)};
+            if (c.x1 < c.x2 && c.y1 < c.y2) clipped.push_back(c);
+        }
+    }
+    clipped.erase(std::remove_if(clipped.begin(), clipped.end(),
+                                 [](const D3DRECT &r) { return r.x1 >= r.x2 || r.y1 >= r.y2; }),
+                  clipped.end());
+    if (clipped.empty()) return D3D_OK;
+    backend::ClearCall call;
+    call.renderTarget = &state_.renderTargets[0]->surface();
+    call.depthStencil = ds ? &ds->surface() : nullptr;
+    call.rects = clipped.data();
+    call.rectCount = DWORD(clipped.size());
+    call.flags = flags;
+    call.color = color;
+    call.z = z;
+    call.stencil = stencil;
+    backend_->clear(call);
+    return D3D_OK;
+}
+
+} // namespace d3d9emu::api

@@ -1,0 +1,174 @@
+// Device9: creating buffers and surfaces, and copying between surfaces.
+#include "api/device9.h"
+
+#include <cstring>
+
+namespace d3d9emu::api {
+
+namespace {
+
+bool isValidPool(D3DPOOL pool) { return pool >= D3DPOOL_DEFAULT && pool <= D3DPOOL_SCRATCH; }
+
+// Surface sizes this build will allocate.
+constexpr UINT kMaxSurfaceSize = 16384;
+
+bool validSize(UINT w, UINT h) { return w > 0 && h > 0 && w <= kMaxSurfaceSize && h <= kMaxSurfaceSize; }
+
+} // namespace
+
+HRESULT Device9::CreateVertexBuffer(UINT length, DWORD usage, DWORD fvf, D3DPOOL pool,
+                                    IDirect3DVertexBuffer9 **buffer, HANDLE *shared)
+{
+    if (!buffer) return D3DERR_INVALIDCALL;
+    *buffer = nullptr;
+    if (shared || length == 0 || !isValidPool(pool) || pool == D3DPOOL_SCRATCH) return D3DERR_INVALIDCALL;
+    if (usage & (D3DUSAGE_RENDERTARGET | D3DUSAGE_DEPTHSTENCIL)) return D3DERR_INVALIDCALL;
+    if (fvf) {
+        FvfLayout layout;
+        if (!parseFvf(fvf, layout) || length < layout.stride) return D3DERR_INVALIDCALL;
+    }
+    *buffer = new VertexBuffer9(this, backend_->createBuffer(length), usage, fvf, pool);
+    return D3D_OK;
+}
+
+HRESULT Device9::CreateIndexBuffer(UINT length, DWORD usage, D3DFORMAT format, D3DPOOL pool,
+                                   IDirect3DIndexBuffer9 **buffer, HANDLE *shared)
+{
+    if (!buffer) return D3DERR_INVALIDCALL;
+    *buffer = nullptr;
+    if (shared || length == 0 || !isValidPool(pool) || pool == D3DPOOL_SCRATCH) return D3DERR_INVALIDCALL;
+    if (format != D3DFMT_INDEX16 && format != D3DFMT_INDEX32) return D3DERR_INVALIDCALL;
+    if (usage & (D3DUSAGE_RENDERTARGET | D3DUSAGE_DEPTHSTENCIL)) return D3DERR_INVALIDCALL;
+    *buffer = new IndexBuffer9(this, backend_->createBuffer(length), usage, format, pool);
+    return D3D_OK;
+}
+
+HRESULT Device9::CreateRenderTarget(UINT width, UINT height, D3DFORMAT format, D3DMULTISAMPLE_TYPE multiSample,
+                                    DWORD quality, BOOL lockable, IDirect3DSurface9 **surface, HANDLE *shared)
+{
+    if (!surface) return D3DERR_INVALIDCALL;
+    *surface = nullptr;
+    if (shared || !validSize(width, height) || multiSample != D3DMULTISAMPLE_NONE || quality != 0)
+        return D3DERR_INVALIDCALL;
+    if (!backend::isRenderTargetFormat(format)) return D3DERR_INVALIDCALL;
+    backend::SurfaceDesc desc{width, height, format, false};
+    *surface = new Surface9(this, false, backend_->createSurface(desc), D3DUSAGE_RENDERTARGET, D3DPOOL_DEFAULT,
+                            lockable != FALSE);
+    return D3D_OK;
+}
+
+HRESULT Device9::CreateDepthStencilSurface(UINT width, UINT height, D3DFORMAT format, D3DMULTISAMPLE_TYPE multiSample,
+                                           DWORD quality, BOOL, IDirect3DSurface9 **surface, HANDLE *shared)
+{
+    if (!surface) return D3DERR_INVALIDCALL;
+    *surface = nullptr;
+    if (shared || !validSize(width, height) || multiSample != D3DMULTISAMPLE_NONE || quality != 0)
+        return D3DERR_INVALIDCALL;
+    if (!backend::isDepthFormat(format)) return D3DERR_INVALIDCALL;
+    backend::SurfaceDesc desc{width, height, format, true};
+    *surface = new Surface9(this, false, backend_->createSurface(desc), D3DUSAGE_DEPTHSTENCIL, D3DPOOL_DEFAULT, false);
+    return D3D_OK;
+}
+
+HRESULT Device9::CreateOffscreenPlainSurface(UINT width, UINT height, D3DFORMAT format, D3DPOOL pool,
+                                             IDirect3DSurface9 **surface, HANDLE *shared)
+{
+    if (!surface) return D3DERR_INVALIDCALL;
+    *surface = nullptr;
+    // D3D9 has no managed offscreen plain surfaces.
+    if (shared || !validSize(width, height) || !isValidPool(pool) || pool == D3DPOOL_MANAGED) return D3DERR_INVALIDCALL;
+    if (backend::bytesPerPixel(format) == 0) return D3DERR_INVALIDCALL;
+    backend::SurfaceDesc desc{width, height, format, false};
+    *surface = new Surface9(this, false, backend_->createSurface(desc), 0, pool, true);
+    return D3D_OK;
+}
+
+HRESULT Device9::GetRenderTargetData(IDirect3DSurface9 *renderTarget, IDirect3DSurface9 *dst)
+{
+    auto *src = static_cast<Surface9 *>(renderTarget);
+    auto *out = static_cast<Surface9 *>(dst);
+    if (!src || !out || src == out) return D3DERR_INVALIDCALL;
+    if (!(src->usage() & D3DUSAGE_RENDERTARGET) || out->pool() != D3DPOOL_SYSTEMMEM) return D3DERR_INVALIDCALL;
+    const backend::SurfaceDesc &a = src->desc(), &b = out->desc();
+    if (a.width != b.width || a.height != b.height || a.format != b.format) return D3DERR_INVALIDCALL;
+    if (out->isLocked()) return D3DERR_INVALIDCALL;
+    backend_->wait();
+    backend_->copy(src->surface(), nullptr, out->surface(), nullptr);
+    return D3D_OK;
+}
+
+HRESULT Device9::StretchRect(IDirect3DSurface9 *srcSurface, const RECT *srcRect, IDirect3DSurface9 *dstSurface,
+                             const RECT *dstRect, D3DTEXTUREFILTERTYPE filter)
+{
+    auto *src = static_cast<Surface9 *>(srcSurface);
+    auto *dst = static_cast<Surface9 *>(dstSurface);
+    if (!src || !dst || src == dst) return D3DERR_INVALIDCALL;
+    if (filter != D3DTEXF_NONE && filter != D3DTEXF_POINT && filter != D3DTEXF_LINEAR) return D3DERR_INVALIDCALL;
+    if (src->pool() != D3DPOOL_DEFAULT || dst->pool() != D3DPOOL_DEFAULT) return D3DERR_INVALIDCALL;
+    if (!(dst->usage() & D3DUSAGE_RENDERTARGET)) return D3DERR_INVALIDCALL;
+    const backend::SurfaceDesc &a = src->desc(), &b = dst->desc();
+    if (a.depthStencil || b.depthStencil || a.format != b.format) return D3DERR_INVALIDCALL;
+    auto inside = [](const RECT *r, const backend::SurfaceDesc &d) {
+        return !r || (r->left >= 0 && r->top >= 0 && r->left < r->right && r->top < r->bottom &&
+                      UINT(r->right) <= d.width && UINT(r->bottom) <= d.height);
+    };
+    if (!inside(srcRect, a) || !inside(dstRect, b)) return D3DERR_INVALIDCALL;
+    backend_->copy(src->surface(), srcRect, dst->surface(), dstRect); // point sampled (linear not yet)
+    return D3D_OK;
+}
+
+HRESULT Device9::UpdateSurface(IDirect3DSurface9 *srcSurface, const RECT *srcRect, IDirect3DSurface9 *dstSurface,
+                               const POINT *dstPoint)
+{
+    auto *src = static_cast<Surface9 *>(srcSurface);
+    auto *dst = static_cast<Surface9 *>(dstSurface);
+    if (!src || !dst || src == dst) return D3DERR_INVALIDCALL;
+    if (src->pool() != D3DPOOL_SYSTEMMEM || dst->pool() != D3DPOOL_DEFAULT) return D3DERR_INVALIDCALL;
+    const backend::SurfaceDesc &a = src->desc(), &b = dst->desc();
+    if (a.format != b.format || a.depthStencil || b.depthStencil) return D3DERR_INVALIDCALL;
+    const RECT s = srcRect ? *srcRect : RECT{0, 0, LONG(a.width), LONG(a.height)};
+    if (s.left < 0 || s.top < 0 || s.left >= s.right || s.top >= s.bottom || UINT(s.right) > a.width ||
+        UINT(s.bottom) > a.height)
+        return D3DERR_INVALIDCALL;
+    const LONG x = dstPoint ? dstPoint->x : 0, y = dstPoint ? dstPoint->y : 0;
+    const RECT d = {x, y, x + (s.right - s.left), y + (s.bottom - s.top)};
+    if (x < 0 || y < 0 || UINT(d.right) > b.width || UINT(d.bottom) > b.height) return D3DERR_INVALIDCALL;
+    backend_->copy(src->surface(), &s, dst->surface(), &d);
+    return D3D_OK;
+}
+
+HRESULT Device9::ColorFill(IDirect3DSurface9 *surface, const RECT *rect, D3DCOLOR color)
+{
+    auto *s = static_cast<Surface9 *>(surface);
+    if (!s || s->pool() != D3DPOOL_DEFAULT || s->desc().depthStencil) return D3DERR_INVALIDCALL;
+    if (!backend::isRenderTargetFormat(s->desc().format)) return D3DERR_INVALIDCALL;
+    const backend::SurfaceDesc &d = s->desc();
+    const RECT r = rect ? *rect : RECT{0, 0, LONG(d.width), LONG(d.height)};
+    if (r.left < 0 || r.top < 0 || r.left > r.right || r.top > r.bottom || UINT(r.right) > d.width ||
+        UINT(r.bottom) > d.height)
+        return D3DERR_INVALIDCALL;
+    const D3DRECT area = {r.left, r.top, r.right, r.bottom};
+    backend::ClearCall clear;
+    clear.renderTarget = &s->surface();
+    clear.rects = &area;
+    clear.rectCount = 1;
+    clear.flags = D3DCLEAR_TARGET;
+    clear.color = color;
+    backend_->clear(clear);
+    return D3D_OK;
+}
+
+HRESULT Device9::GetFrontBufferData(UINT swapChain, IDirect3DSurface9 *dst)
+{
+    // The front buffer is the last presented frame, which is the back buffer's content.
+    if (swapChain != 0) return D3DERR_INVALIDCALL;
+    auto *out = static_cast<Surface9 *>(dst);
+    if (!out || out->pool() != D3DPOOL_SYSTEMMEM || out->desc().format != D3DFMT_A8R8G8B8) return D3DERR_INVALIDCALL;
+    const backend::SurfaceDesc &a = backBuffer_->desc(), &b = out->desc();
+    if (a.width != b.width || a.height != b.height) return D3DERR_INVALIDCALL;
+    backend_->wait();
+    backend_->copy(backBuffer_->surface(), nullptr, out->surface(), nullptr);
+    return D3D_OK;
+}
+
+} // namespace d3d9emu::api

@@ -1,0 +1,378 @@
+// Device9: Set* and Get* of the device state. A rejected call changes nothing.
+#include "api/device9.h"
+
+#include <cmath>
+#include <cstring>
+
+namespace d3d9emu::api {
+
+namespace {
+
+// Index into the world matrices, or -1 for VIEW/PROJECTION/TEXTUREn, or -2 if invalid.
+int transformSlot(D3DTRANSFORMSTATETYPE state)
+{
+    if (state >= 256 && state < 256 + int(kMaxWorldMatrices)) return int(state) - 256;
+    if (state == D3DTS_VIEW || state == D3DTS_PROJECTION) return -1;
+    if (state >= D3DTS_TEXTURE0 && state <= D3DTS_TEXTURE7) return -1;
+    return -2;
+}
+
+D3DMATRIX *transformOf(DeviceState &s, D3DTRANSFORMSTATETYPE state)
+{
+    const int slot = transformSlot(state);
+    if (slot >= 0) return &s.world[size_t(slot)];
+    if (slot == -2) return nullptr;
+    if (state == D3DTS_VIEW) return &s.view;
+    if (state == D3DTS_PROJECTION) return &s.projection;
+    return &s.textureTransform[size_t(state - D3DTS_TEXTURE0)];
+}
+
+D3DMATRIX multiply(const D3DMATRIX &a, const D3DMATRIX &b)
+{
+    D3DMATRIX r;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            r.m[i][j] = a.m[i][0] * b.m[0][j] + a.m[i][1] * b.m[1][j] + a.m[i][2] * b.m[2][j] + a.m[i][3] * b.m[3][j];
+    return r;
+}
+
+// Render states the fixed-function vertex program reads: a change re-runs the reduction.
+bool affectsFfp(D3DRENDERSTATETYPE state)
+{
+    switch (state) {
+    case D3DRS_LIGHTING: case D3DRS_AMBIENT: case D3DRS_COLORVERTEX: case D3DRS_LOCALVIEWER:
+    case D3DRS_NORMALIZENORMALS: case D3DRS_SPECULARENABLE: case D3DRS_DIFFUSEMATERIALSOURCE:
+    case D3DRS_SPECULARMATERIALSOURCE: case D3DRS_AMBIENTMATERIALSOURCE: case D3DRS_EMISSIVEMATERIALSOURCE:
+        return true;
+    default:
+        return false;
+    }
+}
+
+} // namespace
+
+HRESULT Device9::SetTransform(D3DTRANSFORMSTATETYPE state, const D3DMATRIX *matrix)
+{
+    D3DMATRIX *slot = transformOf(state_, state);
+    if (!matrix || !slot) return D3DERR_INVALIDCALL;
+    *slot = *matrix;
+    ffpDirty_ = true;
+    return D3D_OK;
+}
+
+HRESULT Device9::GetTransform(D3DTRANSFORMSTATETYPE state, D3DMATRIX *matrix)
+{
+    D3DMATRIX *slot = transformOf(state_, state);
+    if (!matrix || !slot) return D3DERR_INVALIDCALL;
+    *matrix = *slot;
+    return D3D_OK;
+}
+
+HRESULT Device9::MultiplyTransform(D3DTRANSFORMSTATETYPE state, const D3DMATRIX *matrix)
+{
+    D3DMATRIX *slot = transformOf(state_, state);
+    if (!matrix || !slot) return D3DERR_INVALIDCALL;
+    // The new matrix is applied first: M = matrix * M, in D3D's row-vector order.
+    *slot = multiply(*matrix, *slot);
+    ffpDirty_ = true;
+    return D3D_OK;
+}
+
+HRESULT Device9::SetViewport(const D3DVIEWPORT9 *vp)
+{
+    if (!vp) return D3DERR_INVALIDCALL;
+    const backend::SurfaceDesc &rt = state_.renderTargets[0]->desc();
+    // The viewport must lie inside the render target and cover at least one pixel.
+    if (vp->Width == 0 || vp->Height == 0 || uint64_t(vp->X) + vp->Width > rt.width ||
+        uint64_t(vp->Y) + vp->Height > rt.height)
+        return D3DERR_INVALIDCALL;
+    if (!(vp->MinZ >= 0.0f && vp->MinZ <= 1.0f && vp->MaxZ >= 0.0f && vp->MaxZ <= 1.0f))
+        return D3DERR_INVALIDCALL;
+    state_.viewport = *vp;
+    return D3D_OK;
+}
+
+HRESULT Device9::GetViewport(D3DVIEWPORT9 *vp)
+{
+    if (!vp) return D3DERR_INVALIDCALL;
+    *vp = state_.viewport;
+    return D3D_OK;
+}
+
+HRESULT Device9::SetMaterial(const D3DMATERIAL9 *material)
+{
+    if (!material) return D3DERR_INVALIDCALL;
+    state_.material = *material;
+    ffpDirty_ = true;
+    return D3D_OK;
+}
+
+HRESULT Device9::GetMaterial(D3DMATERIAL9 *material)
+{
+    if (!material) return D3DERR_INVALIDCALL;
+    *material = state_.material;
+    return D3D_OK;
+}
+
+HRESULT Device9::SetLight(DWORD index, const D3DLIGHT9 *light)
+{
+    if (!light) return D3DERR_INVALIDCALL;
+    const bool knownType = light->Type >= D3DLIGHT_POINT && light->Type <= D3DLIGHT_DIRECTIONAL;
+    if (!knownType) {
+        // D3D9 accepts a light of an undefined type; such a light lights nothing.
+        state_.lights[index].light = *light;
+        ffpDirty_ = true;
+        return D3D_OK;
+    }
+    const D3DVECTOR &d = light->Direction;
+    const bool needsDirection = light->Type != D3DLIGHT_POINT;
+    if (needsDirection && !(d.x * d.x + d.y * d.y + d.z * d.z > 0.0f)) return D3DERR_INVALIDCALL;
+    if (light->Type != D3DLIGHT_DIRECTIONAL && !(light->Range >= 0.0f)) return D3DERR_INVALIDCALL;
+    if (light->Type == D3DLIGHT_SPOT && !(light->Falloff >= 0.0f)) return D3DERR_INVALIDCALL;
+    state_.lights[index].light = *light; // keeps the enable state of an existing index
+    ffpDirty_ = true;
+    return D3D_OK;
+}
+
+HRESULT Device9::GetLight(DWORD index, D3DLIGHT9 *light)
+{
+    if (!light) return D3DERR_INVALIDCALL;
+    auto it = state_.lights.find(index);
+    if (it == state_.lights.end()) return D3DERR_INVALIDCALL;
+    *light = it->second.light;
+    return D3D_OK;
+}
+
+HRESULT Device9::LightEnable(DWORD index, BOOL enable)
+{
+    auto it = state_.lights.find(index);
+    if (it == state_.lights.end()) {
+        // Enabling (or disabling) a light never set creates the documented default light.
+        LightSlot slot;
+        slot.light = defaultLight();
+        it = state_.lights.emplace(index, slot).first;
+    }
+    it->second.enabled = enable != FALSE;
+    ffpDirty_ = true;
+    return D3D_OK;
+}
+
+HRESULT Device9::GetLightEnable(DWORD index, BOOL *enable)
+{
+    if (!enable) return D3DERR_INVALIDCALL;
+    auto it = state_.lights.find(index);
+    if (it == state_.lights.end()) return D3DERR_INVALIDCALL;
+    // D3D9 reports an enabled light as 128, not TRUE; programs compare with != 0.
+    *enable = it->second.enabled ? 128 : 0;
+    return D3D_OK;
+}
+
+HRESULT Device9::SetClipPlane(DWORD index, const float *plane)
+{
+    if (!plane || index >= kMaxClipPlanes) return D3DERR_INVALIDCALL;
+    std::memcpy(state_.clipPlanes[index].data(), plane, sizeof(float) * 4);
+    return D3D_OK;
+}
+
+HRESULT Device9::GetClipPlane(DWORD index, float *plane)
+{
+    if (!plane || index >= kMaxClipPlanes) return D3DERR_INVALIDCALL;
+    std::memcpy(plane, state_.clipPlanes[index].data(), sizeof(float) * 4);
+    return D3D_OK;
+}
+
+HRESULT Device9::SetRenderState(D3DRENDERSTATETYPE state, DWORD value)
+{
+    if (!isValidRenderState(state)) return D3DERR_INVALIDCALL;
+    state_.renderStates[state] = value;
+    if (affectsFfp(state)) ffpDirty_ = true;
+    return D3D_OK;
+}
+
+HRESULT Device9::GetRenderState(D3DRENDERSTATETYPE state, DWORD *value)
+{
+    if (!value || !isValidRenderState(state)) return D3DERR_INVALIDCALL;
+    *value = state_.renderStates[state];
+    return D3D_OK;
+}
+
+HRESULT Device9::GetTextureStageState(DWORD stage, D3DTEXTURESTAGESTATETYPE type, DWORD *value)
+{
+    if (!value || stage >= kMaxTextureStages || !isValidTextureStageState(type)) return D3DERR_INVALIDCALL;
+    *value = state_.textureStageStates[stage][type];
+    return D3D_OK;
+}
+
+HRESULT Device9::SetTextureStageState(DWORD stage, D3DTEXTURESTAGESTATETYPE type, DWORD value)
+{
+    if (stage >= kMaxTextureStages || !isValidTextureStageState(type)) return D3DERR_INVALIDCALL;
+    state_.textureStageStates[stage][type] = value;
+    return D3D_OK;
+}
+
+HRESULT Device9::GetSamplerState(DWORD sampler, D3DSAMPLERSTATETYPE type, DWORD *value)
+{
+    const int slot = samplerSlot(sampler);
+    if (!value || slot < 0 || !isValidSamplerState(type)) return D3DERR_INVALIDCALL;
+    *value = state_.samplerStates[size_t(slot)][type];
+    return D3D_OK;
+}
+
+HRESULT Device9::SetSamplerState(DWORD sampler, D3DSAMPLERSTATETYPE type, DWORD value)
+{
+    const int slot = samplerSlot(sampler);
+    if (slot < 0 || !isValidSamplerState(type)) return D3DERR_INVALIDCALL;
+    state_.samplerStates[size_t(slot)][type] = value;
+    return D3D_OK;
+}
+
+HRESULT Device9::SetScissorRect(const RECT *rect)
+{
+    if (!rect) return D3DERR_INVALIDCALL;
+    state_.scissorRect = *rect;
+    return D3D_OK;
+}
+
+HRESULT Device9::GetScissorRect(RECT *rect)
+{
+    if (!rect) return D3DERR_INVALIDCALL;
+    *rect = state_.scissorRect;
+    return D3D_OK;
+}
+
+HRESULT Device9::SetFVF(DWORD fvf)
+{
+    // D3D9 stores any code here; an invalid one fails the draw that uses it.
+    if (fvf != state_.fvf) ffpDirty_ = true;
+    state_.fvf = fvf;
+    return D3D_OK;
+}
+
+HRESULT Device9::GetFVF(DWORD *fvf)
+{
+    if (!fvf) return D3DERR_INVALIDCALL;
+    *fvf = state_.fvf;
+    return D3D_OK;
+}
+
+HRESULT Device9::SetStreamSource(UINT stream, IDirect3DVertexBuffer9 *buffer, UINT offset, UINT stride)
+{
+    if (stream >= kMaxStreams) return D3DERR_INVALIDCALL;
+    if (offset & 3) return D3DERR_INVALIDCALL; // offsets are multiples of 4, as on D3D9 hardware
+    StreamSource &s = state_.streams[stream];
+    rebind<VertexBuffer9>(s.buffer, static_cast<VertexBuffer9 *>(buffer));
+    s.offset = offset;
+    s.stride = stride;
+    return D3D_OK;
+}
+
+HRESULT Device9::GetStreamSource(UINT stream, IDirect3DVertexBuffer9 **buffer, UINT *offset, UINT *stride)
+{
+    if (stream >= kMaxStreams || !buffer || !offset || !stride) return D3DERR_INVALIDCALL;
+    const StreamSource &s = state_.streams[stream];
+    *buffer = s.buffer;
+    if (s.buffer) s.buffer->AddRef();
+    *offset = s.offset;
+    *stride = s.stride;
+    return D3D_OK;
+}
+
+HRESULT Device9::SetStreamSourceFreq(UINT stream, UINT setting)
+{
+    if (stream >= kMaxStreams || setting == 0) return D3DERR_INVALIDCALL;
+    state_.streams[stream].frequency = setting;
+    return D3D_OK;
+}
+
+HRESULT Device9::GetStreamSourceFreq(UINT stream, UINT *setting)
+{
+    if (stream >= kMaxStreams || !setting) return D3DERR_INVALIDCALL;
+    *setting = state_.streams[stream].frequency;
+    return D3D_OK;
+}
+
+HRESULT Device9::SetIndices(IDirect3DIndexBuffer9 *buffer)
+{
+    rebind<IndexBuffer9>(state_.indices, static_cast<IndexBuffer9 *>(buffer));
+    return D3D_OK;
+}
+
+HRESULT Device9::GetIndices(IDirect3DIndexBuffer9 **buffer)
+{
+    if (!buffer) return D3DERR_INVALIDCALL;
+    *buffer = state_.indices;
+    if (state_.indices) state_.indices->AddRef();
+    return D3D_OK;
+}
+
+HRESULT Device9::SetRenderTarget(DWORD index, IDirect3DSurface9 *surface)
+{
+    if (index >= 1) return D3DERR_INVALIDCALL; // NumSimultaneousRTs is 1
+    auto *s = static_cast<Surface9 *>(surface);
+    if (!s || !(s->usage() & D3DUSAGE_RENDERTARGET)) return D3DERR_INVALIDCALL;
+    rebind<Surface9>(state_.renderTargets[0], s);
+    // Setting render target 0 resets the viewport and scissor rectangle to the whole target.
+    const backend::SurfaceDesc &d = s->desc();
+    state_.viewport = D3DVIEWPORT9{0, 0, d.width, d.height, 0.0f, 1.0f};
+    state_.scissorRect = RECT{0, 0, LONG(d.width), LONG(d.height)};
+    return D3D_OK;
+}
+
+HRESULT Device9::GetRenderTarget(DWORD index, IDirect3DSurface9 **surface)
+{
+    if (!surface) return D3DERR_INVALIDCALL;
+    *surface = nullptr;
+    if (index >= kMaxRenderTargets) return D3DERR_INVALIDCALL;
+    Surface9 *s = state_.renderTargets[index];
+    if (!s) return D3DERR_NOTFOUND;
+    s->AddRef();
+    *surface = s;
+    return D3D_OK;
+}
+
+HRESULT Device9::SetDepthStencilSurface(IDirect3DSurface9 *surface)
+{
+    auto *s = static_cast<Surface9 *>(surface);
+    if (s && !(s->usage() & D3DUSAGE_DEPTHSTENCIL)) return D3DERR_INVALIDCALL;
+    rebind<Surface9>(state_.depthStencil, s);
+    return D3D_OK;
+}
+
+HRESULT Device9::GetDepthStencilSurface(IDirect3DSurface9 **surface)
+{
+    if (!surface) return D3DERR_INVALIDCALL;
+    *surface = state_.depthStencil;
+    if (!state_.depthStencil) return D3DERR_NOTFOUND;
+    state_.depthStencil->AddRef();
+    return D3D_OK;
+}
+
+HRESULT Device9::SetSoftwareVertexProcessing(BOOL) { return D3D_OK; }
+
+BOOL Device9::GetSoftwareVertexProcessing()
+{
+    return (creation_.BehaviorFlags & D3DCREATE_SOFTWARE_VERTEXPROCESSING) ? TRUE : FALSE;
+}
+
+HRESULT Device9::SetNPatchMode(float segments) { return segments == 0.0f ? D3D_OK : D3DERR_INVALIDCALL; }
+
+float Device9::GetNPatchMode() { return 0.0f; }
+
+HRESULT Device9::SetClipStatus(const D3DCLIPSTATUS9 *status) { return status ? D3D_OK : D3DERR_INVALIDCALL; }
+
+HRESULT Device9::GetClipStatus(D3DCLIPSTATUS9 *status)
+{
+    if (!status) return D3DERR_INVALIDCALL;
+    status->ClipUnion = 0;
+    status->ClipIntersection = 0xFFFFFFFF;
+    return D3D_OK;
+}
+
+HRESULT Device9::ValidateDevice(DWORD *passes)
+{
+    if (!passes) return D3DERR_INVALIDCALL;
+    *passes = 1;
+    return D3D_OK;
+}
+
+} // namespace d3d9emu::api

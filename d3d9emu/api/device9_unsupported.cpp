@@ -1,0 +1,190 @@
+// Device9: the entry points this build does not implement yet. Each returns
+// D3DERR_INVALIDCALL (never a silent success) and says so once on stderr; README.md
+// lists them. Unbinding calls (SetTexture(stage, NULL), SetVertexShader(NULL), ...) succeed,
+// since fixed-function programs make them to reset state.
+#include "api/device9.h"
+#include "util/log.h"
+
+namespace d3d9emu::api {
+
+namespace {
+HRESULT notImplemented(const char *what)
+{
+    notImplementedOnce(what);
+    return D3DERR_INVALIDCALL;
+}
+} // namespace
+
+HRESULT Device9::CreateAdditionalSwapChain(D3DPRESENT_PARAMETERS *, IDirect3DSwapChain9 **swapChain)
+{
+    if (swapChain) *swapChain = nullptr;
+    return notImplemented("IDirect3DDevice9::CreateAdditionalSwapChain");
+}
+
+HRESULT Device9::GetSwapChain(UINT, IDirect3DSwapChain9 **swapChain)
+{
+    if (swapChain) *swapChain = nullptr;
+    return notImplemented("IDirect3DDevice9::GetSwapChain");
+}
+
+HRESULT Device9::CreateTexture(UINT, UINT, UINT, DWORD, D3DFORMAT, D3DPOOL, IDirect3DTexture9 **texture, HANDLE *)
+{
+    if (texture) *texture = nullptr;
+    return notImplemented("IDirect3DDevice9::CreateTexture");
+}
+
+HRESULT Device9::CreateVolumeTexture(UINT, UINT, UINT, UINT, DWORD, D3DFORMAT, D3DPOOL,
+                                     IDirect3DVolumeTexture9 **texture, HANDLE *)
+{
+    if (texture) *texture = nullptr;
+    return notImplemented("IDirect3DDevice9::CreateVolumeTexture");
+}
+
+HRESULT Device9::CreateCubeTexture(UINT, UINT, DWORD, D3DFORMAT, D3DPOOL, IDirect3DCubeTexture9 **texture, HANDLE *)
+{
+    if (texture) *texture = nullptr;
+    return notImplemented("IDirect3DDevice9::CreateCubeTexture");
+}
+
+HRESULT Device9::UpdateTexture(IDirect3DBaseTexture9 *, IDirect3DBaseTexture9 *)
+{
+    return notImplemented("IDirect3DDevice9::UpdateTexture");
+}
+
+HRESULT Device9::GetTexture(DWORD stage, IDirect3DBaseTexture9 **texture)
+{
+    if (!texture || (stage >= kMaxTextureStages && samplerSlot(stage) < 0)) return D3DERR_INVALIDCALL;
+    *texture = nullptr; // no texture can be bound yet
+    return D3D_OK;
+}
+
+HRESULT Device9::SetTexture(DWORD stage, IDirect3DBaseTexture9 *texture)
+{
+    if (stage >= kMaxTextureStages && samplerSlot(stage) < 0) return D3DERR_INVALIDCALL;
+    if (!texture) return D3D_OK;
+    return notImplemented("IDirect3DDevice9::SetTexture with a texture");
+}
+
+HRESULT Device9::CreateStateBlock(D3DSTATEBLOCKTYPE, IDirect3DStateBlock9 **block)
+{
+    if (block) *block = nullptr;
+    return notImplemented("IDirect3DDevice9::CreateStateBlock");
+}
+
+HRESULT Device9::BeginStateBlock() { return notImplemented("IDirect3DDevice9::BeginStateBlock"); }
+
+HRESULT Device9::EndStateBlock(IDirect3DStateBlock9 **block)
+{
+    if (block) *block = nullptr;
+    return notImplemented("IDirect3DDevice9::EndStateBlock");
+}
+
+HRESULT Device9::SetPaletteEntries(UINT, const PALETTEENTRY *)
+{
+    return notImplemented("IDirect3DDevice9::SetPaletteEntries");
+}
+
+HRESULT Device9::GetPaletteEntries(UINT, PALETTEENTRY *)
+{
+    return notImplemented("IDirect3DDevice9::GetPaletteEntries");
+}
+
+HRESULT Device9::SetCurrentTexturePalette(UINT)
+{
+    return notImplemented("IDirect3DDevice9::SetCurrentTexturePalette");
+}
+
+HRESULT Device9::GetCurrentTexturePalette(UINT *)
+{
+    return notImplemented("IDirect3DDevice9::GetCurrentTexturePalette");
+}
+
+HRESULT Device9::ProcessVertices(UINT, UINT, UINT, IDirect3DVertexBuffer9 *, IDirect3DVertexDeclaration9 *, DWORD)
+{
+    return notImplemented("IDirect3DDevice9::ProcessVertices");
+}
+
+HRESULT Device9::CreateVertexDeclaration(const D3DVERTEXELEMENT9 *, IDirect3DVertexDeclaration9 **decl)
+{
+    if (decl) *decl = nullptr;
+    return notImplemented("IDirect3DDevice9::CreateVertexDeclaration");
+}
+
+HRESULT Device9::SetVertexDeclaration(IDirect3DVertexDeclaration9 *decl)
+{
+    return decl ? notImplemented("IDirect3DDevice9::SetVertexDeclaration") : D3D_OK;
+}
+
+HRESULT Device9::GetVertexDeclaration(IDirect3DVertexDeclaration9 **decl)
+{
+    if (!decl) return D3DERR_INVALIDCALL;
+    *decl = nullptr;
+    return D3D_OK;
+}
+
+HRESULT Device9::CreateVertexShader(const DWORD *, IDirect3DVertexShader9 **shader)
+{
+    if (shader) *shader = nullptr;
+    return notImplemented("IDirect3DDevice9::CreateVertexShader");
+}
+
+HRESULT Device9::SetVertexShader(IDirect3DVertexShader9 *shader)
+{
+    return shader ? notImplemented("IDirect3DDevice9::SetVertexShader") : D3D_OK;
+}
+
+HRESULT Device9::GetVertexShader(IDirect3DVertexShader9 **shader)
+{
+    if (!shader) return D3DERR_INVALIDCALL;
+    *shader = nullptr;
+    return D3D_OK;
+}
+
+HRESULT Device9::CreatePixelShader(const DWORD *, IDirect3DPixelShader9 **shader)
+{
+    if (shader) *shader = nullptr;
+    return notImplemented("IDirect3DDevice9::CreatePixelShader");
+}
+
+HRESULT Device9::SetPixelShader(IDirect3DPixelShader9 *shader)
+{
+    return shader ? notImplemented("IDirect3DDevice9::SetPixelShader") : D3D_OK;
+}
+
+HRESULT Device9::GetPixelShader(IDirect3DPixelShader9 **shader)
+{
+    if (!shader) return D3DERR_INVALIDCALL;
+    *shader = nullptr;
+    return D3D_OK;
+}
+
+#define D3D9EMU_SHADER_CONSTANTS(Stage, Kind, Type)                                                      \
+    HRESULT Device9::Set##Stage##ShaderConstant##Kind(UINT, const Type *, UINT)                          \
+    {                                                                                                    \
+        return notImplemented("IDirect3DDevice9::Set" #Stage "ShaderConstant" #Kind);                    \
+    }                                                                                                    \
+    HRESULT Device9::Get##Stage##ShaderConstant##Kind(UINT, Type *, UINT)                                \
+    {                                                                                                    \
+        return notImplemented("IDirect3DDevice9::Get" #Stage "ShaderConstant" #Kind);                    \
+    }
+D3D9EMU_SHADER_CONSTANTS(Vertex, F, float)
+D3D9EMU_SHADER_CONSTANTS(Vertex, I, int)
+D3D9EMU_SHADER_CONSTANTS(Vertex, B, BOOL)
+D3D9EMU_SHADER_CONSTANTS(Pixel, F, float)
+D3D9EMU_SHADER_CONSTANTS(Pixel, I, int)
+D3D9EMU_SHADER_CONSTANTS(Pixel, B, BOOL)
+#undef D3D9EMU_SHADER_CONSTANTS
+
+HRESULT Device9::DrawRectPatch(UINT, const float *, const D3DRECTPATCH_INFO *)
+{
+    return notImplemented("IDirect3DDevice9::DrawRectPatch");
+}
+
+HRESULT Device9::DrawTriPatch(UINT, const float *, const D3DTRIPATCH_INFO *)
+{
+    return notImplemented("IDirect3DDevice9::DrawTriPatch");
+}
+
+HRESULT Device9::DeletePatch(UINT) { return notImplemented("IDirect3DDevice9::DeletePatch"); }
+
+} // namespace d3d9emu::api

@@ -1,0 +1,89 @@
+// The IDirect3DResource9 part every resource shares: device, private data, priority.
+#pragma once
+
+#include "api/com_object.h"
+
+#include <cstring>
+#include <map>
+#include <vector>
+
+namespace d3d9emu::api {
+
+IDirect3DDevice9 *deviceInterface(Device9 *device);
+
+struct GuidLess {
+    bool operator()(const GUID &a, const GUID &b) const { return std::memcmp(&a, &b, sizeof(GUID)) < 0; }
+};
+
+template <class Interface, D3DRESOURCETYPE Type>
+class Resource9 : public DeviceChild<Interface> {
+public:
+    Resource9(Device9 *device, bool ownedByDevice, const GUID &iid)
+        : DeviceChild<Interface>(device, ownedByDevice), iid_(iid) {}
+
+    HRESULT STDMETHODCALLTYPE QueryInterface(REFIID riid, void **object) override
+    {
+        if (!object) return E_POINTER;
+        if (IsEqualGUID(riid, IID_IUnknown) || IsEqualGUID(riid, IID_IDirect3DResource9) || IsEqualGUID(riid, iid_)) {
+            this->AddRef();
+            *object = static_cast<Interface *>(this);
+            return S_OK;
+        }
+        *object = nullptr;
+        return E_NOINTERFACE;
+    }
+
+    HRESULT STDMETHODCALLTYPE GetDevice(IDirect3DDevice9 **device) override
+    {
+        if (!device) return D3DERR_INVALIDCALL;
+        *device = deviceInterface(this->device_);
+        (*device)->AddRef();
+        return D3D_OK;
+    }
+
+    HRESULT STDMETHODCALLTYPE SetPrivateData(REFGUID guid, const void *data, DWORD size, DWORD flags) override
+    {
+        if (!data && size) return D3DERR_INVALIDCALL;
+        if (flags & D3DSPD_IUNKNOWN) return D3DERR_INVALIDCALL; // IUnknown private data is not kept
+        const uint8_t *bytes = static_cast<const uint8_t *>(data);
+        privateData_[guid].assign(bytes, bytes + size);
+        return D3D_OK;
+    }
+
+    HRESULT STDMETHODCALLTYPE GetPrivateData(REFGUID guid, void *data, DWORD *size) override
+    {
+        if (!size) return D3DERR_INVALIDCALL;
+        auto it = privateData_.find(guid);
+        if (it == privateData_.end()) return D3DERR_NOTFOUND;
+        const DWORD have = DWORD(it->second.size());
+        if (!data || *size < have) {
+            *size = have;
+            return data ? D3DERR_MOREDATA : D3D_OK;
+        }
+        std::memcpy(data, it->second.data(), have);
+        *size = have;
+        return D3D_OK;
+    }
+
+    HRESULT STDMETHODCALLTYPE FreePrivateData(REFGUID guid) override
+    {
+        return privateData_.erase(guid) ? D3D_OK : D3DERR_NOTFOUND;
+    }
+
+    DWORD STDMETHODCALLTYPE SetPriority(DWORD priority) override
+    {
+        const DWORD old = priority_;
+        priority_ = priority;
+        return old;
+    }
+    DWORD STDMETHODCALLTYPE GetPriority() override { return priority_; }
+    void STDMETHODCALLTYPE PreLoad() override {}
+    D3DRESOURCETYPE STDMETHODCALLTYPE GetType() override { return Type; }
+
+private:
+    GUID iid_;
+    DWORD priority_ = 0;
+    std::map<GUID, std::vector<uint8_t>, GuidLess> privateData_;
+};
+
+} // namespace d3d9emu::api

@@ -1,0 +1,82 @@
+#include "api/surface9.h"
+#include "api/device9.h"
+#include "util/log.h"
+
+namespace d3d9emu::api {
+
+Surface9::Surface9(Device9 *device, bool ownedByDevice, std::unique_ptr<backend::Surface> surface, DWORD usage,
+                   D3DPOOL pool, bool lockable)
+    : Resource9(device, ownedByDevice, IID_IDirect3DSurface9), surface_(std::move(surface)), usage_(usage),
+      pool_(pool), lockable_(lockable), counted_(!ownedByDevice)
+{
+    if (counted_) device->countResource(pool_, +1);
+}
+
+Surface9::~Surface9()
+{
+    if (counted_) device_->countResource(pool_, -1);
+}
+
+HRESULT Surface9::GetContainer(REFIID riid, void **container)
+{
+    if (!container) return D3DERR_INVALIDCALL;
+    // Stand-alone surfaces are contained by the device.
+    return deviceInterface(device_)->QueryInterface(riid, container);
+}
+
+HRESULT Surface9::GetDesc(D3DSURFACE_DESC *desc)
+{
+    if (!desc) return D3DERR_INVALIDCALL;
+    const backend::SurfaceDesc &d = surface_->desc();
+    desc->Format = d.format;
+    desc->Type = D3DRTYPE_SURFACE;
+    desc->Usage = usage_;
+    desc->Pool = pool_;
+    desc->MultiSampleType = D3DMULTISAMPLE_NONE;
+    desc->MultiSampleQuality = 0;
+    desc->Width = d.width;
+    desc->Height = d.height;
+    return D3D_OK;
+}
+
+HRESULT Surface9::LockRect(D3DLOCKED_RECT *locked, const RECT *rect, DWORD flags)
+{
+    if (!locked) return D3DERR_INVALIDCALL;
+    locked->pBits = nullptr;
+    locked->Pitch = 0;
+    if (!lockable_ || locked_) return D3DERR_INVALIDCALL;
+    const backend::SurfaceDesc &d = surface_->desc();
+    if (rect && (rect->left < 0 || rect->top < 0 || rect->left >= rect->right || rect->top >= rect->bottom ||
+                 UINT(rect->right) > d.width || UINT(rect->bottom) > d.height))
+        return D3DERR_INVALIDCALL;
+    device_->backend().wait();
+    INT pitch = 0;
+    uint8_t *bits = surface_->lock(rect, flags, &pitch);
+    if (!bits) return D3DERR_INVALIDCALL;
+    locked->pBits = bits;
+    locked->Pitch = pitch;
+    locked_ = true;
+    return D3D_OK;
+}
+
+HRESULT Surface9::UnlockRect()
+{
+    if (!locked_) return D3DERR_INVALIDCALL;
+    surface_->unlock();
+    locked_ = false;
+    return D3D_OK;
+}
+
+HRESULT Surface9::GetDC(HDC *)
+{
+    notImplementedOnce("IDirect3DSurface9::GetDC");
+    return D3DERR_INVALIDCALL;
+}
+
+HRESULT Surface9::ReleaseDC(HDC)
+{
+    notImplementedOnce("IDirect3DSurface9::ReleaseDC");
+    return D3DERR_INVALIDCALL;
+}
+
+} // namespace d3d9emu::api

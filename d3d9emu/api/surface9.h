@@ -1,0 +1,40 @@
+// IDirect3DSurface9 over a backend surface: back buffers, render targets, depth-stencil
+// buffers and offscreen plain surfaces.
+#pragma once
+
+#include "api/resource9.h"
+#include "backends/backend.h"
+
+#include <memory>
+
+namespace d3d9emu::api {
+
+class Surface9 final : public Resource9<IDirect3DSurface9, D3DRTYPE_SURFACE> {
+public:
+    Surface9(Device9 *device, bool ownedByDevice, std::unique_ptr<backend::Surface> surface, DWORD usage,
+             D3DPOOL pool, bool lockable);
+    ~Surface9() override;
+
+    HRESULT STDMETHODCALLTYPE GetContainer(REFIID riid, void **container) override;
+    HRESULT STDMETHODCALLTYPE GetDesc(D3DSURFACE_DESC *desc) override;
+    HRESULT STDMETHODCALLTYPE LockRect(D3DLOCKED_RECT *locked, const RECT *rect, DWORD flags) override;
+    HRESULT STDMETHODCALLTYPE UnlockRect() override;
+    HRESULT STDMETHODCALLTYPE GetDC(HDC *hdc) override;
+    HRESULT STDMETHODCALLTYPE ReleaseDC(HDC hdc) override;
+
+    backend::Surface &surface() { return *surface_; }
+    const backend::SurfaceDesc &desc() const { return surface_->desc(); }
+    DWORD usage() const { return usage_; }
+    D3DPOOL pool() const { return pool_; }
+    bool isLocked() const { return locked_; }
+
+private:
+    std::unique_ptr<backend::Surface> surface_;
+    DWORD usage_;
+    D3DPOOL pool_;
+    bool lockable_;
+    bool locked_ = false;
+    bool counted_; // the device's own surfaces do not count as the application's resources
+};
+
+} // namespace d3d9emu::api

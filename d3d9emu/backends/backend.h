@@ -1,0 +1,146 @@
+// The seam between the API layer and a renderer. Everything crosses as plain values in
+// D3D9's terms; a backend never sees the device, and the device never asks which backend
+// it has. Adding a backend is adding a folder under backends/ and a line in the factory.
+#pragma once
+
+#include "ffp/ffp_key.h"
+#include "ffp/fvf.h"
+
+#include <d3d9.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace d3d9emu::backend {
+
+// Vertex or index memory. Lock follows D3D9's flags: DISCARD may hand back new memory,
+// NOOVERWRITE never waits, READONLY never writes back.
+class Buffer {
+public:
+    virtual ~Buffer() = default;
+    virtual uint32_t size() const = 0;
+    virtual uint8_t *lock(uint32_t offset, uint32_t size, DWORD flags) = 0;
+    virtual void unlock() = 0;
+};
+
+struct SurfaceDesc {
+    UINT width = 0;
+    UINT height = 0;
+    D3DFORMAT format = D3DFMT_UNKNOWN;
+    bool depthStencil = false;
+};
+
+// A 2D image: a render target, a depth-stencil buffer or plain lockable memory.
+class Surface {
+public:
+    virtual ~Surface() = default;
+    const SurfaceDesc &desc() const { return desc_; }
+    // The pixels of `rect` (whole surface when null); depth-stencil surfaces return null.
+    virtual uint8_t *lock(const RECT *rect, DWORD flags, INT *pitch) = 0;
+    virtual void unlock() = 0;
+
+protected:
+    explicit Surface(const SurfaceDesc &desc) : desc_(desc) {}
+    SurfaceDesc desc_;
+};
+
+struct VertexStream {
+    Buffer *buffer = nullptr;    // or...
+    const uint8_t *data = nullptr; // ...caller memory (DrawPrimitiveUP), valid during draw()
+    uint32_t offset = 0;
+    uint32_t stride = 0;
+};
+
+struct IndexStream {
+    Buffer *buffer = nullptr;
+    const uint8_t *data = nullptr;
+    bool index32 = false;
+};
+
+// The fixed-function output state of a draw: what the rasteriser and output merger need.
+struct OutputState {
+    Surface *renderTarget = nullptr;
+    Surface *depthStencil = nullptr; // null: no depth buffer
+    D3DVIEWPORT9 viewport{};
+    bool scissorEnable = false;
+    RECT scissor{};
+    bool zEnable = false;
+    bool zWriteEnable = true;
+    D3DCMPFUNC zFunc = D3DCMP_LESSEQUAL;
+    bool blendEnable = false;
+    D3DBLEND srcBlend = D3DBLEND_ONE;
+    D3DBLEND destBlend = D3DBLEND_ZERO;
+    D3DBLENDOP blendOp = D3DBLENDOP_ADD;
+    D3DCOLOR blendFactor = 0xFFFFFFFF;
+    DWORD colorWriteMask = 0xF;
+    D3DCULL cull = D3DCULL_CCW;
+    D3DFILLMODE fill = D3DFILL_SOLID;
+    D3DSHADEMODE shade = D3DSHADE_GOURAUD;
+    bool specularEnable = false; // add the specular colour after the texture stages
+    bool lastPixel = true;
+    float pointSize = 1.0f;
+};
+
+struct DrawCall {
+    FfpKey key;
+    const FfpConstants *constants = nullptr;
+    FvfLayout layout;
+    VertexStream stream;
+    IndexStream indices;      // used when indexed
+    bool indexed = false;
+    D3DPRIMITIVETYPE primitive = D3DPT_TRIANGLELIST;
+    uint32_t primitiveCount = 0;
+    uint32_t startVertex = 0; // non-indexed: first vertex
+    int32_t baseVertex = 0;   // indexed: added to every index
+    uint32_t startIndex = 0;
+    uint32_t minIndex = 0;    // indexed: the vertex range the indices reach, after baseVertex
+    uint32_t vertexCount = 0; // (non-indexed: vertices read from startVertex)
+    OutputState output;
+    uint64_t *occlusionCounter = nullptr; // samples passing depth are added here when set
+};
+
+struct ClearCall {
+    Surface *renderTarget = nullptr;
+    Surface *depthStencil = nullptr;
+    const D3DRECT *rects = nullptr; // already clipped to the viewport
+    DWORD rectCount = 0;
+    DWORD flags = 0;
+    D3DCOLOR color = 0;
+    float z = 1.0f;
+    DWORD stencil = 0;
+};
+
+struct Statistics {
+    uint64_t draws = 0;
+    uint64_t vertices = 0;
+    uint64_t primitives = 0;
+    uint64_t keysSeen = 0;
+    uint64_t routineCacheHits = 0;
+};
+
+class Backend {
+public:
+    virtual ~Backend() = default;
+    virtual const char *name() const = 0;
+    virtual std::unique_ptr<Buffer> createBuffer(uint32_t size) = 0;
+    virtual std::unique_ptr<Surface> createSurface(const SurfaceDesc &desc) = 0;
+    virtual void clear(const ClearCall &call) = 0;
+    virtual void draw(const DrawCall &call) = 0;
+    // Copies src (or srcRect of it) to dst (or dstRect), point-sampled when sizes differ.
+    // Both surfaces have the same format, and the rectangles lie inside them.
+    virtual void copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect) = 0;
+    // Waits until every earlier call has reached memory.
+    virtual void wait() = 0;
+    virtual Statistics statistics() const = 0;
+};
+
+// Bytes per pixel of the colour formats surfaces can hold, 0 for any other.
+unsigned bytesPerPixel(D3DFORMAT format);
+bool isDepthFormat(D3DFORMAT format);
+bool isRenderTargetFormat(D3DFORMAT format);
+
+// Makes the backend named by D3D9EMU_BACKEND; null (with one line on stderr) if unknown.
+std::unique_ptr<Backend> createBackend(const std::string &name, unsigned threads);
+
+} // namespace d3d9emu::backend

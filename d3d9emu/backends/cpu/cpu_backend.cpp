@@ -1,0 +1,295 @@
+#include "backends/cpu/cpu_backend.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace d3d9emu::backend::cpu {
+
+namespace {
+
+bool finitePosition(const ClipVertex &v)
+{
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
+}
+
+uint32_t packClearColor(D3DCOLOR c, D3DFORMAT format)
+{
+    return format == D3DFMT_X8R8G8B8 ? (c | 0xFF000000u) : c;
+}
+
+} // namespace
+
+CpuBackend::CpuBackend(unsigned threads) : pool_(threads), rasterizer_(pool_) {}
+
+std::unique_ptr<Buffer> CpuBackend::createBuffer(uint32_t size) { return std::make_unique<CpuBuffer>(size); }
+
+std::unique_ptr<Surface> CpuBackend::createSurface(const SurfaceDesc &desc) { return std::make_unique<CpuSurface>(desc); }
+
+Statistics CpuBackend::statistics() const
+{
+    Statistics s = stats_;
+    s.keysSeen = vertices_.keysSeen();
+    s.routineCacheHits = vertices_.cacheHits();
+    return s;
+}
+
+void CpuBackend::clear(const ClearCall &call)
+{
+    auto *rt = static_cast<CpuSurface *>(call.renderTarget);
+    auto *ds = static_cast<CpuSurface *>(call.depthStencil);
+    for (DWORD r = 0; r < call.rectCount; ++r) {
+        const D3DRECT &rect = call.rects[r];
+        if ((call.flags & D3DCLEAR_TARGET) && rt) {
+            const uint32_t value = packClearColor(call.color, rt->desc().format);
+            const LONG x2 = std::min<LONG>(rect.x2, LONG(rt->desc().width));
+            const LONG y2 = std::min<LONG>(rect.y2, LONG(rt->desc().height));
+            for (LONG y = rect.y1; y < y2; ++y) {
+                uint32_t *row = reinterpret_cast<uint32_t *>(rt->row(UINT(y)));
+                std::fill(row + rect.x1, row + std::max(rect.x1, x2), value);
+            }
+        }
+        if ((call.flags & (D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL)) && ds) {
+            const uint32_t max = ds->depthMax();
+            const float z = std::clamp(call.z, 0.0f, 1.0f);
+            const uint32_t depth = uint32_t(z * float(max) + 0.5f);
+            uint32_t keep = 0, value = 0;
+            if (call.flags & D3DCLEAR_ZBUFFER) value |= depth;
+            else keep |= max;
+            if (call.flags & D3DCLEAR_STENCIL) value |= (call.stencil & 0xFFu) << 24;
+            else keep |= 0xFF000000u;
+            const LONG x2 = std::min<LONG>(rect.x2, LONG(ds->desc().width));
+            const LONG y2 = std::min<LONG>(rect.y2, LONG(ds->desc().height));
+            for (LONG y = rect.y1; y < y2; ++y) {
+                uint32_t *row = ds->pixels32() + size_t(y) * ds->desc().width;
+                for (LONG x = rect.x1; x < x2; ++x) row[x] = (row[x] & keep) | value;
+            }
+        }
+    }
+}
+
+void CpuBackend::copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect)
+{
+    auto &s = static_cast<CpuSurface &>(src);
+    auto &d = static_cast<CpuSurface &>(dst);
+    const RECT sr = srcRect ? *srcRect : RECT{0, 0, LONG(s.desc().width), LONG(s.desc().height)};
+    const RECT dr = dstRect ? *dstRect : RECT{0, 0, LONG(d.desc().width), LONG(d.desc().height)};
+    const unsigned bpp = bytesPerPixel(s.desc().format);
+    const LONG sw = sr.right - sr.left, sh = sr.bottom - sr.top;
+    const LONG dw = dr.right - dr.left, dh = dr.bottom - dr.top;
+    if (sw <= 0 || sh <= 0 || dw <= 0 || dh <= 0 || bpp == 0) return;
+    for (LONG y = 0; y < dh; ++y) {
+        const LONG sy = sr.top + LONG((int64_t(y) * sh) / dh);
+        uint8_t *out = d.row(UINT(dr.top + y)) + size_t(dr.left) * bpp;
+        const uint8_t *in = s.row(UINT(sy)) + size_t(sr.left) * bpp;
+        if (sw == dw) {
+            std::memcpy(out, in, size_t(dw) * bpp);
+            continue;
+        }
+        for (LONG x = 0; x < dw; ++x)
+            std::memcpy(out + size_t(x) * bpp, in + size_t((int64_t(x) * sw) / dw) * bpp, bpp);
+    }
+}
+
+ScreenVertex CpuBackend::toScreen(const ClipVertex &v) const
+{
+    // D3D9's viewport transform; pixel centres are at integer coordinates.
+    ScreenVertex s;
+    const float rhw = 1.0f / v.w;
+    s.x = float(viewport_.X) + (1.0f + v.x * rhw) * float(viewport_.Width) * 0.5f;
+    s.y = float(viewport_.Y) + (1.0f - v.y * rhw) * float(viewport_.Height) * 0.5f;
+    s.z = viewport_.MinZ + v.z * rhw * (viewport_.MaxZ - viewport_.MinZ);
+    s.rhw = rhw;
+    std::memcpy(s.color, v.color, sizeof s.color);
+    return s;
+}
+
+bool CpuBackend::pretransformedToScreen(const ClipVertex &v, ScreenVertex &s) const
+{
+    // XYZRHW vertices are not clipped; ones beyond the guard band (or not finite) are
+    // dropped with their primitive rather than overflowing the fixed-point rasteriser.
+    const float limit = kGuardBandPixels + 8192.0f;
+    if (!finitePosition(v) || std::fabs(v.x) > limit || std::fabs(v.y) > limit) return false;
+    s.x = v.x;
+    s.y = v.y;
+    s.z = v.z;
+    s.rhw = v.w;
+    std::memcpy(s.color, v.color, sizeof s.color);
+    return true;
+}
+
+void CpuBackend::emitClipped(const DrawCall &call, const ClipVertex *polygon, unsigned count, bool flat)
+{
+    ScreenVertex screen[kMaxClippedVertices];
+    for (unsigned i = 0; i < count; ++i) {
+        if (!(polygon[i].w > 0.0f)) return;
+        screen[i] = toScreen(polygon[i]);
+    }
+    const D3DFILLMODE fill = call.output.fill;
+    for (unsigned i = 1; i + 1 < count; ++i) {
+        if (fill == D3DFILL_SOLID) {
+            rasterizer_.addTriangle(screen[0], screen[i], screen[i + 1], flat);
+            continue;
+        }
+        // Wireframe and point modes draw the visible (not culled) triangle's outline or corners.
+        const ScreenVertex &a = screen[0], &b = screen[i], &c = screen[i + 1];
+        const double area = double(c.x - b.x) * (a.y - b.y) - double(c.y - b.y) * (a.x - b.x);
+        const int64_t sign = area > 0 ? 1 : (area < 0 ? -1 : 0);
+        if (!Rasterizer::passesCull(call.output.cull, sign)) continue;
+        if (fill == D3DFILL_WIREFRAME) {
+            // Only the triangle's own edges: the fan's inner diagonals are not outline.
+            if (i == 1) rasterizer_.addLine(a, b);
+            rasterizer_.addLine(b, c);
+            if (i + 2 == count) rasterizer_.addLine(c, a);
+        } else {
+            if (i == 1) { rasterizer_.addPoint(a); rasterizer_.addPoint(b); }
+            rasterizer_.addPoint(c);
+        }
+    }
+}
+
+void CpuBackend::triangle(const DrawCall &call, uint32_t i0, uint32_t i1, uint32_t i2)
+{
+    ++stats_.primitives;
+    const bool flat = call.output.shade == D3DSHADE_FLAT;
+    ClipVertex v[3] = {processed_[i0], processed_[i1], processed_[i2]};
+    if (flat) { // the first vertex's colours for the whole triangle, clipped pieces included
+        std::memcpy(v[1].color, v[0].color, sizeof v[0].color);
+        std::memcpy(v[2].color, v[0].color, sizeof v[0].color);
+    }
+    if (call.key.transformed) {
+        ScreenVertex s[3];
+        for (int k = 0; k < 3; ++k)
+            if (!pretransformedToScreen(v[k], s[k])) return;
+        if (call.output.fill == D3DFILL_SOLID) {
+            rasterizer_.addTriangle(s[0], s[1], s[2], flat);
+            return;
+        }
+        const double area = double(s[2].x - s[1].x) * (s[0].y - s[1].y) - double(s[2].y - s[1].y) * (s[0].x - s[1].x);
+        if (!Rasterizer::passesCull(call.output.cull, area > 0 ? 1 : (area < 0 ? -1 : 0))) return;
+        for (int k = 0; k < 3; ++k) {
+            if (call.output.fill == D3DFILL_WIREFRAME) rasterizer_.addLine(s[k], s[(k + 1) % 3]);
+            else rasterizer_.addPoint(s[k]);
+        }
+        return;
+    }
+    for (int k = 0; k < 3; ++k)
+        if (!finitePosition(v[k])) return;
+    const unsigned c0 = clipper_.outcode(v[0]), c1 = clipper_.outcode(v[1]), c2 = clipper_.outcode(v[2]);
+    if (c0 & c1 & c2) return; // all outside one plane
+    if ((c0 | c1 | c2) == 0) {
+        emitClipped(call, v, 3, flat);
+        return;
+    }
+    ClipVertex polygon[kMaxClippedVertices];
+    const unsigned n = clipper_.clipTriangle(v[0], v[1], v[2], polygon);
+    if (n >= 3) emitClipped(call, polygon, n, flat);
+}
+
+void CpuBackend::line(const DrawCall &call, uint32_t i0, uint32_t i1)
+{
+    ++stats_.primitives;
+    ClipVertex a = processed_[i0], b = processed_[i1];
+    if (call.output.shade == D3DSHADE_FLAT) std::memcpy(b.color, a.color, sizeof a.color);
+    if (call.key.transformed) {
+        ScreenVertex sa, sb;
+        if (pretransformedToScreen(a, sa) && pretransformedToScreen(b, sb)) rasterizer_.addLine(sa, sb);
+        return;
+    }
+    if (!finitePosition(a) || !finitePosition(b)) return;
+    if (!clipper_.clipLine(a, b) || !(a.w > 0.0f) || !(b.w > 0.0f)) return;
+    rasterizer_.addLine(toScreen(a), toScreen(b));
+}
+
+void CpuBackend::point(const DrawCall &call, uint32_t i0)
+{
+    ++stats_.primitives;
+    const ClipVertex &v = processed_[i0];
+    ScreenVertex s;
+    if (call.key.transformed) {
+        if (pretransformedToScreen(v, s)) rasterizer_.addPoint(s);
+        return;
+    }
+    if (!finitePosition(v) || clipper_.outcode(v) != 0 || !(v.w > 0.0f)) return;
+    rasterizer_.addPoint(toScreen(v));
+}
+
+void CpuBackend::draw(const DrawCall &call)
+{
+    ++stats_.draws;
+    auto *rt = static_cast<CpuSurface *>(call.output.renderTarget);
+    auto *ds = static_cast<CpuSurface *>(call.output.depthStencil);
+    if (!rt || call.vertexCount == 0) return;
+
+    // 1. Vertices: the range the draw reaches, through the routine of its key.
+    const uint8_t *base = call.stream.data;
+    if (call.stream.buffer) base = static_cast<CpuBuffer *>(call.stream.buffer)->data();
+    base += call.stream.offset + size_t(call.minIndex) * call.stream.stride;
+    processed_.resize(call.vertexCount);
+    vertices_.run(call.key, *call.constants, call.layout, VertexInput{base, call.stream.stride, call.vertexCount},
+                  processed_.data());
+    stats_.vertices += call.vertexCount;
+
+    // 2. Primitive assembly in local vertex numbers (0 = minIndex).
+    uint32_t indexCount = 0;
+    switch (call.primitive) {
+    case D3DPT_POINTLIST: indexCount = call.primitiveCount; break;
+    case D3DPT_LINELIST: indexCount = call.primitiveCount * 2; break;
+    case D3DPT_LINESTRIP: indexCount = call.primitiveCount + 1; break;
+    case D3DPT_TRIANGLELIST: indexCount = call.primitiveCount * 3; break;
+    default: indexCount = call.primitiveCount + 2; break; // strips and fans
+    }
+    indices_.resize(indexCount);
+    if (call.indexed) {
+        const uint8_t *idx = call.indices.data;
+        if (call.indices.buffer) idx = static_cast<CpuBuffer *>(call.indices.buffer)->data();
+        const int64_t shift = int64_t(call.baseVertex) - int64_t(call.minIndex);
+        if (call.indices.index32) {
+            const uint32_t *p = reinterpret_cast<const uint32_t *>(idx) + call.startIndex;
+            for (uint32_t i = 0; i < indexCount; ++i) indices_[i] = uint32_t(int64_t(p[i]) + shift);
+        } else {
+            const uint16_t *p = reinterpret_cast<const uint16_t *>(idx) + call.startIndex;
+            for (uint32_t i = 0; i < indexCount; ++i) indices_[i] = uint32_t(int64_t(p[i]) + shift);
+        }
+    } else {
+        for (uint32_t i = 0; i < indexCount; ++i) indices_[i] = i;
+    }
+
+    // 3. Clip, set up and rasterise.
+    viewport_ = call.output.viewport;
+    clipper_.setViewport(float(viewport_.Width), float(viewport_.Height));
+    if (!rasterizer_.begin(call.output, rt, ds, call.occlusionCounter)) return;
+    const uint32_t *ix = indices_.data();
+    const uint32_t n = call.primitiveCount;
+    switch (call.primitive) {
+    case D3DPT_POINTLIST:
+        for (uint32_t i = 0; i < n; ++i) point(call, ix[i]);
+        break;
+    case D3DPT_LINELIST:
+        for (uint32_t i = 0; i < n; ++i) line(call, ix[2 * i], ix[2 * i + 1]);
+        break;
+    case D3DPT_LINESTRIP:
+        for (uint32_t i = 0; i < n; ++i) line(call, ix[i], ix[i + 1]);
+        break;
+    case D3DPT_TRIANGLELIST:
+        for (uint32_t i = 0; i < n; ++i) triangle(call, ix[3 * i], ix[3 * i + 1], ix[3 * i + 2]);
+        break;
+    case D3DPT_TRIANGLESTRIP:
+        // Odd triangles swap their first two vertices to keep the strip's winding; the
+        // first vertex of each triangle (the flat-shading one) is strip vertex i.
+        for (uint32_t i = 0; i < n; ++i) {
+            if (i & 1) triangle(call, ix[i], ix[i + 2], ix[i + 1]);
+            else triangle(call, ix[i], ix[i + 1], ix[i + 2]);
+        }
+        break;
+    case D3DPT_TRIANGLEFAN:
+        // Written from vertex i+1, the one that flat-shades fan triangle i; same winding.
+        for (uint32_t i = 0; i < n; ++i) triangle(call, ix[i + 1], ix[i + 2], ix[0]);
+        break;
+    default:
+        break;
+    }
+    rasterizer_.end();
+}
+
+} // namespace d3d9emu::backend::cpu

@@ -1,0 +1,47 @@
+// The CPU software renderer: vertex routine per FfpKey -> clip -> setup -> tiled,
+// multi-threaded rasterisation -> depth test and blending -> surface memory.
+// Work happens inside draw(), so wait() has nothing to wait for.
+#pragma once
+
+#include "backends/backend.h"
+#include "backends/cpu/clipper.h"
+#include "backends/cpu/rasterizer.h"
+#include "backends/cpu/vertex_processor.h"
+#include "util/thread_pool.h"
+
+#include <vector>
+
+namespace d3d9emu::backend::cpu {
+
+class CpuBackend final : public Backend {
+public:
+    explicit CpuBackend(unsigned threads);
+
+    const char *name() const override { return "cpu"; }
+    std::unique_ptr<Buffer> createBuffer(uint32_t size) override;
+    std::unique_ptr<Surface> createSurface(const SurfaceDesc &desc) override;
+    void clear(const ClearCall &call) override;
+    void draw(const DrawCall &call) override;
+    void copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect) override;
+    void wait() override {}
+    Statistics statistics() const override;
+
+private:
+    ScreenVertex toScreen(const ClipVertex &v) const;
+    bool pretransformedToScreen(const ClipVertex &v, ScreenVertex &out) const;
+    void triangle(const DrawCall &call, uint32_t i0, uint32_t i1, uint32_t i2);
+    void line(const DrawCall &call, uint32_t i0, uint32_t i1);
+    void point(const DrawCall &call, uint32_t i0);
+    void emitClipped(const DrawCall &call, const ClipVertex *polygon, unsigned count, bool flat);
+
+    ThreadPool pool_;
+    VertexProcessor vertices_;
+    Clipper clipper_;
+    Rasterizer rasterizer_;
+    std::vector<ClipVertex> processed_;
+    std::vector<uint32_t> indices_;
+    D3DVIEWPORT9 viewport_{};
+    Statistics stats_;
+};
+
+} // namespace d3d9emu::backend::cpu

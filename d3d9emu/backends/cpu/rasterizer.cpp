@@ -1,0 +1,327 @@
+#include "backends/cpu/rasterizer.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace d3d9emu::backend::cpu {
+
+namespace {
+
+inline float saturate(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+
+inline uint32_t toByte(float v) { return uint32_t(saturate(v) * 255.0f + 0.5f); }
+
+inline int32_t toFixed(float v) { return int32_t(std::lround(v * float(1 << kSubpixelBits))); }
+
+// Floor division by 2^kSubpixelBits of a fixed-point value, rounding up or down.
+inline int32_t ceilPixel(int64_t f) { return int32_t((f + (1 << kSubpixelBits) - 1) >> kSubpixelBits); }
+inline int32_t floorPixel(int64_t f) { return int32_t(f >> kSubpixelBits); }
+
+inline bool depthPasses(D3DCMPFUNC func, uint32_t incoming, uint32_t stored)
+{
+    switch (func) {
+    case D3DCMP_NEVER: return false;
+    case D3DCMP_LESS: return incoming < stored;
+    case D3DCMP_EQUAL: return incoming == stored;
+    case D3DCMP_LESSEQUAL: return incoming <= stored;
+    case D3DCMP_GREATER: return incoming > stored;
+    case D3DCMP_NOTEQUAL: return incoming != stored;
+    case D3DCMP_GREATEREQUAL: return incoming >= stored;
+    default: return true; // D3DCMP_ALWAYS
+    }
+}
+
+struct Rgba {
+    float r, g, b, a;
+};
+
+// The colour factor of one blend operand; BOTH* factors are resolved by the caller.
+inline Rgba blendFactor(D3DBLEND f, const Rgba &src, const Rgba &dst, const Rgba &constant)
+{
+    switch (f) {
+    case D3DBLEND_ZERO: return {0, 0, 0, 0};
+    case D3DBLEND_ONE: return {1, 1, 1, 1};
+    case D3DBLEND_SRCCOLOR: return src;
+    case D3DBLEND_INVSRCCOLOR: return {1 - src.r, 1 - src.g, 1 - src.b, 1 - src.a};
+    case D3DBLEND_SRCALPHA: return {src.a, src.a, src.a, src.a};
+    case D3DBLEND_INVSRCALPHA: return {1 - src.a, 1 - src.a, 1 - src.a, 1 - src.a};
+    case D3DBLEND_DESTALPHA: return {dst.a, dst.a, dst.a, dst.a};
+    case D3DBLEND_INVDESTALPHA: return {1 - dst.a, 1 - dst.a, 1 - dst.a, 1 - dst.a};
+    case D3DBLEND_DESTCOLOR: return dst;
+    case D3DBLEND_INVDESTCOLOR: return {1 - dst.r, 1 - dst.g, 1 - dst.b, 1 - dst.a};
+    case D3DBLEND_SRCALPHASAT: {
+        const float f2 = std::min(src.a, 1 - dst.a);
+        return {f2, f2, f2, 1};
+    }
+    case D3DBLEND_BLENDFACTOR: return constant;
+    case D3DBLEND_INVBLENDFACTOR: return {1 - constant.r, 1 - constant.g, 1 - constant.b, 1 - constant.a};
+    default: return {0, 0, 0, 0}; // dual-source factors: not available in fixed function
+    }
+}
+
+inline float blendOp(D3DBLENDOP op, float s, float fs, float d, float fd)
+{
+    switch (op) {
+    case D3DBLENDOP_SUBTRACT: return s * fs - d * fd;
+    case D3DBLENDOP_REVSUBTRACT: return d * fd - s * fs;
+    case D3DBLENDOP_MIN: return std::min(s, d);
+    case D3DBLENDOP_MAX: return std::max(s, d);
+    default: return s * fs + d * fd;
+    }
+}
+
+inline Rgba unpack(uint32_t c, bool hasAlpha)
+{
+    constexpr float k = 1.0f / 255.0f;
+    return {float((c >> 16) & 0xff) * k, float((c >> 8) & 0xff) * k, float(c & 0xff) * k,
+            hasAlpha ? float(c >> 24) * k : 1.0f};
+}
+
+} // namespace
+
+bool Rasterizer::passesCull(D3DCULL cull, int64_t doubleArea)
+{
+    if (doubleArea == 0) return false; // degenerate: covers no pixel centre
+    if (cull == D3DCULL_CCW) return doubleArea > 0;
+    if (cull == D3DCULL_CW) return doubleArea < 0;
+    return true;
+}
+
+bool Rasterizer::begin(const OutputState &output, CpuSurface *renderTarget, CpuSurface *depthStencil,
+                       uint64_t *occlusion)
+{
+    out_ = output;
+    rt_ = renderTarget;
+    ds_ = depthStencil;
+    occlusion_ = occlusion;
+    const SurfaceDesc &d = rt_->desc();
+    clipLeft_ = int(output.viewport.X);
+    clipTop_ = int(output.viewport.Y);
+    clipRight_ = int(std::min<uint64_t>(uint64_t(output.viewport.X) + output.viewport.Width, d.width));
+    clipBottom_ = int(std::min<uint64_t>(uint64_t(output.viewport.Y) + output.viewport.Height, d.height));
+    if (output.scissorEnable) {
+        clipLeft_ = std::max(clipLeft_, int(output.scissor.left));
+        clipTop_ = std::max(clipTop_, int(output.scissor.top));
+        clipRight_ = std::min(clipRight_, int(output.scissor.right));
+        clipBottom_ = std::min(clipBottom_, int(output.scissor.bottom));
+    }
+    if (ds_) {
+        clipRight_ = std::min(clipRight_, int(ds_->desc().width));
+        clipBottom_ = std::min(clipBottom_, int(ds_->desc().height));
+    }
+    triangles_.clear();
+    lines_.clear();
+    points_.clear();
+    tilesX_ = int((d.width + kTileSize - 1) / kTileSize);
+    tilesY_ = int((d.height + kTileSize - 1) / kTileSize);
+    bins_.resize(size_t(tilesX_) * tilesY_);
+    return clipLeft_ < clipRight_ && clipTop_ < clipBottom_;
+}
+
+void Rasterizer::addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, const ScreenVertex &v2, bool flat)
+{
+    int64_t x[3] = {toFixed(v0.x), toFixed(v1.x), toFixed(v2.x)};
+    int64_t y[3] = {toFixed(v0.y), toFixed(v1.y), toFixed(v2.y)};
+    // Twice the signed area; positive for clockwise on screen (y grows downwards).
+    int64_t area = (x[2] - x[1]) * (y[0] - y[1]) - (y[2] - y[1]) * (x[0] - x[1]);
+    if (!passesCull(out_.cull, area)) return;
+
+    const ScreenVertex *v[3] = {&v0, &v1, &v2};
+    if (area < 0) { // make it clockwise; v0 stays first, so flat shading keeps its colour
+        std::swap(v[1], v[2]);
+        std::swap(x[1], x[2]);
+        std::swap(y[1], y[2]);
+        area = -area;
+    }
+
+    Triangle t;
+    t.minX = std::max<int32_t>(clipLeft_, ceilPixel(std::min({x[0], x[1], x[2]})));
+    t.maxX = std::min<int32_t>(clipRight_ - 1, floorPixel(std::max({x[0], x[1], x[2]})));
+    t.minY = std::max<int32_t>(clipTop_, ceilPixel(std::min({y[0], y[1], y[2]})));
+    t.maxY = std::min<int32_t>(clipBottom_ - 1, floorPixel(std::max({y[0], y[1], y[2]})));
+    if (t.minX > t.maxX || t.minY > t.maxY) return;
+
+    for (int k = 0; k < 3; ++k) {
+        // Edge k runs from vertex k+1 to k+2; E is zero on it and `area` at vertex k.
+        const int i = (k + 1) % 3, j = (k + 2) % 3;
+        const int64_t dx = x[j] - x[i], dy = y[j] - y[i];
+        t.a[k] = -dy * (1 << kSubpixelBits);
+        t.b[k] = dx * (1 << kSubpixelBits);
+        t.c[k] = dy * x[i] - dx * y[i];
+        const bool topLeft = dy < 0 || (dy == 0 && dx > 0);
+        t.bias[k] = topLeft ? 0 : -1;
+    }
+    t.invArea = float(1.0 / double(area));
+    t.flat = flat;
+    for (int k = 0; k < 3; ++k) {
+        t.z[k] = v[k]->z;
+        t.rhw[k] = v[k]->rhw;
+        const ScreenVertex &src = flat ? v0 : *v[k];
+        for (int ch = 0; ch < 8; ++ch) t.attr[k][ch] = flat ? src.color[ch] : src.color[ch] * v[k]->rhw;
+    }
+    const uint32_t index = uint32_t(triangles_.size());
+    triangles_.push_back(t);
+    for (int ty = t.minY / kTileSize; ty <= t.maxY / kTileSize; ++ty)
+        for (int tx = t.minX / kTileSize; tx <= t.maxX / kTileSize; ++tx) bins_[size_t(ty) * tilesX_ + tx].push_back(index);
+}
+
+void Rasterizer::addLine(const ScreenVertex &v0, const ScreenVertex &v1) { lines_.push_back({v0, v1}); }
+
+void Rasterizer::addPoint(const ScreenVertex &v) { points_.push_back(v); }
+
+void Rasterizer::shadePixel(int x, int y, float z, const float *color, uint64_t &samples)
+{
+    if (ds_ && out_.zEnable) {
+        uint32_t &stored = ds_->pixels32()[size_t(y) * ds_->desc().width + x];
+        const uint32_t max = ds_->depthMax();
+        const float zc = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
+        const uint32_t q = uint32_t(zc * float(max) + 0.5f);
+        if (!depthPasses(out_.zFunc, q, stored & max)) return;
+        if (out_.zWriteEnable) stored = (stored & ~max) | q;
+    }
+    ++samples;
+
+    Rgba src = {color[0], color[1], color[2], color[3]};
+    if (out_.specularEnable) {
+        src.r += color[4];
+        src.g += color[5];
+        src.b += color[6];
+    }
+    src = {saturate(src.r), saturate(src.g), saturate(src.b), saturate(src.a)};
+
+    uint32_t *pixel = reinterpret_cast<uint32_t *>(rt_->row(UINT(y))) + x;
+    const bool hasAlpha = rt_->desc().format == D3DFMT_A8R8G8B8;
+    if (out_.blendEnable) {
+        const Rgba dst = unpack(*pixel, hasAlpha);
+        const Rgba constant = unpack(out_.blendFactor, true);
+        D3DBLEND sf = out_.srcBlend, df = out_.destBlend;
+        Rgba fs, fd;
+        if (sf == D3DBLEND_BOTHSRCALPHA || sf == D3DBLEND_BOTHINVSRCALPHA) {
+            const float a = sf == D3DBLEND_BOTHSRCALPHA ? src.a : 1 - src.a;
+            fs = {a, a, a, a};
+            fd = {1 - a, 1 - a, 1 - a, 1 - a};
+        } else {
+            fs = blendFactor(sf, src, dst, constant);
+            fd = blendFactor(df, src, dst, constant);
+        }
+        src = {saturate(blendOp(out_.blendOp, src.r, fs.r, dst.r, fd.r)),
+               saturate(blendOp(out_.blendOp, src.g, fs.g, dst.g, fd.g)),
+               saturate(blendOp(out_.blendOp, src.b, fs.b, dst.b, fd.b)),
+               saturate(blendOp(out_.blendOp, src.a, fs.a, dst.a, fd.a))};
+    }
+    // X8R8G8B8 has no alpha to keep: its byte is written as 0xFF.
+    const uint32_t value = ((hasAlpha ? toByte(src.a) : 0xFFu) << 24) | (toByte(src.r) << 16) |
+                           (toByte(src.g) << 8) | toByte(src.b);
+    const DWORD mask = out_.colorWriteMask;
+    if ((mask & 0xF) == 0xF) {
+        *pixel = value;
+    } else {
+        uint32_t keep = 0;
+        if (!(mask & D3DCOLORWRITEENABLE_RED)) keep |= 0x00FF0000u;
+        if (!(mask & D3DCOLORWRITEENABLE_GREEN)) keep |= 0x0000FF00u;
+        if (!(mask & D3DCOLORWRITEENABLE_BLUE)) keep |= 0x000000FFu;
+        if (!(mask & D3DCOLORWRITEENABLE_ALPHA) && hasAlpha) keep |= 0xFF000000u;
+        *pixel = (*pixel & keep) | (value & ~keep);
+    }
+}
+
+void Rasterizer::shadeTriangleInTile(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples)
+{
+    float color[8];
+    if (t.flat) std::copy(t.attr[0], t.attr[0] + 8, color);
+    for (int y = y0; y <= y1; ++y) {
+        int64_t e[3];
+        for (int k = 0; k < 3; ++k) e[k] = t.a[k] * x0 + t.b[k] * y + t.c[k];
+        for (int x = x0; x <= x1; ++x, e[0] += t.a[0], e[1] += t.a[1], e[2] += t.a[2]) {
+            if ((e[0] + t.bias[0]) < 0 || (e[1] + t.bias[1]) < 0 || (e[2] + t.bias[2]) < 0) continue;
+            const float l0 = float(e[0]) * t.invArea;
+            const float l1 = float(e[1]) * t.invArea;
+            const float l2 = 1.0f - l0 - l1;
+            const float z = t.z[0] * l0 + t.z[1] * l1 + t.z[2] * l2;
+            if (!t.flat) {
+                const float r = t.rhw[0] * l0 + t.rhw[1] * l1 + t.rhw[2] * l2;
+                const float inv = r != 0.0f ? 1.0f / r : 0.0f;
+                for (int ch = 0; ch < 8; ++ch)
+                    color[ch] = (t.attr[0][ch] * l0 + t.attr[1][ch] * l1 + t.attr[2][ch] * l2) * inv;
+            }
+            shadePixel(x, y, z, color, samples);
+        }
+    }
+}
+
+void Rasterizer::rasterizeTile(unsigned tile)
+{
+    const int tx = int(tile) % tilesX_, ty = int(tile) / tilesX_;
+    const int tileX0 = tx * kTileSize, tileY0 = ty * kTileSize;
+    uint64_t samples = 0;
+    for (uint32_t index : bins_[tile]) {
+        const Triangle &t = triangles_[index];
+        const int x0 = std::max(t.minX, tileX0), x1 = std::min(t.maxX, tileX0 + kTileSize - 1);
+        const int y0 = std::max(t.minY, tileY0), y1 = std::min(t.maxY, tileY0 + kTileSize - 1);
+        shadeTriangleInTile(t, x0, y0, x1, y1, samples);
+    }
+    tileSamples_[tile] = samples;
+    bins_[tile].clear();
+}
+
+void Rasterizer::end()
+{
+    uint64_t samples = 0;
+    if (!triangles_.empty()) {
+        busyTiles_.clear();
+        for (unsigned i = 0; i < bins_.size(); ++i)
+            if (!bins_[i].empty()) busyTiles_.push_back(i);
+        tileSamples_.assign(bins_.size(), 0);
+        pool_.forEach(unsigned(busyTiles_.size()), [this](unsigned i) { rasterizeTile(busyTiles_[i]); });
+        for (uint64_t s : tileSamples_) samples += s;
+        triangles_.clear();
+    }
+
+    // Lines: one pixel per column (x-major) or row (y-major) whose centre the segment
+    // crosses, from the start inclusive; the last pixel too with D3DRS_LASTPIXEL.
+    for (const Line &line : lines_) {
+        const ScreenVertex &a = line.v0, &b = line.v1;
+        const float dx = b.x - a.x, dy = b.y - a.y;
+        const bool xMajor = std::fabs(dx) >= std::fabs(dy);
+        const float major0 = xMajor ? a.x : a.y, major1 = xMajor ? b.x : b.y;
+        const float length = major1 - major0;
+        if (length == 0.0f || !std::isfinite(length)) continue;
+        const float step = length > 0 ? 1.0f : -1.0f;
+        // First pixel centre at or after the start along the direction of travel.
+        float first = length > 0 ? std::ceil(major0 - 0.5f) : std::floor(major0 + 0.5f);
+        float last = length > 0 ? std::ceil(major1 - 0.5f) - 1 : std::floor(major1 + 0.5f) + 1;
+        if (out_.lastPixel) last += step;
+        const float count = (last - first) * step;
+        if (!(count >= 0) || count > 65536) continue;
+        for (float m = first;; m += step) {
+            const float t = (m - major0) / length;
+            const float minor = xMajor ? a.y + dy * t : a.x + dx * t;
+            const int px = int(xMajor ? m : std::floor(minor + 0.5f));
+            const int py = int(xMajor ? std::floor(minor + 0.5f) : m);
+            if (px >= clipLeft_ && px < clipRight_ && py >= clipTop_ && py < clipBottom_) {
+                const float r = a.rhw + (b.rhw - a.rhw) * t;
+                const float inv = r != 0.0f ? 1.0f / r : 0.0f;
+                float color[8];
+                for (int ch = 0; ch < 8; ++ch)
+                    color[ch] = (a.color[ch] * a.rhw + (b.color[ch] * b.rhw - a.color[ch] * a.rhw) * t) * inv;
+                shadePixel(px, py, a.z + (b.z - a.z) * t, color, samples);
+            }
+            if (m == last) break;
+        }
+    }
+    lines_.clear();
+
+    // Points: a screen-aligned square of POINTSIZE pixels under the same fill convention.
+    for (const ScreenVertex &p : points_) {
+        const float half = out_.pointSize * 0.5f;
+        const int x0 = std::max(clipLeft_, int(std::ceil(p.x - half))), x1 = std::min(clipRight_, int(std::ceil(p.x + half)));
+        const int y0 = std::max(clipTop_, int(std::ceil(p.y - half))), y1 = std::min(clipBottom_, int(std::ceil(p.y + half)));
+        for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x) shadePixel(x, y, p.z, p.color, samples);
+    }
+    points_.clear();
+
+    if (occlusion_) *occlusion_ += samples;
+}
+
+} // namespace d3d9emu::backend::cpu

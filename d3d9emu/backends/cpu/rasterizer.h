@@ -1,0 +1,77 @@
+// Rasterizer: turns screen-space triangles, lines and points into pixels, following
+// D3D9's rules: pixel centres at integer coordinates, the top-left fill convention on
+// 8-bit sub-pixel fixed-point edges (so a shared edge is drawn exactly once),
+// perspective-correct colours, flat shading from the first vertex.
+//
+// Triangles are binned into 64x64 tiles and the tiles are shaded in parallel; within a
+// tile triangles keep their submission order, so the picture is the same bits for any
+// number of threads.
+#pragma once
+
+#include "backends/backend.h"
+#include "backends/cpu/cpu_resources.h"
+#include "util/thread_pool.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace d3d9emu::backend::cpu {
+
+// A vertex after the viewport transform: x and y in pixels, z in [MinZ, MaxZ], 1/w.
+struct ScreenVertex {
+    float x, y, z, rhw;
+    float color[8]; // diffuse RGBA, specular RGBA
+};
+
+constexpr int kSubpixelBits = 8;
+constexpr int kTileSize = 64;
+
+class Rasterizer {
+public:
+    explicit Rasterizer(ThreadPool &pool) : pool_(pool) {}
+
+    // Starts a draw into these targets. Returns false if nothing can be drawn (empty clip).
+    bool begin(const OutputState &output, CpuSurface *renderTarget, CpuSurface *depthStencil, uint64_t *occlusion);
+    // Queues a triangle; `flat` means every pixel takes v0's colours. Culling happens here.
+    void addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, const ScreenVertex &v2, bool flat);
+    void addLine(const ScreenVertex &v0, const ScreenVertex &v1);
+    void addPoint(const ScreenVertex &v);
+    // Draws everything queued since begin().
+    void end();
+
+    // Whether the triangle (clockwise on screen is front-facing) survives this cull mode.
+    static bool passesCull(D3DCULL cull, int64_t doubleArea);
+
+    struct Triangle {
+        int32_t minX, minY, maxX, maxY; // inclusive pixel bounds, inside the clip rectangle
+        int64_t a[3], b[3], c[3];       // edge k: E = a*X + b*Y + c at pixel (X, Y)
+        int64_t bias[3];                // 0 for top and left edges, -1 otherwise
+        float invArea;
+        float z[3];
+        float rhw[3];
+        float attr[3][8]; // colours times rhw, for perspective correction
+        bool flat;
+    };
+
+private:
+    void rasterizeTile(unsigned tile);
+    void shadeTriangleInTile(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples);
+    void shadePixel(int x, int y, float z, const float *color, uint64_t &samples);
+
+    ThreadPool &pool_;
+    OutputState out_;
+    CpuSurface *rt_ = nullptr;
+    CpuSurface *ds_ = nullptr;
+    uint64_t *occlusion_ = nullptr;
+    int clipLeft_ = 0, clipTop_ = 0, clipRight_ = 0, clipBottom_ = 0; // [left, right) x [top, bottom)
+    int tilesX_ = 0, tilesY_ = 0;
+    std::vector<Triangle> triangles_;
+    std::vector<std::vector<uint32_t>> bins_;
+    std::vector<unsigned> busyTiles_;
+    std::vector<uint64_t> tileSamples_;
+    struct Line { ScreenVertex v0, v1; };
+    std::vector<Line> lines_;
+    std::vector<ScreenVertex> points_;
+};
+
+} // namespace d3d9emu::backend::cpu

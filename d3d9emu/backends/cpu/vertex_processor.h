@@ -1,0 +1,74 @@
+// VertexProcessor: runs the fixed-function vertex program of an FfpKey over a vertex range.
+// Each key gets a routine composed of stages instantiated for exactly what the key needs
+// (fetch for the layout, one lighting stage per active light of its type, the material
+// combine for the resolved sources), so no stage branches per vertex on a disabled feature.
+// Routines are cached by key.
+#pragma once
+
+#include "ffp/ffp_key.h"
+
+#include <cstdint>
+#include <unordered_map>
+
+namespace d3d9emu::backend::cpu {
+
+// A processed vertex: clip-space position (or, for XYZRHW input, screen x, y, z and 1/w),
+// then the diffuse and specular colours, RGBA each.
+struct ClipVertex {
+    float x, y, z, w;
+    float color[8];
+};
+
+constexpr unsigned kVertexBatch = 64;
+
+// Structure-of-arrays working set of one batch of vertices.
+struct VertexBatch {
+    unsigned count;
+    float px[kVertexBatch], py[kVertexBatch], pz[kVertexBatch]; // camera space
+    float nx[kVertexBatch], ny[kVertexBatch], nz[kVertexBatch]; // camera space
+    float diffuse[4][kVertexBatch];  // vertex colours, RGBA
+    float specular[4][kVertexBatch];
+    float ambientSum[3][kVertexBatch];
+    float diffuseSum[3][kVertexBatch];
+    float specularSum[4][kVertexBatch];
+};
+
+struct VertexInput {
+    const uint8_t *base; // first vertex
+    uint32_t stride;
+    uint32_t count;
+};
+
+using FetchStage = void (*)(const FfpConstants &, const FvfLayout &, const VertexInput &, uint32_t first,
+                            VertexBatch &, ClipVertex *out);
+using LightStage = void (*)(const LightConstants &, float power, VertexBatch &);
+using FinishStage = void (*)(const FfpConstants &, VertexBatch &, ClipVertex *out);
+
+struct VertexRoutine {
+    FetchStage fetch = nullptr;
+    unsigned lightCount = 0;
+    LightStage lights[kMaxActiveLights] = {};
+    FinishStage finish = nullptr; // null for unlit routines: fetch writes the colours
+};
+
+// Builds the routine of a key (exposed for tests that look at the composition).
+VertexRoutine buildVertexRoutine(const FfpKey &key);
+
+class VertexProcessor {
+public:
+    void run(const FfpKey &key, const FfpConstants &constants, const FvfLayout &layout, const VertexInput &input,
+             ClipVertex *out);
+
+    uint64_t keysSeen() const { return routines_.size(); }
+    uint64_t cacheHits() const { return hits_; }
+
+private:
+    const VertexRoutine &routineFor(const FfpKey &key);
+
+    std::unordered_map<FfpKey, VertexRoutine, FfpKeyHash> routines_;
+    const VertexRoutine *last_ = nullptr;
+    FfpKey lastKey_;
+    uint64_t hits_ = 0;
+};
+
+} // namespace d3d9emu::backend::cpu

@@ -1,0 +1,20 @@
+#include "util/config.h"
+
+#include <cstdlib>
+
+namespace d3d9emu {
+
+Config Config::fromEnvironment()
+{
+    Config config;
+    if (const char *v = std::getenv("D3D9EMU_BACKEND"); v && *v) config.backend = v;
+    if (const char *v = std::getenv("D3D9EMU_CAPTURE"); v && *v) config.captureDir = v;
+    if (const char *v = std::getenv("D3D9EMU_STATS"); v && *v && *v != '0') config.stats = true;
+    if (const char *v = std::getenv("D3D9EMU_THREADS"); v && *v) {
+        long n = std::strtol(v, nullptr, 10);
+        if (n > 0 && n <= 256) config.threads = unsigned(n);
+    }
+    return config;
+}
+
+} // namespace d3d9emu

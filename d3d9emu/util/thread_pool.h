@@ -1,0 +1,41 @@
+// A persistent pool of worker threads that runs "for each index in [0, n)" jobs.
+// The caller takes part in the work, so a pool of one thread is the calling thread alone.
+#pragma once
+
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace d3d9emu {
+
+class ThreadPool {
+public:
+    explicit ThreadPool(unsigned threadCount); // 0: one per hardware thread
+    ~ThreadPool();
+    ThreadPool(const ThreadPool &) = delete;
+    ThreadPool &operator=(const ThreadPool &) = delete;
+
+    unsigned threadCount() const { return unsigned(workers_.size()) + 1; }
+
+    // Calls job(i) for every i in [0, count), spread over the workers; returns when all are done.
+    void forEach(unsigned count, const std::function<void(unsigned)> &job);
+
+private:
+    void workerLoop();
+    void runJobs(std::unique_lock<std::mutex> &lock);
+
+    std::vector<std::thread> workers_;
+    std::mutex mutex_;
+    std::condition_variable wake_;
+    std::condition_variable done_;
+    const std::function<void(unsigned)> *job_ = nullptr;
+    unsigned count_ = 0;
+    unsigned next_ = 0;
+    unsigned active_ = 0;
+    unsigned generation_ = 0;
+    bool stop_ = false;
+};
+
+} // namespace d3d9emu

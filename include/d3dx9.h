@@ -1,0 +1,15 @@
+/* D3DX 9: the utility library beside Direct3D 9 (math and image files). */
+#ifndef D3D9EMU_D3DX9_H
+#define D3D9EMU_D3DX9_H
+
+#include "d3d9.h"
+#include "d3dx9math.h"
+#include "d3dx9tex.h"
+
+#define D3DX_DEFAULT ((UINT)-1)
+#define D3DX_DEFAULT_NONPOW2 ((UINT)-2)
+#define D3DX_DEFAULT_FLOAT FLT_MAX
+#define D3DX_FROM_FILE ((UINT)-3)
+#define D3DFMT_FROM_FILE ((D3DFORMAT)-3)
+
+#endif /* D3D9EMU_D3DX9_H */

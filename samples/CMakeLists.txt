@@ -1,0 +1,5 @@
+foreach(sample lights)
+  add_executable(${sample} ${sample}/main.cpp)
+  target_link_libraries(${sample} PRIVATE d3d9emu)
+  target_compile_options(${sample} PRIVATE -Wall -Wextra)
+endforeach()
