@@ -40,5 +40,7 @@ configure_package_config_file(cmake/d3d9emuConfig.cmake.in ${CMAKE_CURRENT_BINAR
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/d3d9emuConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/d3d9emuConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/d3d9emuConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/d3d9emu)
+# The .pc file finds its prefix from where it lies, so an installed tree can be moved.
+file(RELATIVE_PATH D3D9EMU_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
 configure_file(cmake/d3d9emu.pc.in ${CMAKE_CURRENT_BINARY_DIR}/d3d9emu.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/d3d9emu.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,4 +1,4 @@
-foreach(sample lights)
+foreach(sample lights vertices matrices)
   add_executable(${sample} ${sample}/main.cpp)
   target_link_libraries(${sample} PRIVATE d3d9emu)
   target_compile_options(${sample} PRIVATE -Wall -Wextra)

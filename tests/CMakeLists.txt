@@ -1,1 +1,52 @@
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
 
+# Unit and rendering tests against the public API (and, where a stage is tested alone,
+# the library's internal headers).
+add_executable(d3d9emu_tests
+  test_buffers.cpp
+  test_d3dx_math.cpp
+  test_device.cpp
+  test_fvf.cpp
+  test_lighting.cpp
+  test_rasterizer.cpp
+  test_state_defaults.cpp
+  test_validation.cpp
+)
+target_include_directories(d3d9emu_tests PRIVATE ${PROJECT_SOURCE_DIR}/d3d9emu ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(d3d9emu_tests PRIVATE d3d9emu GTest::gtest_main glm::glm)
+gtest_discover_tests(d3d9emu_tests DISCOVERY_TIMEOUT 60)
+
+# Every value the headers declare, printed by a program generated from the headers
+# themselves, then compared with mingw-w64's copy of the Windows SDK headers.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(values_cpp ${CMAKE_CURRENT_BINARY_DIR}/print_header_values.cpp)
+file(GLOB public_headers ${PROJECT_SOURCE_DIR}/include/*.h ${PROJECT_SOURCE_DIR}/include/d3d9emu/*.h)
+add_custom_command(OUTPUT ${values_cpp}
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_values.py generate ${PROJECT_SOURCE_DIR}/include ${values_cpp}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_values.py ${public_headers})
+add_executable(print_header_values ${values_cpp})
+target_link_libraries(print_header_values PRIVATE d3d9emu)
+add_test(NAME header_values_match_mingw
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_values.py compare $<TARGET_FILE:print_header_values>)
+
+# The public headers compile on their own in every language mode from C++98 on, warning-free.
+foreach(std c++98 c++03 c++11 c++14 c++17 c++20)
+  add_test(NAME headers_compile_${std}
+    COMMAND ${CMAKE_CXX_COMPILER} -std=${std} -Wall -Wextra -pedantic -Werror -fsyntax-only
+            -I${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/headers/all_headers.cpp)
+endforeach()
+
+# Golden images of the samples: render, then compare with the committed PNG.
+add_executable(compare_images golden/compare_images.cpp)
+target_link_libraries(compare_images PRIVATE PkgConfig::OIIO)
+foreach(sample lights vertices matrices)
+  add_test(NAME golden_${sample}
+    COMMAND ${CMAKE_COMMAND} -DSAMPLE=$<TARGET_FILE:${sample}> -DCOMPARE=$<TARGET_FILE:compare_images>
+            -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/${sample}.png -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${sample}.png
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
+endforeach()
+
+# An outside program built against the installed library with pkg-config only.
+add_test(NAME installed_library_builds_outside_program
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install/outside_app.cpp)

@@ -17,7 +17,7 @@ bool parseFvf(DWORD fvf, FvfLayout &out)
     case D3DFVF_XYZW: out.positionFloats = 4; break;
     case D3DFVF_XYZB1: case D3DFVF_XYZB2: case D3DFVF_XYZB3: case D3DFVF_XYZB4: case D3DFVF_XYZB5:
         out.positionFloats = 3;
-        out.blendWeights = uint8_t((position - D3DFVF_XYZ) / 2);
+        out.blendWeights = uint8_t((position - D3DFVF_XYZRHW) / 2); // XYZB1 = 6 ... XYZB5 = 14
         break;
     default: return false;
     }

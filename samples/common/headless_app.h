@@ -100,3 +100,44 @@ private:
     std::chrono::steady_clock::time_point start_;
     std::vector<double> samples_;
 };
+
+// The whole life of a headless sample: parse the options, create the device, let the
+// sample set it up, render the frames with the sample's clock advanced per frame, report
+// the frame time and write the last frame. Returns the process exit code.
+struct SampleHooks {
+    const char *name;
+    HRESULT (*init)(IDirect3DDevice9 *device); // render states and geometry
+    void (*render)(IDirect3DDevice9 *device);  // one frame, Clear to Present
+    void (*cleanup)();                         // releases what init created
+    DWORD *clock;                              // the sample's timeGetTime(), or NULL
+};
+
+inline int runHeadlessSample(int argc, char **argv, const SampleHooks &hooks)
+{
+    const SampleOptions options = parseSampleOptions(argc, argv, (std::string(hooks.name) + ".png").c_str());
+    IDirect3D9 *d3d = Direct3DCreate9(D3D_SDK_VERSION);
+    if (!d3d) return 1;
+    IDirect3DDevice9 *device = createHeadlessDevice(d3d, options.width, options.height);
+    if (!device) {
+        std::fprintf(stderr, "%s: CreateDevice failed\n", hooks.name);
+        d3d->Release();
+        return 1;
+    }
+    int status = 1;
+    if (SUCCEEDED(hooks.init(device))) {
+        FrameTimer timer;
+        for (unsigned frame = 0; frame < options.frames; ++frame) {
+            if (hooks.clock) *hooks.clock = frame * options.msPerFrame;
+            timer.begin();
+            hooks.render(device);
+            timer.end();
+        }
+        timer.report(hooks.name, options.width, options.height);
+        status = saveBackBuffer(device, options.output) ? 0 : 1;
+        if (status == 0) std::printf("%s: wrote %s\n", hooks.name, options.output.c_str());
+    }
+    hooks.cleanup();
+    device->Release();
+    d3d->Release();
+    return status;
+}

@@ -94,34 +94,21 @@ static void Render(IDirect3DDevice9 *device)
     device->Present(NULL, NULL, NULL, NULL);
 }
 
-int main(int argc, char **argv)
+static HRESULT Init(IDirect3DDevice9 *device)
 {
-    const SampleOptions options = parseSampleOptions(argc, argv, "lights.png");
-    IDirect3D9 *d3d = Direct3DCreate9(D3D_SDK_VERSION);
-    if (!d3d) return 1;
-    IDirect3DDevice9 *device = createHeadlessDevice(d3d, options.width, options.height);
-    if (!device) {
-        std::fprintf(stderr, "lights: CreateDevice failed\n");
-        d3d->Release();
-        return 1;
-    }
     device->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE); // as InitD3D in the tutorial
     device->SetRenderState(D3DRS_ZENABLE, TRUE);
-    int status = 1;
-    if (SUCCEEDED(InitGeometry(device))) {
-        FrameTimer timer;
-        for (unsigned frame = 0; frame < options.frames; ++frame) {
-            g_time = frame * options.msPerFrame;
-            timer.begin();
-            Render(device);
-            timer.end();
-        }
-        timer.report("lights", options.width, options.height);
-        status = saveBackBuffer(device, options.output) ? 0 : 1;
-        if (status == 0) std::printf("lights: wrote %s\n", options.output.c_str());
-    }
+    return InitGeometry(device);
+}
+
+static void Cleanup()
+{
     if (g_pVB) g_pVB->Release();
-    device->Release();
-    d3d->Release();
-    return status;
+    g_pVB = NULL;
+}
+
+int main(int argc, char **argv)
+{
+    const SampleHooks hooks = {"lights", Init, Render, Cleanup, &g_time};
+    return runHeadlessSample(argc, argv, hooks);
 }

@@ -51,8 +51,7 @@ void CpuBackend::clear(const ClearCall &call)
         }
         if ((call.flags & (D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL)) && ds) {
             const uint32_t max = ds->depthMax();
-            const float z = std::clamp(call.z, 0.0f, 1.0f);
-            const uint32_t depth = uint32_t(z * float(max) + 0.5f);
+            const uint32_t depth = quantizeDepth(call.z, max);
             uint32_t keep = 0, value = 0;
             if (call.flags & D3DCLEAR_ZBUFFER) value |= depth;
             else keep |= max;

@@ -79,6 +79,13 @@ inline Rgba unpack(uint32_t c, bool hasAlpha)
 
 } // namespace
 
+// Double precision: in float, 1.0 * 0xFFFFFF + 0.5 rounds up to 2^24 and wraps to 0.
+uint32_t quantizeDepth(float z, uint32_t max)
+{
+    const double zc = z > 0.0f ? (z < 1.0f ? z : 1.0) : 0.0;
+    return uint32_t(zc * max + 0.5);
+}
+
 bool Rasterizer::passesCull(D3DCULL cull, int64_t doubleArea)
 {
     if (doubleArea == 0) return false; // degenerate: covers no pixel centre
@@ -174,8 +181,7 @@ void Rasterizer::shadePixel(int x, int y, float z, const float *color, uint64_t 
     if (ds_ && out_.zEnable) {
         uint32_t &stored = ds_->pixels32()[size_t(y) * ds_->desc().width + x];
         const uint32_t max = ds_->depthMax();
-        const float zc = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f;
-        const uint32_t q = uint32_t(zc * float(max) + 0.5f);
+        const uint32_t q = quantizeDepth(z, max);
         if (!depthPasses(out_.zFunc, q, stored & max)) return;
         if (out_.zWriteEnable) stored = (stored & ~max) | q;
     }

@@ -24,6 +24,9 @@ struct ScreenVertex {
 };
 
 constexpr int kSubpixelBits = 8;
+
+// Depth in [0, 1] (clamped; NaN is 0) to a depth buffer's integer format, rounded to nearest.
+uint32_t quantizeDepth(float z, uint32_t max);
 constexpr int kTileSize = 64;
 
 class Rasterizer {

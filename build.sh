@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# One command from a fresh Debian 12 machine to a result:
+#   ./build.sh lights [sample options]   install what is missing, build, render the Lights sample
+#   ./build.sh test                      install what is missing, build, run the whole test suite
+set -euo pipefail
+cd "$(dirname "$0")"
+
+packages=(cmake ninja-build g++ pkg-config python3 libglm-dev libopenimageio-dev libhwy-dev
+          libgtest-dev libgmock-dev libbenchmark-dev mingw-w64-common)
+
+install_missing() {
+    local missing=()
+    for p in "${packages[@]}"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+    done
+    [ ${#missing[@]} -eq 0 ] && return 0
+    echo "build.sh: installing ${missing[*]}"
+    local sudo=""
+    [ "$(id -u)" -ne 0 ] && sudo="sudo"
+    $sudo apt-get update -q
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+build() {
+    cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release > /dev/null
+    cmake --build build
+}
+
+case "${1:-}" in
+lights)
+    shift
+    install_missing
+    build
+    ./build/samples/lights --out build/lights.png "$@"
+    ;;
+test)
+    install_missing
+    build
+    ctest --test-dir build --output-on-failure -j "$(nproc)"
+    ;;
+*)
+    echo "usage: $0 lights [--size WxH] [--frames N] | test" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,111 @@
+// Helpers for tests that drive the public D3D9 API: a headless device, readback of the
+// back buffer, and small vertex types.
+#pragma once
+
+#include <d3d9.h>
+#include <d3dx9.h>
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+struct TlVertex { // D3DFVF_XYZRHW | D3DFVF_DIFFUSE
+    float x, y, z, rhw;
+    DWORD color;
+};
+constexpr DWORD kTlFvf = D3DFVF_XYZRHW | D3DFVF_DIFFUSE;
+
+// A device with no window; releases everything in its destructor.
+class TestDevice {
+public:
+    explicit TestDevice(UINT width = 64, UINT height = 64, D3DFORMAT depth = D3DFMT_D24S8,
+                        D3DFORMAT backBuffer = D3DFMT_X8R8G8B8)
+    {
+        d3d = Direct3DCreate9(D3D_SDK_VERSION);
+        D3DPRESENT_PARAMETERS pp = {};
+        pp.Windowed = TRUE;
+        pp.SwapEffect = D3DSWAPEFFECT_DISCARD;
+        pp.BackBufferFormat = backBuffer;
+        pp.BackBufferWidth = width;
+        pp.BackBufferHeight = height;
+        pp.EnableAutoDepthStencil = depth != D3DFMT_UNKNOWN;
+        pp.AutoDepthStencilFormat = depth;
+        if (d3d) d3d->CreateDevice(0, D3DDEVTYPE_HAL, nullptr, D3DCREATE_HARDWARE_VERTEXPROCESSING, &pp, &device);
+        this->width = width;
+        this->height = height;
+    }
+    ~TestDevice()
+    {
+        if (device) device->Release();
+        if (d3d) d3d->Release();
+    }
+    TestDevice(const TestDevice &) = delete;
+    TestDevice &operator=(const TestDevice &) = delete;
+
+    IDirect3DDevice9 *operator->() const { return device; }
+    explicit operator bool() const { return device != nullptr; }
+
+    // The back buffer's pixels (D3DCOLOR, row-major) through GetRenderTargetData.
+    std::vector<uint32_t> readBack() const
+    {
+        std::vector<uint32_t> pixels;
+        IDirect3DSurface9 *back = nullptr, *copy = nullptr;
+        if (FAILED(device->GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO, &back))) return pixels;
+        D3DSURFACE_DESC desc;
+        back->GetDesc(&desc);
+        if (SUCCEEDED(device->CreateOffscreenPlainSurface(desc.Width, desc.Height, desc.Format, D3DPOOL_SYSTEMMEM,
+                                                          &copy, nullptr)) &&
+            SUCCEEDED(device->GetRenderTargetData(back, copy))) {
+            D3DLOCKED_RECT locked;
+            if (SUCCEEDED(copy->LockRect(&locked, nullptr, D3DLOCK_READONLY))) {
+                pixels.resize(size_t(desc.Width) * desc.Height);
+                for (UINT y = 0; y < desc.Height; ++y)
+                    std::memcpy(&pixels[size_t(y) * desc.Width], static_cast<uint8_t *>(locked.pBits) + y * locked.Pitch,
+                                desc.Width * 4);
+                copy->UnlockRect();
+            }
+        }
+        if (copy) copy->Release();
+        back->Release();
+        return pixels;
+    }
+
+    // Draws pre-transformed, unlit triangles (lighting does not apply to XYZRHW).
+    HRESULT drawTl(D3DPRIMITIVETYPE type, UINT count, const TlVertex *v) const
+    {
+        device->SetFVF(kTlFvf);
+        return device->DrawPrimitiveUP(type, count, v, sizeof(TlVertex));
+    }
+
+    IDirect3D9 *d3d = nullptr;
+    IDirect3DDevice9 *device = nullptr;
+    UINT width = 0, height = 0;
+};
+
+inline int channel(uint32_t c, int shift) { return int((c >> shift) & 0xff); }
+inline int red(uint32_t c) { return channel(c, 16); }
+inline int green(uint32_t c) { return channel(c, 8); }
+inline int blue(uint32_t c) { return channel(c, 0); }
+
+// Sets an environment variable for one scope (device configuration is read at CreateDevice).
+class ScopedEnv {
+public:
+    ScopedEnv(const char *name, const char *value) : name_(name)
+    {
+        if (const char *old = std::getenv(name)) { had_ = true; old_ = old; }
+        if (value) setenv(name, value, 1);
+        else unsetenv(name);
+    }
+    ~ScopedEnv()
+    {
+        if (had_) setenv(name_.c_str(), old_.c_str(), 1);
+        else unsetenv(name_.c_str());
+    }
+
+private:
+    std::string name_, old_;
+    bool had_ = false;
+};

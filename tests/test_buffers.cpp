@@ -1,0 +1,100 @@
+// Vertex and index buffers: Lock/Unlock semantics, bounds and descriptions.
+#include "support/test_device.h"
+
+TEST(Buffers, LockedBytesPersistAndBoundsAreChecked)
+{
+    TestDevice dev;
+    ASSERT_TRUE(dev);
+    IDirect3DVertexBuffer9 *vb = nullptr;
+    ASSERT_EQ(dev->CreateVertexBuffer(64, D3DUSAGE_WRITEONLY, D3DFVF_XYZ, D3DPOOL_DEFAULT, &vb, nullptr), D3D_OK);
+    uint8_t *p = nullptr;
+    ASSERT_EQ(vb->Lock(0, 0, (void **)&p, 0), D3D_OK); // size 0: the whole buffer
+    for (int i = 0; i < 64; ++i) p[i] = uint8_t(i);
+    ASSERT_EQ(vb->Unlock(), D3D_OK);
+    ASSERT_EQ(vb->Lock(16, 8, (void **)&p, D3DLOCK_READONLY), D3D_OK);
+    EXPECT_EQ(p[0], 16); // the pointer is at the offset
+    EXPECT_EQ(p[7], 23);
+    ASSERT_EQ(vb->Unlock(), D3D_OK);
+    ASSERT_EQ(vb->Lock(60, 0, (void **)&p, 0), D3D_OK); // offset with size 0: to the end
+    EXPECT_EQ(p[3], 63);
+    vb->Unlock();
+
+    EXPECT_EQ(vb->Lock(60, 8, (void **)&p, 0), D3DERR_INVALIDCALL); // past the end
+    EXPECT_EQ(vb->Lock(65, 0, (void **)&p, 0), D3DERR_INVALIDCALL);
+    EXPECT_EQ(vb->Lock(0, 4, nullptr, 0), D3DERR_INVALIDCALL);
+    EXPECT_EQ(vb->Unlock(), D3D_OK); // an Unlock without a Lock is harmless, as in D3D9
+
+    // Nested locks: each needs its own Unlock; DISCARD and NOOVERWRITE are accepted.
+    ASSERT_EQ(vb->Lock(0, 0, (void **)&p, D3DLOCK_DISCARD), D3D_OK);
+    ASSERT_EQ(vb->Lock(0, 4, (void **)&p, D3DLOCK_NOOVERWRITE), D3D_OK);
+    EXPECT_EQ(vb->Unlock(), D3D_OK);
+    EXPECT_EQ(vb->Unlock(), D3D_OK);
+
+    D3DVERTEXBUFFER_DESC desc;
+    ASSERT_EQ(vb->GetDesc(&desc), D3D_OK);
+    EXPECT_EQ(desc.Size, 64u);
+    EXPECT_EQ(desc.FVF, DWORD(D3DFVF_XYZ));
+    EXPECT_EQ(desc.Pool, D3DPOOL_DEFAULT);
+    EXPECT_EQ(desc.Usage, DWORD(D3DUSAGE_WRITEONLY));
+    EXPECT_EQ(desc.Type, D3DRTYPE_VERTEXBUFFER);
+    EXPECT_EQ(desc.Format, D3DFMT_VERTEXDATA);
+    EXPECT_EQ(vb->GetType(), D3DRTYPE_VERTEXBUFFER);
+    EXPECT_EQ(vb->Release(), 0u);
+}
+
+TEST(Buffers, IndexBuffersOf16And32Bits)
+{
+    TestDevice dev;
+    ASSERT_TRUE(dev);
+    IDirect3DIndexBuffer9 *ib16 = nullptr, *ib32 = nullptr, *bad = nullptr;
+    ASSERT_EQ(dev->CreateIndexBuffer(12, 0, D3DFMT_INDEX16, D3DPOOL_MANAGED, &ib16, nullptr), D3D_OK);
+    ASSERT_EQ(dev->CreateIndexBuffer(24, 0, D3DFMT_INDEX32, D3DPOOL_SYSTEMMEM, &ib32, nullptr), D3D_OK);
+    EXPECT_EQ(dev->CreateIndexBuffer(24, 0, D3DFMT_A8R8G8B8, D3DPOOL_DEFAULT, &bad, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(bad, nullptr);
+    D3DINDEXBUFFER_DESC desc;
+    ib32->GetDesc(&desc);
+    EXPECT_EQ(desc.Format, D3DFMT_INDEX32);
+    EXPECT_EQ(desc.Size, 24u);
+    EXPECT_EQ(desc.Pool, D3DPOOL_SYSTEMMEM);
+    ib16->Release();
+    ib32->Release();
+}
+
+TEST(Buffers, IndexedDrawReadsTheIndicesAndBaseVertex)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    IDirect3DVertexBuffer9 *vb = nullptr;
+    IDirect3DIndexBuffer9 *ib = nullptr;
+    ASSERT_EQ(dev->CreateVertexBuffer(8 * sizeof(TlVertex), 0, kTlFvf, D3DPOOL_DEFAULT, &vb, nullptr), D3D_OK);
+    ASSERT_EQ(dev->CreateIndexBuffer(6 * 2, 0, D3DFMT_INDEX16, D3DPOOL_DEFAULT, &ib, nullptr), D3D_OK);
+    TlVertex *v;
+    vb->Lock(0, 0, (void **)&v, 0);
+    for (int i = 0; i < 4; ++i) v[i] = TlVertex{0, 0, 0.5f, 1, 0xffff0000}; // decoys
+    v[4] = {0, 0, 0.5f, 1, 0xff00ff00};
+    v[5] = {16, 0, 0.5f, 1, 0xff00ff00};
+    v[6] = {0, 16, 0.5f, 1, 0xff00ff00};
+    v[7] = {16, 16, 0.5f, 1, 0xff00ff00};
+    vb->Unlock();
+    uint16_t *idx;
+    ib->Lock(0, 0, (void **)&idx, 0);
+    const uint16_t quad[6] = {0, 1, 2, 2, 1, 3};
+    std::memcpy(idx, quad, sizeof quad);
+    ib->Unlock();
+    dev->SetStreamSource(0, vb, 0, sizeof(TlVertex));
+    dev->SetIndices(ib);
+    dev->SetFVF(kTlFvf);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0, 1.0f, 0);
+    dev->BeginScene();
+    ASSERT_EQ(dev->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 4, 0, 4, 0, 2), D3D_OK);
+    // An index that reaches past the vertex buffer is refused.
+    EXPECT_EQ(dev->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 5, 0, 4, 0, 2), D3DERR_INVALIDCALL);
+    // So is reading past the index buffer.
+    EXPECT_EQ(dev->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 4, 0, 4, 3, 2), D3DERR_INVALIDCALL);
+    dev->EndScene();
+    const std::vector<uint32_t> px = dev.readBack();
+    for (uint32_t p : px) EXPECT_EQ(p & 0xffffff, 0x00ff00u);
+    vb->Release();
+    ib->Release();
+}

@@ -1,0 +1,260 @@
+// The device as an object: creation, reference counting as D3D9 reports it, readback,
+// queries, caps, capture and statistics.
+#include "support/test_device.h"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace {
+ULONG refcount(IUnknown *o)
+{
+    o->AddRef();
+    return o->Release();
+}
+} // namespace
+
+TEST(Device, CreateDeviceHeadlessAndFillsThePresentParameters)
+{
+    IDirect3D9 *d3d = Direct3DCreate9(D3D_SDK_VERSION);
+    ASSERT_NE(d3d, nullptr);
+    EXPECT_EQ(Direct3DCreate9(31), nullptr); // another SDK version
+    D3DPRESENT_PARAMETERS pp = {};
+    pp.Windowed = TRUE;
+    pp.SwapEffect = D3DSWAPEFFECT_DISCARD;
+    pp.BackBufferWidth = 32;
+    pp.BackBufferHeight = 16;
+    IDirect3DDevice9 *dev = nullptr;
+    ASSERT_EQ(d3d->CreateDevice(0, D3DDEVTYPE_HAL, nullptr, D3DCREATE_SOFTWARE_VERTEXPROCESSING, &pp, &dev), D3D_OK);
+    EXPECT_EQ(pp.BackBufferFormat, D3DFMT_X8R8G8B8); // UNKNOWN became the display format
+    EXPECT_EQ(pp.BackBufferCount, 1u);
+    IDirect3DSurface9 *bb = nullptr;
+    ASSERT_EQ(dev->GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO, &bb), D3D_OK);
+    D3DSURFACE_DESC desc;
+    bb->GetDesc(&desc);
+    EXPECT_EQ(desc.Width, 32u);
+    EXPECT_EQ(desc.Height, 16u);
+    bb->Release();
+    // No window and no size: nothing to take the size from.
+    IDirect3DDevice9 *dev2 = nullptr;
+    D3DPRESENT_PARAMETERS none = {};
+    none.Windowed = TRUE;
+    none.SwapEffect = D3DSWAPEFFECT_DISCARD;
+    EXPECT_EQ(d3d->CreateDevice(0, D3DDEVTYPE_HAL, nullptr, D3DCREATE_SOFTWARE_VERTEXPROCESSING, &none, &dev2),
+              D3DERR_INVALIDCALL);
+    EXPECT_EQ(dev2, nullptr);
+    EXPECT_EQ(dev->Release(), 0u);
+    EXPECT_EQ(d3d->Release(), 0u);
+}
+
+TEST(Device, UnknownBackendFailsCreateDevice)
+{
+    ScopedEnv env("D3D9EMU_BACKEND", "no-such-backend");
+    TestDevice dev;
+    EXPECT_FALSE(dev);
+}
+
+TEST(Device, ReferenceCountsAsD3D9ReportsThem)
+{
+    TestDevice dev;
+    ASSERT_TRUE(dev);
+    IDirect3DDevice9 *d = dev.device;
+    const ULONG base = refcount(d);
+    EXPECT_EQ(base, 1u);
+    EXPECT_EQ(refcount(dev.d3d), 2u); // the device holds its IDirect3D9
+
+    // A resource holds a reference to the device.
+    IDirect3DVertexBuffer9 *vb = nullptr;
+    ASSERT_EQ(d->CreateVertexBuffer(64, 0, 0, D3DPOOL_MANAGED, &vb, nullptr), D3D_OK);
+    EXPECT_EQ(refcount(d), base + 1);
+    EXPECT_EQ(refcount(vb), 1u);
+
+    // Binding keeps the buffer alive without changing the count the application sees.
+    ASSERT_EQ(d->SetStreamSource(0, vb, 0, 12), D3D_OK);
+    EXPECT_EQ(refcount(vb), 1u);
+    EXPECT_EQ(vb->Release(), 0u);
+    EXPECT_EQ(refcount(d), base);
+    IDirect3DVertexBuffer9 *got = nullptr;
+    UINT offset, stride;
+    ASSERT_EQ(d->GetStreamSource(0, &got, &offset, &stride), D3D_OK);
+    EXPECT_EQ(got, vb); // still alive through the binding
+    EXPECT_EQ(refcount(got), 1u); // GetStreamSource added the reference we now hold
+    EXPECT_EQ(stride, 12u);
+    got->Release();
+    d->SetStreamSource(0, nullptr, 0, 0); // now it goes
+
+    // GetBackBuffer adds a reference to the surface and, through it, to the device.
+    IDirect3DSurface9 *bb = nullptr;
+    ASSERT_EQ(d->GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO, &bb), D3D_OK);
+    EXPECT_EQ(refcount(bb), 1u);
+    EXPECT_EQ(refcount(d), base + 1);
+    IDirect3DSurface9 *rt = nullptr;
+    ASSERT_EQ(d->GetRenderTarget(0, &rt), D3D_OK);
+    EXPECT_EQ(rt, bb);
+    EXPECT_EQ(refcount(bb), 2u);
+    rt->Release();
+    bb->Release();
+    EXPECT_EQ(refcount(d), base);
+
+    // QueryInterface and GetDevice.
+    IDirect3DDevice9 *same = nullptr;
+    ASSERT_EQ(d->QueryInterface(IID_IDirect3DDevice9, (void **)&same), S_OK);
+    EXPECT_EQ(same, d);
+    same->Release();
+    void *nothing = nullptr;
+    EXPECT_EQ(d->QueryInterface(IID_IDirect3DTexture9, &nothing), E_NOINTERFACE);
+    IDirect3D9 *parent = nullptr;
+    ASSERT_EQ(d->GetDirect3D(&parent), D3D_OK);
+    EXPECT_EQ(parent, dev.d3d);
+    parent->Release();
+}
+
+TEST(Device, ReleasingTheDeviceFreesBoundResources)
+{
+    // Buffers released by the application but still bound die with the device.
+    TestDevice dev;
+    ASSERT_TRUE(dev);
+    IDirect3DVertexBuffer9 *vb = nullptr;
+    IDirect3DIndexBuffer9 *ib = nullptr;
+    dev->CreateVertexBuffer(64, 0, 0, D3DPOOL_DEFAULT, &vb, nullptr);
+    dev->CreateIndexBuffer(64, 0, D3DFMT_INDEX16, D3DPOOL_DEFAULT, &ib, nullptr);
+    dev->SetStreamSource(0, vb, 0, 16);
+    dev->SetIndices(ib);
+    vb->Release();
+    ib->Release();
+    EXPECT_EQ(dev->Release(), 0u); // run under ASan/valgrind: nothing leaks
+    dev.device = nullptr;
+}
+
+TEST(Device, ReadbackThroughGetRenderTargetData)
+{
+    TestDevice dev(8, 4);
+    ASSERT_TRUE(dev);
+    ASSERT_EQ(dev->Clear(0, nullptr, D3DCLEAR_TARGET, D3DCOLOR_XRGB(10, 20, 30), 1.0f, 0), D3D_OK);
+    const std::vector<uint32_t> px = dev.readBack();
+    ASSERT_EQ(px.size(), 32u);
+    for (uint32_t p : px) EXPECT_EQ(p, 0xff0a141eu);
+    // Clear with rectangles touches only them.
+    D3DRECT r = {2, 1, 4, 3};
+    dev->Clear(1, &r, D3DCLEAR_TARGET, D3DCOLOR_XRGB(255, 0, 0), 1.0f, 0);
+    const std::vector<uint32_t> px2 = dev.readBack();
+    EXPECT_EQ(px2[1 * 8 + 2], 0xffff0000u);
+    EXPECT_EQ(px2[2 * 8 + 3], 0xffff0000u);
+    EXPECT_EQ(px2[0], 0xff0a141eu);
+    EXPECT_EQ(px2[3 * 8 + 4], 0xff0a141eu);
+}
+
+TEST(Device, OcclusionAndEventQueries)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    IDirect3DQuery9 *occlusion = nullptr, *event = nullptr;
+    EXPECT_EQ(dev->CreateQuery(D3DQUERYTYPE_OCCLUSION, nullptr), D3D_OK); // supported?
+    EXPECT_EQ(dev->CreateQuery(D3DQUERYTYPE_VCACHE, nullptr), D3DERR_NOTAVAILABLE);
+    ASSERT_EQ(dev->CreateQuery(D3DQUERYTYPE_OCCLUSION, &occlusion), D3D_OK);
+    ASSERT_EQ(dev->CreateQuery(D3DQUERYTYPE_EVENT, &event), D3D_OK);
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0, 1.0f, 0);
+    dev->BeginScene();
+    ASSERT_EQ(occlusion->Issue(D3DISSUE_BEGIN), D3D_OK);
+    DWORD samples = 0;
+    EXPECT_EQ(occlusion->GetData(&samples, sizeof samples, D3DGETDATA_FLUSH), S_FALSE); // still open
+    TlVertex q[4] = {{2, 2, 0.5f, 1, ~0u}, {6, 2, 0.5f, 1, ~0u}, {2, 7, 0.5f, 1, ~0u}, {6, 7, 0.5f, 1, ~0u}};
+    dev.drawTl(D3DPT_TRIANGLESTRIP, 2, q);
+    dev.drawTl(D3DPT_TRIANGLESTRIP, 2, q); // the same pixels again: equal depth passes LESSEQUAL
+    ASSERT_EQ(occlusion->Issue(D3DISSUE_END), D3D_OK);
+    dev->EndScene();
+    ASSERT_EQ(occlusion->GetData(&samples, sizeof samples, D3DGETDATA_FLUSH), S_OK);
+    EXPECT_EQ(samples, 2u * 4 * 5);
+    EXPECT_EQ(occlusion->GetDataSize(), sizeof(DWORD));
+    ASSERT_EQ(event->Issue(D3DISSUE_END), D3D_OK);
+    BOOL done = FALSE;
+    EXPECT_EQ(event->GetData(&done, sizeof done, D3DGETDATA_FLUSH), S_OK);
+    EXPECT_EQ(done, TRUE);
+    EXPECT_EQ(event->Issue(D3DISSUE_BEGIN), D3DERR_INVALIDCALL);
+    occlusion->Release();
+    event->Release();
+}
+
+TEST(Device, CapsAreHonest)
+{
+    TestDevice dev;
+    ASSERT_TRUE(dev);
+    D3DCAPS9 caps;
+    ASSERT_EQ(dev->GetDeviceCaps(&caps), D3D_OK);
+    EXPECT_EQ(caps.MaxActiveLights, 8u);
+    EXPECT_EQ(caps.NumSimultaneousRTs, 1u);
+    EXPECT_EQ(caps.VertexShaderVersion, DWORD(D3DVS_VERSION(0, 0))); // fixed function only
+    EXPECT_TRUE(caps.VertexProcessingCaps & D3DVTXPCAPS_LOCALVIEWER);
+    EXPECT_TRUE(caps.PrimitiveMiscCaps & D3DPMISCCAPS_CULLNONE);
+    D3DCAPS9 fromD3d;
+    ASSERT_EQ(dev.d3d->GetDeviceCaps(0, D3DDEVTYPE_HAL, &fromD3d), D3D_OK);
+    EXPECT_EQ(std::memcmp(&caps, &fromD3d, sizeof caps), 0);
+    EXPECT_EQ(dev.d3d->GetAdapterCount(), 1u);
+    EXPECT_EQ(dev.d3d->CheckDeviceType(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DFMT_X8R8G8B8, TRUE), D3D_OK);
+    EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_DEPTHSTENCIL, D3DRTYPE_SURFACE,
+                                         D3DFMT_D24S8),
+              D3D_OK);
+    EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, D3DRTYPE_TEXTURE, D3DFMT_DXT1),
+              D3DERR_NOTAVAILABLE); // not until textures render
+}
+
+TEST(Device, CaptureWritesPresentedFrames)
+{
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "d3d9emu_capture_test";
+    std::filesystem::remove_all(dir);
+    {
+        ScopedEnv env("D3D9EMU_CAPTURE", dir.c_str());
+        TestDevice dev(8, 8);
+        ASSERT_TRUE(dev);
+        dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff00ff00, 1.0f, 0);
+        EXPECT_EQ(dev->Present(nullptr, nullptr, nullptr, nullptr), D3D_OK);
+        EXPECT_EQ(dev->Present(nullptr, nullptr, nullptr, nullptr), D3D_OK);
+    }
+    EXPECT_TRUE(std::filesystem::exists(dir / "frame_00000.png"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "frame_00001.png"));
+    std::filesystem::remove_all(dir);
+}
+
+TEST(Device, StatisticsLineAtRelease)
+{
+    ScopedEnv env("D3D9EMU_STATS", "1");
+    testing::internal::CaptureStderr();
+    {
+        TestDevice dev(8, 8);
+        ASSERT_TRUE(dev);
+        dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+        dev->BeginScene();
+        TlVertex t[3] = {{0, 0, 0.5f, 1, ~0u}, {8, 0, 0.5f, 1, ~0u}, {0, 8, 0.5f, 1, ~0u}};
+        for (int i = 0; i < 3; ++i) dev.drawTl(D3DPT_TRIANGLELIST, 1, t);
+        dev->EndScene();
+    }
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_NE(err.find("draws=3 "), std::string::npos) << err;
+    EXPECT_NE(err.find("vertices=9 "), std::string::npos) << err;
+    EXPECT_NE(err.find("keys=1 "), std::string::npos) << err;
+    EXPECT_NE(err.find("routine-cache-hits=2"), std::string::npos) << err;
+}
+
+TEST(Device, ResetRecreatesTheSwapChainAndRefusesWithDefaultPoolResources)
+{
+    TestDevice dev(8, 8);
+    ASSERT_TRUE(dev);
+    IDirect3DVertexBuffer9 *vb = nullptr;
+    dev->CreateVertexBuffer(16, 0, 0, D3DPOOL_DEFAULT, &vb, nullptr);
+    D3DPRESENT_PARAMETERS pp = {};
+    pp.Windowed = TRUE;
+    pp.SwapEffect = D3DSWAPEFFECT_DISCARD;
+    pp.BackBufferWidth = 20;
+    pp.BackBufferHeight = 10;
+    EXPECT_EQ(dev->Reset(&pp), D3DERR_INVALIDCALL);
+    vb->Release();
+    dev->SetRenderState(D3DRS_LIGHTING, FALSE);
+    ASSERT_EQ(dev->Reset(&pp), D3D_OK);
+    DWORD lighting = 0;
+    dev->GetRenderState(D3DRS_LIGHTING, &lighting);
+    EXPECT_EQ(lighting, DWORD(TRUE)); // state is back to its defaults
+    D3DVIEWPORT9 vp;
+    dev->GetViewport(&vp);
+    EXPECT_EQ(vp.Width, 20u);
+    EXPECT_EQ(dev.readBack().size(), 200u);
+}

@@ -1,0 +1,412 @@
+// The fixed-function vertex pipeline against values computed by hand from the lighting
+// equations (docs "Mathematics of Lighting", ../shared/facts.md). The view and world
+// matrices are identity, so camera space is the space the vertices are written in.
+#include "backends/cpu/vertex_processor.h"
+#include "ffp/ffp_key.h"
+
+#include <gtest/gtest.h>
+
+#include <cfloat>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+using namespace d3d9emu;
+using backend::cpu::ClipVertex;
+using backend::cpu::VertexInput;
+using backend::cpu::VertexProcessor;
+
+namespace {
+
+struct Vertex {
+    float x, y, z;
+    float nx, ny, nz;
+    DWORD diffuse;
+    DWORD specular;
+};
+
+class Lighting : public ::testing::Test {
+protected:
+    void SetUp() override
+    {
+        state.setDefaults(true);
+        fvf = D3DFVF_XYZ | D3DFVF_NORMAL;
+    }
+
+    D3DLIGHT9 &light(DWORD index, D3DLIGHTTYPE type)
+    {
+        LightSlot &slot = state.lights[index];
+        std::memset(&slot.light, 0, sizeof slot.light);
+        slot.light.Type = type;
+        slot.light.Range = 1000.0f;
+        slot.light.Attenuation0 = 1.0f;
+        slot.enabled = true;
+        return slot.light;
+    }
+
+    // Lights one vertex; returns its diffuse (0..3) and specular (4..7) colours.
+    ClipVertex run(const Vertex &v)
+    {
+        // Pack the vertex as the FVF lays it out.
+        FvfLayout layout;
+        EXPECT_TRUE(parseFvf(fvf, layout));
+        std::vector<uint8_t> bytes(layout.stride);
+        std::memcpy(bytes.data(), &v.x, 12);
+        if (layout.normal >= 0) std::memcpy(bytes.data() + layout.normal, &v.nx, 12);
+        if (layout.diffuse >= 0) std::memcpy(bytes.data() + layout.diffuse, &v.diffuse, 4);
+        if (layout.specular >= 0) std::memcpy(bytes.data() + layout.specular, &v.specular, 4);
+        FfpKey key;
+        FfpConstants constants;
+        reduceFfp(state, layout, key, constants);
+        ClipVertex out;
+        processor.run(key, constants, layout, VertexInput{bytes.data(), layout.stride, 1}, &out);
+        return out;
+    }
+
+    void material(float dr, float dg, float db, float da = 1.0f)
+    {
+        state.material.Diffuse = {dr, dg, db, da};
+    }
+
+    DeviceState state;
+    DWORD fvf;
+    VertexProcessor processor;
+};
+
+const float kEps = 1e-5f;
+
+#define EXPECT_RGB(c, off, r, g, b)        \
+    do {                                   \
+        EXPECT_NEAR((c).color[off], r, kEps);     \
+        EXPECT_NEAR((c).color[off + 1], g, kEps); \
+        EXPECT_NEAR((c).color[off + 2], b, kEps); \
+    } while (0)
+
+} // namespace
+
+TEST_F(Lighting, DirectionalDiffuseIsMaterialTimesLightTimesNDotL)
+{
+    material(0.5f, 0.25f, 1.0f);
+    D3DLIGHT9 &l = light(0, D3DLIGHT_DIRECTIONAL);
+    l.Diffuse = {1.0f, 0.8f, 0.6f, 1.0f};
+    l.Direction = {0, 0, 2}; // need not be unit length
+    // Normal facing the light: N.L = 1.
+    ClipVertex c = run({0, 0, 5, 0, 0, -1});
+    EXPECT_RGB(c, 0, 0.5f, 0.2f, 0.6f);
+    EXPECT_NEAR(c.color[3], 1.0f, kEps); // alpha is the diffuse material's
+    // Normal 60 degrees away from the light: N.L = cos 60 = 0.5.
+    c = run({0, 0, 5, std::sin(1.0471976f), 0, -std::cos(1.0471976f)});
+    EXPECT_RGB(c, 0, 0.25f, 0.1f, 0.3f);
+    // Facing away: nothing.
+    c = run({0, 0, 5, 0, 0, 1});
+    EXPECT_RGB(c, 0, 0.0f, 0.0f, 0.0f);
+}
+
+TEST_F(Lighting, AmbientIsMaterialAmbientTimesGlobalPlusLightAmbient)
+{
+    state.material.Ambient = {1.0f, 0.5f, 0.0f, 1.0f};
+    state.renderStates[D3DRS_AMBIENT] = 0x00404040; // 64/255
+    D3DLIGHT9 &l = light(0, D3DLIGHT_DIRECTIONAL);
+    l.Direction = {0, 0, 1};
+    l.Ambient = {0.2f, 0.2f, 0.2f, 1.0f};
+    const float ga = 64.0f / 255.0f;
+    ClipVertex c = run({0, 0, 5, 0, 0, 1}); // facing away: ambient only
+    EXPECT_RGB(c, 0, 1.0f * (ga + 0.2f), 0.5f * (ga + 0.2f), 0.0f);
+}
+
+TEST_F(Lighting, EmissiveIsAddedAsIs)
+{
+    state.material.Emissive = {0.1f, 0.2f, 0.3f, 0.0f};
+    ClipVertex c = run({0, 0, 5, 0, 0, -1}); // no light at all
+    EXPECT_RGB(c, 0, 0.1f, 0.2f, 0.3f);
+}
+
+TEST_F(Lighting, SumsAreClampedToOne)
+{
+    state.material.Emissive = {0.9f, 0.9f, 0.9f, 0.0f};
+    material(1, 1, 1);
+    D3DLIGHT9 &l = light(0, D3DLIGHT_DIRECTIONAL);
+    l.Diffuse = {1, 1, 1, 1};
+    l.Direction = {0, 0, 1};
+    ClipVertex c = run({0, 0, 5, 0, 0, -1});
+    EXPECT_RGB(c, 0, 1.0f, 1.0f, 1.0f);
+}
+
+TEST_F(Lighting, PointLightAttenuationAndRange)
+{
+    material(1, 1, 1);
+    D3DLIGHT9 &l = light(0, D3DLIGHT_POINT);
+    l.Diffuse = {1, 1, 1, 1};
+    l.Position = {0, 0, 0};
+    l.Attenuation0 = 1.0f;
+    l.Attenuation1 = 0.5f;
+    l.Attenuation2 = 0.25f;
+    // d = 2: 1 / (1 + 0.5 * 2 + 0.25 * 4) = 1/3.
+    ClipVertex c = run({0, 0, 2, 0, 0, -1});
+    EXPECT_RGB(c, 0, 1.0f / 3, 1.0f / 3, 1.0f / 3);
+    // A vertex exactly at Range is lit; beyond it is not.
+    l.Range = 2.0f;
+    c = run({0, 0, 2, 0, 0, -1});
+    EXPECT_NEAR(c.color[0], 1.0f / 3, kEps);
+    l.Range = 1.99f;
+    c = run({0, 0, 2, 0, 0, -1});
+    EXPECT_NEAR(c.color[0], 0.0f, kEps);
+}
+
+TEST_F(Lighting, AllZeroAttenuationSaturatesWithoutNaN)
+{
+    material(1, 1, 1);
+    D3DLIGHT9 &l = light(0, D3DLIGHT_POINT);
+    l.Diffuse = {1, 0, 0.5f, 1};
+    l.Attenuation0 = 0.0f;
+    ClipVertex c = run({0, 0, 2, 0, 0, -1});
+    EXPECT_RGB(c, 0, 1.0f, 0.0f, 1.0f); // 1/0 clamps to FLT_MAX; 0 * FLT_MAX stays 0
+}
+
+TEST_F(Lighting, SpotConeInnerEdgeOuterAndFalloff)
+{
+    material(1, 1, 1);
+    D3DLIGHT9 &l = light(0, D3DLIGHT_SPOT);
+    l.Diffuse = {1, 1, 1, 1};
+    l.Position = {0, 0, 0};
+    l.Direction = {0, 0, 1};
+    l.Theta = 0.5f; // inner cone half angle 0.25
+    l.Phi = 1.0f;   // outer cone half angle 0.5
+    l.Falloff = 1.0f;
+    auto at = [&](float angle) {
+        const float s = std::sin(angle), c = std::cos(angle);
+        return run({2 * s, 0, 2 * c, -s, 0, -c}); // normal towards the light: N.L = 1
+    };
+    EXPECT_NEAR(at(0.0f).color[0], 1.0f, kEps);  // inside the inner cone
+    EXPECT_NEAR(at(0.2f).color[0], 1.0f, kEps);
+    EXPECT_NEAR(at(0.6f).color[0], 0.0f, kEps);  // outside the outer cone
+    const float rho = std::cos(0.375f), cosTheta = std::cos(0.25f), cosPhi = std::cos(0.5f);
+    const float t = (rho - cosPhi) / (cosTheta - cosPhi);
+    EXPECT_NEAR(at(0.375f).color[0], t, 1e-4);
+    l.Falloff = 2.0f;
+    EXPECT_NEAR(at(0.375f).color[0], t * t, 1e-4);
+    l.Falloff = 0.0f; // x^0 = 1: the cone is a hard edge at Phi
+    EXPECT_NEAR(at(0.375f).color[0], 1.0f, 1e-4);
+}
+
+TEST_F(Lighting, SpecularWithLocalViewerUsesTheVertexToEyeVector)
+{
+    state.renderStates[D3DRS_SPECULARENABLE] = TRUE;
+    state.material.Specular = {1, 1, 1, 1};
+    state.material.Power = 10.0f;
+    D3DLIGHT9 &l = light(0, D3DLIGHT_DIRECTIONAL);
+    l.Specular = {1, 0.5f, 0.25f, 1};
+    l.Direction = {0, 0, 1};
+    // Vertex at (3, 0, 4): V = (-0.6, 0, -0.8), L = (0, 0, -1), H = norm(L + V).
+    const float hz = 1.8f / std::sqrt(0.36f + 3.24f);
+    const float s = std::pow(hz, 10.0f);
+    ClipVertex c = run({3, 0, 4, 0, 0, -1});
+    EXPECT_RGB(c, 4, s, 0.5f * s, 0.25f * s);
+    // With an orthogonal viewer V = (0, 0, -1), so H = N and (N.H)^P = 1.
+    state.renderStates[D3DRS_LOCALVIEWER] = FALSE;
+    c = run({3, 0, 4, 0, 0, -1});
+    EXPECT_RGB(c, 4, 1.0f, 0.5f, 0.25f);
+}
+
+TEST_F(Lighting, SpecularNeedsSpecularEnableAndALitSide)
+{
+    state.material.Specular = {1, 1, 1, 1};
+    state.material.Power = 0.0f; // (N.H)^0 = 1
+    D3DLIGHT9 &l = light(0, D3DLIGHT_DIRECTIONAL);
+    l.Specular = {1, 1, 1, 1};
+    l.Direction = {0, 0, 1};
+    ClipVertex c = run({0, 0, 5, 0, 0, -1});
+    EXPECT_RGB(c, 4, 0.0f, 0.0f, 0.0f); // SPECULARENABLE is FALSE by default
+    state.renderStates[D3DRS_SPECULARENABLE] = TRUE;
+    c = run({0, 0, 5, 0, 0, -1});
+    EXPECT_RGB(c, 4, 1.0f, 1.0f, 1.0f);
+    c = run({0, 0, 5, 0, 0, 1}); // N.L < 0: no highlight, even with Power 0
+    EXPECT_RGB(c, 4, 0.0f, 0.0f, 0.0f);
+}
+
+TEST_F(Lighting, SeveralLightsAddUp)
+{
+    material(1, 1, 1);
+    D3DLIGHT9 &a = light(0, D3DLIGHT_DIRECTIONAL);
+    a.Diffuse = {0.25f, 0, 0, 1};
+    a.Direction = {0, 0, 1};
+    D3DLIGHT9 &b = light(7, D3DLIGHT_DIRECTIONAL);
+    b.Diffuse = {0.5f, 0.5f, 0, 1};
+    b.Direction = {0, 0, 1};
+    ClipVertex c = run({0, 0, 5, 0, 0, -1});
+    EXPECT_RGB(c, 0, 0.75f, 0.5f, 0.0f);
+    state.lights[7].enabled = false;
+    c = run({0, 0, 5, 0, 0, -1});
+    EXPECT_RGB(c, 0, 0.25f, 0.0f, 0.0f);
+}
+
+TEST_F(Lighting, AtMostEightLightsAreActive)
+{
+    material(1, 1, 1);
+    for (DWORD i = 0; i < 10; ++i) {
+        D3DLIGHT9 &l = light(i, D3DLIGHT_DIRECTIONAL);
+        l.Diffuse = {0.1f, 0.1f, 0.1f, 1};
+        l.Direction = {0, 0, 1};
+    }
+    ClipVertex c = run({0, 0, 5, 0, 0, -1});
+    EXPECT_NEAR(c.color[0], 0.8f, kEps);
+}
+
+TEST_F(Lighting, MaterialSourceFallsBackToTheMaterialWithoutAVertexColour)
+{
+    material(1, 1, 0); // Tutorial 04: yellow material, XYZ|NORMAL vertices
+    D3DLIGHT9 &l = light(0, D3DLIGHT_DIRECTIONAL);
+    l.Diffuse = {1, 1, 1, 1};
+    l.Direction = {0, 0, 1};
+    ClipVertex c = run({0, 0, 5, 0, 0, -1});
+    EXPECT_RGB(c, 0, 1.0f, 1.0f, 0.0f);
+    // With a diffuse colour in the vertex, COLOR1 (the default source) takes it.
+    fvf = D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_DIFFUSE;
+    c = run({0, 0, 5, 0, 0, -1, 0xff0000ff});
+    EXPECT_RGB(c, 0, 0.0f, 0.0f, 1.0f);
+    // COLORVERTEX FALSE ignores vertex colours.
+    state.renderStates[D3DRS_COLORVERTEX] = FALSE;
+    c = run({0, 0, 5, 0, 0, -1, 0xff0000ff});
+    EXPECT_RGB(c, 0, 1.0f, 1.0f, 0.0f);
+    // Diffuse from COLOR2 without a specular colour in the vertex: the material again.
+    state.renderStates[D3DRS_COLORVERTEX] = TRUE;
+    state.renderStates[D3DRS_DIFFUSEMATERIALSOURCE] = D3DMCS_COLOR2;
+    c = run({0, 0, 5, 0, 0, -1, 0xff0000ff});
+    EXPECT_RGB(c, 0, 1.0f, 1.0f, 0.0f);
+    fvf = D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_DIFFUSE | D3DFVF_SPECULAR;
+    c = run({0, 0, 5, 0, 0, -1, 0xff0000ff, 0xff00ff00});
+    EXPECT_RGB(c, 0, 0.0f, 1.0f, 0.0f);
+}
+
+TEST_F(Lighting, AmbientAndEmissiveSourcesFromVertexColours)
+{
+    fvf = D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_DIFFUSE | D3DFVF_SPECULAR;
+    state.renderStates[D3DRS_AMBIENT] = 0xffffffff;
+    state.renderStates[D3DRS_AMBIENTMATERIALSOURCE] = D3DMCS_COLOR1;
+    ClipVertex c = run({0, 0, 5, 0, 0, -1, 0xff336699, 0});
+    EXPECT_RGB(c, 0, 0x33 / 255.0f, 0x66 / 255.0f, 0x99 / 255.0f);
+    state.renderStates[D3DRS_AMBIENT] = 0;
+    state.renderStates[D3DRS_EMISSIVEMATERIALSOURCE] = D3DMCS_COLOR2;
+    c = run({0, 0, 5, 0, 0, -1, 0xff336699, 0xff102030});
+    EXPECT_RGB(c, 0, 0x10 / 255.0f, 0x20 / 255.0f, 0x30 / 255.0f);
+}
+
+TEST_F(Lighting, NoNormalMeansAmbientOnly)
+{
+    fvf = D3DFVF_XYZ;
+    material(1, 1, 1);
+    state.material.Ambient = {1, 1, 1, 1};
+    D3DLIGHT9 &l = light(0, D3DLIGHT_DIRECTIONAL);
+    l.Diffuse = {1, 1, 1, 1};
+    l.Ambient = {0.25f, 0.25f, 0.25f, 1};
+    l.Direction = {0, 0, 1};
+    ClipVertex c = run({0, 0, 5});
+    EXPECT_RGB(c, 0, 0.25f, 0.25f, 0.25f);
+}
+
+TEST_F(Lighting, NormalizeNormals)
+{
+    material(0.25f, 0.25f, 0.25f);
+    D3DLIGHT9 &l = light(0, D3DLIGHT_DIRECTIONAL);
+    l.Diffuse = {1, 1, 1, 1};
+    l.Direction = {0, 0, 1};
+    ClipVertex c = run({0, 0, 5, 0, 0, -2}); // length 2 and not renormalised: N.L = 2
+    EXPECT_NEAR(c.color[0], 0.5f, kEps);
+    state.renderStates[D3DRS_NORMALIZENORMALS] = TRUE;
+    c = run({0, 0, 5, 0, 0, -2});
+    EXPECT_NEAR(c.color[0], 0.25f, kEps);
+}
+
+TEST_F(Lighting, NormalsUseTheInverseTransposeOfWorldView)
+{
+    // A non-uniform scale: the normal of the plane x + y = 1 scaled by (2, 1, 1) is (1, 2, 0)
+    // normalised, which the inverse transpose gives and the matrix itself would not.
+    material(1, 1, 1);
+    state.renderStates[D3DRS_NORMALIZENORMALS] = TRUE;
+    state.world[0] = identityMatrix();
+    state.world[0]._11 = 2.0f;
+    D3DLIGHT9 &l = light(0, D3DLIGHT_DIRECTIONAL);
+    l.Diffuse = {1, 1, 1, 1};
+    l.Direction = {0, -1, 0}; // L = (0, 1, 0)
+    const float n = 1.0f / std::sqrt(2.0f);
+    ClipVertex c = run({0, 0, 5, n, n, 0});
+    EXPECT_NEAR(c.color[0], 2.0f / std::sqrt(5.0f), 1e-5);
+}
+
+TEST_F(Lighting, LightsAreInWorldSpaceAndMoveWithTheView)
+{
+    // A view that turns the camera half round about y: a light shining +z in the world
+    // shines -z in camera space.
+    material(1, 1, 1);
+    state.view = identityMatrix();
+    state.view._11 = -1.0f;
+    state.view._33 = -1.0f;
+    D3DLIGHT9 &l = light(0, D3DLIGHT_DIRECTIONAL);
+    l.Diffuse = {1, 1, 1, 1};
+    l.Direction = {0, 0, 1};
+    // World normal (0, 0, -1) becomes (0, 0, 1) in camera space; lit either way.
+    ClipVertex c = run({0, 0, -5, 0, 0, -1});
+    EXPECT_NEAR(c.color[0], 1.0f, kEps);
+}
+
+TEST_F(Lighting, LightingOffPassesVertexColoursWithD3D9Defaults)
+{
+    state.renderStates[D3DRS_LIGHTING] = FALSE;
+    fvf = D3DFVF_XYZ | D3DFVF_DIFFUSE | D3DFVF_SPECULAR;
+    ClipVertex c = run({0, 0, 5, 0, 0, 0, 0x80ff0000, 0x0000ff00});
+    EXPECT_RGB(c, 0, 1.0f, 0.0f, 0.0f);
+    EXPECT_NEAR(c.color[3], 128 / 255.0f, kEps);
+    EXPECT_RGB(c, 4, 0.0f, 1.0f, 0.0f);
+    fvf = D3DFVF_XYZ; // absent diffuse is opaque white, absent specular is zero
+    c = run({0, 0, 5});
+    EXPECT_RGB(c, 0, 1.0f, 1.0f, 1.0f);
+    EXPECT_NEAR(c.color[3], 1.0f, kEps);
+    EXPECT_RGB(c, 4, 0.0f, 0.0f, 0.0f);
+}
+
+TEST_F(Lighting, UndefinedLightTypesLightNothing)
+{
+    material(1, 1, 1);
+    D3DLIGHT9 &l = light(0, D3DLIGHT_DIRECTIONAL);
+    l.Diffuse = {1, 1, 1, 1};
+    l.Direction = {0, 0, 1};
+    l.Type = D3DLIGHTTYPE(7);
+    ClipVertex c = run({0, 0, 5, 0, 0, -1});
+    EXPECT_RGB(c, 0, 0.0f, 0.0f, 0.0f);
+}
+
+TEST_F(Lighting, TransformToClipSpace)
+{
+    state.renderStates[D3DRS_LIGHTING] = FALSE;
+    state.world[0] = identityMatrix();
+    state.world[0]._41 = 1.0f; // translate x by 1
+    state.projection = identityMatrix();
+    state.projection._11 = 2.0f;
+    ClipVertex c = run({1, 2, 3});
+    EXPECT_NEAR(c.x, 4.0f, kEps);
+    EXPECT_NEAR(c.y, 2.0f, kEps);
+    EXPECT_NEAR(c.z, 3.0f, kEps);
+    EXPECT_NEAR(c.w, 1.0f, kEps);
+}
+
+TEST(VertexRoutines, EachKeyGetsARoutineOnceAndOnlyTheStagesItNeeds)
+{
+    FfpKey unlit;
+    unlit.lighting = 0;
+    backend::cpu::VertexRoutine r = backend::cpu::buildVertexRoutine(unlit);
+    EXPECT_EQ(r.finish, nullptr);
+    EXPECT_EQ(r.lightCount, 0u);
+    FfpKey lit;
+    lit.lighting = 1;
+    lit.hasNormal = 1;
+    lit.lightCount = 2;
+    lit.lightKinds[0] = LightKind::Directional;
+    lit.lightKinds[1] = LightKind::Point;
+    r = backend::cpu::buildVertexRoutine(lit);
+    EXPECT_EQ(r.lightCount, 2u);
+    EXPECT_NE(r.lights[0], r.lights[1]); // made for their types
+    EXPECT_NE(r.finish, nullptr);
+    FfpKey spec = lit;
+    spec.specular = 1;
+    EXPECT_NE(backend::cpu::buildVertexRoutine(spec).lights[0], r.lights[0]);
+}

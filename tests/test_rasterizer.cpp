@@ -1,0 +1,383 @@
+// The rasteriser through the public API: D3D9's pixel centres and top-left rule, no
+// pixel drawn twice or missed across shared edges, depth test, culling, fill and shade
+// modes, clipping, and the same bits for any number of threads.
+#include "support/test_device.h"
+
+#include <cmath>
+
+namespace {
+
+// Additive blending of a small grey: a pixel drawn n times holds n * 0x10.
+void countCoverage(TestDevice &dev)
+{
+    dev->SetRenderState(D3DRS_ALPHABLENDENABLE, TRUE);
+    dev->SetRenderState(D3DRS_SRCBLEND, D3DBLEND_ONE);
+    dev->SetRenderState(D3DRS_DESTBLEND, D3DBLEND_ONE);
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    dev->SetRenderState(D3DRS_ZENABLE, FALSE);
+}
+
+constexpr DWORD kStep = 0xff101010;
+
+int timesDrawn(uint32_t pixel) { return blue(pixel) / 0x10; }
+
+TlVertex tl(float x, float y, DWORD c = kStep, float z = 0.5f) { return TlVertex{x, y, z, 1.0f, c}; }
+
+} // namespace
+
+TEST(Rasterizer, AxisAlignedQuadCoversPixelCentresTopLeftInclusive)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    countCoverage(dev);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0, 1.0f, 0);
+    dev->BeginScene();
+    // Edges exactly on pixel centres: x = 2 and y = 3 are in, x = 6 and y = 7 are out.
+    TlVertex quad[4] = {tl(2, 3), tl(6, 3), tl(2, 7), tl(6, 7)};
+    ASSERT_EQ(dev.drawTl(D3DPT_TRIANGLESTRIP, 2, quad), D3D_OK);
+    dev->EndScene();
+    const std::vector<uint32_t> px = dev.readBack();
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) {
+            const bool inside = x >= 2 && x < 6 && y >= 3 && y < 7;
+            EXPECT_EQ(timesDrawn(px[y * 16 + x]), inside ? 1 : 0) << x << "," << y;
+        }
+}
+
+TEST(Rasterizer, PixelCentreOnATopEdgeIsDrawnOnABottomEdgeIsNot)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    countCoverage(dev);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0, 1.0f, 0);
+    dev->BeginScene();
+    // A triangle pointing down with its flat top edge on y = 4: row 4 is drawn.
+    TlVertex down[3] = {tl(2, 4), tl(10, 4), tl(6, 8)};
+    dev.drawTl(D3DPT_TRIANGLELIST, 1, down);
+    dev->EndScene();
+    std::vector<uint32_t> px = dev.readBack();
+    EXPECT_EQ(timesDrawn(px[4 * 16 + 6]), 1);
+    EXPECT_EQ(timesDrawn(px[3 * 16 + 6]), 0);
+    // A triangle pointing up with its flat bottom edge on y = 12: row 12 is not drawn.
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0, 1.0f, 0);
+    dev->BeginScene();
+    TlVertex up[3] = {tl(6, 8), tl(10, 12), tl(2, 12)};
+    dev.drawTl(D3DPT_TRIANGLELIST, 1, up);
+    dev->EndScene();
+    px = dev.readBack();
+    EXPECT_EQ(timesDrawn(px[11 * 16 + 6]), 1);
+    EXPECT_EQ(timesDrawn(px[12 * 16 + 6]), 0);
+}
+
+TEST(Rasterizer, StripFanAndQuadGridDrawEachPixelOnce)
+{
+    TestDevice dev(64, 64);
+    ASSERT_TRUE(dev);
+    countCoverage(dev);
+
+    // A strip over a band with vertices off the pixel grid.
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0, 1.0f, 0);
+    dev->BeginScene();
+    std::vector<TlVertex> strip;
+    for (int i = 0; i <= 10; ++i) {
+        strip.push_back(tl(3.3f + i * 5.7f, 10.25f + (i % 3) * 0.5f));
+        strip.push_back(tl(3.3f + i * 5.7f + 0.37f * (i % 2), 30.6f));
+    }
+    ASSERT_EQ(dev.drawTl(D3DPT_TRIANGLESTRIP, UINT(strip.size() - 2), strip.data()), D3D_OK);
+    dev->EndScene();
+    std::vector<uint32_t> px = dev.readBack();
+    int drawn = 0;
+    for (uint32_t p : px) {
+        ASSERT_LE(timesDrawn(p), 1);
+        drawn += timesDrawn(p);
+    }
+    EXPECT_GT(drawn, 900);
+    for (int y = 12; y < 30; ++y)
+        for (int x = 5; x < 58; ++x) EXPECT_EQ(timesDrawn(px[y * 64 + x]), 1) << "hole at " << x << "," << y;
+
+    // A fan round an off-grid centre.
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0, 1.0f, 0);
+    dev->BeginScene();
+    std::vector<TlVertex> fan = {tl(31.7f, 32.2f)};
+    for (int i = 0; i <= 16; ++i) {
+        const float a = 2.0f * 3.14159265f * float(i % 16) / 16.0f;
+        fan.push_back(tl(31.7f + 20.3f * std::cos(a), 32.2f + 20.3f * std::sin(a)));
+    }
+    ASSERT_EQ(dev.drawTl(D3DPT_TRIANGLEFAN, 16, fan.data()), D3D_OK);
+    dev->EndScene();
+    px = dev.readBack();
+    for (uint32_t p : px) ASSERT_LE(timesDrawn(p), 1);
+    for (int y = 20; y < 44; ++y)
+        for (int x = 20; x < 44; ++x) EXPECT_EQ(timesDrawn(px[y * 64 + x]), 1) << "hole at " << x << "," << y;
+
+    // A 2x2 grid of quads sharing edges at x = 20.5 and y = 20 (on pixel centres).
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0, 1.0f, 0);
+    dev->BeginScene();
+    const float xs[3] = {4.25f, 20.5f, 37.75f}, ys[3] = {3.6f, 20.0f, 35.1f};
+    for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i) {
+            TlVertex q[4] = {tl(xs[i], ys[j]), tl(xs[i + 1], ys[j]), tl(xs[i], ys[j + 1]), tl(xs[i + 1], ys[j + 1])};
+            dev.drawTl(D3DPT_TRIANGLESTRIP, 2, q);
+        }
+    dev->EndScene();
+    px = dev.readBack();
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const bool inside = x >= 5 && x <= 37 && y >= 4 && y <= 35;
+            EXPECT_EQ(timesDrawn(px[y * 64 + x]), inside ? 1 : 0) << x << "," << y;
+        }
+}
+
+TEST(Rasterizer, DepthTestFunctionsAndWriteMask)
+{
+    TestDevice dev(8, 8);
+    ASSERT_TRUE(dev);
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    auto quad = [&](float z, DWORD color) {
+        TlVertex q[4] = {tl(0, 0, color, z), tl(8, 0, color, z), tl(0, 8, color, z), tl(8, 8, color, z)};
+        dev.drawTl(D3DPT_TRIANGLESTRIP, 2, q);
+    };
+    auto centre = [&] { return dev.readBack()[4 * 8 + 4] & 0xffffff; };
+
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0, 1.0f, 0);
+    dev->BeginScene();
+    quad(0.25f, 0xffff0000); // near, red
+    quad(0.75f, 0xff00ff00); // far, green: fails LESSEQUAL
+    dev->EndScene();
+    EXPECT_EQ(centre(), 0xff0000u);
+
+    dev->SetRenderState(D3DRS_ZFUNC, D3DCMP_GREATER);
+    dev->BeginScene();
+    quad(0.75f, 0xff00ff00);
+    dev->EndScene();
+    EXPECT_EQ(centre(), 0x00ff00u);
+
+    dev->SetRenderState(D3DRS_ZFUNC, D3DCMP_LESSEQUAL);
+    dev->SetRenderState(D3DRS_ZWRITEENABLE, FALSE);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0, 1.0f, 0);
+    dev->BeginScene();
+    quad(0.75f, 0xff00ff00);
+    quad(0.9f, 0xff0000ff); // passes: 0.75 was never written
+    dev->EndScene();
+    EXPECT_EQ(centre(), 0x0000ffu);
+
+    dev->SetRenderState(D3DRS_ZWRITEENABLE, TRUE);
+    dev->SetRenderState(D3DRS_ZENABLE, FALSE);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0, 0.5f, 0);
+    dev->BeginScene();
+    quad(0.9f, 0xffffff00); // behind the cleared depth, but the test is off
+    dev->EndScene();
+    EXPECT_EQ(centre(), 0xffff00u);
+}
+
+TEST(Rasterizer, CullModes)
+{
+    TestDevice dev(8, 8);
+    ASSERT_TRUE(dev);
+    TlVertex cw[3] = {tl(0, 0, 0xffffffff), tl(8, 0, 0xffffffff), tl(0, 8, 0xffffffff)};  // clockwise on screen
+    TlVertex ccw[3] = {tl(0, 0, 0xffffffff), tl(0, 8, 0xffffffff), tl(8, 0, 0xffffffff)};
+    auto drawn = [&](const TlVertex *t) {
+        dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0, 1.0f, 0);
+        dev->BeginScene();
+        dev.drawTl(D3DPT_TRIANGLELIST, 1, t);
+        dev->EndScene();
+        return (dev.readBack()[1 * 8 + 1] & 0xffffff) != 0;
+    };
+    // Default D3DCULL_CCW removes counter-clockwise triangles.
+    EXPECT_TRUE(drawn(cw));
+    EXPECT_FALSE(drawn(ccw));
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_CW);
+    EXPECT_FALSE(drawn(cw));
+    EXPECT_TRUE(drawn(ccw));
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    EXPECT_TRUE(drawn(cw));
+    EXPECT_TRUE(drawn(ccw));
+}
+
+TEST(Rasterizer, WireframeDrawsTheOutlineOnly)
+{
+    TestDevice dev(32, 32);
+    ASSERT_TRUE(dev);
+    dev->SetRenderState(D3DRS_FILLMODE, D3DFILL_WIREFRAME);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0, 1.0f, 0);
+    dev->BeginScene();
+    TlVertex t[3] = {tl(2, 2, 0xffffffff), tl(28, 2, 0xffffffff), tl(2, 28, 0xffffffff)};
+    dev.drawTl(D3DPT_TRIANGLELIST, 1, t);
+    dev->EndScene();
+    const std::vector<uint32_t> px = dev.readBack();
+    EXPECT_NE(px[2 * 32 + 10] & 0xffffff, 0u); // on the top edge
+    EXPECT_NE(px[10 * 32 + 2] & 0xffffff, 0u); // on the left edge
+    EXPECT_EQ(px[8 * 32 + 8] & 0xffffff, 0u);  // inside
+}
+
+TEST(Rasterizer, FlatShadingTakesTheFirstVertex)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    dev->SetRenderState(D3DRS_SHADEMODE, D3DSHADE_FLAT);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0, 1.0f, 0);
+    dev->BeginScene();
+    TlVertex t[3] = {tl(0, 0, 0xff00ff00), tl(16, 0, 0xffff0000), tl(0, 16, 0xff0000ff)};
+    dev.drawTl(D3DPT_TRIANGLELIST, 1, t);
+    dev->EndScene();
+    const std::vector<uint32_t> px = dev.readBack();
+    EXPECT_EQ(px[1 * 16 + 12] & 0xffffff, 0x00ff00u);
+    EXPECT_EQ(px[12 * 16 + 1] & 0xffffff, 0x00ff00u);
+    // Gouraud interpolates instead.
+    dev->SetRenderState(D3DRS_SHADEMODE, D3DSHADE_GOURAUD);
+    dev->BeginScene();
+    dev.drawTl(D3DPT_TRIANGLELIST, 1, t);
+    dev->EndScene();
+    EXPECT_GT(red(dev.readBack()[1 * 16 + 12]), 0x80);
+}
+
+TEST(Rasterizer, GouraudColoursArePerspectiveCorrect)
+{
+    // A quad whose right side is four times as far (rhw 1/4): halfway across the screen is
+    // only a fifth of the way along the quad, so the colour there is 0.2 of the right one.
+    TestDevice dev(64, 8);
+    ASSERT_TRUE(dev);
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0, 1.0f, 0);
+    dev->BeginScene();
+    TlVertex q[4] = {{0, 0, 0.5f, 1.0f, 0xff000000}, {64, 0, 0.5f, 0.25f, 0xffff0000},
+                     {0, 8, 0.5f, 1.0f, 0xff000000}, {64, 8, 0.5f, 0.25f, 0xffff0000}};
+    dev.drawTl(D3DPT_TRIANGLESTRIP, 2, q);
+    dev->EndScene();
+    const uint32_t mid = dev.readBack()[4 * 64 + 32];
+    EXPECT_NEAR(red(mid), 0.2 * 255, 1.5);
+}
+
+TEST(Rasterizer, ScissorAndViewportBoundTheDrawing)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    RECT sc = {4, 4, 8, 8};
+    dev->SetScissorRect(&sc);
+    dev->SetRenderState(D3DRS_SCISSORTESTENABLE, TRUE);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0, 1.0f, 0);
+    dev->BeginScene();
+    TlVertex q[4] = {tl(0, 0, 0xffffffff), tl(16, 0, 0xffffffff), tl(0, 16, 0xffffffff), tl(16, 16, 0xffffffff)};
+    dev.drawTl(D3DPT_TRIANGLESTRIP, 2, q);
+    dev->EndScene();
+    std::vector<uint32_t> px = dev.readBack();
+    int count = 0;
+    for (uint32_t p : px) count += (p & 0xffffff) != 0;
+    EXPECT_EQ(count, 16);
+    EXPECT_NE(px[5 * 16 + 5] & 0xffffff, 0u);
+}
+
+TEST(Rasterizer, TrianglesCrossingTheNearPlaneAreClipped)
+{
+    TestDevice dev(32, 32);
+    ASSERT_TRUE(dev);
+    dev->SetRenderState(D3DRS_LIGHTING, FALSE);
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    D3DXMATRIX proj;
+    D3DXMatrixPerspectiveFovLH(&proj, D3DX_PI / 2, 1.0f, 1.0f, 100.0f);
+    dev->SetTransform(D3DTS_PROJECTION, &proj);
+    struct V {
+        float x, y, z;
+        DWORD c;
+    };
+    // A floor running from behind the camera (z = -10) to z = 50: it must be drawn in
+    // front of the near plane only, with no garbage from the part behind the eye.
+    V floor[4] = {{-5, -1, -10, 0xffffffff}, {5, -1, -10, 0xffffffff}, {-5, -1, 50, 0xffffffff}, {5, -1, 50, 0xffffffff}};
+    dev->SetFVF(D3DFVF_XYZ | D3DFVF_DIFFUSE);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0, 1.0f, 0);
+    dev->BeginScene();
+    ASSERT_EQ(dev->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, floor, sizeof(V)), D3D_OK);
+    dev->EndScene();
+    std::vector<uint32_t> px = dev.readBack();
+    EXPECT_NE(px[31 * 32 + 16] & 0xffffff, 0u); // bottom of the screen: the floor
+    EXPECT_EQ(px[4 * 32 + 16] & 0xffffff, 0u);  // top of the screen: sky
+    // Entirely behind the eye: nothing.
+    V behind[3] = {{-1, 0, -5, 0xffffffff}, {1, 0, -5, 0xffffffff}, {0, 1, -5, 0xffffffff}};
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0, 1.0f, 0);
+    dev->BeginScene();
+    dev->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, behind, sizeof(V));
+    dev->EndScene();
+    px = dev.readBack();
+    for (uint32_t p : px) EXPECT_EQ(p & 0xffffff, 0u);
+}
+
+TEST(Rasterizer, LinesAndPoints)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0, 1.0f, 0);
+    dev->BeginScene();
+    TlVertex line[2] = {tl(2, 5, 0xffffffff), tl(12, 5, 0xffffffff)};
+    dev.drawTl(D3DPT_LINELIST, 1, line);
+    TlVertex point = tl(9, 11, 0xffffffff);
+    dev.drawTl(D3DPT_POINTLIST, 1, &point);
+    dev->EndScene();
+    std::vector<uint32_t> px = dev.readBack();
+    for (int x = 2; x < 12; ++x) EXPECT_NE(px[5 * 16 + x] & 0xffffff, 0u) << x;
+    EXPECT_EQ(px[4 * 16 + 6] & 0xffffff, 0u);
+    EXPECT_EQ(px[6 * 16 + 6] & 0xffffff, 0u);
+    int points = 0;
+    for (int y = 8; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) points += (px[y * 16 + x] & 0xffffff) != 0;
+    EXPECT_EQ(points, 1);
+    EXPECT_NE(px[11 * 16 + 9] & 0xffffff, 0u);
+}
+
+namespace {
+
+std::vector<uint32_t> renderLitCylinder(const char *threads)
+{
+    ScopedEnv env("D3D9EMU_THREADS", threads);
+    TestDevice dev(256, 192);
+    if (!dev) return {};
+    struct V {
+        float x, y, z, nx, ny, nz;
+    };
+    std::vector<V> v;
+    for (int i = 0; i < 50; ++i) {
+        const float t = 2 * D3DX_PI * i / 49;
+        v.push_back({std::sin(t), -1, std::cos(t), std::sin(t), 0, std::cos(t)});
+        v.push_back({std::sin(t), 1, std::cos(t), std::sin(t), 0, std::cos(t)});
+    }
+    D3DXMATRIX world, view, proj;
+    D3DXMatrixRotationX(&world, 0.7f);
+    D3DXVECTOR3 eye(0, 3, -5), at(0, 0, 0), up(0, 1, 0);
+    D3DXMatrixLookAtLH(&view, &eye, &at, &up);
+    D3DXMatrixPerspectiveFovLH(&proj, D3DX_PI / 4, 4.0f / 3, 1, 100);
+    dev->SetTransform(D3DTS_WORLD, &world);
+    dev->SetTransform(D3DTS_VIEW, &view);
+    dev->SetTransform(D3DTS_PROJECTION, &proj);
+    D3DMATERIAL9 m = {};
+    m.Diffuse = m.Ambient = {1, 1, 0, 1};
+    dev->SetMaterial(&m);
+    D3DLIGHT9 l = {};
+    l.Type = D3DLIGHT_DIRECTIONAL;
+    l.Diffuse = {1, 1, 1, 1};
+    l.Direction = {0.3f, -0.5f, 0.8f};
+    dev->SetLight(0, &l);
+    dev->LightEnable(0, TRUE);
+    dev->SetRenderState(D3DRS_AMBIENT, 0x00202020);
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    dev->SetFVF(D3DFVF_XYZ | D3DFVF_NORMAL);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0xff0000ff, 1.0f, 0);
+    dev->BeginScene();
+    dev->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 98, v.data(), sizeof(V));
+    dev->EndScene();
+    return dev.readBack();
+}
+
+} // namespace
+
+TEST(Rasterizer, SameBitsForOneOrManyThreads)
+{
+    const std::vector<uint32_t> one = renderLitCylinder("1");
+    const std::vector<uint32_t> four = renderLitCylinder("4");
+    const std::vector<uint32_t> seven = renderLitCylinder("7");
+    ASSERT_FALSE(one.empty());
+    EXPECT_EQ(one, four);
+    EXPECT_EQ(one, seven);
+    int yellow = 0;
+    for (uint32_t p : one) yellow += red(p) > 0x20 && blue(p) < 0x40;
+    EXPECT_GT(yellow, 2000); // the cylinder is there
+}
