@@ -14,6 +14,7 @@ add_library(d3d9emu SHARED
   backends/cpu/clipper.cpp
   backends/cpu/cpu_backend.cpp
   backends/cpu/cpu_resources.cpp
+  backends/cpu/pixel_span.cpp
   backends/cpu/rasterizer.cpp
   backends/cpu/vertex_processor.cpp
   d3dx/d3dx_image.cpp
@@ -32,5 +33,5 @@ target_include_directories(d3d9emu
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/d3d9emu-api>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(d3d9emu PRIVATE -Wall -Wextra)
-target_link_libraries(d3d9emu PRIVATE glm::glm PkgConfig::OIIO Threads::Threads)
+target_link_libraries(d3d9emu PRIVATE glm::glm hwy::hwy PkgConfig::OIIO Threads::Threads)
 set_target_properties(d3d9emu PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)

@@ -14,7 +14,7 @@ add_executable(d3d9emu_tests
   test_validation.cpp
 )
 target_include_directories(d3d9emu_tests PRIVATE ${PROJECT_SOURCE_DIR}/d3d9emu ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(d3d9emu_tests PRIVATE d3d9emu GTest::gtest_main glm::glm)
+target_link_libraries(d3d9emu_tests PRIVATE d3d9emu GTest::gtest_main glm::glm hwy::hwy)
 gtest_discover_tests(d3d9emu_tests DISCOVERY_TIMEOUT 60)
 
 # Every value the headers declare, printed by a program generated from the headers

@@ -4,6 +4,9 @@
 #include "support/test_device.h"
 
 #include <cmath>
+#include <cstdio>
+
+#include <hwy/targets.h>
 
 namespace {
 
@@ -326,7 +329,7 @@ TEST(Rasterizer, LinesAndPoints)
 
 namespace {
 
-std::vector<uint32_t> renderLitCylinder(const char *threads)
+std::vector<uint32_t> renderLitCylinder(const char *threads, bool blendOneZero = false)
 {
     ScopedEnv env("D3D9EMU_THREADS", threads);
     TestDevice dev(256, 192);
@@ -359,6 +362,11 @@ std::vector<uint32_t> renderLitCylinder(const char *threads)
     dev->LightEnable(0, TRUE);
     dev->SetRenderState(D3DRS_AMBIENT, 0x00202020);
     dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    if (blendOneZero) {
+        dev->SetRenderState(D3DRS_ALPHABLENDENABLE, TRUE);
+        dev->SetRenderState(D3DRS_SRCBLEND, D3DBLEND_ONE);
+        dev->SetRenderState(D3DRS_DESTBLEND, D3DBLEND_ZERO);
+    }
     dev->SetFVF(D3DFVF_XYZ | D3DFVF_NORMAL);
     dev->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0xff0000ff, 1.0f, 0);
     dev->BeginScene();
@@ -380,4 +388,30 @@ TEST(Rasterizer, SameBitsForOneOrManyThreads)
     int yellow = 0;
     for (uint32_t p : one) yellow += red(p) > 0x20 && blue(p) < 0x40;
     EXPECT_GT(yellow, 2000); // the cylinder is there
+}
+
+TEST(Rasterizer, EveryInstructionSetGivesTheSameBits)
+{
+    // The pixel spans run on SIMD lanes chosen at run time; each target Highway built
+    // must give the picture the others give, bit for bit.
+    const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
+    ASSERT_FALSE(targets.empty());
+    std::vector<uint32_t> first;
+    for (int64_t target : targets) {
+        hwy::SetSupportedTargetsForTest(target);
+        const std::vector<uint32_t> picture = renderLitCylinder("2");
+        if (first.empty()) first = picture;
+        else EXPECT_EQ(picture, first) << "target " << hwy::TargetName(target);
+    }
+    hwy::SetSupportedTargetsForTest(0);
+    std::printf("compared %zu instruction sets\n", targets.size());
+}
+
+TEST(Rasterizer, FastAndGeneralPixelPathsAgree)
+{
+    // Blending ONE/ZERO writes what no blending writes, but through the general path.
+    const std::vector<uint32_t> fast = renderLitCylinder("1");
+    const std::vector<uint32_t> general = renderLitCylinder("1", true);
+    ASSERT_FALSE(fast.empty());
+    EXPECT_EQ(fast, general);
 }

@@ -1,4 +1,5 @@
 #include "backends/cpu/cpu_backend.h"
+#include "backends/cpu/pixel_span.h"
 
 #include <algorithm>
 #include <cmath>

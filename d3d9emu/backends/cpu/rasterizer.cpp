@@ -1,4 +1,5 @@
 #include "backends/cpu/rasterizer.h"
+#include "backends/cpu/pixel_span.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,32 +8,14 @@ namespace d3d9emu::backend::cpu {
 
 namespace {
 
-inline float saturate(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
-
-inline uint32_t toByte(float v) { return uint32_t(saturate(v) * 255.0f + 0.5f); }
-
 inline int32_t toFixed(float v) { return int32_t(std::lround(v * float(1 << kSubpixelBits))); }
 
 // Floor division by 2^kSubpixelBits of a fixed-point value, rounding up or down.
 inline int32_t ceilPixel(int64_t f) { return int32_t((f + (1 << kSubpixelBits) - 1) >> kSubpixelBits); }
 inline int32_t floorPixel(int64_t f) { return int32_t(f >> kSubpixelBits); }
 
-inline bool depthPasses(D3DCMPFUNC func, uint32_t incoming, uint32_t stored)
-{
-    switch (func) {
-    case D3DCMP_NEVER: return false;
-    case D3DCMP_LESS: return incoming < stored;
-    case D3DCMP_EQUAL: return incoming == stored;
-    case D3DCMP_LESSEQUAL: return incoming <= stored;
-    case D3DCMP_GREATER: return incoming > stored;
-    case D3DCMP_NOTEQUAL: return incoming != stored;
-    case D3DCMP_GREATEREQUAL: return incoming >= stored;
-    default: return true; // D3DCMP_ALWAYS
-    }
-}
-
 struct Rgba {
-    float r, g, b, a;
+    double r, g, b, a;
 };
 
 // The colour factor of one blend operand; BOTH* factors are resolved by the caller.
@@ -50,7 +33,7 @@ inline Rgba blendFactor(D3DBLEND f, const Rgba &src, const Rgba &dst, const Rgba
     case D3DBLEND_DESTCOLOR: return dst;
     case D3DBLEND_INVDESTCOLOR: return {1 - dst.r, 1 - dst.g, 1 - dst.b, 1 - dst.a};
     case D3DBLEND_SRCALPHASAT: {
-        const float f2 = std::min(src.a, 1 - dst.a);
+        const double f2 = std::min(src.a, 1 - dst.a);
         return {f2, f2, f2, 1};
     }
     case D3DBLEND_BLENDFACTOR: return constant;
@@ -59,7 +42,7 @@ inline Rgba blendFactor(D3DBLEND f, const Rgba &src, const Rgba &dst, const Rgba
     }
 }
 
-inline float blendOp(D3DBLENDOP op, float s, float fs, float d, float fd)
+inline double blendOp(D3DBLENDOP op, double s, double fs, double d, double fd)
 {
     switch (op) {
     case D3DBLENDOP_SUBTRACT: return s * fs - d * fd;
@@ -72,19 +55,11 @@ inline float blendOp(D3DBLENDOP op, float s, float fs, float d, float fd)
 
 inline Rgba unpack(uint32_t c, bool hasAlpha)
 {
-    constexpr float k = 1.0f / 255.0f;
-    return {float((c >> 16) & 0xff) * k, float((c >> 8) & 0xff) * k, float(c & 0xff) * k,
-            hasAlpha ? float(c >> 24) * k : 1.0f};
+    return {((c >> 16) & 0xff) / 255.0, ((c >> 8) & 0xff) / 255.0, (c & 0xff) / 255.0,
+            hasAlpha ? (c >> 24) / 255.0 : 1.0};
 }
 
 } // namespace
-
-// Double precision: in float, 1.0 * 0xFFFFFF + 0.5 rounds up to 2^24 and wraps to 0.
-uint32_t quantizeDepth(float z, uint32_t max)
-{
-    const double zc = z > 0.0f ? (z < 1.0f ? z : 1.0) : 0.0;
-    return uint32_t(zc * max + 0.5);
-}
 
 bool Rasterizer::passesCull(D3DCULL cull, int64_t doubleArea)
 {
@@ -101,6 +76,7 @@ bool Rasterizer::begin(const OutputState &output, CpuSurface *renderTarget, CpuS
     rt_ = renderTarget;
     ds_ = depthStencil;
     occlusion_ = occlusion;
+    fastSpans_ = !output.blendEnable && (output.colorWriteMask & 0xF) == 0xF;
     const SurfaceDesc &d = rt_->desc();
     clipLeft_ = int(output.viewport.X);
     clipTop_ = int(output.viewport.Y);
@@ -158,13 +134,14 @@ void Rasterizer::addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, con
         const bool topLeft = dy < 0 || (dy == 0 && dx > 0);
         t.bias[k] = topLeft ? 0 : -1;
     }
-    t.invArea = float(1.0 / double(area));
+    t.invArea = 1.0 / double(area);
     t.flat = flat;
     for (int k = 0; k < 3; ++k) {
         t.z[k] = v[k]->z;
         t.rhw[k] = v[k]->rhw;
         const ScreenVertex &src = flat ? v0 : *v[k];
-        for (int ch = 0; ch < 8; ++ch) t.attr[k][ch] = flat ? src.color[ch] : src.color[ch] * v[k]->rhw;
+        for (int ch = 0; ch < 8; ++ch)
+            t.attr[k][ch] = flat ? double(src.color[ch]) : double(src.color[ch]) * double(v[k]->rhw);
     }
     const uint32_t index = uint32_t(triangles_.size());
     triangles_.push_back(t);
@@ -176,7 +153,7 @@ void Rasterizer::addLine(const ScreenVertex &v0, const ScreenVertex &v1) { lines
 
 void Rasterizer::addPoint(const ScreenVertex &v) { points_.push_back(v); }
 
-void Rasterizer::shadePixel(int x, int y, float z, const float *color, uint64_t &samples)
+void Rasterizer::shadePixel(int x, int y, double z, const double *color, uint64_t &samples)
 {
     if (ds_ && out_.zEnable) {
         uint32_t &stored = ds_->pixels32()[size_t(y) * ds_->desc().width + x];
@@ -187,6 +164,12 @@ void Rasterizer::shadePixel(int x, int y, float z, const float *color, uint64_t 
     }
     ++samples;
 
+    uint32_t *pixel = reinterpret_cast<uint32_t *>(rt_->row(UINT(y))) + x;
+    const bool hasAlpha = rt_->desc().format == D3DFMT_A8R8G8B8;
+    if (fastSpans_) { // the same arithmetic as shadeSpan()
+        *pixel = packColor(color, out_.specularEnable, hasAlpha);
+        return;
+    }
     Rgba src = {color[0], color[1], color[2], color[3]};
     if (out_.specularEnable) {
         src.r += color[4];
@@ -194,61 +177,74 @@ void Rasterizer::shadePixel(int x, int y, float z, const float *color, uint64_t 
         src.b += color[6];
     }
     src = {saturate(src.r), saturate(src.g), saturate(src.b), saturate(src.a)};
-
-    uint32_t *pixel = reinterpret_cast<uint32_t *>(rt_->row(UINT(y))) + x;
-    const bool hasAlpha = rt_->desc().format == D3DFMT_A8R8G8B8;
     if (out_.blendEnable) {
         const Rgba dst = unpack(*pixel, hasAlpha);
         const Rgba constant = unpack(out_.blendFactor, true);
-        D3DBLEND sf = out_.srcBlend, df = out_.destBlend;
+        const D3DBLEND sf = out_.srcBlend, df = out_.destBlend;
         Rgba fs, fd;
         if (sf == D3DBLEND_BOTHSRCALPHA || sf == D3DBLEND_BOTHINVSRCALPHA) {
-            const float a = sf == D3DBLEND_BOTHSRCALPHA ? src.a : 1 - src.a;
+            const double a = sf == D3DBLEND_BOTHSRCALPHA ? src.a : 1 - src.a;
             fs = {a, a, a, a};
             fd = {1 - a, 1 - a, 1 - a, 1 - a};
         } else {
             fs = blendFactor(sf, src, dst, constant);
             fd = blendFactor(df, src, dst, constant);
         }
-        src = {saturate(blendOp(out_.blendOp, src.r, fs.r, dst.r, fd.r)),
-               saturate(blendOp(out_.blendOp, src.g, fs.g, dst.g, fd.g)),
-               saturate(blendOp(out_.blendOp, src.b, fs.b, dst.b, fd.b)),
-               saturate(blendOp(out_.blendOp, src.a, fs.a, dst.a, fd.a))};
+        src = {blendOp(out_.blendOp, src.r, fs.r, dst.r, fd.r), blendOp(out_.blendOp, src.g, fs.g, dst.g, fd.g),
+               blendOp(out_.blendOp, src.b, fs.b, dst.b, fd.b), blendOp(out_.blendOp, src.a, fs.a, dst.a, fd.a)};
     }
     // X8R8G8B8 has no alpha to keep: its byte is written as 0xFF.
     const uint32_t value = ((hasAlpha ? toByte(src.a) : 0xFFu) << 24) | (toByte(src.r) << 16) |
                            (toByte(src.g) << 8) | toByte(src.b);
     const DWORD mask = out_.colorWriteMask;
-    if ((mask & 0xF) == 0xF) {
-        *pixel = value;
-    } else {
-        uint32_t keep = 0;
-        if (!(mask & D3DCOLORWRITEENABLE_RED)) keep |= 0x00FF0000u;
-        if (!(mask & D3DCOLORWRITEENABLE_GREEN)) keep |= 0x0000FF00u;
-        if (!(mask & D3DCOLORWRITEENABLE_BLUE)) keep |= 0x000000FFu;
-        if (!(mask & D3DCOLORWRITEENABLE_ALPHA) && hasAlpha) keep |= 0xFF000000u;
-        *pixel = (*pixel & keep) | (value & ~keep);
-    }
+    uint32_t keep = 0;
+    if (!(mask & D3DCOLORWRITEENABLE_RED)) keep |= 0x00FF0000u;
+    if (!(mask & D3DCOLORWRITEENABLE_GREEN)) keep |= 0x0000FF00u;
+    if (!(mask & D3DCOLORWRITEENABLE_BLUE)) keep |= 0x000000FFu;
+    if (!(mask & D3DCOLORWRITEENABLE_ALPHA) && hasAlpha) keep |= 0xFF000000u;
+    *pixel = (*pixel & keep) | (value & ~keep);
 }
 
 void Rasterizer::shadeTriangleInTile(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples)
 {
-    float color[8];
+    if (fastSpans_ && !t.flat) {
+        SpanJob job;
+        job.count = x1 - x0 + 1;
+        for (int k = 0; k < 3; ++k) {
+            job.step[k] = double(t.a[k]);
+            job.bias[k] = double(t.bias[k]);
+        }
+        job.invArea = t.invArea;
+        std::copy(t.z, t.z + 3, job.z);
+        std::copy(t.rhw, t.rhw + 3, job.rhw);
+        std::copy(&t.attr[0][0], &t.attr[0][0] + 24, &job.attr[0][0]);
+        const bool depth = ds_ && out_.zEnable;
+        job.depthMax = depth ? ds_->depthMax() : 0;
+        job.depthFunc = out_.zFunc;
+        job.depthWrite = out_.zWriteEnable;
+        job.alpha = rt_->desc().format == D3DFMT_A8R8G8B8;
+        job.specular = out_.specularEnable;
+        for (int y = y0; y <= y1; ++y) {
+            for (int k = 0; k < 3; ++k) job.e[k] = double(t.a[k] * x0 + t.b[k] * y + t.c[k]);
+            job.color = reinterpret_cast<uint32_t *>(rt_->row(UINT(y))) + x0;
+            job.depth = depth ? ds_->pixels32() + size_t(y) * ds_->desc().width + x0 : nullptr;
+            samples += shadeSpan(job);
+        }
+        return;
+    }
+    double color[8];
     if (t.flat) std::copy(t.attr[0], t.attr[0] + 8, color);
     for (int y = y0; y <= y1; ++y) {
-        int64_t e[3];
-        for (int k = 0; k < 3; ++k) e[k] = t.a[k] * x0 + t.b[k] * y + t.c[k];
-        for (int x = x0; x <= x1; ++x, e[0] += t.a[0], e[1] += t.a[1], e[2] += t.a[2]) {
-            if ((e[0] + t.bias[0]) < 0 || (e[1] + t.bias[1]) < 0 || (e[2] + t.bias[2]) < 0) continue;
-            const float l0 = float(e[0]) * t.invArea;
-            const float l1 = float(e[1]) * t.invArea;
-            const float l2 = 1.0f - l0 - l1;
-            const float z = t.z[0] * l0 + t.z[1] * l1 + t.z[2] * l2;
-            if (!t.flat) {
-                const float r = t.rhw[0] * l0 + t.rhw[1] * l1 + t.rhw[2] * l2;
-                const float inv = r != 0.0f ? 1.0f / r : 0.0f;
-                for (int ch = 0; ch < 8; ++ch)
-                    color[ch] = (t.attr[0][ch] * l0 + t.attr[1][ch] * l1 + t.attr[2][ch] * l2) * inv;
+        double e[3];
+        for (int k = 0; k < 3; ++k) e[k] = double(t.a[k] * x0 + t.b[k] * y + t.c[k]);
+        for (int x = x0; x <= x1; ++x, e[0] += double(t.a[0]), e[1] += double(t.a[1]), e[2] += double(t.a[2])) {
+            if (e[0] + double(t.bias[0]) < 0 || e[1] + double(t.bias[1]) < 0 || e[2] + double(t.bias[2]) < 0) continue;
+            double z;
+            if (t.flat) {
+                const double l0 = e[0] * t.invArea, l1 = e[1] * t.invArea;
+                z = (t.z[0] * l0 + t.z[1] * l1) + t.z[2] * ((1.0 - l0) - l1);
+            } else {
+                interpolate(e, t.invArea, t.z, t.rhw, t.attr, z, color);
             }
             shadePixel(x, y, z, color, samples);
         }
@@ -305,12 +301,13 @@ void Rasterizer::end()
             const int px = int(xMajor ? m : std::floor(minor + 0.5f));
             const int py = int(xMajor ? std::floor(minor + 0.5f) : m);
             if (px >= clipLeft_ && px < clipRight_ && py >= clipTop_ && py < clipBottom_) {
-                const float r = a.rhw + (b.rhw - a.rhw) * t;
-                const float inv = r != 0.0f ? 1.0f / r : 0.0f;
-                float color[8];
+                const double r = a.rhw + (b.rhw - a.rhw) * double(t);
+                const double inv = r != 0.0 ? 1.0 / r : 0.0;
+                double color[8];
                 for (int ch = 0; ch < 8; ++ch)
-                    color[ch] = (a.color[ch] * a.rhw + (b.color[ch] * b.rhw - a.color[ch] * a.rhw) * t) * inv;
-                shadePixel(px, py, a.z + (b.z - a.z) * t, color, samples);
+                    color[ch] = (a.color[ch] * double(a.rhw) +
+                                 (b.color[ch] * double(b.rhw) - a.color[ch] * double(a.rhw)) * double(t)) * inv;
+                shadePixel(px, py, a.z + (b.z - a.z) * double(t), color, samples);
             }
             if (m == last) break;
         }
@@ -322,8 +319,10 @@ void Rasterizer::end()
         const float half = out_.pointSize * 0.5f;
         const int x0 = std::max(clipLeft_, int(std::ceil(p.x - half))), x1 = std::min(clipRight_, int(std::ceil(p.x + half)));
         const int y0 = std::max(clipTop_, int(std::ceil(p.y - half))), y1 = std::min(clipBottom_, int(std::ceil(p.y + half)));
+        double color[8];
+        std::copy(p.color, p.color + 8, color);
         for (int y = y0; y < y1; ++y)
-            for (int x = x0; x < x1; ++x) shadePixel(x, y, p.z, p.color, samples);
+            for (int x = x0; x < x1; ++x) shadePixel(x, y, p.z, color, samples);
     }
     points_.clear();
 

@@ -24,9 +24,6 @@ struct ScreenVertex {
 };
 
 constexpr int kSubpixelBits = 8;
-
-// Depth in [0, 1] (clamped; NaN is 0) to a depth buffer's integer format, rounded to nearest.
-uint32_t quantizeDepth(float z, uint32_t max);
 constexpr int kTileSize = 64;
 
 class Rasterizer {
@@ -49,23 +46,24 @@ public:
         int32_t minX, minY, maxX, maxY; // inclusive pixel bounds, inside the clip rectangle
         int64_t a[3], b[3], c[3];       // edge k: E = a*X + b*Y + c at pixel (X, Y)
         int64_t bias[3];                // 0 for top and left edges, -1 otherwise
-        float invArea;
-        float z[3];
-        float rhw[3];
-        float attr[3][8]; // colours times rhw, for perspective correction
+        double invArea;
+        double z[3];
+        double rhw[3];
+        double attr[3][8]; // colours times rhw, for perspective correction (flat: v0's colours)
         bool flat;
     };
 
 private:
     void rasterizeTile(unsigned tile);
     void shadeTriangleInTile(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples);
-    void shadePixel(int x, int y, float z, const float *color, uint64_t &samples);
+    void shadePixel(int x, int y, double z, const double *color, uint64_t &samples);
 
     ThreadPool &pool_;
     OutputState out_;
     CpuSurface *rt_ = nullptr;
     CpuSurface *ds_ = nullptr;
     uint64_t *occlusion_ = nullptr;
+    bool fastSpans_ = false; // no blending and every channel written: shadeSpan() does the pixels
     int clipLeft_ = 0, clipTop_ = 0, clipRight_ = 0, clipBottom_ = 0; // [left, right) x [top, bottom)
     int tilesX_ = 0, tilesY_ = 0;
     std::vector<Triangle> triangles_;
