@@ -98,3 +98,54 @@ TEST(Buffers, IndexedDrawReadsTheIndicesAndBaseVertex)
     vb->Release();
     ib->Release();
 }
+
+TEST(Buffers, ThirtyTwoBitIndicesAndIndexedUserPointerDraws)
+{
+    TestDevice dev(8, 8);
+    ASSERT_TRUE(dev);
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    const TlVertex v[4] = {{0, 0, 0.5f, 1, 0xff0000ff}, {8, 0, 0.5f, 1, 0xff0000ff}, {0, 8, 0.5f, 1, 0xff0000ff},
+                           {8, 8, 0.5f, 1, 0xff0000ff}};
+    IDirect3DVertexBuffer9 *vb = nullptr;
+    IDirect3DIndexBuffer9 *ib = nullptr;
+    ASSERT_EQ(dev->CreateVertexBuffer(sizeof v, 0, kTlFvf, D3DPOOL_DEFAULT, &vb, nullptr), D3D_OK);
+    ASSERT_EQ(dev->CreateIndexBuffer(6 * 4, 0, D3DFMT_INDEX32, D3DPOOL_DEFAULT, &ib, nullptr), D3D_OK);
+    void *p;
+    vb->Lock(0, 0, &p, 0);
+    std::memcpy(p, v, sizeof v);
+    vb->Unlock();
+    const uint32_t idx[6] = {0, 1, 2, 2, 1, 3};
+    ib->Lock(0, 0, &p, 0);
+    std::memcpy(p, idx, sizeof idx);
+    ib->Unlock();
+    dev->SetFVF(kTlFvf);
+    dev->SetStreamSource(0, vb, 0, sizeof(TlVertex));
+    dev->SetIndices(ib);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0, 1.0f, 0);
+    dev->BeginScene();
+    ASSERT_EQ(dev->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 0, 4, 0, 2), D3D_OK);
+    dev->EndScene();
+    for (uint32_t px : dev.readBack()) EXPECT_EQ(px & 0xffffff, 0x0000ffu);
+
+    // The user-pointer form, with 16-bit indices; afterwards stream 0 and the indices are unset.
+    const uint16_t idx16[6] = {0, 1, 2, 2, 1, 3};
+    const TlVertex green[4] = {{0, 0, 0.5f, 1, 0xff00ff00}, {8, 0, 0.5f, 1, 0xff00ff00}, {0, 8, 0.5f, 1, 0xff00ff00},
+                               {8, 8, 0.5f, 1, 0xff00ff00}};
+    dev->BeginScene();
+    ASSERT_EQ(dev->DrawIndexedPrimitiveUP(D3DPT_TRIANGLELIST, 0, 4, 2, idx16, D3DFMT_INDEX16, green, sizeof(TlVertex)),
+              D3D_OK);
+    // An index beyond MinVertexIndex + NumVertices would read memory the caller did not give.
+    EXPECT_EQ(dev->DrawIndexedPrimitiveUP(D3DPT_TRIANGLELIST, 0, 3, 2, idx16, D3DFMT_INDEX16, green, sizeof(TlVertex)),
+              D3DERR_INVALIDCALL);
+    dev->EndScene();
+    for (uint32_t px : dev.readBack()) EXPECT_EQ(px & 0xffffff, 0x00ff00u);
+    IDirect3DVertexBuffer9 *s0 = reinterpret_cast<IDirect3DVertexBuffer9 *>(1);
+    IDirect3DIndexBuffer9 *i0 = reinterpret_cast<IDirect3DIndexBuffer9 *>(1);
+    UINT offset, stride;
+    dev->GetStreamSource(0, &s0, &offset, &stride);
+    dev->GetIndices(&i0);
+    EXPECT_EQ(s0, nullptr);
+    EXPECT_EQ(i0, nullptr);
+    vb->Release();
+    ib->Release();
+}

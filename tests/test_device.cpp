@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 
 namespace {
 ULONG refcount(IUnknown *o)
@@ -257,4 +258,78 @@ TEST(Device, ResetRecreatesTheSwapChainAndRefusesWithDefaultPoolResources)
     dev->GetViewport(&vp);
     EXPECT_EQ(vp.Width, 20u);
     EXPECT_EQ(dev.readBack().size(), 200u);
+}
+
+TEST(Device, RenderingIntoCreatedTargets)
+{
+    TestDevice dev(8, 8);
+    ASSERT_TRUE(dev);
+    IDirect3DSurface9 *rt = nullptr, *ds = nullptr, *sys = nullptr;
+    ASSERT_EQ(dev->CreateRenderTarget(32, 16, D3DFMT_A8R8G8B8, D3DMULTISAMPLE_NONE, 0, FALSE, &rt, nullptr), D3D_OK);
+    ASSERT_EQ(dev->CreateDepthStencilSurface(32, 16, D3DFMT_D24X8, D3DMULTISAMPLE_NONE, 0, FALSE, &ds, nullptr), D3D_OK);
+    ASSERT_EQ(dev->CreateOffscreenPlainSurface(32, 16, D3DFMT_A8R8G8B8, D3DPOOL_SYSTEMMEM, &sys, nullptr), D3D_OK);
+    ASSERT_EQ(dev->SetRenderTarget(0, rt), D3D_OK);
+    ASSERT_EQ(dev->SetDepthStencilSurface(ds), D3D_OK);
+    D3DVIEWPORT9 vp;
+    dev->GetViewport(&vp);
+    EXPECT_EQ(vp.Width, 32u); // SetRenderTarget resets the viewport to the new target
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0x80000000, 1.0f, 0);
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    dev->BeginScene();
+    TlVertex q[4] = {{16, 0, 0.5f, 1, 0x40ff0000}, {32, 0, 0.5f, 1, 0x40ff0000}, {16, 16, 0.5f, 1, 0x40ff0000},
+                     {32, 16, 0.5f, 1, 0x40ff0000}};
+    dev.drawTl(D3DPT_TRIANGLESTRIP, 2, q);
+    dev->EndScene();
+    ASSERT_EQ(dev->GetRenderTargetData(rt, sys), D3D_OK);
+    D3DLOCKED_RECT lr;
+    ASSERT_EQ(sys->LockRect(&lr, nullptr, D3DLOCK_READONLY), D3D_OK);
+    const uint32_t *row = static_cast<const uint32_t *>(lr.pBits);
+    EXPECT_EQ(row[0], 0x80000000u);  // A8R8G8B8 keeps the alpha it was cleared with
+    EXPECT_EQ(row[20], 0x40ff0000u); // and the alpha drawn
+    sys->UnlockRect();
+    // The back buffer was left alone.
+    IDirect3DSurface9 *bb = nullptr;
+    dev->GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO, &bb);
+    dev->SetRenderTarget(0, bb);
+    EXPECT_EQ(dev->SetRenderTarget(0, nullptr), D3DERR_INVALIDCALL); // target 0 cannot be unset
+    EXPECT_EQ(dev->SetRenderTarget(1, rt), D3DERR_INVALIDCALL);      // one render target
+    bb->Release();
+    for (uint32_t px : dev.readBack()) EXPECT_EQ(px, 0xff000000u);
+    rt->Release();
+    ds->Release();
+    sys->Release();
+}
+
+TEST(Device, NonFiniteVerticesDrawNothingAndLeaveLaterFramesIntact)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    dev->SetRenderState(D3DRS_LIGHTING, FALSE);
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    struct V {
+        float x, y, z;
+        DWORD c;
+    };
+    const V bad[6] = {{nan, 0, 0.5f, ~0u}, {1, 0, 0.5f, ~0u}, {0, 1, 0.5f, ~0u},
+                      {inf, -inf, 0.5f, ~0u}, {1e30f, 1e30f, 0.5f, ~0u}, {-1e30f, 1, 0.5f, ~0u}};
+    dev->SetFVF(D3DFVF_XYZ | D3DFVF_DIFFUSE);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0, 1.0f, 0);
+    dev->BeginScene();
+    EXPECT_EQ(dev->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 2, bad, sizeof(V)), D3D_OK);
+    TlVertex tlBad[3] = {{nan, 0, 0.5f, 1, ~0u}, {1e9f, 0, 0.5f, 1, ~0u}, {0, inf, 0.5f, 1, ~0u}};
+    EXPECT_EQ(dev.drawTl(D3DPT_TRIANGLELIST, 1, tlBad), D3D_OK);
+    EXPECT_EQ(dev.drawTl(D3DPT_POINTLIST, 3, tlBad), D3D_OK);
+    EXPECT_EQ(dev.drawTl(D3DPT_LINESTRIP, 2, tlBad), D3D_OK);
+    dev->EndScene();
+    // Only the finite triangle [1, 0] [0, 1] of the first list could have drawn; a later
+    // draw is unaffected.
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0, 1.0f, 0);
+    dev->BeginScene();
+    TlVertex good[3] = {{0, 0, 0.5f, 1, 0xff00ff00}, {16, 0, 0.5f, 1, 0xff00ff00}, {0, 16, 0.5f, 1, 0xff00ff00}};
+    dev.drawTl(D3DPT_TRIANGLELIST, 1, good);
+    dev->EndScene();
+    const std::vector<uint32_t> px = dev.readBack();
+    EXPECT_EQ(px[1 * 16 + 1] & 0xffffff, 0x00ff00u);
+    EXPECT_EQ(px[15 * 16 + 15] & 0xffffff, 0u);
 }
