@@ -15,6 +15,7 @@ include(GNUInstallDirs)
 find_package(Threads REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(hwy CONFIG REQUIRED)
+find_package(SDL2 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Debian 12's OpenImageIO CMake package names a missing OpenCV include path; pkg-config works.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
@@ -30,7 +31,7 @@ endif()
 
 # Installation: headers, the library, a CMake package and a pkg-config module.
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/d3d9emu-api)
-install(TARGETS d3d9emu EXPORT d3d9emuTargets
+install(TARGETS d3d9emu d3d9emu_win32 d3d9emu_win32_core EXPORT d3d9emuTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/d3d9emu-api)
@@ -44,4 +45,6 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/d3d9emuConfig.cmake ${CMAKE_CURRENT_BI
 # The .pc file finds its prefix from where it lies, so an installed tree can be moved.
 file(RELATIVE_PATH D3D9EMU_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
 configure_file(cmake/d3d9emu.pc.in ${CMAKE_CURRENT_BINARY_DIR}/d3d9emu.pc @ONLY)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/d3d9emu.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+configure_file(cmake/d3d9emu-win32.pc.in ${CMAKE_CURRENT_BINARY_DIR}/d3d9emu-win32.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/d3d9emu.pc ${CMAKE_CURRENT_BINARY_DIR}/d3d9emu-win32.pc
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

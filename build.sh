@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 packages=(cmake ninja-build g++ pkg-config python3 libglm-dev libopenimageio-dev libhwy-dev
-          libgtest-dev libgmock-dev libbenchmark-dev mingw-w64-common)
+          libgtest-dev libgmock-dev libbenchmark-dev mingw-w64-common libsdl2-dev xvfb)
 
 install_missing() {
     local missing=()

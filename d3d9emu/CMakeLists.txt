@@ -23,8 +23,10 @@ add_library(d3d9emu SHARED
   ffp/fvf.cpp
   present/capture.cpp
   present/image_file.cpp
+  present/window_presenter.cpp
   state/device_state.cpp
   util/config.cpp
+  util/environment.cpp
   util/log.cpp
   util/thread_pool.cpp
   util/win32_time.cpp
@@ -33,5 +35,20 @@ target_include_directories(d3d9emu
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/d3d9emu-api>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(d3d9emu PRIVATE -Wall -Wextra)
-target_link_libraries(d3d9emu PRIVATE glm::glm hwy::hwy PkgConfig::OIIO Threads::Threads)
+target_link_libraries(d3d9emu PRIVATE glm::glm hwy::hwy SDL2::SDL2 PkgConfig::OIIO Threads::Threads)
 set_target_properties(d3d9emu PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+# The Win32 layer the SDK tutorials need (<windows.h>), on SDL2: an optional library.
+# d3d9emu_win32 adds main() for programs that define WinMain or wWinMain;
+# d3d9emu_win32_core is the same without main(), for tests that bring their own.
+add_library(d3d9emu_win32_core STATIC
+  win32/message_queue.cpp
+  win32/system.cpp
+  win32/windows.cpp
+)
+target_include_directories(d3d9emu_win32_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(d3d9emu_win32_core PRIVATE -Wall -Wextra)
+target_link_libraries(d3d9emu_win32_core PUBLIC d3d9emu PRIVATE SDL2::SDL2)
+add_library(d3d9emu_win32 STATIC win32/entry.cpp)
+target_compile_options(d3d9emu_win32 PRIVATE -Wall -Wextra)
+target_link_libraries(d3d9emu_win32 PUBLIC d3d9emu_win32_core)

@@ -6,6 +6,8 @@
 #include "d3dx9math.h"
 #include "d3dx9tex.h"
 
+#include <float.h> /* FLT_MAX for D3DX_DEFAULT_FLOAT */
+
 #define D3DX_DEFAULT ((UINT)-1)
 #define D3DX_DEFAULT_NONPOW2 ((UINT)-2)
 #define D3DX_DEFAULT_FLOAT FLT_MAX

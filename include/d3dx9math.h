@@ -6,6 +6,9 @@
 
 #include "d3d9.h"
 
+/* As the Windows SDK's, so that programs using sinf and cosf compile without <math.h>. */
+#include <math.h>
+
 #define D3DX_PI ((FLOAT)3.141592654f)
 #define D3DX_1BYPI ((FLOAT)0.318309886f)
 #define D3DXToRadian(degree) ((degree) * (D3DX_PI / 180.0f))

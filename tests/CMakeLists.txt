@@ -17,6 +17,27 @@ target_include_directories(d3d9emu_tests PRIVATE ${PROJECT_SOURCE_DIR}/d3d9emu $
 target_link_libraries(d3d9emu_tests PRIVATE d3d9emu GTest::gtest_main glm::glm hwy::hwy)
 gtest_discover_tests(d3d9emu_tests DISCOVERY_TIMEOUT 60)
 
+# The Win32 layer, in its own executable: it brings the window functions, not main().
+find_package(SDL2 CONFIG REQUIRED)
+add_executable(d3d9emu_win32_tests test_win32.cpp)
+target_include_directories(d3d9emu_win32_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(d3d9emu_win32_tests PRIVATE d3d9emu_win32_core GTest::gtest_main SDL2::SDL2)
+gtest_discover_tests(d3d9emu_win32_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT D3D9EMU_HEADLESS=1)
+
+# The tutorials unchanged, headless: a fixed clock, D3D9EMU_FRAMES to end them through
+# their own message loops, and the last captured frame against its golden image.
+foreach(tutorial createdevice vertices matrices lights)
+  add_test(NAME tutorial_${tutorial}_headless
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:tutorial_${tutorial}> -DCOMPARE=$<TARGET_FILE:compare_images>
+            -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/tutorial_${tutorial}.png
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/tutorial_${tutorial}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_tutorial.cmake)
+endforeach()
+
+# One tutorial in a real window on Xvfb, started and stopped by the test script.
+add_test(NAME tutorial_lights_in_a_window_on_xvfb
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/test_xvfb.sh $<TARGET_FILE:tutorial_lights>)
+
 # Every value the headers declare, printed by a program generated from the headers
 # themselves, then compared with mingw-w64's copy of the Windows SDK headers.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -1,6 +1,7 @@
 // Device9: creation, lifetime, caps, Reset and Present.
 #include "api/device9.h"
 #include "api/direct3d9.h"
+#include "util/frame_clock.h"
 #include "util/log.h"
 
 #include <algorithm>
@@ -16,6 +17,11 @@ IDirect3DDevice9 *deviceInterface(Device9 *device) { return device; }
 namespace {
 
 // Checks and completes presentation parameters as CreateDevice and Reset do.
+HWND deviceWindow(const D3DPRESENT_PARAMETERS &p, HWND focusWindow)
+{
+    return p.hDeviceWindow ? p.hDeviceWindow : focusWindow;
+}
+
 HRESULT validatePresentParameters(D3DPRESENT_PARAMETERS &p, HWND focusWindow)
 {
     if (p.BackBufferCount > D3DPRESENT_BACK_BUFFERS_MAX) {
@@ -32,14 +38,20 @@ HRESULT validatePresentParameters(D3DPRESENT_PARAMETERS &p, HWND focusWindow)
     }
     if (!backend::isRenderTargetFormat(p.BackBufferFormat)) return D3DERR_INVALIDCALL;
     if (p.EnableAutoDepthStencil && !backend::isDepthFormat(p.AutoDepthStencilFormat)) return D3DERR_INVALIDCALL;
+    const HWND window = deviceWindow(p, focusWindow);
+    if (window && !windowAlive(window)) {
+        logError("CreateDevice: the window is not (or no longer) a window");
+        return D3DERR_INVALIDCALL;
+    }
     if (p.BackBufferWidth == 0 || p.BackBufferHeight == 0) {
         // Windowed devices take the window's client size; without a window there is none.
-        if (!p.hDeviceWindow && !focusWindow) {
+        UINT w = 0, h = 0;
+        if (!window || !windowClientSize(window, w, h)) {
             logError("CreateDevice: a device without a window needs BackBufferWidth and BackBufferHeight");
             return D3DERR_INVALIDCALL;
         }
-        if (p.BackBufferWidth == 0) p.BackBufferWidth = 640;
-        if (p.BackBufferHeight == 0) p.BackBufferHeight = 480;
+        if (p.BackBufferWidth == 0) p.BackBufferWidth = w;
+        if (p.BackBufferHeight == 0) p.BackBufferHeight = h;
     }
     if (p.BackBufferWidth > 16384 || p.BackBufferHeight > 16384) return D3DERR_INVALIDCALL;
     return D3D_OK;
@@ -65,6 +77,8 @@ HRESULT Device9::create(Direct3D9 *parent, const Config &config, D3DDEVTYPE type
     std::unique_ptr<backend::Backend> backend = backend::createBackend(config.backend, config.threads);
     if (!backend) return D3DERR_NOTAVAILABLE;
     Device9 *device = new Device9(parent, config, std::move(backend), type, focusWindow, behaviorFlags);
+    device->window_ = deviceWindow(p, focusWindow);
+    if (device->window_ && !config.headless) device->presenter_ = std::make_unique<WindowPresenter>(device->window_);
     hr = device->createSwapChainSurfaces(p);
     if (FAILED(hr)) {
         device->Release();
@@ -260,9 +274,15 @@ HRESULT Device9::Reset(D3DPRESENT_PARAMETERS *params)
 
 HRESULT Device9::Present(const RECT *, const RECT *, HWND, const RGNDATA *)
 {
+    if (window_ && !windowAlive(window_)) return D3DERR_INVALIDCALL; // the window was closed
     backend_->wait();
     if (capture_) capture_->write(backBuffer_->surface(), presents_);
+    if (presenter_) presenter_->present(backBuffer_->surface());
     ++presents_;
+    advanceFrameClock();
+    // D3D9EMU_FRAMES=N: after N frames the window is closed as if by its user, so that an
+    // unchanged program ends its message loop through WM_CLOSE, WM_DESTROY and WM_QUIT.
+    if (window_ && config_.framesToRun && presents_ == config_.framesToRun) requestWindowClose(window_);
     return D3D_OK;
 }
 

@@ -11,6 +11,7 @@
 #include "backends/backend.h"
 #include "ffp/ffp_key.h"
 #include "present/capture.h"
+#include "present/window_presenter.h"
 #include "state/device_state.h"
 #include "util/config.h"
 
@@ -214,6 +215,8 @@ private:
     Surface9 *autoDepthStencil_ = nullptr;
     bool inScene_ = false;
     std::unique_ptr<FrameCapture> capture_;
+    HWND window_ = nullptr; // the device window (an SDL_Window*), null when headless by design
+    std::unique_ptr<WindowPresenter> presenter_;
     uint64_t presents_ = 0;
     int defaultPoolResources_ = 0;
     std::vector<Query9 *> occlusionQueries_;

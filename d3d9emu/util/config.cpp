@@ -1,4 +1,5 @@
 #include "util/config.h"
+#include "util/environment.h"
 
 #include <cstdlib>
 
@@ -14,6 +15,11 @@ Config Config::fromEnvironment()
         long n = std::strtol(v, nullptr, 10);
         if (n > 0 && n <= 256) config.threads = unsigned(n);
     }
+    if (const char *v = std::getenv("D3D9EMU_FRAMES"); v && *v) {
+        long n = std::strtol(v, nullptr, 10);
+        if (n > 0) config.framesToRun = unsigned(n);
+    }
+    config.headless = runHeadless();
     return config;
 }
 

@@ -10,6 +10,8 @@ struct Config {
     std::string captureDir;       // D3D9EMU_CAPTURE: write every presented frame there as PNG
     bool stats = false;           // D3D9EMU_STATS=1: print statistics at device release
     unsigned threads = 0;         // D3D9EMU_THREADS: rasteriser workers, 0 = one per core
+    unsigned framesToRun = 0;     // D3D9EMU_FRAMES: close the device window after N presents
+    bool headless = false;        // no display, or D3D9EMU_HEADLESS=1
 
     static Config fromEnvironment();
 };

@@ -14,3 +14,10 @@ export PKG_CONFIG_PATH="$libdir/pkgconfig"
 g++ -o "$prefix/outside_app" "$app" $(pkg-config --cflags --libs d3d9emu)
 "$prefix/outside_app"
 test -f "$libdir/cmake/d3d9emu/d3d9emuConfig.cmake"
+
+# An SDK-style tutorial, unchanged, with the Win32 layer's module.
+tutorial=$(dirname "$app")/../../samples/tutorials/vertices/main.cpp
+# shellcheck disable=SC2046
+g++ -o "$prefix/tutorial" "$tutorial" $(pkg-config --cflags --libs --static d3d9emu-win32)
+D3D9EMU_HEADLESS=1 D3D9EMU_FRAMES=2 "$prefix/tutorial"
+echo "test_install: the outside program and the tutorial built with pkg-config and ran"
