@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # One command from a fresh Debian 12 machine to a result:
-#   ./build.sh lights [sample options]   install what is missing, build, render the Lights sample
+#   ./build.sh lights [sample options]   install what is missing, build, render the Lights sample to
+#                                        build/lights.png, and show it in a window if there is a display
 #   ./build.sh test                      install what is missing, build, run the whole test suite
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -32,6 +33,10 @@ lights)
     install_missing
     build
     ./build/samples/lights --out build/lights.png "$@"
+    # With a display, the SDK-style tutorial also runs in a window (Escape closes it).
+    if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [ "${D3D9EMU_HEADLESS:-0}" = 0 ]; then
+        ./build/samples/tutorials/tutorial_lights
+    fi
     ;;
 test)
     install_missing
