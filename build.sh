@@ -7,7 +7,8 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 packages=(cmake ninja-build g++ pkg-config python3 libglm-dev libopenimageio-dev libhwy-dev
-          libgtest-dev libgmock-dev libbenchmark-dev mingw-w64-common libsdl2-dev xvfb)
+          libgtest-dev libgmock-dev libbenchmark-dev mingw-w64-common libsdl2-dev xvfb
+          g++-mingw-w64-x86-64)
 
 install_missing() {
     local missing=()

@@ -34,6 +34,10 @@ foreach(tutorial createdevice vertices matrices lights)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_tutorial.cmake)
 endforeach()
 
+# The same tutorial sources compile for Windows, against the Windows headers.
+add_test(NAME tutorials_compile_against_windows_headers
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/headers/compile_for_windows.sh ${PROJECT_SOURCE_DIR}/samples/tutorials)
+
 # One tutorial in a real window on Xvfb, started and stopped by the test script.
 add_test(NAME tutorial_lights_in_a_window_on_xvfb
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/test_xvfb.sh $<TARGET_FILE:tutorial_lights>)
