@@ -28,6 +28,17 @@ LRESULT CALLBACK RecordingProc(HWND hwnd, UINT msg, WPARAM wParam, LPARAM lParam
 
 LRESULT CALLBACK RefusingProc(HWND, UINT msg, WPARAM, LPARAM) { return msg == WM_CREATE ? -1 : 12345; }
 
+// A windowed device on `hwnd` with a back buffer of the window's size.
+IDirect3DDevice9 *deviceOn(IDirect3D9 *d3d, HWND hwnd, D3DPRESENT_PARAMETERS &pp, HRESULT &hr)
+{
+    pp = D3DPRESENT_PARAMETERS{};
+    pp.Windowed = TRUE;
+    pp.SwapEffect = D3DSWAPEFFECT_DISCARD;
+    IDirect3DDevice9 *dev = nullptr;
+    hr = d3d->CreateDevice(0, D3DDEVTYPE_HAL, hwnd, D3DCREATE_SOFTWARE_VERTEXPROCESSING, &pp, &dev);
+    return dev;
+}
+
 bool seen(UINT msg)
 {
     for (UINT m : gSeen)
@@ -113,23 +124,18 @@ TEST_F(Win32, DeviceOnAWindowTakesItsSizeAndFailsCleanlyOnceItIsGone)
     HWND hwnd = create(40, 30);
     ASSERT_NE(hwnd, nullptr);
     IDirect3D9 *d3d = Direct3DCreate9(D3D_SDK_VERSION);
-    D3DPRESENT_PARAMETERS pp = {};
-    pp.Windowed = TRUE;
-    pp.SwapEffect = D3DSWAPEFFECT_DISCARD;
-    IDirect3DDevice9 *dev = nullptr;
-    ASSERT_EQ(d3d->CreateDevice(0, D3DDEVTYPE_HAL, hwnd, D3DCREATE_SOFTWARE_VERTEXPROCESSING, &pp, &dev), D3D_OK);
+    D3DPRESENT_PARAMETERS pp;
+    HRESULT hr;
+    IDirect3DDevice9 *dev = deviceOn(d3d, hwnd, pp, hr);
+    ASSERT_EQ(hr, D3D_OK);
     EXPECT_EQ(pp.BackBufferWidth, 40u);
     EXPECT_EQ(pp.BackBufferHeight, 30u);
     EXPECT_EQ(dev->Present(nullptr, nullptr, nullptr, nullptr), D3D_OK);
     DestroyWindow(hwnd);
     EXPECT_EQ(dev->Present(nullptr, nullptr, nullptr, nullptr), D3DERR_INVALIDCALL); // the window is gone
-    IDirect3DDevice9 *dev2 = nullptr;
-    D3DPRESENT_PARAMETERS pp2 = {};
-    pp2.Windowed = TRUE;
-    pp2.SwapEffect = D3DSWAPEFFECT_DISCARD;
-    EXPECT_EQ(d3d->CreateDevice(0, D3DDEVTYPE_HAL, hwnd, D3DCREATE_SOFTWARE_VERTEXPROCESSING, &pp2, &dev2),
-              D3DERR_INVALIDCALL);
-    EXPECT_EQ(dev2, nullptr);
+    D3DPRESENT_PARAMETERS pp2;
+    EXPECT_EQ(deviceOn(d3d, hwnd, pp2, hr), nullptr);
+    EXPECT_EQ(hr, D3DERR_INVALIDCALL);
     dev->Release();
     d3d->Release();
 }
@@ -141,11 +147,10 @@ TEST_F(Win32, FramesVariableClosesTheWindowThroughTheMessageLoop)
     ASSERT_NE(hwnd, nullptr);
     ShowWindow(hwnd, SW_SHOW);
     IDirect3D9 *d3d = Direct3DCreate9(D3D_SDK_VERSION);
-    D3DPRESENT_PARAMETERS pp = {};
-    pp.Windowed = TRUE;
-    pp.SwapEffect = D3DSWAPEFFECT_DISCARD;
-    IDirect3DDevice9 *dev = nullptr;
-    ASSERT_EQ(d3d->CreateDevice(0, D3DDEVTYPE_HAL, hwnd, D3DCREATE_SOFTWARE_VERTEXPROCESSING, &pp, &dev), D3D_OK);
+    D3DPRESENT_PARAMETERS pp;
+    HRESULT hr;
+    IDirect3DDevice9 *dev = deviceOn(d3d, hwnd, pp, hr);
+    ASSERT_EQ(hr, D3D_OK);
     MSG msg = {};
     int presents = 0;
     while (msg.message != WM_QUIT && presents < 100) {
