@@ -108,6 +108,25 @@ TEST_F(Win32, CreateShowUpdatePaintAndTheCloseSequence)
     EXPECT_FALSE(DestroyWindow(hwnd)); // destroying twice is an error, not a crash
 }
 
+TEST_F(Win32, ResizingSendsWM_SIZEWithTheNewClientSize)
+{
+    HWND hwnd = create(64, 48);
+    ASSERT_NE(hwnd, nullptr);
+    SDL_SetWindowSize(reinterpret_cast<SDL_Window *>(hwnd), 100, 80); // as the user dragging its frame
+    MSG msg;
+    bool sized = false;
+    for (int i = 0; i < 10 && !sized && PeekMessageA(&msg, nullptr, 0, 0, PM_REMOVE); ++i) {
+        if (msg.message == WM_SIZE) {
+            sized = true;
+            EXPECT_EQ(LOWORD(msg.lParam), 100);
+            EXPECT_EQ(HIWORD(msg.lParam), 80);
+        }
+        DispatchMessageA(&msg);
+    }
+    EXPECT_TRUE(sized);
+    DestroyWindow(hwnd);
+}
+
 TEST_F(Win32, AWindowProcedureRefusingWM_CREATEFailsCreateWindow)
 {
     WNDCLASSEXA wc = {sizeof(WNDCLASSEXA), 0, RefusingProc, 0, 0, nullptr, nullptr, nullptr, nullptr, nullptr, "refusing",
