@@ -20,4 +20,18 @@ tutorial=$(dirname "$app")/../../samples/tutorials/vertices/main.cpp
 # shellcheck disable=SC2046
 g++ -o "$prefix/tutorial" "$tutorial" $(pkg-config --cflags --libs --static d3d9emu-win32)
 D3D9EMU_HEADLESS=1 D3D9EMU_FRAMES=2 "$prefix/tutorial"
-echo "test_install: the outside program and the tutorial built with pkg-config and ran"
+
+# The same tutorial through the CMake package, as the README's "Porting" section shows.
+mkdir -p "$prefix/consumer"
+cp "$tutorial" "$prefix/consumer/Vertices.cpp"
+cat > "$prefix/consumer/CMakeLists.txt" << 'CMAKE'
+cmake_minimum_required(VERSION 3.20)
+project(consumer CXX)
+find_package(d3d9emu REQUIRED)
+add_executable(vertices Vertices.cpp)
+target_link_libraries(vertices PRIVATE d3d9emu::d3d9emu_win32)
+CMAKE
+cmake -S "$prefix/consumer" -B "$prefix/consumer/build" -DCMAKE_PREFIX_PATH="$prefix" > /dev/null
+cmake --build "$prefix/consumer/build" > /dev/null
+D3D9EMU_HEADLESS=1 D3D9EMU_FRAMES=2 "$prefix/consumer/build/vertices"
+echo "test_install: the outside program and the tutorial built with pkg-config and with the CMake package, and ran"
