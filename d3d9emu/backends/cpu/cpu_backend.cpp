@@ -125,6 +125,11 @@ void CpuBackend::emitClipped(const DrawCall &call, const ClipVertex *polygon, un
         if (!(polygon[i].w > 0.0f)) return;
         screen[i] = toScreen(polygon[i]);
     }
+    emitPolygon(call, screen, count, flat);
+}
+
+void CpuBackend::emitPolygon(const DrawCall &call, const ScreenVertex *screen, unsigned count, bool flat)
+{
     const D3DFILLMODE fill = call.output.fill;
     for (unsigned i = 1; i + 1 < count; ++i) {
         if (fill == D3DFILL_SOLID) {
@@ -161,16 +166,7 @@ void CpuBackend::triangle(const DrawCall &call, uint32_t i0, uint32_t i1, uint32
         ScreenVertex s[3];
         for (int k = 0; k < 3; ++k)
             if (!pretransformedToScreen(v[k], s[k])) return;
-        if (call.output.fill == D3DFILL_SOLID) {
-            rasterizer_.addTriangle(s[0], s[1], s[2], flat);
-            return;
-        }
-        const double area = double(s[2].x - s[1].x) * (s[0].y - s[1].y) - double(s[2].y - s[1].y) * (s[0].x - s[1].x);
-        if (!Rasterizer::passesCull(call.output.cull, area > 0 ? 1 : (area < 0 ? -1 : 0))) return;
-        for (int k = 0; k < 3; ++k) {
-            if (call.output.fill == D3DFILL_WIREFRAME) rasterizer_.addLine(s[k], s[(k + 1) % 3]);
-            else rasterizer_.addPoint(s[k]);
-        }
+        emitPolygon(call, s, 3, flat);
         return;
     }
     for (int k = 0; k < 3; ++k)

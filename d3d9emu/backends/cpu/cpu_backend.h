@@ -32,7 +32,11 @@ private:
     void triangle(const DrawCall &call, uint32_t i0, uint32_t i1, uint32_t i2);
     void line(const DrawCall &call, uint32_t i0, uint32_t i1);
     void point(const DrawCall &call, uint32_t i0);
+    // Projects a clipped polygon and hands it on to emitPolygon.
     void emitClipped(const DrawCall &call, const ClipVertex *polygon, unsigned count, bool flat);
+    // A convex screen-space polygon as a fan of triangles, or, in wireframe and point
+    // fill, the outline or corners of the triangles that survive culling.
+    void emitPolygon(const DrawCall &call, const ScreenVertex *screen, unsigned count, bool flat);
 
     ThreadPool pool_;
     VertexProcessor vertices_;

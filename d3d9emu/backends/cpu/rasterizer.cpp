@@ -240,12 +240,8 @@ void Rasterizer::shadeTriangleInTile(const Triangle &t, int x0, int y0, int x1, 
         for (int x = x0; x <= x1; ++x, e[0] += double(t.a[0]), e[1] += double(t.a[1]), e[2] += double(t.a[2])) {
             if (e[0] + double(t.bias[0]) < 0 || e[1] + double(t.bias[1]) < 0 || e[2] + double(t.bias[2]) < 0) continue;
             double z;
-            if (t.flat) {
-                const double l0 = e[0] * t.invArea, l1 = e[1] * t.invArea;
-                z = (t.z[0] * l0 + t.z[1] * l1) + t.z[2] * ((1.0 - l0) - l1);
-            } else {
-                interpolate(e, t.invArea, t.z, t.rhw, t.attr, z, color);
-            }
+            if (t.flat) z = interpolateDepth(e, t.invArea, t.z); // colours stay v0's
+            else interpolate(e, t.invArea, t.z, t.rhw, t.attr, z, color);
             shadePixel(x, y, z, color, samples);
         }
     }
