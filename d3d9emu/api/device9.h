@@ -202,6 +202,8 @@ private:
     // draw helpers (device9_draw.cpp)
     HRESULT prepareDraw(D3DPRIMITIVETYPE type, UINT count, backend::DrawCall &call, uint32_t &indexCount);
     HRESULT submitDraw(backend::DrawCall &call);
+    bool streamZeroFits(const FvfLayout &layout) const; // a buffer with a stride the FVF fits in
+    void unsetStreamZero();
     void updateFfp(const FvfLayout &layout);
 
     std::atomic<ULONG> refs_{1};

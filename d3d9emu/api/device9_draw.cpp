@@ -118,6 +118,20 @@ HRESULT Device9::prepareDraw(D3DPRIMITIVETYPE type, UINT count, backend::DrawCal
     return D3D_OK;
 }
 
+void Device9::unsetStreamZero()
+{
+    StreamSource &s = state_.streams[0];
+    rebind<VertexBuffer9>(s.buffer, nullptr);
+    s.offset = 0;
+    s.stride = 0;
+}
+
+bool Device9::streamZeroFits(const FvfLayout &layout) const
+{
+    const StreamSource &s = state_.streams[0];
+    return s.buffer && s.stride != 0 && s.stride >= layout.stride;
+}
+
 HRESULT Device9::submitDraw(backend::DrawCall &call)
 {
     uint64_t samples = 0;
@@ -133,9 +147,9 @@ HRESULT Device9::DrawPrimitive(D3DPRIMITIVETYPE type, UINT startVertex, UINT cou
     uint32_t vertices = 0;
     HRESULT hr = prepareDraw(type, count, call, vertices);
     if (FAILED(hr)) return hr;
-    const StreamSource &s = state_.streams[0];
-    if (!s.buffer || s.stride < call.layout.stride || s.stride == 0) return D3DERR_INVALIDCALL;
+    if (!streamZeroFits(call.layout)) return D3DERR_INVALIDCALL;
     if (count == 0) return D3D_OK;
+    const StreamSource &s = state_.streams[0];
     const uint64_t end = uint64_t(s.offset) + (uint64_t(startVertex) + vertices - 1) * s.stride + call.layout.stride;
     if (end > s.buffer->buffer().size()) return D3DERR_INVALIDCALL; // would read past the buffer
     call.stream = backend::VertexStream{&s.buffer->buffer(), nullptr, s.offset, s.stride};
@@ -151,9 +165,9 @@ HRESULT Device9::DrawIndexedPrimitive(D3DPRIMITIVETYPE type, INT baseVertex, UIN
     uint32_t indexCount = 0;
     HRESULT hr = prepareDraw(type, count, call, indexCount);
     if (FAILED(hr)) return hr;
-    const StreamSource &s = state_.streams[0];
-    if (!s.buffer || s.stride < call.layout.stride || s.stride == 0 || !state_.indices) return D3DERR_INVALIDCALL;
+    if (!streamZeroFits(call.layout) || !state_.indices) return D3DERR_INVALIDCALL;
     if (count == 0) return D3D_OK;
+    const StreamSource &s = state_.streams[0];
     backend::Buffer &ib = state_.indices->buffer();
     const bool index32 = state_.indices->format() == D3DFMT_INDEX32;
     const uint64_t indexSize = index32 ? 4 : 2;
@@ -183,11 +197,7 @@ HRESULT Device9::DrawPrimitiveUP(D3DPRIMITIVETYPE type, UINT count, const void *
     HRESULT hr = prepareDraw(type, count, call, vertices);
     if (FAILED(hr)) return hr;
     if (!data || stride == 0 || stride < call.layout.stride) return D3DERR_INVALIDCALL;
-    // As documented, stream 0 is unset after a DrawPrimitiveUP.
-    StreamSource &s = state_.streams[0];
-    rebind<VertexBuffer9>(s.buffer, nullptr);
-    s.offset = 0;
-    s.stride = 0;
+    unsetStreamZero(); // as documented for the UP draws
     if (count == 0) return D3D_OK;
     call.stream = backend::VertexStream{nullptr, static_cast<const uint8_t *>(data), 0, stride};
     call.minIndex = 0;
@@ -204,10 +214,7 @@ HRESULT Device9::DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE type, UINT minIndex, UI
     if (FAILED(hr)) return hr;
     if (!data || !indexData || stride == 0 || stride < call.layout.stride) return D3DERR_INVALIDCALL;
     if (indexFormat != D3DFMT_INDEX16 && indexFormat != D3DFMT_INDEX32) return D3DERR_INVALIDCALL;
-    StreamSource &s = state_.streams[0];
-    rebind<VertexBuffer9>(s.buffer, nullptr);
-    s.offset = 0;
-    s.stride = 0;
+    unsetStreamZero(); // and the indices, as documented for DrawIndexedPrimitiveUP
     rebind<IndexBuffer9>(state_.indices, nullptr);
     if (count == 0) return D3D_OK;
     const bool index32 = indexFormat == D3DFMT_INDEX32;
