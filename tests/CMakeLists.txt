@@ -8,6 +8,7 @@ add_executable(d3d9emu_tests
   test_d3dx_math.cpp
   test_device.cpp
   test_fvf.cpp
+  test_lifetime.cpp
   test_lighting.cpp
   test_rasterizer.cpp
   test_state_defaults.cpp
@@ -15,7 +16,9 @@ add_executable(d3d9emu_tests
 )
 target_include_directories(d3d9emu_tests PRIVATE ${PROJECT_SOURCE_DIR}/d3d9emu ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(d3d9emu_tests PRIVATE d3d9emu GTest::gtest_main glm::glm hwy::hwy)
-gtest_discover_tests(d3d9emu_tests DISCOVERY_TIMEOUT 60)
+# The invalid-call table runs as one test: a process per row would cost more than the rows.
+gtest_discover_tests(d3d9emu_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-Table/InvalidCall.*")
+add_test(NAME invalid_call_table COMMAND d3d9emu_tests --gtest_filter=Table/InvalidCall.*)
 
 # The Win32 layer, in its own executable: it brings the window functions, not main().
 find_package(SDL2 CONFIG REQUIRED)

@@ -242,11 +242,7 @@ TEST(Device, ResetRecreatesTheSwapChainAndRefusesWithDefaultPoolResources)
     ASSERT_TRUE(dev);
     IDirect3DVertexBuffer9 *vb = nullptr;
     dev->CreateVertexBuffer(16, 0, 0, D3DPOOL_DEFAULT, &vb, nullptr);
-    D3DPRESENT_PARAMETERS pp = {};
-    pp.Windowed = TRUE;
-    pp.SwapEffect = D3DSWAPEFFECT_DISCARD;
-    pp.BackBufferWidth = 20;
-    pp.BackBufferHeight = 10;
+    D3DPRESENT_PARAMETERS pp = windowedParams(20, 10);
     EXPECT_EQ(dev->Reset(&pp), D3DERR_INVALIDCALL);
     vb->Release();
     dev->SetRenderState(D3DRS_LIGHTING, FALSE);

@@ -28,20 +28,30 @@ HRESULT BufferLocks::unlock(backend::Buffer &buffer)
 
 VertexBuffer9::VertexBuffer9(Device9 *device, std::unique_ptr<backend::Buffer> buffer, DWORD usage, DWORD fvf,
                              D3DPOOL pool)
-    : Resource9(device, false, IID_IDirect3DVertexBuffer9), buffer_(std::move(buffer)), usage_(usage), fvf_(fvf),
-      pool_(pool)
+    : Resource9(device, false, IID_IDirect3DVertexBuffer9, "IDirect3DVertexBuffer9"), buffer_(std::move(buffer)),
+      usage_(usage), fvf_(fvf), pool_(pool)
 {
     device->countResource(pool_, +1);
+    device->countMemory(buffer_->size());
 }
 
-VertexBuffer9::~VertexBuffer9() { device_->countResource(pool_, -1); }
+VertexBuffer9::~VertexBuffer9()
+{
+    device_->countResource(pool_, -1);
+    device_->countMemory(-int64_t(buffer_->size()));
+}
 
 HRESULT VertexBuffer9::Lock(UINT offset, UINT size, void **data, DWORD flags)
 {
+    const auto guard = lockDevice(device_);
     return locks_.lock(*buffer_, offset, size, data, flags);
 }
 
-HRESULT VertexBuffer9::Unlock() { return locks_.unlock(*buffer_); }
+HRESULT VertexBuffer9::Unlock()
+{
+    const auto guard = lockDevice(device_);
+    return locks_.unlock(*buffer_);
+}
 
 HRESULT VertexBuffer9::GetDesc(D3DVERTEXBUFFER_DESC *desc)
 {
@@ -57,20 +67,30 @@ HRESULT VertexBuffer9::GetDesc(D3DVERTEXBUFFER_DESC *desc)
 
 IndexBuffer9::IndexBuffer9(Device9 *device, std::unique_ptr<backend::Buffer> buffer, DWORD usage, D3DFORMAT format,
                            D3DPOOL pool)
-    : Resource9(device, false, IID_IDirect3DIndexBuffer9), buffer_(std::move(buffer)), usage_(usage), format_(format),
-      pool_(pool)
+    : Resource9(device, false, IID_IDirect3DIndexBuffer9, "IDirect3DIndexBuffer9"), buffer_(std::move(buffer)),
+      usage_(usage), format_(format), pool_(pool)
 {
     device->countResource(pool_, +1);
+    device->countMemory(buffer_->size());
 }
 
-IndexBuffer9::~IndexBuffer9() { device_->countResource(pool_, -1); }
+IndexBuffer9::~IndexBuffer9()
+{
+    device_->countResource(pool_, -1);
+    device_->countMemory(-int64_t(buffer_->size()));
+}
 
 HRESULT IndexBuffer9::Lock(UINT offset, UINT size, void **data, DWORD flags)
 {
+    const auto guard = lockDevice(device_);
     return locks_.lock(*buffer_, offset, size, data, flags);
 }
 
-HRESULT IndexBuffer9::Unlock() { return locks_.unlock(*buffer_); }
+HRESULT IndexBuffer9::Unlock()
+{
+    const auto guard = lockDevice(device_);
+    return locks_.unlock(*buffer_);
+}
 
 HRESULT IndexBuffer9::GetDesc(D3DINDEXBUFFER_DESC *desc)
 {

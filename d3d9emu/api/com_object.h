@@ -14,26 +14,43 @@
 #include <d3d9.h>
 
 #include <atomic>
+#include <mutex>
 
 namespace d3d9emu::api {
 
 class Device9;
 
-// Adds and drops a reference on the device (defined in device9.cpp).
+// What the device's leak report (D3D9EMU_DEBUG=1) asks of each object it created.
+class TrackedChild {
+public:
+    virtual ULONG publicRefs() const = 0;
+    virtual const char *kind() const = 0; // the interface name
+
+protected:
+    ~TrackedChild() = default;
+};
+
+// Defined in device9.cpp: a reference a child holds on its device; the record of live
+// children; and the device's lock, which is only taken for D3DCREATE_MULTITHREADED.
 void retainDevice(Device9 *device);
 void releaseDevice(Device9 *device);
+void trackChild(Device9 *device, TrackedChild *child);
+void untrackChild(Device9 *device, TrackedChild *child);
+std::unique_lock<std::recursive_mutex> lockDevice(Device9 *device);
 
 template <class Interface>
-class DeviceChild : public Interface {
+class DeviceChild : public Interface, public TrackedChild {
 public:
-    DeviceChild(Device9 *device, bool ownedByDevice) : device_(device), ownedByDevice_(ownedByDevice)
+    DeviceChild(Device9 *device, bool ownedByDevice, const char *kind)
+        : device_(device), ownedByDevice_(ownedByDevice), kind_(kind)
     {
+        trackChild(device_, this);
         if (!ownedByDevice_) {
             refs_ = 1;
             retainDevice(device_);
         }
     }
-    virtual ~DeviceChild() = default;
+    virtual ~DeviceChild() { untrackChild(device_, this); }
 
     ULONG STDMETHODCALLTYPE AddRef() override
     {
@@ -62,7 +79,8 @@ public:
         if (--binds_ == 0 && refs_ == 0 && !ownedByDevice_) delete this;
     }
 
-    ULONG publicRefs() const { return refs_; }
+    ULONG publicRefs() const override { return refs_; }
+    const char *kind() const override { return kind_; }
     Device9 *device() const { return device_; }
 
 protected:
@@ -72,6 +90,7 @@ private:
     std::atomic<ULONG> refs_{0};
     std::atomic<ULONG> binds_{0};
     const bool ownedByDevice_;
+    const char *kind_;
 };
 
 // Swaps a bound object for another, keeping the private counts right.

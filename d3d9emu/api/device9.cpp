@@ -10,16 +10,38 @@
 
 namespace d3d9emu::api {
 
-void retainDevice(Device9 *device) { device->retain(); }
-void releaseDevice(Device9 *device) { device->release(); }
+void retainDevice(Device9 *device) { device->retainForChild(); }
+void releaseDevice(Device9 *device) { device->releaseForChild(); }
 IDirect3DDevice9 *deviceInterface(Device9 *device) { return device; }
+std::unique_lock<std::recursive_mutex> lockDevice(Device9 *device) { return device->lock(); }
+
+void trackChild(Device9 *device, TrackedChild *child)
+{
+    if (ObjectTracker *t = device->tracker()) t->add(child);
+}
+
+void untrackChild(Device9 *device, TrackedChild *child)
+{
+    if (ObjectTracker *t = device->tracker()) t->remove(child);
+}
 
 namespace {
+
+// What all buffers and surfaces of one device may take together: the "video memory".
+constexpr uint64_t kMemoryBudget = 2ull << 30;
 
 // Checks and completes presentation parameters as CreateDevice and Reset do.
 HWND deviceWindow(const D3DPRESENT_PARAMETERS &p, HWND focusWindow)
 {
     return p.hDeviceWindow ? p.hDeviceWindow : focusWindow;
+}
+
+// Colour and depth bytes of a swap chain.
+int64_t swapChainBytes(const D3DPRESENT_PARAMETERS &p)
+{
+    const backend::SurfaceDesc color{p.BackBufferWidth, p.BackBufferHeight, p.BackBufferFormat, false};
+    const backend::SurfaceDesc depth{p.BackBufferWidth, p.BackBufferHeight, p.AutoDepthStencilFormat, true};
+    return int64_t(backend::surfaceBytes(color) + (p.EnableAutoDepthStencil ? backend::surfaceBytes(depth) : 0));
 }
 
 HRESULT validatePresentParameters(D3DPRESENT_PARAMETERS &p, HWND focusWindow)
@@ -91,8 +113,10 @@ HRESULT Device9::create(Direct3D9 *parent, const Config &config, D3DDEVTYPE type
 
 Device9::Device9(Direct3D9 *parent, const Config &config, std::unique_ptr<backend::Backend> backend, D3DDEVTYPE type,
                  HWND focusWindow, DWORD behaviorFlags)
-    : parent_(parent), config_(config), backend_(std::move(backend))
+    : multithreaded_((behaviorFlags & D3DCREATE_MULTITHREADED) != 0), parent_(parent), config_(config),
+      backend_(std::move(backend))
 {
+    if (config_.debug) tracker_ = std::make_unique<ObjectTracker>();
     parent_->AddRef();
     creation_.AdapterOrdinal = 0;
     creation_.DeviceType = type;
@@ -124,12 +148,12 @@ void Device9::printStatistics() const
 HRESULT Device9::createSwapChainSurfaces(const D3DPRESENT_PARAMETERS &p)
 {
     backend::SurfaceDesc color{p.BackBufferWidth, p.BackBufferHeight, p.BackBufferFormat, false};
+    backend::SurfaceDesc dd{p.BackBufferWidth, p.BackBufferHeight, p.AutoDepthStencilFormat, true};
     const bool lockable = (p.Flags & D3DPRESENTFLAG_LOCKABLE_BACKBUFFER) != 0;
     Surface9 *backBuffer = new Surface9(this, true, backend_->createSurface(color), D3DUSAGE_RENDERTARGET,
                                         D3DPOOL_DEFAULT, lockable);
     Surface9 *depth = nullptr;
     if (p.EnableAutoDepthStencil) {
-        backend::SurfaceDesc dd{p.BackBufferWidth, p.BackBufferHeight, p.AutoDepthStencilFormat, true};
         depth = new Surface9(this, true, backend_->createSurface(dd), D3DUSAGE_DEPTHSTENCIL, D3DPOOL_DEFAULT, false);
     }
     presentParams_ = p;
@@ -200,7 +224,32 @@ HRESULT Device9::QueryInterface(REFIID riid, void **object)
 
 ULONG Device9::AddRef() { return ++refs_; }
 
+void Device9::retainForChild()
+{
+    ++childRefs_;
+    ++refs_;
+}
+
+void Device9::releaseForChild()
+{
+    --childRefs_;
+    dropReference();
+}
+
+bool Device9::memoryFits(uint64_t bytes) const
+{
+    return bytes <= kMemoryBudget - std::min(kMemoryBudget, memoryInUse_.load());
+}
+
 ULONG Device9::Release()
+{
+    const ULONG r = dropReference();
+    // The application has let go of the device, but its objects still hold it.
+    if (r != 0 && r == childRefs_ && tracker_) tracker_->reportLeaks(stderr);
+    return r;
+}
+
+ULONG Device9::dropReference()
 {
     if (refs_ == 0) return 0;
     const ULONG r = --refs_;
@@ -215,14 +264,17 @@ ULONG Device9::Release()
     return r;
 }
 
-HRESULT Device9::TestCooperativeLevel() { return D3D_OK; }
+// A windowed device is only lost by a failed Reset, and can be reset at once.
+HRESULT Device9::TestCooperativeLevel() { return lost_ ? D3DERR_DEVICENOTRESET : D3D_OK; }
 
-UINT Device9::GetAvailableTextureMem() { return 512u * 1024u * 1024u; }
+// What is left of the budget, rounded down to whole megabytes as D3D9 reports it.
+UINT Device9::GetAvailableTextureMem() { return UINT((kMemoryBudget - memoryInUse_) & ~uint64_t(0xFFFFF)); }
 
 HRESULT Device9::EvictManagedResources() { return D3D_OK; }
 
 HRESULT Device9::GetDirect3D(IDirect3D9 **d3d9)
 {
+    const auto guard = lock();
     if (!d3d9) return D3DERR_INVALIDCALL;
     parent_->AddRef();
     *d3d9 = parent_;
@@ -231,6 +283,7 @@ HRESULT Device9::GetDirect3D(IDirect3D9 **d3d9)
 
 HRESULT Device9::GetDeviceCaps(D3DCAPS9 *caps)
 {
+    const auto guard = lock();
     if (!caps) return D3DERR_INVALIDCALL;
     fillCaps(*caps, creation_.DeviceType);
     return D3D_OK;
@@ -238,12 +291,14 @@ HRESULT Device9::GetDeviceCaps(D3DCAPS9 *caps)
 
 HRESULT Device9::GetDisplayMode(UINT swapChain, D3DDISPLAYMODE *mode)
 {
+    const auto guard = lock();
     if (swapChain != 0) return D3DERR_INVALIDCALL;
     return parent_->GetAdapterDisplayMode(0, mode);
 }
 
 HRESULT Device9::GetCreationParameters(D3DDEVICE_CREATION_PARAMETERS *params)
 {
+    const auto guard = lock();
     if (!params) return D3DERR_INVALIDCALL;
     *params = creation_;
     return D3D_OK;
@@ -253,28 +308,41 @@ UINT Device9::GetNumberOfSwapChains() { return 1; }
 
 HRESULT Device9::Reset(D3DPRESENT_PARAMETERS *params)
 {
+    const auto guard = lock();
     if (!params) return D3DERR_INVALIDCALL;
     // D3D9 refuses to reset while the application still holds D3DPOOL_DEFAULT resources,
-    // or holds the implicit surfaces.
+    // or holds the implicit surfaces. Any failed Reset leaves the device lost (documented
+    // for Reset): rendering does nothing and Present reports D3DERR_DEVICELOST until a
+    // Reset succeeds. The state stays as it was.
     if (defaultPoolResources_ > 0 || backBuffer_->publicRefs() > 0 ||
-        (autoDepthStencil_ && autoDepthStencil_->publicRefs() > 0))
+        (autoDepthStencil_ && autoDepthStencil_->publicRefs() > 0)) {
+        lost_ = true;
         return D3DERR_INVALIDCALL;
+    }
     D3DPRESENT_PARAMETERS p = *params;
     HRESULT hr = validatePresentParameters(p, creation_.hFocusWindow);
-    if (FAILED(hr)) return hr;
+    const int64_t growth = swapChainBytes(p) - swapChainBytes(presentParams_);
+    if (SUCCEEDED(hr) && growth > 0 && !memoryFits(uint64_t(growth))) hr = D3DERR_OUTOFVIDEOMEMORY;
+    if (FAILED(hr)) {
+        lost_ = true;
+        return hr;
+    }
     releaseBindings();
     delete backBuffer_;
     delete autoDepthStencil_;
     backBuffer_ = nullptr;
     autoDepthStencil_ = nullptr;
     hr = createSwapChainSurfaces(p);
+    lost_ = FAILED(hr);
     if (SUCCEEDED(hr)) *params = p;
     return hr;
 }
 
 HRESULT Device9::Present(const RECT *, const RECT *, HWND, const RGNDATA *)
 {
+    const auto guard = lock();
     if (window_ && !windowAlive(window_)) return D3DERR_INVALIDCALL; // the window was closed
+    if (lost_) return D3DERR_DEVICELOST;
     backend_->wait();
     if (capture_) capture_->write(backBuffer_->surface(), presents_);
     if (presenter_) presenter_->present(backBuffer_->surface());
@@ -288,6 +356,7 @@ HRESULT Device9::Present(const RECT *, const RECT *, HWND, const RGNDATA *)
 
 HRESULT Device9::GetBackBuffer(UINT swapChain, UINT index, D3DBACKBUFFER_TYPE type, IDirect3DSurface9 **surface)
 {
+    const auto guard = lock();
     if (!surface) return D3DERR_INVALIDCALL;
     *surface = nullptr;
     if (swapChain != 0 || index >= presentParams_.BackBufferCount || type != D3DBACKBUFFER_TYPE_MONO)
@@ -300,6 +369,7 @@ HRESULT Device9::GetBackBuffer(UINT swapChain, UINT index, D3DBACKBUFFER_TYPE ty
 
 HRESULT Device9::GetRasterStatus(UINT swapChain, D3DRASTER_STATUS *status)
 {
+    const auto guard = lock();
     if (swapChain != 0 || !status) return D3DERR_INVALIDCALL;
     status->InVBlank = FALSE;
     status->ScanLine = 0;
@@ -312,12 +382,14 @@ void Device9::SetGammaRamp(UINT, DWORD, const D3DGAMMARAMP *) {}
 
 void Device9::GetGammaRamp(UINT, D3DGAMMARAMP *ramp)
 {
+    const auto guard = lock();
     if (!ramp) return;
     for (int i = 0; i < 256; ++i) ramp->red[i] = ramp->green[i] = ramp->blue[i] = WORD(i * 257);
 }
 
 HRESULT Device9::SetCursorProperties(UINT, UINT, IDirect3DSurface9 *bitmap)
 {
+    const auto guard = lock();
     return bitmap ? D3D_OK : D3DERR_INVALIDCALL;
 }
 
@@ -327,6 +399,7 @@ BOOL Device9::ShowCursor(BOOL) { return FALSE; }
 
 HRESULT Device9::BeginScene()
 {
+    const auto guard = lock();
     if (inScene_) return D3DERR_INVALIDCALL;
     inScene_ = true;
     return D3D_OK;
@@ -334,6 +407,7 @@ HRESULT Device9::BeginScene()
 
 HRESULT Device9::EndScene()
 {
+    const auto guard = lock();
     if (!inScene_) return D3DERR_INVALIDCALL;
     inScene_ = false;
     return D3D_OK;
@@ -341,6 +415,7 @@ HRESULT Device9::EndScene()
 
 HRESULT Device9::CreateQuery(D3DQUERYTYPE type, IDirect3DQuery9 **query)
 {
+    const auto guard = lock();
     // D3D9 answers a NULL out-pointer with whether the type is supported.
     if (type != D3DQUERYTYPE_EVENT && type != D3DQUERYTYPE_OCCLUSION) return D3DERR_NOTAVAILABLE;
     if (!query) return D3D_OK;

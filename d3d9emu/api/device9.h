@@ -6,6 +6,7 @@
 #pragma once
 
 #include "api/buffer9.h"
+#include "api/object_tracker.h"
 #include "api/query9.h"
 #include "api/surface9.h"
 #include "backends/backend.h"
@@ -36,8 +37,21 @@ public:
     void countResource(D3DPOOL pool, int delta);
     void beginOcclusionQuery(Query9 *query);
     void endOcclusionQuery(Query9 *query);
-    void retain() { ++refs_; }
-    void release() { Release(); }
+    // A child's reference on the device, counted apart so that the leak report can tell
+    // when the application's own references are gone.
+    void retainForChild();
+    void releaseForChild();
+    ObjectTracker *tracker() { return tracker_.get(); }
+    // Held by every call when the device was created with D3DCREATE_MULTITHREADED.
+    std::unique_lock<std::recursive_mutex> lock()
+    {
+        return multithreaded_ ? std::unique_lock<std::recursive_mutex>(mutex_)
+                              : std::unique_lock<std::recursive_mutex>(mutex_, std::defer_lock);
+    }
+    // Bytes of buffers and surfaces alive, counted by the objects themselves; creation
+    // fails past the budget, as a card runs out of memory.
+    bool memoryFits(uint64_t bytes) const;
+    void countMemory(int64_t delta) { memoryInUse_ += uint64_t(delta); }
     const DeviceState &state() const { return state_; }
 
     // IUnknown
@@ -195,6 +209,8 @@ private:
     ~Device9();
 
     HRESULT createSwapChainSurfaces(const D3DPRESENT_PARAMETERS &params);
+    template <class Make>
+    HRESULT createWithin(D3DPOOL pool, uint64_t bytes, Make make);
     void releaseBindings();
     void resetState();
     void printStatistics() const;
@@ -206,7 +222,15 @@ private:
     void unsetStreamZero();
     void updateFfp(const FvfLayout &layout);
 
+    ULONG dropReference();
+
     std::atomic<ULONG> refs_{1};
+    std::atomic<ULONG> childRefs_{0}; // of refs_, those held by children
+    const bool multithreaded_;
+    std::recursive_mutex mutex_;
+    std::unique_ptr<ObjectTracker> tracker_; // D3D9EMU_DEBUG=1
+    std::atomic<uint64_t> memoryInUse_{0};
+    bool lost_ = false; // a failed Reset; only Reset brings the device back
     Direct3D9 *parent_;
     Config config_;
     std::unique_ptr<backend::Backend> backend_;
@@ -220,7 +244,7 @@ private:
     HWND window_ = nullptr; // the device window (an SDL_Window*), null when headless by design
     std::unique_ptr<WindowPresenter> presenter_;
     uint64_t presents_ = 0;
-    int defaultPoolResources_ = 0;
+    std::atomic<int> defaultPoolResources_{0};
     std::vector<Query9 *> occlusionQueries_;
     uint64_t occlusionSamples_ = 0;
 

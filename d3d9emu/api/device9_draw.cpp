@@ -134,6 +134,7 @@ bool Device9::streamZeroFits(const FvfLayout &layout) const
 
 HRESULT Device9::submitDraw(backend::DrawCall &call)
 {
+    if (lost_) return D3D_OK; // a lost device draws nothing, silently
     uint64_t samples = 0;
     if (!occlusionQueries_.empty()) call.occlusionCounter = &samples;
     backend_->draw(call);
@@ -143,6 +144,7 @@ HRESULT Device9::submitDraw(backend::DrawCall &call)
 
 HRESULT Device9::DrawPrimitive(D3DPRIMITIVETYPE type, UINT startVertex, UINT count)
 {
+    const auto guard = lock();
     backend::DrawCall call;
     uint32_t vertices = 0;
     HRESULT hr = prepareDraw(type, count, call, vertices);
@@ -161,6 +163,7 @@ HRESULT Device9::DrawPrimitive(D3DPRIMITIVETYPE type, UINT startVertex, UINT cou
 
 HRESULT Device9::DrawIndexedPrimitive(D3DPRIMITIVETYPE type, INT baseVertex, UINT, UINT, UINT startIndex, UINT count)
 {
+    const auto guard = lock();
     backend::DrawCall call;
     uint32_t indexCount = 0;
     HRESULT hr = prepareDraw(type, count, call, indexCount);
@@ -192,6 +195,7 @@ HRESULT Device9::DrawIndexedPrimitive(D3DPRIMITIVETYPE type, INT baseVertex, UIN
 
 HRESULT Device9::DrawPrimitiveUP(D3DPRIMITIVETYPE type, UINT count, const void *data, UINT stride)
 {
+    const auto guard = lock();
     backend::DrawCall call;
     uint32_t vertices = 0;
     HRESULT hr = prepareDraw(type, count, call, vertices);
@@ -208,20 +212,21 @@ HRESULT Device9::DrawPrimitiveUP(D3DPRIMITIVETYPE type, UINT count, const void *
 HRESULT Device9::DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE type, UINT minIndex, UINT numVertices, UINT count,
                                         const void *indexData, D3DFORMAT indexFormat, const void *data, UINT stride)
 {
+    const auto guard = lock();
     backend::DrawCall call;
     uint32_t indexCount = 0;
     HRESULT hr = prepareDraw(type, count, call, indexCount);
     if (FAILED(hr)) return hr;
     if (!data || !indexData || stride == 0 || stride < call.layout.stride) return D3DERR_INVALIDCALL;
     if (indexFormat != D3DFMT_INDEX16 && indexFormat != D3DFMT_INDEX32) return D3DERR_INVALIDCALL;
-    unsetStreamZero(); // and the indices, as documented for DrawIndexedPrimitiveUP
-    rebind<IndexBuffer9>(state_.indices, nullptr);
-    if (count == 0) return D3D_OK;
     const bool index32 = indexFormat == D3DFMT_INDEX32;
     const IndexRange range = scanIndices(static_cast<const uint8_t *>(indexData), index32, 0, indexCount);
     // The caller's vertex memory is known to hold [0, minIndex + numVertices): an index
     // beyond it would read memory that is not there.
-    if (uint64_t(range.max) >= uint64_t(minIndex) + numVertices) return D3DERR_INVALIDCALL;
+    if (count != 0 && uint64_t(range.max) >= uint64_t(minIndex) + numVertices) return D3DERR_INVALIDCALL;
+    unsetStreamZero(); // and the indices, as documented for DrawIndexedPrimitiveUP
+    rebind<IndexBuffer9>(state_.indices, nullptr);
+    if (count == 0) return D3D_OK;
     call.stream = backend::VertexStream{nullptr, static_cast<const uint8_t *>(data), 0, stride};
     call.indexed = true;
     call.indices = backend::IndexStream{nullptr, static_cast<const uint8_t *>(indexData), index32};
@@ -232,12 +237,15 @@ HRESULT Device9::DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE type, UINT minIndex, UI
 
 HRESULT Device9::Clear(DWORD count, const D3DRECT *rects, DWORD flags, D3DCOLOR color, float z, DWORD stencil)
 {
+    const auto guard = lock();
     if (flags & ~DWORD(D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL)) return D3DERR_INVALIDCALL;
     if (count > 0 && !rects) return D3DERR_INVALIDCALL;
     Surface9 *ds = state_.depthStencil;
     if ((flags & (D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL)) && !ds) return D3DERR_INVALIDCALL;
     if ((flags & D3DCLEAR_STENCIL) && ds->desc().format != D3DFMT_D24S8) return D3DERR_INVALIDCALL;
-    if (flags == 0) return D3D_OK;
+    // The depth to clear to must lie in [0, 1], the documented range (NaN does not).
+    if ((flags & D3DCLEAR_ZBUFFER) && !(z >= 0.0f && z <= 1.0f)) return D3DERR_INVALIDCALL;
+    if (flags == 0 || lost_) return D3D_OK;
 
     // Clear touches the viewport only (and the scissor rectangle when the test is on);
     // each rectangle is cut to that area and empty or inverted ones are skipped.

@@ -2,6 +2,7 @@
 #include "api/device9.h"
 
 #include <cstring>
+#include <new>
 
 namespace d3d9emu::api {
 
@@ -16,9 +17,26 @@ bool validSize(UINT w, UINT h) { return w > 0 && h > 0 && w <= kMaxSurfaceSize &
 
 } // namespace
 
+// Makes an object of `bytes`, or answers as D3D9 does when memory runs out: video memory
+// for the device's pools, system memory for the others.
+template <class Make>
+HRESULT Device9::createWithin(D3DPOOL pool, uint64_t bytes, Make make)
+{
+    const HRESULT outOfMemory =
+        pool == D3DPOOL_SYSTEMMEM || pool == D3DPOOL_SCRATCH ? E_OUTOFMEMORY : D3DERR_OUTOFVIDEOMEMORY;
+    if (!memoryFits(bytes)) return outOfMemory;
+    try {
+        make();
+    } catch (const std::bad_alloc &) {
+        return outOfMemory;
+    }
+    return D3D_OK;
+}
+
 HRESULT Device9::CreateVertexBuffer(UINT length, DWORD usage, DWORD fvf, D3DPOOL pool,
                                     IDirect3DVertexBuffer9 **buffer, HANDLE *shared)
 {
+    const auto guard = lock();
     if (!buffer) return D3DERR_INVALIDCALL;
     *buffer = nullptr;
     if (shared || length == 0 || !isValidPool(pool) || pool == D3DPOOL_SCRATCH) return D3DERR_INVALIDCALL;
@@ -27,64 +45,75 @@ HRESULT Device9::CreateVertexBuffer(UINT length, DWORD usage, DWORD fvf, D3DPOOL
         FvfLayout layout;
         if (!parseFvf(fvf, layout) || length < layout.stride) return D3DERR_INVALIDCALL;
     }
-    *buffer = new VertexBuffer9(this, backend_->createBuffer(length), usage, fvf, pool);
-    return D3D_OK;
+    return createWithin(pool, length, [&] {
+        *buffer = new VertexBuffer9(this, backend_->createBuffer(length), usage, fvf, pool);
+    });
 }
 
 HRESULT Device9::CreateIndexBuffer(UINT length, DWORD usage, D3DFORMAT format, D3DPOOL pool,
                                    IDirect3DIndexBuffer9 **buffer, HANDLE *shared)
 {
+    const auto guard = lock();
     if (!buffer) return D3DERR_INVALIDCALL;
     *buffer = nullptr;
     if (shared || length == 0 || !isValidPool(pool) || pool == D3DPOOL_SCRATCH) return D3DERR_INVALIDCALL;
     if (format != D3DFMT_INDEX16 && format != D3DFMT_INDEX32) return D3DERR_INVALIDCALL;
     if (usage & (D3DUSAGE_RENDERTARGET | D3DUSAGE_DEPTHSTENCIL)) return D3DERR_INVALIDCALL;
-    *buffer = new IndexBuffer9(this, backend_->createBuffer(length), usage, format, pool);
-    return D3D_OK;
+    return createWithin(pool, length, [&] {
+        *buffer = new IndexBuffer9(this, backend_->createBuffer(length), usage, format, pool);
+    });
 }
 
 HRESULT Device9::CreateRenderTarget(UINT width, UINT height, D3DFORMAT format, D3DMULTISAMPLE_TYPE multiSample,
                                     DWORD quality, BOOL lockable, IDirect3DSurface9 **surface, HANDLE *shared)
 {
+    const auto guard = lock();
     if (!surface) return D3DERR_INVALIDCALL;
     *surface = nullptr;
     if (shared || !validSize(width, height) || multiSample != D3DMULTISAMPLE_NONE || quality != 0)
         return D3DERR_INVALIDCALL;
     if (!backend::isRenderTargetFormat(format)) return D3DERR_INVALIDCALL;
     backend::SurfaceDesc desc{width, height, format, false};
-    *surface = new Surface9(this, false, backend_->createSurface(desc), D3DUSAGE_RENDERTARGET, D3DPOOL_DEFAULT,
-                            lockable != FALSE);
-    return D3D_OK;
+    return createWithin(D3DPOOL_DEFAULT, backend::surfaceBytes(desc), [&] {
+        *surface = new Surface9(this, false, backend_->createSurface(desc), D3DUSAGE_RENDERTARGET, D3DPOOL_DEFAULT,
+                                lockable != FALSE);
+    });
 }
 
 HRESULT Device9::CreateDepthStencilSurface(UINT width, UINT height, D3DFORMAT format, D3DMULTISAMPLE_TYPE multiSample,
                                            DWORD quality, BOOL, IDirect3DSurface9 **surface, HANDLE *shared)
 {
+    const auto guard = lock();
     if (!surface) return D3DERR_INVALIDCALL;
     *surface = nullptr;
     if (shared || !validSize(width, height) || multiSample != D3DMULTISAMPLE_NONE || quality != 0)
         return D3DERR_INVALIDCALL;
     if (!backend::isDepthFormat(format)) return D3DERR_INVALIDCALL;
     backend::SurfaceDesc desc{width, height, format, true};
-    *surface = new Surface9(this, false, backend_->createSurface(desc), D3DUSAGE_DEPTHSTENCIL, D3DPOOL_DEFAULT, false);
-    return D3D_OK;
+    return createWithin(D3DPOOL_DEFAULT, backend::surfaceBytes(desc), [&] {
+        *surface = new Surface9(this, false, backend_->createSurface(desc), D3DUSAGE_DEPTHSTENCIL, D3DPOOL_DEFAULT,
+                                false);
+    });
 }
 
 HRESULT Device9::CreateOffscreenPlainSurface(UINT width, UINT height, D3DFORMAT format, D3DPOOL pool,
                                              IDirect3DSurface9 **surface, HANDLE *shared)
 {
+    const auto guard = lock();
     if (!surface) return D3DERR_INVALIDCALL;
     *surface = nullptr;
     // D3D9 has no managed offscreen plain surfaces.
     if (shared || !validSize(width, height) || !isValidPool(pool) || pool == D3DPOOL_MANAGED) return D3DERR_INVALIDCALL;
     if (backend::bytesPerPixel(format) == 0) return D3DERR_INVALIDCALL;
     backend::SurfaceDesc desc{width, height, format, false};
-    *surface = new Surface9(this, false, backend_->createSurface(desc), 0, pool, true);
-    return D3D_OK;
+    return createWithin(pool, backend::surfaceBytes(desc), [&] {
+        *surface = new Surface9(this, false, backend_->createSurface(desc), 0, pool, true);
+    });
 }
 
 HRESULT Device9::GetRenderTargetData(IDirect3DSurface9 *renderTarget, IDirect3DSurface9 *dst)
 {
+    const auto guard = lock();
     auto *src = static_cast<Surface9 *>(renderTarget);
     auto *out = static_cast<Surface9 *>(dst);
     if (!src || !out || src == out) return D3DERR_INVALIDCALL;
@@ -100,6 +129,7 @@ HRESULT Device9::GetRenderTargetData(IDirect3DSurface9 *renderTarget, IDirect3DS
 HRESULT Device9::StretchRect(IDirect3DSurface9 *srcSurface, const RECT *srcRect, IDirect3DSurface9 *dstSurface,
                              const RECT *dstRect, D3DTEXTUREFILTERTYPE filter)
 {
+    const auto guard = lock();
     auto *src = static_cast<Surface9 *>(srcSurface);
     auto *dst = static_cast<Surface9 *>(dstSurface);
     if (!src || !dst || src == dst) return D3DERR_INVALIDCALL;
@@ -120,6 +150,7 @@ HRESULT Device9::StretchRect(IDirect3DSurface9 *srcSurface, const RECT *srcRect,
 HRESULT Device9::UpdateSurface(IDirect3DSurface9 *srcSurface, const RECT *srcRect, IDirect3DSurface9 *dstSurface,
                                const POINT *dstPoint)
 {
+    const auto guard = lock();
     auto *src = static_cast<Surface9 *>(srcSurface);
     auto *dst = static_cast<Surface9 *>(dstSurface);
     if (!src || !dst || src == dst) return D3DERR_INVALIDCALL;
@@ -139,6 +170,7 @@ HRESULT Device9::UpdateSurface(IDirect3DSurface9 *srcSurface, const RECT *srcRec
 
 HRESULT Device9::ColorFill(IDirect3DSurface9 *surface, const RECT *rect, D3DCOLOR color)
 {
+    const auto guard = lock();
     auto *s = static_cast<Surface9 *>(surface);
     if (!s || s->pool() != D3DPOOL_DEFAULT || s->desc().depthStencil) return D3DERR_INVALIDCALL;
     if (!backend::isRenderTargetFormat(s->desc().format)) return D3DERR_INVALIDCALL;
@@ -160,6 +192,7 @@ HRESULT Device9::ColorFill(IDirect3DSurface9 *surface, const RECT *rect, D3DCOLO
 
 HRESULT Device9::GetFrontBufferData(UINT swapChain, IDirect3DSurface9 *dst)
 {
+    const auto guard = lock();
     // The front buffer is the last presented frame, which is the back buffer's content.
     if (swapChain != 0) return D3DERR_INVALIDCALL;
     auto *out = static_cast<Surface9 *>(dst);

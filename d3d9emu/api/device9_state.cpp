@@ -53,6 +53,7 @@ bool affectsFfp(D3DRENDERSTATETYPE state)
 
 HRESULT Device9::SetTransform(D3DTRANSFORMSTATETYPE state, const D3DMATRIX *matrix)
 {
+    const auto guard = lock();
     D3DMATRIX *slot = transformOf(state_, state);
     if (!matrix || !slot) return D3DERR_INVALIDCALL;
     *slot = *matrix;
@@ -62,6 +63,7 @@ HRESULT Device9::SetTransform(D3DTRANSFORMSTATETYPE state, const D3DMATRIX *matr
 
 HRESULT Device9::GetTransform(D3DTRANSFORMSTATETYPE state, D3DMATRIX *matrix)
 {
+    const auto guard = lock();
     D3DMATRIX *slot = transformOf(state_, state);
     if (!matrix || !slot) return D3DERR_INVALIDCALL;
     *matrix = *slot;
@@ -70,6 +72,7 @@ HRESULT Device9::GetTransform(D3DTRANSFORMSTATETYPE state, D3DMATRIX *matrix)
 
 HRESULT Device9::MultiplyTransform(D3DTRANSFORMSTATETYPE state, const D3DMATRIX *matrix)
 {
+    const auto guard = lock();
     D3DMATRIX *slot = transformOf(state_, state);
     if (!matrix || !slot) return D3DERR_INVALIDCALL;
     // The new matrix is applied first: M = matrix * M, in D3D's row-vector order.
@@ -80,6 +83,7 @@ HRESULT Device9::MultiplyTransform(D3DTRANSFORMSTATETYPE state, const D3DMATRIX 
 
 HRESULT Device9::SetViewport(const D3DVIEWPORT9 *vp)
 {
+    const auto guard = lock();
     if (!vp) return D3DERR_INVALIDCALL;
     const backend::SurfaceDesc &rt = state_.renderTargets[0]->desc();
     // The viewport must lie inside the render target and cover at least one pixel.
@@ -94,6 +98,7 @@ HRESULT Device9::SetViewport(const D3DVIEWPORT9 *vp)
 
 HRESULT Device9::GetViewport(D3DVIEWPORT9 *vp)
 {
+    const auto guard = lock();
     if (!vp) return D3DERR_INVALIDCALL;
     *vp = state_.viewport;
     return D3D_OK;
@@ -101,6 +106,7 @@ HRESULT Device9::GetViewport(D3DVIEWPORT9 *vp)
 
 HRESULT Device9::SetMaterial(const D3DMATERIAL9 *material)
 {
+    const auto guard = lock();
     if (!material) return D3DERR_INVALIDCALL;
     state_.material = *material;
     ffpDirty_ = true;
@@ -109,6 +115,7 @@ HRESULT Device9::SetMaterial(const D3DMATERIAL9 *material)
 
 HRESULT Device9::GetMaterial(D3DMATERIAL9 *material)
 {
+    const auto guard = lock();
     if (!material) return D3DERR_INVALIDCALL;
     *material = state_.material;
     return D3D_OK;
@@ -116,6 +123,7 @@ HRESULT Device9::GetMaterial(D3DMATERIAL9 *material)
 
 HRESULT Device9::SetLight(DWORD index, const D3DLIGHT9 *light)
 {
+    const auto guard = lock();
     if (!light) return D3DERR_INVALIDCALL;
     const bool knownType = light->Type >= D3DLIGHT_POINT && light->Type <= D3DLIGHT_DIRECTIONAL;
     if (!knownType) {
@@ -136,6 +144,7 @@ HRESULT Device9::SetLight(DWORD index, const D3DLIGHT9 *light)
 
 HRESULT Device9::GetLight(DWORD index, D3DLIGHT9 *light)
 {
+    const auto guard = lock();
     if (!light) return D3DERR_INVALIDCALL;
     auto it = state_.lights.find(index);
     if (it == state_.lights.end()) return D3DERR_INVALIDCALL;
@@ -145,6 +154,7 @@ HRESULT Device9::GetLight(DWORD index, D3DLIGHT9 *light)
 
 HRESULT Device9::LightEnable(DWORD index, BOOL enable)
 {
+    const auto guard = lock();
     auto it = state_.lights.find(index);
     if (it == state_.lights.end()) {
         // Enabling (or disabling) a light never set creates the documented default light.
@@ -159,6 +169,7 @@ HRESULT Device9::LightEnable(DWORD index, BOOL enable)
 
 HRESULT Device9::GetLightEnable(DWORD index, BOOL *enable)
 {
+    const auto guard = lock();
     if (!enable) return D3DERR_INVALIDCALL;
     auto it = state_.lights.find(index);
     if (it == state_.lights.end()) return D3DERR_INVALIDCALL;
@@ -169,6 +180,7 @@ HRESULT Device9::GetLightEnable(DWORD index, BOOL *enable)
 
 HRESULT Device9::SetClipPlane(DWORD index, const float *plane)
 {
+    const auto guard = lock();
     if (!plane || index >= kMaxClipPlanes) return D3DERR_INVALIDCALL;
     std::memcpy(state_.clipPlanes[index].data(), plane, sizeof(float) * 4);
     return D3D_OK;
@@ -176,6 +188,7 @@ HRESULT Device9::SetClipPlane(DWORD index, const float *plane)
 
 HRESULT Device9::GetClipPlane(DWORD index, float *plane)
 {
+    const auto guard = lock();
     if (!plane || index >= kMaxClipPlanes) return D3DERR_INVALIDCALL;
     std::memcpy(plane, state_.clipPlanes[index].data(), sizeof(float) * 4);
     return D3D_OK;
@@ -183,6 +196,7 @@ HRESULT Device9::GetClipPlane(DWORD index, float *plane)
 
 HRESULT Device9::SetRenderState(D3DRENDERSTATETYPE state, DWORD value)
 {
+    const auto guard = lock();
     if (!isValidRenderState(state)) return D3DERR_INVALIDCALL;
     state_.renderStates[state] = value;
     if (affectsFfp(state)) ffpDirty_ = true;
@@ -191,6 +205,7 @@ HRESULT Device9::SetRenderState(D3DRENDERSTATETYPE state, DWORD value)
 
 HRESULT Device9::GetRenderState(D3DRENDERSTATETYPE state, DWORD *value)
 {
+    const auto guard = lock();
     if (!value || !isValidRenderState(state)) return D3DERR_INVALIDCALL;
     *value = state_.renderStates[state];
     return D3D_OK;
@@ -198,6 +213,7 @@ HRESULT Device9::GetRenderState(D3DRENDERSTATETYPE state, DWORD *value)
 
 HRESULT Device9::GetTextureStageState(DWORD stage, D3DTEXTURESTAGESTATETYPE type, DWORD *value)
 {
+    const auto guard = lock();
     if (!value || stage >= kMaxTextureStages || !isValidTextureStageState(type)) return D3DERR_INVALIDCALL;
     *value = state_.textureStageStates[stage][type];
     return D3D_OK;
@@ -205,6 +221,7 @@ HRESULT Device9::GetTextureStageState(DWORD stage, D3DTEXTURESTAGESTATETYPE type
 
 HRESULT Device9::SetTextureStageState(DWORD stage, D3DTEXTURESTAGESTATETYPE type, DWORD value)
 {
+    const auto guard = lock();
     if (stage >= kMaxTextureStages || !isValidTextureStageState(type)) return D3DERR_INVALIDCALL;
     state_.textureStageStates[stage][type] = value;
     return D3D_OK;
@@ -212,6 +229,7 @@ HRESULT Device9::SetTextureStageState(DWORD stage, D3DTEXTURESTAGESTATETYPE type
 
 HRESULT Device9::GetSamplerState(DWORD sampler, D3DSAMPLERSTATETYPE type, DWORD *value)
 {
+    const auto guard = lock();
     const int slot = samplerSlot(sampler);
     if (!value || slot < 0 || !isValidSamplerState(type)) return D3DERR_INVALIDCALL;
     *value = state_.samplerStates[size_t(slot)][type];
@@ -220,6 +238,7 @@ HRESULT Device9::GetSamplerState(DWORD sampler, D3DSAMPLERSTATETYPE type, DWORD 
 
 HRESULT Device9::SetSamplerState(DWORD sampler, D3DSAMPLERSTATETYPE type, DWORD value)
 {
+    const auto guard = lock();
     const int slot = samplerSlot(sampler);
     if (slot < 0 || !isValidSamplerState(type)) return D3DERR_INVALIDCALL;
     state_.samplerStates[size_t(slot)][type] = value;
@@ -228,6 +247,7 @@ HRESULT Device9::SetSamplerState(DWORD sampler, D3DSAMPLERSTATETYPE type, DWORD 
 
 HRESULT Device9::SetScissorRect(const RECT *rect)
 {
+    const auto guard = lock();
     if (!rect) return D3DERR_INVALIDCALL;
     state_.scissorRect = *rect;
     return D3D_OK;
@@ -235,6 +255,7 @@ HRESULT Device9::SetScissorRect(const RECT *rect)
 
 HRESULT Device9::GetScissorRect(RECT *rect)
 {
+    const auto guard = lock();
     if (!rect) return D3DERR_INVALIDCALL;
     *rect = state_.scissorRect;
     return D3D_OK;
@@ -242,6 +263,7 @@ HRESULT Device9::GetScissorRect(RECT *rect)
 
 HRESULT Device9::SetFVF(DWORD fvf)
 {
+    const auto guard = lock();
     // D3D9 stores any code here; an invalid one fails the draw that uses it.
     if (fvf != state_.fvf) ffpDirty_ = true;
     state_.fvf = fvf;
@@ -250,6 +272,7 @@ HRESULT Device9::SetFVF(DWORD fvf)
 
 HRESULT Device9::GetFVF(DWORD *fvf)
 {
+    const auto guard = lock();
     if (!fvf) return D3DERR_INVALIDCALL;
     *fvf = state_.fvf;
     return D3D_OK;
@@ -257,6 +280,7 @@ HRESULT Device9::GetFVF(DWORD *fvf)
 
 HRESULT Device9::SetStreamSource(UINT stream, IDirect3DVertexBuffer9 *buffer, UINT offset, UINT stride)
 {
+    const auto guard = lock();
     if (stream >= kMaxStreams) return D3DERR_INVALIDCALL;
     if (offset & 3) return D3DERR_INVALIDCALL; // offsets are multiples of 4, as on D3D9 hardware
     StreamSource &s = state_.streams[stream];
@@ -268,6 +292,7 @@ HRESULT Device9::SetStreamSource(UINT stream, IDirect3DVertexBuffer9 *buffer, UI
 
 HRESULT Device9::GetStreamSource(UINT stream, IDirect3DVertexBuffer9 **buffer, UINT *offset, UINT *stride)
 {
+    const auto guard = lock();
     if (stream >= kMaxStreams || !buffer || !offset || !stride) return D3DERR_INVALIDCALL;
     const StreamSource &s = state_.streams[stream];
     *buffer = s.buffer;
@@ -279,6 +304,7 @@ HRESULT Device9::GetStreamSource(UINT stream, IDirect3DVertexBuffer9 **buffer, U
 
 HRESULT Device9::SetStreamSourceFreq(UINT stream, UINT setting)
 {
+    const auto guard = lock();
     if (stream >= kMaxStreams || setting == 0) return D3DERR_INVALIDCALL;
     state_.streams[stream].frequency = setting;
     return D3D_OK;
@@ -286,6 +312,7 @@ HRESULT Device9::SetStreamSourceFreq(UINT stream, UINT setting)
 
 HRESULT Device9::GetStreamSourceFreq(UINT stream, UINT *setting)
 {
+    const auto guard = lock();
     if (stream >= kMaxStreams || !setting) return D3DERR_INVALIDCALL;
     *setting = state_.streams[stream].frequency;
     return D3D_OK;
@@ -293,12 +320,14 @@ HRESULT Device9::GetStreamSourceFreq(UINT stream, UINT *setting)
 
 HRESULT Device9::SetIndices(IDirect3DIndexBuffer9 *buffer)
 {
+    const auto guard = lock();
     rebind<IndexBuffer9>(state_.indices, static_cast<IndexBuffer9 *>(buffer));
     return D3D_OK;
 }
 
 HRESULT Device9::GetIndices(IDirect3DIndexBuffer9 **buffer)
 {
+    const auto guard = lock();
     if (!buffer) return D3DERR_INVALIDCALL;
     *buffer = state_.indices;
     if (state_.indices) state_.indices->AddRef();
@@ -307,6 +336,7 @@ HRESULT Device9::GetIndices(IDirect3DIndexBuffer9 **buffer)
 
 HRESULT Device9::SetRenderTarget(DWORD index, IDirect3DSurface9 *surface)
 {
+    const auto guard = lock();
     if (index >= 1) return D3DERR_INVALIDCALL; // NumSimultaneousRTs is 1
     auto *s = static_cast<Surface9 *>(surface);
     if (!s || !(s->usage() & D3DUSAGE_RENDERTARGET)) return D3DERR_INVALIDCALL;
@@ -320,6 +350,7 @@ HRESULT Device9::SetRenderTarget(DWORD index, IDirect3DSurface9 *surface)
 
 HRESULT Device9::GetRenderTarget(DWORD index, IDirect3DSurface9 **surface)
 {
+    const auto guard = lock();
     if (!surface) return D3DERR_INVALIDCALL;
     *surface = nullptr;
     if (index >= kMaxRenderTargets) return D3DERR_INVALIDCALL;
@@ -332,6 +363,7 @@ HRESULT Device9::GetRenderTarget(DWORD index, IDirect3DSurface9 **surface)
 
 HRESULT Device9::SetDepthStencilSurface(IDirect3DSurface9 *surface)
 {
+    const auto guard = lock();
     auto *s = static_cast<Surface9 *>(surface);
     if (s && !(s->usage() & D3DUSAGE_DEPTHSTENCIL)) return D3DERR_INVALIDCALL;
     rebind<Surface9>(state_.depthStencil, s);
@@ -340,6 +372,7 @@ HRESULT Device9::SetDepthStencilSurface(IDirect3DSurface9 *surface)
 
 HRESULT Device9::GetDepthStencilSurface(IDirect3DSurface9 **surface)
 {
+    const auto guard = lock();
     if (!surface) return D3DERR_INVALIDCALL;
     *surface = state_.depthStencil;
     if (!state_.depthStencil) return D3DERR_NOTFOUND;
@@ -351,6 +384,7 @@ HRESULT Device9::SetSoftwareVertexProcessing(BOOL) { return D3D_OK; }
 
 BOOL Device9::GetSoftwareVertexProcessing()
 {
+    const auto guard = lock();
     return (creation_.BehaviorFlags & D3DCREATE_SOFTWARE_VERTEXPROCESSING) ? TRUE : FALSE;
 }
 
@@ -362,6 +396,7 @@ HRESULT Device9::SetClipStatus(const D3DCLIPSTATUS9 *status) { return status ? D
 
 HRESULT Device9::GetClipStatus(D3DCLIPSTATUS9 *status)
 {
+    const auto guard = lock();
     if (!status) return D3DERR_INVALIDCALL;
     status->ClipUnion = 0;
     status->ClipIntersection = 0xFFFFFFFF;
@@ -370,6 +405,7 @@ HRESULT Device9::GetClipStatus(D3DCLIPSTATUS9 *status)
 
 HRESULT Device9::ValidateDevice(DWORD *passes)
 {
+    const auto guard = lock();
     if (!passes) return D3DERR_INVALIDCALL;
     *passes = 1;
     return D3D_OK;

@@ -5,9 +5,13 @@
 
 namespace d3d9emu::api {
 
-Query9::Query9(Device9 *device, D3DQUERYTYPE type) : DeviceChild(device, false), type_(type) {}
+Query9::Query9(Device9 *device, D3DQUERYTYPE type) : DeviceChild(device, false, "IDirect3DQuery9"), type_(type) {}
 
-Query9::~Query9() { device_->endOcclusionQuery(this); }
+Query9::~Query9()
+{
+    const auto guard = lockDevice(device_);
+    device_->endOcclusionQuery(this);
+}
 
 HRESULT Query9::QueryInterface(REFIID riid, void **object)
 {
@@ -33,6 +37,7 @@ DWORD Query9::GetDataSize() { return type_ == D3DQUERYTYPE_EVENT ? sizeof(BOOL) 
 
 HRESULT Query9::Issue(DWORD flags)
 {
+    const auto guard = lockDevice(device_);
     if (type_ == D3DQUERYTYPE_EVENT) {
         // An event only has an end: it signals once the work before it is done.
         if (flags != D3DISSUE_END) return D3DERR_INVALIDCALL;
@@ -57,6 +62,7 @@ HRESULT Query9::Issue(DWORD flags)
 
 HRESULT Query9::GetData(void *data, DWORD size, DWORD flags)
 {
+    const auto guard = lockDevice(device_);
     if (flags & ~DWORD(D3DGETDATA_FLUSH)) return D3DERR_INVALIDCALL;
     if (state_ == State::Building) return S_FALSE;
     if (state_ == State::Fresh && type_ == D3DQUERYTYPE_OCCLUSION) return D3DERR_INVALIDCALL;

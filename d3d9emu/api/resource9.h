@@ -18,8 +18,8 @@ struct GuidLess {
 template <class Interface, D3DRESOURCETYPE Type>
 class Resource9 : public DeviceChild<Interface> {
 public:
-    Resource9(Device9 *device, bool ownedByDevice, const GUID &iid)
-        : DeviceChild<Interface>(device, ownedByDevice), iid_(iid) {}
+    Resource9(Device9 *device, bool ownedByDevice, const GUID &iid, const char *kind)
+        : DeviceChild<Interface>(device, ownedByDevice, kind), iid_(iid) {}
 
     HRESULT STDMETHODCALLTYPE QueryInterface(REFIID riid, void **object) override
     {
@@ -43,6 +43,7 @@ public:
 
     HRESULT STDMETHODCALLTYPE SetPrivateData(REFGUID guid, const void *data, DWORD size, DWORD flags) override
     {
+        const auto guard = lockDevice(this->device_);
         if (!data && size) return D3DERR_INVALIDCALL;
         if (flags & D3DSPD_IUNKNOWN) return D3DERR_INVALIDCALL; // IUnknown private data is not kept
         const uint8_t *bytes = static_cast<const uint8_t *>(data);
@@ -52,6 +53,7 @@ public:
 
     HRESULT STDMETHODCALLTYPE GetPrivateData(REFGUID guid, void *data, DWORD *size) override
     {
+        const auto guard = lockDevice(this->device_);
         if (!size) return D3DERR_INVALIDCALL;
         auto it = privateData_.find(guid);
         if (it == privateData_.end()) return D3DERR_NOTFOUND;
@@ -67,6 +69,7 @@ public:
 
     HRESULT STDMETHODCALLTYPE FreePrivateData(REFGUID guid) override
     {
+        const auto guard = lockDevice(this->device_);
         return privateData_.erase(guid) ? D3D_OK : D3DERR_NOTFOUND;
     }
 

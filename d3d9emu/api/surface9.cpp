@@ -6,15 +6,17 @@ namespace d3d9emu::api {
 
 Surface9::Surface9(Device9 *device, bool ownedByDevice, std::unique_ptr<backend::Surface> surface, DWORD usage,
                    D3DPOOL pool, bool lockable)
-    : Resource9(device, ownedByDevice, IID_IDirect3DSurface9), surface_(std::move(surface)), usage_(usage),
-      pool_(pool), lockable_(lockable), counted_(!ownedByDevice)
+    : Resource9(device, ownedByDevice, IID_IDirect3DSurface9, "IDirect3DSurface9"), surface_(std::move(surface)),
+      usage_(usage), pool_(pool), lockable_(lockable), counted_(!ownedByDevice)
 {
     if (counted_) device->countResource(pool_, +1);
+    device->countMemory(int64_t(backend::surfaceBytes(surface_->desc())));
 }
 
 Surface9::~Surface9()
 {
     if (counted_) device_->countResource(pool_, -1);
+    device_->countMemory(-int64_t(backend::surfaceBytes(surface_->desc())));
 }
 
 HRESULT Surface9::GetContainer(REFIID riid, void **container)
@@ -41,6 +43,7 @@ HRESULT Surface9::GetDesc(D3DSURFACE_DESC *desc)
 
 HRESULT Surface9::LockRect(D3DLOCKED_RECT *locked, const RECT *rect, DWORD flags)
 {
+    const auto guard = lockDevice(device_);
     if (!locked) return D3DERR_INVALIDCALL;
     locked->pBits = nullptr;
     locked->Pitch = 0;
@@ -61,6 +64,7 @@ HRESULT Surface9::LockRect(D3DLOCKED_RECT *locked, const RECT *rect, DWORD flags
 
 HRESULT Surface9::UnlockRect()
 {
+    const auto guard = lockDevice(device_);
     if (!locked_) return D3DERR_INVALIDCALL;
     surface_->unlock();
     locked_ = false;

@@ -137,6 +137,8 @@ public:
 
 // Bytes per pixel of the colour formats surfaces can hold, 0 for any other.
 unsigned bytesPerPixel(D3DFORMAT format);
+// The memory a surface takes (depth-stencil: 4 bytes a pixel).
+uint64_t surfaceBytes(const SurfaceDesc &desc);
 bool isDepthFormat(D3DFORMAT format);
 bool isRenderTargetFormat(D3DFORMAT format);
 

@@ -19,6 +19,12 @@ unsigned bytesPerPixel(D3DFORMAT format)
     }
 }
 
+uint64_t surfaceBytes(const SurfaceDesc &desc)
+{
+    const unsigned bpp = desc.depthStencil ? 4 : bytesPerPixel(desc.format);
+    return uint64_t(desc.width) * desc.height * bpp;
+}
+
 bool isDepthFormat(D3DFORMAT format)
 {
     return format == D3DFMT_D16 || format == D3DFMT_D24X8 || format == D3DFMT_D24S8;

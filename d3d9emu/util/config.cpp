@@ -19,6 +19,7 @@ Config Config::fromEnvironment()
         long n = std::strtol(v, nullptr, 10);
         if (n > 0) config.framesToRun = unsigned(n);
     }
+    if (const char *v = std::getenv("D3D9EMU_DEBUG"); v && *v && *v != '0') config.debug = true;
     config.headless = runHeadless();
     return config;
 }

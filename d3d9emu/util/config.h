@@ -12,6 +12,7 @@ struct Config {
     unsigned threads = 0;         // D3D9EMU_THREADS: rasteriser workers, 0 = one per core
     unsigned framesToRun = 0;     // D3D9EMU_FRAMES: close the device window after N presents
     bool headless = false;        // no display, or D3D9EMU_HEADLESS=1
+    bool debug = false;           // D3D9EMU_DEBUG=1: report leaked objects at device release
 
     static Config fromEnvironment();
 };

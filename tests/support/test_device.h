@@ -18,6 +18,26 @@ struct TlVertex { // D3DFVF_XYZRHW | D3DFVF_DIFFUSE
 };
 constexpr DWORD kTlFvf = D3DFVF_XYZRHW | D3DFVF_DIFFUSE;
 
+// Presentation parameters of a windowed device with a back buffer of the given size.
+inline D3DPRESENT_PARAMETERS windowedParams(UINT width, UINT height)
+{
+    D3DPRESENT_PARAMETERS pp = {};
+    pp.Windowed = TRUE;
+    pp.SwapEffect = D3DSWAPEFFECT_DISCARD;
+    pp.BackBufferWidth = width;
+    pp.BackBufferHeight = height;
+    return pp;
+}
+
+// A device with no window and no depth buffer, or null.
+inline IDirect3DDevice9 *createDevice(IDirect3D9 *d3d, UINT width, UINT height)
+{
+    D3DPRESENT_PARAMETERS pp = windowedParams(width, height);
+    IDirect3DDevice9 *device = nullptr;
+    d3d->CreateDevice(0, D3DDEVTYPE_HAL, nullptr, D3DCREATE_HARDWARE_VERTEXPROCESSING, &pp, &device);
+    return device;
+}
+
 // A device with no window; releases everything in its destructor.
 class TestDevice {
 public:
@@ -25,12 +45,8 @@ public:
                         D3DFORMAT backBuffer = D3DFMT_X8R8G8B8)
     {
         d3d = Direct3DCreate9(D3D_SDK_VERSION);
-        D3DPRESENT_PARAMETERS pp = {};
-        pp.Windowed = TRUE;
-        pp.SwapEffect = D3DSWAPEFFECT_DISCARD;
+        D3DPRESENT_PARAMETERS pp = windowedParams(width, height);
         pp.BackBufferFormat = backBuffer;
-        pp.BackBufferWidth = width;
-        pp.BackBufferHeight = height;
         pp.EnableAutoDepthStencil = depth != D3DFMT_UNKNOWN;
         pp.AutoDepthStencilFormat = depth;
         if (d3d) d3d->CreateDevice(0, D3DDEVTYPE_HAL, nullptr, D3DCREATE_HARDWARE_VERTEXPROCESSING, &pp, &device);
