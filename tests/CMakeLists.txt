@@ -12,6 +12,7 @@ add_executable(d3d9emu_tests
   test_lighting.cpp
   test_rasterizer.cpp
   test_state_defaults.cpp
+  test_threads.cpp
   test_validation.cpp
 )
 target_include_directories(d3d9emu_tests PRIVATE ${PROJECT_SOURCE_DIR}/d3d9emu ${CMAKE_CURRENT_SOURCE_DIR})
