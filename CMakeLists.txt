@@ -10,6 +10,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(D3D9EMU_BUILD_TESTS "Build the test suite" ON)
 option(D3D9EMU_BUILD_SAMPLES "Build the samples" ON)
+option(D3D9EMU_FUZZ "Build the libFuzzer target (clang; see the asan preset)" OFF)
 
 include(GNUInstallDirs)
 find_package(Threads REQUIRED)

@@ -79,3 +79,5 @@ endforeach()
 # An outside program built against the installed library with pkg-config only.
 add_test(NAME installed_library_builds_outside_program
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install/outside_app.cpp)
+
+add_subdirectory(fuzz)

@@ -422,11 +422,11 @@ const std::vector<Row> &rows()
              D3DXMatrixIdentity(&m);
              return f.dev->SetTransform(D3DTRANSFORMSTATETYPE(512), &m);
          }},
-        {"MultiplyTransform(0xFFFFFFFF)", D3DERR_INVALIDCALL, Outside,
+        {"MultiplyTransform(D3DTS_FORCE_DWORD)", D3DERR_INVALIDCALL, Outside,
          [](Fixture &f) {
              D3DXMATRIX m;
              D3DXMatrixIdentity(&m);
-             return f.dev->MultiplyTransform(D3DTRANSFORMSTATETYPE(0xFFFFFFFF), &m);
+             return f.dev->MultiplyTransform(D3DTS_FORCE_DWORD, &m);
          }},
         {"SetTextureStageState(stage 8)", D3DERR_INVALIDCALL, Outside,
          [](Fixture &f) { return f.dev->SetTextureStageState(8, D3DTSS_COLOROP, D3DTOP_DISABLE); }},

@@ -91,40 +91,48 @@ void CpuBackend::copy(Surface &src, const RECT *srcRect, Surface &dst, const REC
     }
 }
 
-ScreenVertex CpuBackend::toScreen(const ClipVertex &v) const
+namespace {
+
+// Screen positions the rasteriser takes: finite and inside the guard band. Others are
+// dropped with their primitive rather than overflowing its fixed-point or int arithmetic.
+bool rasterizable(const ScreenVertex &s)
 {
-    // D3D9's viewport transform; pixel centres are at integer coordinates.
-    ScreenVertex s;
+    const float limit = kGuardBandPixels + 8192.0f;
+    return std::fabs(s.x) <= limit && std::fabs(s.y) <= limit && std::isfinite(s.z) && std::isfinite(s.rhw);
+}
+
+} // namespace
+
+bool CpuBackend::toScreen(const ClipVertex &v, ScreenVertex &s) const
+{
+    // D3D9's viewport transform; pixel centres are at integer coordinates. A w so small
+    // that 1/w overflows gives no position.
+    if (!(v.w > 0.0f)) return false;
     const float rhw = 1.0f / v.w;
     s.x = float(viewport_.X) + (1.0f + v.x * rhw) * float(viewport_.Width) * 0.5f;
     s.y = float(viewport_.Y) + (1.0f - v.y * rhw) * float(viewport_.Height) * 0.5f;
     s.z = viewport_.MinZ + v.z * rhw * (viewport_.MaxZ - viewport_.MinZ);
     s.rhw = rhw;
     std::memcpy(s.color, v.color, sizeof s.color);
-    return s;
+    return rasterizable(s);
 }
 
 bool CpuBackend::pretransformedToScreen(const ClipVertex &v, ScreenVertex &s) const
 {
-    // XYZRHW vertices are not clipped; ones beyond the guard band (or not finite) are
-    // dropped with their primitive rather than overflowing the fixed-point rasteriser.
-    const float limit = kGuardBandPixels + 8192.0f;
-    if (!finitePosition(v) || std::fabs(v.x) > limit || std::fabs(v.y) > limit) return false;
+    // XYZRHW vertices are not clipped.
     s.x = v.x;
     s.y = v.y;
     s.z = v.z;
     s.rhw = v.w;
     std::memcpy(s.color, v.color, sizeof s.color);
-    return true;
+    return rasterizable(s);
 }
 
 void CpuBackend::emitClipped(const DrawCall &call, const ClipVertex *polygon, unsigned count, bool flat)
 {
     ScreenVertex screen[kMaxClippedVertices];
-    for (unsigned i = 0; i < count; ++i) {
-        if (!(polygon[i].w > 0.0f)) return;
-        screen[i] = toScreen(polygon[i]);
-    }
+    for (unsigned i = 0; i < count; ++i)
+        if (!toScreen(polygon[i], screen[i])) return;
     emitPolygon(call, screen, count, flat);
 }
 
@@ -193,8 +201,8 @@ void CpuBackend::line(const DrawCall &call, uint32_t i0, uint32_t i1)
         return;
     }
     if (!finitePosition(a) || !finitePosition(b)) return;
-    if (!clipper_.clipLine(a, b) || !(a.w > 0.0f) || !(b.w > 0.0f)) return;
-    rasterizer_.addLine(toScreen(a), toScreen(b));
+    ScreenVertex sa, sb;
+    if (clipper_.clipLine(a, b) && toScreen(a, sa) && toScreen(b, sb)) rasterizer_.addLine(sa, sb);
 }
 
 void CpuBackend::point(const DrawCall &call, uint32_t i0)
@@ -206,8 +214,7 @@ void CpuBackend::point(const DrawCall &call, uint32_t i0)
         if (pretransformedToScreen(v, s)) rasterizer_.addPoint(s);
         return;
     }
-    if (!finitePosition(v) || clipper_.outcode(v) != 0 || !(v.w > 0.0f)) return;
-    rasterizer_.addPoint(toScreen(v));
+    if (finitePosition(v) && clipper_.outcode(v) == 0 && toScreen(v, s)) rasterizer_.addPoint(s);
 }
 
 void CpuBackend::draw(const DrawCall &call)

@@ -27,7 +27,7 @@ public:
     Statistics statistics() const override;
 
 private:
-    ScreenVertex toScreen(const ClipVertex &v) const;
+    bool toScreen(const ClipVertex &v, ScreenVertex &out) const;
     bool pretransformedToScreen(const ClipVertex &v, ScreenVertex &out) const;
     void triangle(const DrawCall &call, uint32_t i0, uint32_t i1, uint32_t i2);
     void line(const DrawCall &call, uint32_t i0, uint32_t i1);
