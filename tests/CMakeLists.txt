@@ -80,4 +80,11 @@ endforeach()
 add_test(NAME installed_library_builds_outside_program
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install/outside_app.cpp)
 
+# Load: its own program, so that its memory figures see nothing but its own work.
+add_executable(d3d9emu_stress stress/test_stress.cpp)
+target_include_directories(d3d9emu_stress PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(d3d9emu_stress PRIVATE d3d9emu GTest::gtest_main)
+add_test(NAME stress_load COMMAND d3d9emu_stress)
+set_tests_properties(stress_load PROPERTIES TIMEOUT 600)
+
 add_subdirectory(fuzz)

@@ -9,15 +9,19 @@ namespace d3d9emu::api {
 
 namespace {
 
-// The first return address outside this library: the application's call that created
-// the object. Printed as module+offset, which `addr2line -e module offset` resolves.
+// The first return address outside this library after the frames inside it (a
+// sanitizer's backtrace interceptor may come before them): the application's call that
+// created the object. Printed as module+offset, which `addr2line -e module offset` resolves.
 void printCreationSite(std::FILE *out, const std::vector<void *> &stack)
 {
     Dl_info self{};
     dladdr(reinterpret_cast<void *>(&printCreationSite), &self);
+    bool inside = false;
     for (void *address : stack) {
         Dl_info info{};
-        if (!dladdr(address, &info) || info.dli_fbase == self.dli_fbase) continue;
+        if (!dladdr(address, &info)) continue;
+        if (info.dli_fbase == self.dli_fbase) inside = true;
+        if (!inside || info.dli_fbase == self.dli_fbase) continue;
         const uintptr_t offset = uintptr_t(address) - uintptr_t(info.dli_fbase) - 1; // the call, not the return
         std::fprintf(out, "created at %s+0x%zx", info.dli_fname ? info.dli_fname : "?", size_t(offset));
         if (info.dli_sname) std::fprintf(out, " (%s)", info.dli_sname);
