@@ -2,13 +2,15 @@
 # One command from a fresh Debian 12 machine to a result:
 #   ./build.sh lights [sample options]   install what is missing, build, render the Lights sample to
 #                                        build/lights.png, and show it in a window if there is a display
-#   ./build.sh test                      install what is missing, build, run the whole test suite
+#   ./build.sh test                      install what is missing, build, run the whole test suite:
+#                                        the release build's tests, then the asan preset's (ASan+UBSan,
+#                                        and a 60-second libFuzzer run) and the tsan preset's
 set -euo pipefail
 cd "$(dirname "$0")"
 
 packages=(cmake ninja-build g++ pkg-config python3 libglm-dev libopenimageio-dev libhwy-dev
           libgtest-dev libgmock-dev libbenchmark-dev mingw-w64-common libsdl2-dev xvfb
-          g++-mingw-w64-x86-64)
+          g++-mingw-w64-x86-64 clang libclang-rt-14-dev valgrind)
 
 install_missing() {
     local missing=()
@@ -43,6 +45,12 @@ test)
     install_missing
     build
     ctest --test-dir build --output-on-failure -j "$(nproc)"
+    for preset in asan tsan; do
+        echo "build.sh: the $preset preset"
+        cmake --preset "$preset" > /dev/null
+        cmake --build --preset "$preset"
+        ctest --preset "$preset"
+    done
     ;;
 *)
     echo "usage: $0 lights [--size WxH] [--frames N] | test" >&2
