@@ -81,17 +81,15 @@ add_test(NAME installed_library_builds_outside_program
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install/outside_app.cpp)
 
 # valgrind memcheck on the samples and one unchanged tutorial (headless, a few frames).
+add_library(hwy_timer_shim SHARED valgrind/hwy_timer_shim.cpp)
+set(memcheck ${CMAKE_CURRENT_SOURCE_DIR}/valgrind/memcheck.sh $<TARGET_FILE:hwy_timer_shim>)
 foreach(sample lights vertices matrices)
   add_test(NAME memcheck_${sample}
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/valgrind/memcheck.sh $<TARGET_FILE:${sample}> --frames 3
-            --out ${CMAKE_CURRENT_BINARY_DIR}/memcheck_${sample}.png)
+    COMMAND ${memcheck} $<TARGET_FILE:${sample}> --frames 3 --out ${CMAKE_CURRENT_BINARY_DIR}/memcheck_${sample}.png)
 endforeach()
-add_test(NAME memcheck_tutorial_lights
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/valgrind/memcheck.sh $<TARGET_FILE:tutorial_lights>)
+add_test(NAME memcheck_tutorial_lights COMMAND ${memcheck} $<TARGET_FILE:tutorial_lights>)
 set_tests_properties(memcheck_tutorial_lights PROPERTIES
   ENVIRONMENT "D3D9EMU_HEADLESS=1;D3D9EMU_FRAMES=3;D3D9EMU_FIXED_TIMESTEP_MS=40")
-set_tests_properties(memcheck_lights memcheck_vertices memcheck_matrices memcheck_tutorial_lights PROPERTIES
-  SKIP_RETURN_CODE 77)
 
 # Load: its own program, so that its memory figures see nothing but its own work.
 add_executable(d3d9emu_stress stress/test_stress.cpp)
