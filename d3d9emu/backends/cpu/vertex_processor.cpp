@@ -75,7 +75,12 @@ void fetchTransformed3D(const FfpConstants &c, const FvfLayout &layout, const Ve
                 float ty = nx * nm[0][1] + ny * nm[1][1] + nz * nm[2][1];
                 float tz = nx * nm[0][2] + ny * nm[1][2] + nz * nm[2][2];
                 if (Normalize) {
-                    const float len2 = tx * tx + ty * ty + tz * tz;
+                    float len2 = tx * tx + ty * ty + tz * tz;
+                    if (len2 > FLT_MAX) { // a normal so long its square overflows: scale it down first
+                        const float big = std::max({std::fabs(tx), std::fabs(ty), std::fabs(tz)});
+                        tx /= big; ty /= big; tz /= big;
+                        len2 = tx * tx + ty * ty + tz * tz;
+                    }
                     const float inv = len2 > 0.0f ? 1.0f / std::sqrt(len2) : 0.0f;
                     tx *= inv; ty *= inv; tz *= inv;
                 }
@@ -173,7 +178,9 @@ void accumulateLight(const LightConstants &l, float power, VertexBatch &b)
             }
             float hx = lx + vx, hy = ly + vy, hz = lz + vz;
             const float h2 = hx * hx + hy * hy + hz * hz;
-            if (!(h2 > 0.0f)) continue; // viewer exactly opposite the light: no half vector
+            // Light and viewer (nearly) opposite: the half vector has no direction, so no
+            // specular, rather than a highlight picked by rounding.
+            if (!(h2 >= 1e-6f)) continue;
             const float invH = 1.0f / std::sqrt(h2);
             const float ndoth = (b.nx[i] * hx + b.ny[i] * hy + b.nz[i] * hz) * invH;
             if (!(ndoth > 0.0f)) continue;
