@@ -28,6 +28,7 @@ endif()
 if(D3D9EMU_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(conformance)
 endif()
 
 # Installation: headers, the library, a CMake package and a pkg-config module.

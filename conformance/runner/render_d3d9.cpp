@@ -1,0 +1,277 @@
+// A scene through the public D3D9 API, on whichever backend D3D9EMU_BACKEND names.
+#include "runner/render_d3d9.h"
+
+#include <d3d9.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+namespace conformance {
+
+namespace {
+
+const std::map<std::string, D3DRENDERSTATETYPE> kStates = {
+    {"LIGHTING", D3DRS_LIGHTING},
+    {"SPECULARENABLE", D3DRS_SPECULARENABLE},
+    {"LOCALVIEWER", D3DRS_LOCALVIEWER},
+    {"NORMALIZENORMALS", D3DRS_NORMALIZENORMALS},
+    {"COLORVERTEX", D3DRS_COLORVERTEX},
+    {"DIFFUSEMATERIALSOURCE", D3DRS_DIFFUSEMATERIALSOURCE},
+    {"SPECULARMATERIALSOURCE", D3DRS_SPECULARMATERIALSOURCE},
+    {"AMBIENTMATERIALSOURCE", D3DRS_AMBIENTMATERIALSOURCE},
+    {"EMISSIVEMATERIALSOURCE", D3DRS_EMISSIVEMATERIALSOURCE},
+    {"AMBIENT", D3DRS_AMBIENT},
+    {"CULLMODE", D3DRS_CULLMODE},
+    {"FILLMODE", D3DRS_FILLMODE},
+    {"SHADEMODE", D3DRS_SHADEMODE},
+    {"ZENABLE", D3DRS_ZENABLE},
+    {"ZFUNC", D3DRS_ZFUNC},
+    {"ZWRITEENABLE", D3DRS_ZWRITEENABLE},
+    {"LASTPIXEL", D3DRS_LASTPIXEL},
+};
+
+D3DCOLORVALUE colorValue(const Rgba &c) { return {float(c.r), float(c.g), float(c.b), float(c.a)}; }
+
+D3DMATRIX matrixOf(const double m[16])
+{
+    D3DMATRIX out;
+    for (int i = 0; i < 16; ++i) (&out._11)[i] = float(m[i]);
+    return out;
+}
+
+D3DPRIMITIVETYPE primitiveOf(const std::string &name, size_t indexCount, UINT &count)
+{
+    if (name == "trianglelist") return count = UINT(indexCount / 3), D3DPT_TRIANGLELIST;
+    if (name == "trianglestrip") return count = UINT(indexCount >= 2 ? indexCount - 2 : 0), D3DPT_TRIANGLESTRIP;
+    if (name == "trianglefan") return count = UINT(indexCount >= 2 ? indexCount - 2 : 0), D3DPT_TRIANGLEFAN;
+    if (name == "linelist") return count = UINT(indexCount / 2), D3DPT_LINELIST;
+    if (name == "pointlist") return count = UINT(indexCount), D3DPT_POINTLIST;
+    throw std::runtime_error("unknown primitive " + name);
+}
+
+template <class T>
+void release(T *&object)
+{
+    if (object) object->Release();
+    object = nullptr;
+}
+
+} // namespace
+
+struct D3D9Renderer::Impl {
+    IDirect3D9 *d3d = nullptr;
+    IDirect3DDevice9 *device = nullptr;
+    IDirect3DVertexBuffer9 *vb = nullptr;
+    IDirect3DIndexBuffer9 *ib = nullptr;
+    IDirect3DSurface9 *readback = nullptr;
+    DWORD fvf = 0;
+    UINT stride = 0, primitiveCount = 0;
+    D3DPRIMITIVETYPE primitive = D3DPT_TRIANGLELIST;
+    const Scene *scene = nullptr;
+
+    ~Impl()
+    {
+        release(vb);
+        release(ib);
+        release(readback);
+        release(device);
+        release(d3d);
+    }
+};
+
+D3D9Renderer::D3D9Renderer(const std::string &backend, const Scene &scene) : impl_(new Impl)
+{
+    setenv("D3D9EMU_BACKEND", backend.c_str(), 1);
+    Impl &m = *impl_;
+    m.scene = &scene;
+    m.d3d = Direct3DCreate9(D3D_SDK_VERSION);
+    D3DPRESENT_PARAMETERS pp = {};
+    pp.Windowed = TRUE;
+    pp.SwapEffect = D3DSWAPEFFECT_DISCARD;
+    pp.BackBufferWidth = UINT(scene.width);
+    pp.BackBufferHeight = UINT(scene.height);
+    pp.BackBufferFormat = D3DFMT_X8R8G8B8;
+    pp.EnableAutoDepthStencil = TRUE;
+    pp.AutoDepthStencilFormat = D3DFMT_D24S8;
+    if (!m.d3d || FAILED(m.d3d->CreateDevice(0, D3DDEVTYPE_HAL, nullptr, D3DCREATE_HARDWARE_VERTEXPROCESSING, &pp,
+                                             &m.device)))
+        throw std::runtime_error("no device on backend " + backend);
+
+    m.fvf = scene.transformed ? D3DFVF_XYZRHW : D3DFVF_XYZ;
+    if (scene.hasNormal && !scene.transformed) m.fvf |= D3DFVF_NORMAL;
+    if (scene.hasDiffuse) m.fvf |= D3DFVF_DIFFUSE;
+    if (scene.hasSpecular) m.fvf |= D3DFVF_SPECULAR;
+    std::vector<uint8_t> bytes;
+    for (const Vertex &v : scene.vertices) {
+        auto put = [&](const void *p, size_t n) {
+            bytes.insert(bytes.end(), static_cast<const uint8_t *>(p), static_cast<const uint8_t *>(p) + n);
+        };
+        const float p[4] = {float(v.position[0]), float(v.position[1]), float(v.position[2]), float(v.position[3])};
+        put(p, scene.transformed ? 16 : 12);
+        if (m.fvf & D3DFVF_NORMAL) {
+            const float n[3] = {float(v.normal[0]), float(v.normal[1]), float(v.normal[2])};
+            put(n, 12);
+        }
+        if (scene.hasDiffuse) put(&v.diffuse, 4);
+        if (scene.hasSpecular) put(&v.specular, 4);
+    }
+    m.stride = UINT(bytes.size() / std::max<size_t>(scene.vertices.size(), 1));
+    void *p = nullptr;
+    if (FAILED(m.device->CreateVertexBuffer(UINT(bytes.size()), D3DUSAGE_WRITEONLY, m.fvf, D3DPOOL_MANAGED, &m.vb,
+                                            nullptr)) ||
+        FAILED(m.vb->Lock(0, 0, &p, 0)))
+        throw std::runtime_error("cannot make the vertex buffer of " + scene.name);
+    std::memcpy(p, bytes.data(), bytes.size());
+    m.vb->Unlock();
+    if (!scene.indices.empty()) {
+        if (FAILED(m.device->CreateIndexBuffer(UINT(scene.indices.size() * 4), D3DUSAGE_WRITEONLY, D3DFMT_INDEX32,
+                                               D3DPOOL_MANAGED, &m.ib, nullptr)) ||
+            FAILED(m.ib->Lock(0, 0, &p, 0)))
+            throw std::runtime_error("cannot make the index buffer of " + scene.name);
+        std::memcpy(p, scene.indices.data(), scene.indices.size() * 4);
+        m.ib->Unlock();
+    }
+    m.primitive = primitiveOf(scene.primitive, scene.indices.empty() ? scene.vertices.size() : scene.indices.size(),
+                              m.primitiveCount);
+    m.device->CreateOffscreenPlainSurface(UINT(scene.width), UINT(scene.height), D3DFMT_X8R8G8B8, D3DPOOL_SYSTEMMEM,
+                                          &m.readback, nullptr);
+}
+
+D3D9Renderer::~D3D9Renderer() = default;
+
+void D3D9Renderer::draw(size_t frame, uint32_t clearColor)
+{
+    Impl &m = *impl_;
+    const Scene &s = *m.scene;
+    IDirect3DDevice9 *d = m.device;
+    for (const auto &[name, value] : s.renderStates) {
+        auto it = kStates.find(name);
+        if (it == kStates.end()) throw std::runtime_error(s.name + ": unknown render state " + name);
+        d->SetRenderState(it->second, value);
+    }
+    const D3DMATRIX world = matrixOf(s.world), view = matrixOf(s.view), projection = matrixOf(s.projection);
+    d->SetTransform(D3DTS_WORLD, &world);
+    d->SetTransform(D3DTS_VIEW, &view);
+    d->SetTransform(D3DTS_PROJECTION, &projection);
+    D3DMATERIAL9 mat = {colorValue(s.material.diffuse), colorValue(s.material.ambient), colorValue(s.material.specular),
+                        colorValue(s.material.emissive), float(s.material.power)};
+    d->SetMaterial(&mat);
+    for (const Light &l : s.lightsOf(frame)) {
+        D3DLIGHT9 x = {};
+        x.Type = D3DLIGHTTYPE(l.type);
+        x.Diffuse = colorValue(l.diffuse);
+        x.Specular = colorValue(l.specular);
+        x.Ambient = colorValue(l.ambient);
+        x.Position = {float(l.position[0]), float(l.position[1]), float(l.position[2])};
+        x.Direction = {float(l.direction[0]), float(l.direction[1]), float(l.direction[2])};
+        x.Range = float(l.range);
+        x.Falloff = float(l.falloff);
+        x.Attenuation0 = float(l.attenuation[0]);
+        x.Attenuation1 = float(l.attenuation[1]);
+        x.Attenuation2 = float(l.attenuation[2]);
+        x.Theta = float(l.theta);
+        x.Phi = float(l.phi);
+        d->SetLight(l.index, &x);
+        d->LightEnable(l.index, l.enabled);
+    }
+    d->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, clearColor, 1.0f, 0);
+    d->BeginScene();
+    d->SetFVF(m.fvf);
+    d->SetStreamSource(0, m.vb, 0, m.stride);
+    if (m.primitiveCount) {
+        if (m.ib) {
+            d->SetIndices(m.ib);
+            d->DrawIndexedPrimitive(m.primitive, 0, 0, UINT(s.vertices.size()), 0, m.primitiveCount);
+        } else {
+            d->DrawPrimitive(m.primitive, 0, m.primitiveCount);
+        }
+    }
+    d->EndScene();
+    d->Present(nullptr, nullptr, nullptr, nullptr);
+}
+
+std::vector<uint32_t> D3D9Renderer::pixels()
+{
+    Impl &m = *impl_;
+    IDirect3DSurface9 *back = nullptr;
+    std::vector<uint32_t> out(size_t(m.scene->width) * m.scene->height);
+    m.device->GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO, &back);
+    D3DLOCKED_RECT lr;
+    if (SUCCEEDED(m.device->GetRenderTargetData(back, m.readback)) &&
+        SUCCEEDED(m.readback->LockRect(&lr, nullptr, D3DLOCK_READONLY))) {
+        for (int y = 0; y < m.scene->height; ++y)
+            std::memcpy(&out[size_t(y) * m.scene->width], static_cast<uint8_t *>(lr.pBits) + size_t(y) * lr.Pitch,
+                        size_t(m.scene->width) * 4);
+        m.readback->UnlockRect();
+    }
+    release(back);
+    return out;
+}
+
+Image D3D9Renderer::render(size_t frame)
+{
+    // Rendered over two clear colours: a pixel the primitives covered is the same in both.
+    draw(frame, 0xFF010203u);
+    const std::vector<uint32_t> a = pixels();
+    draw(frame, 0xFFFEFDFCu);
+    const std::vector<uint32_t> b = pixels();
+    Image image;
+    image.width = m().scene->width;
+    image.height = m().scene->height;
+    image.pixels.resize(a.size());
+    image.covered.resize(a.size());
+    const uint32_t clear = m().scene->clearColor | 0xFF000000u;
+    for (size_t i = 0; i < a.size(); ++i) {
+        image.covered[i] = a[i] == b[i];
+        image.pixels[i] = image.covered[i] ? a[i] : clear;
+    }
+    return image;
+}
+
+double D3D9Renderer::millisecondsPerFrame(size_t frame, int minimumFrames)
+{
+    using clock = std::chrono::steady_clock;
+    std::vector<double> times;
+    const auto start = clock::now();
+    while (int(times.size()) < minimumFrames || std::chrono::duration<double>(clock::now() - start).count() < 0.05) {
+        const auto t0 = clock::now();
+        draw(frame, 0xFF000000u);
+        times.push_back(std::chrono::duration<double, std::milli>(clock::now() - t0).count());
+        if (times.size() >= 1000) break;
+    }
+    std::sort(times.begin(), times.end());
+    return times[times.size() / 2];
+}
+
+bool D3D9Renderer::laterDrawsUnaffected()
+{
+    // After the scene, a plain pre-transformed quad in fresh state must come out exactly.
+    IDirect3DDevice9 *d = m().device;
+    d->SetRenderState(D3DRS_LIGHTING, FALSE);
+    d->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    d->SetRenderState(D3DRS_FILLMODE, D3DFILL_SOLID);
+    d->SetRenderState(D3DRS_SHADEMODE, D3DSHADE_GOURAUD);
+    d->SetRenderState(D3DRS_ZFUNC, D3DCMP_ALWAYS);
+    d->SetRenderState(D3DRS_SPECULARENABLE, FALSE);
+    struct {
+        float x, y, z, rhw;
+        DWORD c;
+    } quad[4] = {{0, 0, 0.5f, 1, 0xff336699u}, {8, 0, 0.5f, 1, 0xff336699u}, {0, 8, 0.5f, 1, 0xff336699u},
+                 {8, 8, 0.5f, 1, 0xff336699u}};
+    d->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0xff000000u, 1.0f, 0);
+    d->BeginScene();
+    d->SetFVF(D3DFVF_XYZRHW | D3DFVF_DIFFUSE);
+    d->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad, sizeof quad[0]);
+    d->EndScene();
+    const std::vector<uint32_t> px = pixels();
+    const int w = m().scene->width;
+    for (int y = 0; y < 8 && y < m().scene->height; ++y)
+        for (int x = 0; x < 8 && x < w; ++x)
+            if (px[size_t(y) * w + x] != 0xff336699u) return false;
+    return px.size() > size_t(8 * w) ? px[size_t(9) * w + 9] == 0xff000000u : true;
+}
+
+} // namespace conformance

@@ -1,0 +1,32 @@
+// Renders scenes through the library's public D3D9 API on a named backend.
+#pragma once
+
+#include "scene/scene.h"
+
+#include <memory>
+#include <string>
+
+namespace conformance {
+
+class D3D9Renderer {
+public:
+    // A device for the scene on `backend` (D3D9EMU_BACKEND), with its buffers filled.
+    D3D9Renderer(const std::string &backend, const Scene &scene);
+    ~D3D9Renderer();
+
+    // The frame's image; coverage is found by rendering over two clear colours.
+    Image render(size_t frame);
+    // Median time of one frame (clear, states, draw, Present), over at least N frames and 50 ms.
+    double millisecondsPerFrame(size_t frame, int minimumFrames);
+    // Whether a plain draw after the scene still renders exactly.
+    bool laterDrawsUnaffected();
+
+private:
+    struct Impl;
+    Impl &m() { return *impl_; }
+    void draw(size_t frame, uint32_t clearColor);
+    std::vector<uint32_t> pixels();
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace conformance

@@ -1,0 +1,135 @@
+#include "scene/scene.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+
+namespace conformance {
+
+namespace {
+
+using nlohmann::json;
+
+// JSON has no NaN or infinity: scenes spell them as the strings "nan", "inf", "-inf".
+double number(const json &j)
+{
+    if (j.is_string()) {
+        const std::string s = j.get<std::string>();
+        if (s == "nan") return std::numeric_limits<double>::quiet_NaN();
+        if (s == "inf") return std::numeric_limits<double>::infinity();
+        if (s == "-inf") return -std::numeric_limits<double>::infinity();
+        throw std::runtime_error("not a number: " + s);
+    }
+    return j.get<double>();
+}
+
+Rgba rgba(const json &j)
+{
+    Rgba c;
+    c.r = number(j.at(0));
+    c.g = number(j.at(1));
+    c.b = number(j.at(2));
+    c.a = j.size() > 3 ? number(j.at(3)) : 1.0;
+    return c;
+}
+
+void vec3(const json &j, double out[3])
+{
+    for (int i = 0; i < 3; ++i) out[i] = number(j.at(i));
+}
+
+void matrix(const json &j, double out[16])
+{
+    if (j.size() != 16) throw std::runtime_error("a matrix needs 16 numbers");
+    for (int i = 0; i < 16; ++i) out[i] = number(j.at(i));
+}
+
+Light light(const json &j)
+{
+    Light l;
+    l.index = j.value("index", 0u);
+    l.type = j.value("type", 3);
+    if (j.contains("diffuse")) l.diffuse = rgba(j["diffuse"]);
+    if (j.contains("specular")) l.specular = rgba(j["specular"]);
+    if (j.contains("ambient")) l.ambient = rgba(j["ambient"]);
+    if (j.contains("position")) vec3(j["position"], l.position);
+    if (j.contains("direction")) vec3(j["direction"], l.direction);
+    l.range = j.value("range", 0.0);
+    l.falloff = j.value("falloff", 0.0);
+    if (j.contains("attenuation")) vec3(j["attenuation"], l.attenuation);
+    l.theta = j.value("theta", 0.0);
+    l.phi = j.value("phi", 0.0);
+    l.enabled = j.value("enabled", true);
+    return l;
+}
+
+std::vector<Light> lights(const json &j)
+{
+    std::vector<Light> out;
+    for (const json &l : j) out.push_back(light(l));
+    return out;
+}
+
+} // namespace
+
+Scene loadScene(const std::string &path)
+{
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error(path + ": cannot be read");
+    Scene s;
+    try {
+        const json j = json::parse(in);
+        s.name = j.at("name").get<std::string>();
+        s.category = j.value("category", "ffp");
+        s.note = j.value("note", "");
+        s.width = j.at("size").at(0).get<int>();
+        s.height = j.at("size").at(1).get<int>();
+        s.clearColor = j.value("clear", 0xFF000000u);
+        const json &f = j.at("fvf");
+        s.transformed = f.value("xyzrhw", false);
+        s.hasNormal = f.value("normal", false);
+        s.hasDiffuse = f.value("diffuse", false);
+        s.hasSpecular = f.value("specular", false);
+        s.primitive = j.value("primitive", "trianglelist");
+        for (const json &v : j.at("vertices")) {
+            Vertex x;
+            const json &p = v.at("p");
+            for (size_t i = 0; i < p.size() && i < 4; ++i) x.position[i] = number(p[i]);
+            if (v.contains("n"))
+                for (int i = 0; i < 3; ++i) x.normal[i] = number(v["n"].at(i));
+            x.diffuse = v.value("d", 0xFFFFFFFFu);
+            x.specular = v.value("s", 0u);
+            s.vertices.push_back(x);
+        }
+        if (j.contains("indices")) s.indices = j["indices"].get<std::vector<uint32_t>>();
+        matrix(j.at("world"), s.world);
+        matrix(j.at("view"), s.view);
+        matrix(j.at("projection"), s.projection);
+        if (j.contains("lights")) s.lights = lights(j["lights"]);
+        if (j.contains("frames"))
+            for (const json &fr : j["frames"]) s.frames.push_back(Frame{lights(fr.at("lights"))});
+        if (j.contains("material")) {
+            const json &m = j["material"];
+            s.material.diffuse = rgba(m.at("diffuse"));
+            s.material.ambient = rgba(m.at("ambient"));
+            s.material.specular = rgba(m.at("specular"));
+            s.material.emissive = rgba(m.at("emissive"));
+            s.material.power = m.at("power").get<double>();
+        }
+        if (j.contains("states"))
+            for (auto &[name, value] : j["states"].items()) s.renderStates[name] = value.get<uint32_t>();
+        if (j.contains("ideal_cylinder")) {
+            s.idealRadius = j["ideal_cylinder"].at("radius").get<double>();
+            s.idealHalfHeight = j["ideal_cylinder"].at("half_height").get<double>();
+        }
+        s.tolerance = j.value("tolerance", 1.0);
+        s.exactCoverage = j.value("exact_coverage", true);
+    } catch (const std::exception &e) {
+        throw std::runtime_error(path + ": " + e.what());
+    }
+    return s;
+}
+
+} // namespace conformance

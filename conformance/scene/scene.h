@@ -1,0 +1,85 @@
+// A conformance scene: everything one draw needs, as plain numbers read from JSON. Both
+// the reference and the runner read scenes through this; neither shares any other code.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace conformance {
+
+struct Rgba {
+    double r = 0, g = 0, b = 0, a = 0;
+};
+
+enum class LightType { Point = 1, Spot = 2, Directional = 3 };
+
+struct Light {
+    uint32_t index = 0;
+    int type = 3; // D3DLIGHTTYPE; other values are kept as given (D3D9 accepts them)
+    Rgba diffuse, specular, ambient;
+    double position[3] = {0, 0, 0};
+    double direction[3] = {0, 0, 1};
+    double range = 0, falloff = 0, attenuation[3] = {0, 0, 0}, theta = 0, phi = 0;
+    bool enabled = true;
+};
+
+struct Material {
+    Rgba diffuse, ambient, specular, emissive;
+    double power = 0;
+};
+
+struct Vertex {
+    double position[4] = {0, 0, 0, 1}; // x y z (and rhw for pre-transformed vertices)
+    double normal[3] = {0, 0, 0};
+    uint32_t diffuse = 0xFFFFFFFFu, specular = 0; // D3DCOLOR
+};
+
+// One frame: what changes between the frames of a multi-frame scene.
+struct Frame {
+    std::vector<Light> lights;
+};
+
+struct Scene {
+    std::string name;
+    std::string category;       // "ffp", "raster", "stability", "tessellation", ...
+    std::string note;           // why the scene is allowed outside the tolerance, if it is
+    int width = 64, height = 64;
+    uint32_t clearColor = 0xFF000000u;
+    bool transformed = false; // D3DFVF_XYZRHW
+    bool hasNormal = true, hasDiffuse = false, hasSpecular = false;
+    std::string primitive = "trianglelist"; // trianglelist, trianglestrip, trianglefan, linelist, pointlist
+    std::vector<Vertex> vertices;
+    std::vector<uint32_t> indices; // empty: not indexed
+    double world[16], view[16], projection[16];
+    std::vector<Light> lights;
+    std::vector<Frame> frames; // empty: one frame with `lights`
+    Material material;
+    std::map<std::string, uint32_t> renderStates; // by D3DRS_ name without the prefix
+    // The ideal surface a tessellated mesh approximates (an open cylinder about the object's
+    // y axis), lit exactly at every pixel; radius 0 when the scene has none.
+    double idealRadius = 0, idealHalfHeight = 0;
+    double tolerance = 1.0;    // per channel, in 1/255, on pixels both cover
+    bool exactCoverage = true; // no pixel covered by one and not the other
+
+    uint32_t state(const std::string &name, uint32_t fallback) const
+    {
+        auto it = renderStates.find(name);
+        return it == renderStates.end() ? fallback : it->second;
+    }
+    size_t frameCount() const { return frames.empty() ? 1 : frames.size(); }
+    const std::vector<Light> &lightsOf(size_t frame) const { return frames.empty() ? lights : frames[frame].lights; }
+};
+
+// Reads a scene; throws std::runtime_error naming the file and the field.
+Scene loadScene(const std::string &path);
+
+// An image as 0xAARRGGBB words, row-major, with the pixels the primitives covered.
+struct Image {
+    int width = 0, height = 0;
+    std::vector<uint32_t> pixels;
+    std::vector<uint8_t> covered;
+};
+
+} // namespace conformance

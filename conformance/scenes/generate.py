@@ -1,0 +1,417 @@
+#!/usr/bin/env python3
+"""Writes the conformance scenes as JSON, one file per scene, into OUTDIR.
+
+The scenes are generated, not written by hand: the fixed-function features cross each
+other (light type x LOCALVIEWER x SPECULARENABLE x material source x NORMALIZENORMALS),
+then each remaining feature is varied on its own (attenuation and Range, spot cones,
+several lights, LIGHTING off, pre-transformed vertices, cull, fill, depth and shade
+modes, primitive types), then the stability sweep (inputs where the equations or the
+rasteriser break down), the temporal scene and the tessellation series. A scene's name
+says what it tests.
+
+Usage: generate.py OUTDIR
+"""
+import json
+import math
+import os
+import sys
+
+# --- D3D9 values used by the scenes (d3d9types.h) ---
+POINT, SPOT, DIRECTIONAL = 1, 2, 3
+CULL_NONE, CULL_CW, CULL_CCW = 1, 2, 3
+FILL_POINT, FILL_WIREFRAME, FILL_SOLID = 1, 2, 3
+SHADE_FLAT, SHADE_GOURAUD = 1, 2
+MATERIAL, COLOR1, COLOR2 = 0, 1, 2
+CMP = dict(never=1, less=2, equal=3, lessequal=4, greater=5, notequal=6, greaterequal=7, always=8)
+
+
+# --- Matrices (row vectors, left-handed, as D3DX) ---
+def identity():
+    return [1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0]
+
+
+def mul(a, b):
+    return [sum(a[r * 4 + k] * b[k * 4 + c] for k in range(4)) for r in range(4) for c in range(4)]
+
+
+def scaling(x, y, z):
+    return [x, 0, 0, 0, 0, y, 0, 0, 0, 0, z, 0, 0, 0, 0, 1.0]
+
+
+def rotation_y(a):
+    c, s = math.cos(a), math.sin(a)
+    return [c, 0, -s, 0, 0, 1.0, 0, 0, s, 0, c, 0, 0, 0, 0, 1.0]
+
+
+def rotation_x(a):
+    c, s = math.cos(a), math.sin(a)
+    return [1.0, 0, 0, 0, 0, c, s, 0, 0, -s, c, 0, 0, 0, 0, 1.0]
+
+
+def look_at(eye, at, up):
+    def sub(a, b): return [a[i] - b[i] for i in range(3)]
+    def cross(a, b): return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    def dot(a, b): return sum(a[i] * b[i] for i in range(3))
+    def norm(a):
+        n = math.sqrt(dot(a, a))
+        return [x / n for x in a]
+    z = norm(sub(at, eye))
+    x = norm(cross(up, z))
+    y = cross(z, x)
+    return [x[0], y[0], z[0], 0, x[1], y[1], z[1], 0, x[2], y[2], z[2], 0,
+            -dot(x, eye), -dot(y, eye), -dot(z, eye), 1.0]
+
+
+def perspective(fovy, aspect, zn, zf):
+    h = 1.0 / math.tan(fovy / 2)
+    w = h / aspect
+    return [w, 0, 0, 0, 0, h, 0, 0, 0, 0, zf / (zf - zn), 1.0, 0, 0, -zn * zf / (zf - zn), 0]
+
+
+VIEW = look_at([0, 3, -5], [0, 0, 0], [0, 1, 0])
+PROJ = perspective(math.pi / 4, 1.0, 1.0, 100.0)
+
+
+# --- Meshes ---
+def sphere(stacks=12, slices=24, radius=1.0, colors=False):
+    verts, idx = [], []
+    for i in range(stacks + 1):
+        phi = math.pi * i / stacks
+        for j in range(slices + 1):
+            th = 2 * math.pi * j / slices
+            n = [math.sin(phi) * math.cos(th), math.cos(phi), math.sin(phi) * math.sin(th)]
+            v = {"p": [radius * c for c in n], "n": n}
+            if colors:
+                v["d"] = 0xFF000000 | (int(255 * j / slices) << 16) | (int(255 * i / stacks) << 8) | 0x60
+                v["s"] = 0xFF000000 | (0x40 << 16) | (int(255 * (1 - j / slices)) << 8) | 0xC0
+            verts.append(v)
+    for i in range(stacks):
+        for j in range(slices):
+            a, b = i * (slices + 1) + j, (i + 1) * (slices + 1) + j
+            idx += [a, a + 1, b, b, a + 1, b + 1]   # clockwise seen from outside
+    return verts, idx
+
+
+def cylinder(segments, colors=False):
+    """The Lights tutorial's cylinder: a strip of 2 x segments vertices, radius 1, y in [-1, 1]."""
+    verts = []
+    for i in range(segments):
+        th = 2 * math.pi * i / (segments - 1)
+        n = [math.sin(th), 0.0, math.cos(th)]
+        verts.append({"p": [n[0], -1.0, n[2]], "n": n})
+        verts.append({"p": [n[0], 1.0, n[2]], "n": n})
+    return verts
+
+
+def grid(n=8, size=2.0, y=-1.0):
+    """A flat square facing +y, for light patterns (spot cones, attenuation)."""
+    verts, idx = [], []
+    for i in range(n + 1):
+        for j in range(n + 1):
+            verts.append({"p": [-size + 2 * size * j / n, y, -size + 2 * size * i / n], "n": [0.0, 1.0, 0.0]})
+    for i in range(n):
+        for j in range(n):
+            a, b = i * (n + 1) + j, (i + 1) * (n + 1) + j
+            idx += [a, b, a + 1, a + 1, b, b + 1]
+    return verts, idx
+
+
+# --- Lights and materials ---
+def light(kind, index=0, **kw):
+    l = {"index": index, "type": kind, "diffuse": [1.0, 0.9, 0.8, 1.0], "specular": [1.0, 1.0, 1.0, 1.0],
+         "ambient": [0.1, 0.1, 0.15, 1.0], "position": [1.5, 2.5, -2.5], "direction": [-0.3, -0.8, 0.5],
+         "range": 50.0, "attenuation": [1.0, 0.05, 0.0], "theta": 0.6, "phi": 1.2, "falloff": 1.0}
+    if kind == SPOT:
+        l["position"] = [0.0, 3.0, -1.0]
+        l["direction"] = [0.0, -1.0, 0.33]
+    l.update(kw)
+    return l
+
+
+MATERIAL_DEFAULT = {"diffuse": [0.8, 0.7, 0.3, 1.0], "ambient": [0.5, 0.5, 0.6, 1.0],
+                    "specular": [0.9, 0.9, 0.9, 1.0], "emissive": [0.05, 0.0, 0.1, 1.0], "power": 12.0}
+
+
+def scene(name, category="ffp", size=(64, 64), vertices=None, indices=None, primitive="trianglelist",
+          fvf=None, world=None, lights=(), material=None, states=None, **extra):
+    s = {"name": name, "category": category, "size": list(size), "clear": 0xFF000000,
+         "fvf": fvf or {"normal": True}, "primitive": primitive, "vertices": vertices,
+         "world": world or identity(), "view": VIEW, "projection": PROJ, "lights": list(lights),
+         "material": material or MATERIAL_DEFAULT, "states": states or {}}
+    if indices is not None:
+        s["indices"] = indices
+    s.update(extra)
+    return s
+
+
+# Material source variants: name -> (render states, has diffuse, has specular)
+SOURCES = {
+    "all-material": ({"DIFFUSEMATERIALSOURCE": MATERIAL, "SPECULARMATERIALSOURCE": MATERIAL}, False, False),
+    "diffuse-color1": ({"DIFFUSEMATERIALSOURCE": COLOR1}, True, False),
+    "diffuse-color1-absent": ({"DIFFUSEMATERIALSOURCE": COLOR1}, False, False),
+    "diffuse-color2": ({"DIFFUSEMATERIALSOURCE": COLOR2}, True, True),
+    "ambient-color1": ({"AMBIENTMATERIALSOURCE": COLOR1}, True, False),
+    "specular-color2": ({"SPECULARMATERIALSOURCE": COLOR2}, True, True),
+    "specular-color2-absent": ({"SPECULARMATERIALSOURCE": COLOR2}, True, False),
+    "emissive-color1": ({"EMISSIVEMATERIALSOURCE": COLOR1}, True, False),
+    "colorvertex-off": ({"COLORVERTEX": 0, "DIFFUSEMATERIALSOURCE": COLOR1}, True, True),
+}
+
+
+def ffp_cross():
+    out = []
+    names = {POINT: "point", SPOT: "spot", DIRECTIONAL: "directional"}
+    for kind in (DIRECTIONAL, POINT, SPOT):
+        for lv in (1, 0):
+            for spec in (1, 0):
+                for src, (src_states, has_d, has_s) in SOURCES.items():
+                    for normalize in (0, 1):
+                        verts, idx = sphere(colors=True)
+                        states = {"LOCALVIEWER": lv, "SPECULARENABLE": spec, "NORMALIZENORMALS": normalize,
+                                  "AMBIENT": 0xFF202020}
+                        states.update(src_states)
+                        # A world scale makes NORMALIZENORMALS matter.
+                        world = mul(scaling(1.3, 1.3, 1.3), rotation_y(0.4))
+                        name = f"ffp_{names[kind]}_lv{lv}_spec{spec}_{src}_norm{normalize}"
+                        out.append(scene(name, vertices=verts, indices=idx, world=world,
+                                         fvf={"normal": True, "diffuse": has_d, "specular": has_s},
+                                         lights=[light(kind)], states=states))
+    return out
+
+
+def one_at_a_time():
+    out = []
+    gv, gi = grid(12)
+    for att in ([1, 0, 0], [0, 1, 0], [0, 0, 1], [0.2, 0.3, 0.1]):
+        for rng in (50.0, 2.6):
+            name = f"atten_{'-'.join(str(a) for a in att)}_range{rng}"
+            out.append(scene("point_" + name, vertices=gv, indices=gi,
+                             lights=[light(POINT, position=[0.3, 0.5, -0.2], attenuation=att, range=rng)],
+                             states={"SPECULARENABLE": 1}))
+            out.append(scene("spot_" + name, vertices=gv, indices=gi,
+                             lights=[light(SPOT, attenuation=att, range=rng)], states={"SPECULARENABLE": 1}))
+    for theta, phi, falloff in ((0.3, 0.9, 1.0), (0.6, 1.2, 0.0), (0.6, 1.2, 4.0), (0.1, 2.5, 0.5), (1.0, 1.0, 1.0)):
+        out.append(scene(f"spot_cone_theta{theta}_phi{phi}_falloff{falloff}", vertices=gv, indices=gi,
+                         lights=[light(SPOT, theta=theta, phi=phi, falloff=falloff)]))
+    sv, si = sphere(colors=True)
+    for count in (2, 4, 8, 9):
+        kinds = [DIRECTIONAL, POINT, SPOT]
+        ls = []
+        for k in range(count):
+            a = 2 * math.pi * k / count
+            ls.append(light(kinds[k % 3], index=3 * k + 1, position=[2.5 * math.cos(a), 2.0, 2.5 * math.sin(a) - 1],
+                            direction=[-math.cos(a), -1.0, -math.sin(a)],
+                            diffuse=[0.3 + 0.1 * (k % 3), 0.25, 0.2 + 0.05 * k, 1.0]))
+        out.append(scene(f"lights_{count}_mixed_sparse_indices", vertices=sv, indices=si, lights=ls,
+                         states={"SPECULARENABLE": 1}))
+    out.append(scene("lights_disabled_and_undefined_type", vertices=sv, indices=si,
+                     lights=[light(POINT, index=0, enabled=False), light(9, index=1), light(DIRECTIONAL, index=2)]))
+    out.append(scene("lights_global_and_light_ambient_only", vertices=sv, indices=si,
+                     lights=[light(POINT, diffuse=[0, 0, 0, 1], specular=[0, 0, 0, 1], ambient=[0.4, 0.2, 0.1, 1])],
+                     states={"AMBIENT": 0xFF304050}))
+    out.append(scene("lighting_off_vertex_colors", vertices=sv, indices=si, fvf={"normal": True, "diffuse": True,
+                                                                                "specular": True},
+                     states={"LIGHTING": 0, "SPECULARENABLE": 1}))
+    out.append(scene("lighting_off_no_colors_is_white", vertices=sv, indices=si, states={"LIGHTING": 0}))
+    out.append(scene("no_normals_ambient_only", vertices=[{"p": v["p"]} for v in sv], indices=si,
+                     fvf={"normal": False}, lights=[light(POINT)], states={"AMBIENT": 0xFF405060}))
+    return out
+
+
+def tl(x, y, z=0.5, rhw=1.0, color=0xFFFFFFFF, specular=0):
+    return {"p": [x, y, z, rhw], "d": color, "s": specular}
+
+
+def raster():
+    out = []
+    tlfvf = {"xyzrhw": True, "diffuse": True}
+    # Pre-transformed triangles with edges exactly on pixel centres: the top-left rule.
+    edges = [tl(4, 4, color=0xFFFF0000), tl(20, 4, color=0xFF00FF00), tl(4, 20, color=0xFF0000FF),
+             tl(20, 4, color=0xFF00FF00), tl(20, 20, color=0xFFFFFF00), tl(4, 20, color=0xFF0000FF),
+             tl(24.5, 3.25, color=0xFFFFFFFF), tl(60.75, 30.5, color=0xFF808080), tl(30.125, 58.0, color=0xFF204080)]
+    for cull, cname in ((CULL_NONE, "none"), (CULL_CW, "cw"), (CULL_CCW, "ccw")):
+        out.append(scene(f"raster_pretransformed_cull_{cname}", category="raster", vertices=edges, fvf=tlfvf,
+                         states={"CULLMODE": cull}))
+    out.append(scene("raster_flat_shading_first_vertex", category="raster", vertices=edges, fvf=tlfvf,
+                     states={"SHADEMODE": SHADE_FLAT, "CULLMODE": CULL_NONE}))
+    out.append(scene("raster_pretransformed_perspective_rhw", category="raster", fvf=tlfvf,
+                     vertices=[tl(2, 2, 0.1, 1.0, 0xFFFF0000), tl(62, 2, 0.9, 0.1, 0xFF00FF00),
+                               tl(2, 62, 0.5, 0.5, 0xFF0000FF)], states={"CULLMODE": CULL_NONE}))
+    sv, si = sphere(colors=True)
+    out.append(scene("raster_fill_point", category="raster", vertices=sv, indices=si,
+                     fvf={"normal": True, "diffuse": True}, states={"FILLMODE": FILL_POINT, "LIGHTING": 0}))
+    out.append(scene("raster_fill_wireframe", category="raster", vertices=sv, indices=si,
+                     fvf={"normal": True, "diffuse": True}, states={"FILLMODE": FILL_WIREFRAME, "LIGHTING": 0},
+                     tolerance=24, note="a pixel where two edges meet takes the colour of the edge drawn last; "
+                     "whether an edge reaches it can turn on float against double rounding of the minor axis"))
+    # Depth: two interpenetrating spheres, in each comparison mode.
+    a, ai = sphere(8, 16, 1.0, colors=True)
+    b, bi = sphere(8, 16, 1.0)
+    both = [{"p": [v["p"][0] - 0.5, v["p"][1], v["p"][2]], "n": v["n"], "d": v["d"]} for v in a] + \
+           [{"p": [v["p"][0] + 0.5, v["p"][1], v["p"][2] - 0.3], "n": v["n"], "d": 0xFF30C060} for v in b]
+    bidx = ai + [i + len(a) for i in bi]
+    for func in ("less", "lessequal", "greater", "always", "never", "equal", "notequal", "greaterequal"):
+        out.append(scene(f"depth_zfunc_{func}", category="raster", vertices=both, indices=bidx,
+                         fvf={"normal": True, "diffuse": True}, states={"ZFUNC": CMP[func], "LIGHTING": 0}))
+    out.append(scene("depth_zwrite_off", category="raster", vertices=both, indices=bidx,
+                     fvf={"normal": True, "diffuse": True}, states={"ZWRITEENABLE": 0, "LIGHTING": 0}))
+    out.append(scene("depth_disabled", category="raster", vertices=both, indices=bidx,
+                     fvf={"normal": True, "diffuse": True}, states={"ZENABLE": 0, "LIGHTING": 0}))
+    cv = cylinder(24)
+    out.append(scene("primitive_strip_lights_cylinder", vertices=cv, primitive="trianglestrip",
+                     lights=[light(DIRECTIONAL)], states={"CULLMODE": CULL_NONE},
+                     world=rotation_x(0.3)))
+    fan = [{"p": [0.0, 0.0, 0.0], "n": [0.0, 0.0, -1.0]}] + [
+        {"p": [math.cos(a), math.sin(a), 0.0], "n": [0.3 * math.cos(a), 0.3 * math.sin(a), -1.0]}
+        for a in [2 * math.pi * k / 12 for k in range(13)]]
+    out.append(scene("primitive_fan_flat", vertices=fan, primitive="trianglefan", lights=[light(POINT)],
+                     states={"SHADEMODE": SHADE_FLAT, "CULLMODE": CULL_NONE}))
+    lines = [tl(2.5, 3.0, color=0xFFFF0000), tl(60.0, 10.5, color=0xFF00FF00), tl(10, 60, color=0xFFFFFFFF),
+             tl(11.5, 2.0, color=0xFF0000FF), tl(32.0, 32.0), tl(32.0, 32.0)]
+    for last in (1, 0):
+        out.append(scene(f"primitive_lines_lastpixel{last}", category="raster", vertices=lines, fvf=tlfvf,
+                         primitive="linelist", states={"LASTPIXEL": last}))
+    out.append(scene("primitive_points", category="raster", vertices=lines, fvf=tlfvf, primitive="pointlist"))
+    return out
+
+
+def stability():
+    """Inputs where the equations or the rasteriser break down; each note says what is expected."""
+    out = []
+    sv, si = sphere()
+    gv, gi = grid(12)
+
+    def case(name, note, **kw):
+        kw.setdefault("vertices", sv)
+        kw.setdefault("indices", si)
+        out.append(scene("stability_" + name, category="stability", note=note, **kw))
+
+    case("power0", "Power 0: (N.H)^0 = 1 where N.L > 0 and N.H > 0 (DXVK, wined3d, Nine)",
+         material=dict(MATERIAL_DEFAULT, power=0.0), lights=[light(POINT)], states={"SPECULARENABLE": 1})
+    case("attenuation_all_zero", "all three coefficients 0: 1/0 clamps to FLT_MAX (DXVK), colours saturate",
+         lights=[light(POINT, attenuation=[0, 0, 0])], states={"SPECULARENABLE": 1})
+    case("range_zero", "Range 0: every vertex is beyond it, the light gives nothing", vertices=gv, indices=gi,
+         lights=[light(POINT, range=0.0)])
+    # A grid vertex at (0.5, -1, 0.5) is exactly 2 from the light at (0.5, 1, 0.5): d <= Range lights it.
+    case("vertex_exactly_at_range", "a vertex at exactly Range is lit (d <= Range)", vertices=gv, indices=gi,
+         lights=[light(POINT, position=[0.5, 1.0, 0.5], range=2.0)])
+    case("spot_theta_ge_phi", "Theta >= Phi: out of the documented range; inside cos(Phi/2) full, else none",
+         vertices=gv, indices=gi, lights=[light(SPOT, theta=1.2, phi=0.8)])
+    case("spot_falloff_zero", "Falloff 0: (x)^0 = 1 inside Phi", vertices=gv, indices=gi,
+         lights=[light(SPOT, falloff=0.0)])
+    for nscale, label in ((0.0, "zero"), (1e20, "huge"), (0.1, "short")):
+        verts = [{"p": v["p"], "n": [c * nscale for c in v["n"]]} for v in sv]
+        for normalize in (0, 1):
+            case(f"normals_{label}_normalize{normalize}",
+                 "zero normals light nothing but ambient; huge ones saturate unless normalised",
+                 vertices=verts, lights=[light(DIRECTIONAL)],
+                 states={"NORMALIZENORMALS": normalize, "SPECULARENABLE": 1})
+    case("world_scale_zero", "a singular world matrix: zero normals (ambient and emissive only), a flat picture",
+         world=scaling(1.0, 0.0, 1.0), lights=[light(DIRECTIONAL)], states={"SPECULARENABLE": 1})
+    # A quad facing away from the camera, lit from behind it along the view direction: with
+    # LOCALVIEWER FALSE, L = -V and H = 0.
+    f = [0.0, -3.0 / math.sqrt(34), 5.0 / math.sqrt(34)]  # the camera's forward direction
+    back = [{"p": p, "n": f} for p in ([-1.0, -1.0, 0.0], [1.0, -1.0, 0.0], [-1.0, 1.0, 0.0], [1.0, 1.0, 0.0])]
+    case("half_vector_zero", "light exactly opposite the viewer (LOCALVIEWER FALSE): H = 0, no specular",
+         vertices=back, indices=[0, 1, 2, 2, 1, 3], lights=[light(DIRECTIONAL, direction=[-c for c in f])],
+         states={"LOCALVIEWER": 0, "SPECULARENABLE": 1, "CULLMODE": CULL_NONE})
+    near = [{"p": [-1.0, -0.5, -4.5], "n": [0, 0, -1.0]}, {"p": [1.0, -0.5, -4.5], "n": [0, 0, -1.0]},
+            {"p": [0.0, 0.5, -3.0], "n": [0, 0, -1.0]},
+            {"p": [-2.0, -1.0, -6.0], "n": [0, 0, -1.0]}, {"p": [2.0, -1.0, -6.0], "n": [0, 0, -1.0]},
+            {"p": [0.0, 1.0, 2.0], "n": [0, 0, -1.0]}]
+    case("near_plane_crossing", "triangles through and behind the near plane are clipped at z = 0",
+         vertices=near, indices=None, lights=[light(DIRECTIONAL)], states={"CULLMODE": CULL_NONE})
+    # One vertex a hair in front of the eye (w ~ 1e-7), two in the scene.
+    wzero = [{"p": [0.0, 3.0 - 3e-7 / math.sqrt(34), -5.0 + 5e-7 / math.sqrt(34)], "n": [0, 0, -1.0]},
+             {"p": [-1.0, -0.5, 0.0], "n": [0, 0, -1.0]}, {"p": [1.0, -0.5, 0.0], "n": [0, 0, -1.0]}]
+    case("w_near_zero", "vertices with w near 0 (at the eye plane) are clipped, not divided", vertices=wzero,
+         indices=None, lights=[light(DIRECTIONAL)], states={"CULLMODE": CULL_NONE})
+    big = [{"p": [-1e6, -1.0, 1e6], "n": [0, 1.0, 0]}, {"p": [1e6, -1.0, 1e6], "n": [0, 1.0, 0]},
+           {"p": [0.0, -1.0, -4.0], "n": [0, 1.0, 0]}]
+    case("coordinates_1e6", "a triangle a million units wide: the guard band keeps it exact on screen",
+         vertices=big, indices=None, lights=[light(DIRECTIONAL)], states={"CULLMODE": CULL_NONE})
+    tiny = [{"p": [0.0, 0.0, 0.0], "n": [0, 0, -1.0]}, {"p": [1e-6, 0.0, 0.0], "n": [0, 0, -1.0]},
+            {"p": [0.0, 1e-6, 0.0], "n": [0, 0, -1.0]}]
+    case("coordinates_1e-6", "a triangle a millionth wide covers no pixel centre", vertices=tiny, indices=None,
+         lights=[light(DIRECTIONAL)], states={"CULLMODE": CULL_NONE})
+    nan_pos = [dict(v) for v in sv]
+    for k in range(0, len(nan_pos), 7):
+        nan_pos[k] = {"p": ["nan", sv[k]["p"][1], "inf"], "n": sv[k]["n"]}
+    case("nan_inf_positions", "triangles with a NaN or Inf position are not drawn; the rest are",
+         vertices=nan_pos, lights=[light(DIRECTIONAL)])
+    nan_n = [{"p": v["p"], "n": ["nan", v["n"][1], v["n"][2]] if k % 5 == 0 else v["n"]} for k, v in enumerate(sv)]
+    case("nan_normals", "a NaN normal lights to NaN, which saturates to 0: ambient and emissive stay",
+         vertices=nan_n, lights=[light(DIRECTIONAL)], states={"SPECULARENABLE": 1})
+    case("nan_material_and_light_colours", "NaN colours saturate to 0 (never garbage)",
+         material=dict(MATERIAL_DEFAULT, diffuse=["nan", 0.5, 0.5, 1.0], specular=[0.5, "inf", 0.5, 1.0]),
+         lights=[light(POINT, diffuse=[1.0, "nan", 1.0, 1.0])], states={"SPECULARENABLE": 1})
+    sliver = [tl(2, 10), tl(62, 10.6), tl(2, 10.3), tl(30.2, 30.2), tl(30.6, 30.2), tl(30.2, 30.6),
+              tl(40, 40), tl(40.001, 60), tl(40.002, 40)]
+    case("sliver_and_subpixel_triangles", "slivers and sub-pixel triangles cover only the centres they contain",
+         vertices=sliver, indices=None, fvf={"xyzrhw": True, "diffuse": True}, states={"CULLMODE": CULL_NONE})
+    cop = [tl(4, 4, 0.5, 1, 0xFFFF0000), tl(60, 4, 0.5, 1, 0xFFFF0000), tl(4, 60, 0.5, 1, 0xFFFF0000),
+           tl(4, 4, 0.5, 1, 0xFF00FF00), tl(60, 4, 0.5, 1, 0xFF00FF00), tl(4, 60, 0.5, 1, 0xFF00FF00)]
+    case("coplanar_lessequal", "coplanar triangles: equal depths, the later wins with LESSEQUAL", vertices=cop,
+         indices=None, fvf={"xyzrhw": True, "diffuse": True}, states={"CULLMODE": CULL_NONE})
+    case("coplanar_less", "coplanar triangles: equal depths, the earlier stays with LESS", vertices=cop,
+         indices=None, fvf={"xyzrhw": True, "diffuse": True}, states={"CULLMODE": CULL_NONE, "ZFUNC": CMP["less"]})
+    return out
+
+
+TUTORIAL_VIEW = look_at([0, 3, -5], [0, 0, 0], [0, 1, 0])
+
+
+def tutorial_light(angle):
+    d = [math.cos(angle), 1.0, math.sin(angle)]
+    return light(DIRECTIONAL, diffuse=[1.0, 1.0, 1.0, 1.0], specular=[0, 0, 0, 0], ambient=[0, 0, 0, 0],
+                 direction=d, range=1000.0, attenuation=[0, 0, 0])
+
+
+TUTORIAL_MATERIAL = {"diffuse": [1.0, 1.0, 0.0, 1.0], "ambient": [1.0, 1.0, 0.0, 1.0],
+                     "specular": [0, 0, 0, 0], "emissive": [0, 0, 0, 0], "power": 0.0}
+
+
+def lights_scene(name, segments, size, category, frames=None, **extra):
+    s = scene(name, category=category, size=size, vertices=cylinder(segments), primitive="trianglestrip",
+              world=rotation_x(0.7), lights=[tutorial_light(0.6)], material=TUTORIAL_MATERIAL,
+              states={"CULLMODE": CULL_NONE, "AMBIENT": 0xFF202020}, **extra)
+    s["view"] = TUTORIAL_VIEW
+    s["projection"] = perspective(math.pi / 4, size[0] / size[1], 1.0, 100.0)
+    if frames:
+        s["frames"] = [{"lights": [tutorial_light(2 * math.pi * f / frames)]} for f in range(frames)]
+    return s
+
+
+def series():
+    out = [lights_scene("temporal_lights_360_frames", 50, (96, 72), "temporal", frames=360,
+                        note="the Lights scene over 360 frames of light rotation; frame-to-frame change reported")]
+    for seg in (8, 12, 16, 24, 32, 50, 64, 100, 200, 400):
+        out.append(lights_scene(f"tessellation_lights_cylinder_{seg:03d}", seg, (320, 240), "tessellation",
+                                ideal_cylinder={"radius": 1.0, "half_height": 1.0}))
+    out.append(lights_scene("chart_lights_640x480", 50, (640, 480), "chart"))
+    sv, si = sphere(24, 48)
+    ls = [light([DIRECTIONAL, POINT, SPOT][k % 3], index=k,
+                position=[2.5 * math.cos(k), 2.0, 2.5 * math.sin(k) - 1], direction=[-math.cos(k), -1.0, -math.sin(k)],
+                diffuse=[0.2 + 0.1 * (k % 3), 0.2, 0.15 + 0.05 * k, 1.0]) for k in range(8)]
+    out.append(scene("chart_8_lights_640x480", category="chart", size=(640, 480), vertices=sv, indices=si, lights=ls,
+                     states={"SPECULARENABLE": 1}))
+    return out
+
+
+def main():
+    outdir = sys.argv[1]
+    os.makedirs(outdir, exist_ok=True)
+    scenes = ffp_cross() + one_at_a_time() + raster() + stability() + series()
+    names = set()
+    for s in scenes:
+        assert s["name"] not in names, s["name"]
+        names.add(s["name"])
+        if s.get("indices") is None:
+            s.pop("indices", None)
+        with open(os.path.join(outdir, s["name"] + ".json"), "w") as f:
+            json.dump(s, f, separators=(",", ":"))
+    print(f"{len(scenes)} scenes in {outdir}")
+
+
+if __name__ == "__main__":
+    main()
