@@ -329,3 +329,69 @@ TEST(Device, NonFiniteVerticesDrawNothingAndLeaveLaterFramesIntact)
     EXPECT_EQ(px[1 * 16 + 1] & 0xffffff, 0x00ff00u);
     EXPECT_EQ(px[15 * 16 + 15] & 0xffffff, 0u);
 }
+
+namespace {
+
+// A quad 1 unit in front of a point light that sits just before its centre: lit at its
+// vertices, the centre is dim; lit at every pixel, the centre is bright.
+std::vector<uint32_t> renderNearLight(D3DLIGHTTYPE type)
+{
+    TestDevice dev(32, 32);
+    if (!dev) return {};
+    struct V {
+        float x, y, z, nx, ny, nz;
+    } quad[4] = {{-1, -1, 2, 0, 0, -1}, {-1, 1, 2, 0, 0, -1}, {1, -1, 2, 0, 0, -1}, {1, 1, 2, 0, 0, -1}};
+    D3DXMATRIX projection;
+    D3DXMatrixPerspectiveFovLH(&projection, D3DX_PI / 2, 1.0f, 0.5f, 10.0f);
+    dev->SetTransform(D3DTS_PROJECTION, &projection);
+    D3DLIGHT9 l = {};
+    l.Type = type;
+    l.Diffuse = {1, 1, 1, 1};
+    l.Position = {0, 0, 1.5f};
+    l.Direction = {0, 0, 1};
+    l.Range = 10;
+    l.Attenuation0 = 1;
+    dev->SetLight(0, &l);
+    dev->LightEnable(0, TRUE);
+    D3DMATERIAL9 m = {};
+    m.Diffuse = {1, 0, 0, 1};
+    dev->SetMaterial(&m);
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    dev->SetFVF(D3DFVF_XYZ | D3DFVF_NORMAL);
+    dev->BeginScene();
+    dev->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad, sizeof(V));
+    dev->EndScene();
+    return dev.readBack();
+}
+
+} // namespace
+
+TEST(Device, PerPixelLightingIsAnOptionThatLightsEveryPixel)
+{
+    std::vector<uint32_t> perVertex, perPixel, directionalVertex, directionalPixel;
+    {
+        ScopedEnv lighting("D3D9EMU_LIGHTING", nullptr);
+        perVertex = renderNearLight(D3DLIGHT_POINT);
+        directionalVertex = renderNearLight(D3DLIGHT_DIRECTIONAL);
+    }
+    {
+        ScopedEnv lighting("D3D9EMU_LIGHTING", "per-pixel");
+        perPixel = renderNearLight(D3DLIGHT_POINT);
+        directionalPixel = renderNearLight(D3DLIGHT_DIRECTIONAL);
+    }
+    ASSERT_EQ(perVertex.size(), 32u * 32u);
+    ASSERT_EQ(perPixel.size(), 32u * 32u);
+    const size_t centre = 16 * 32 + 16;
+    EXPECT_LT(red(perVertex[centre]), 120);  // N.L about 1/3 at the corners, interpolated
+    EXPECT_GT(red(perPixel[centre]), 245);   // N.L = 1 under the light
+    const size_t nearCorner = 9 * 32 + 9; // close to a vertex both are nearly the vertex's light
+    EXPECT_NEAR(red(perPixel[nearCorner]), red(perVertex[nearCorner]), 16);
+    // A directional light on a flat quad is the same everywhere: both modes agree.
+    ASSERT_EQ(directionalPixel.size(), directionalVertex.size());
+    for (size_t i = 0; i < directionalPixel.size(); ++i)
+        ASSERT_LE(std::abs(red(directionalPixel[i]) - red(directionalVertex[i])), 1) << i;
+    // An unknown mode is refused at CreateDevice.
+    ScopedEnv bad("D3D9EMU_LIGHTING", "per-fragment");
+    TestDevice refused;
+    EXPECT_FALSE(refused);
+}

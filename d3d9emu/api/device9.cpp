@@ -96,7 +96,12 @@ HRESULT Device9::create(Direct3D9 *parent, const Config &config, D3DDEVTYPE type
         params->BackBufferCount = p.BackBufferCount;
         return hr;
     }
-    std::unique_ptr<backend::Backend> backend = backend::createBackend(config.backend, config.threads);
+    if (config.lighting != "per-vertex" && config.lighting != "per-pixel") {
+        logError("D3D9EMU_LIGHTING=%s is not a lighting mode (choose: per-vertex, per-pixel)", config.lighting.c_str());
+        return D3DERR_NOTAVAILABLE;
+    }
+    std::unique_ptr<backend::Backend> backend =
+        backend::createBackend(config.backend, config.threads, config.lighting == "per-pixel");
     if (!backend) return D3DERR_NOTAVAILABLE;
     Device9 *device = new Device9(parent, config, std::move(backend), type, focusWindow, behaviorFlags);
     device->window_ = deviceWindow(p, focusWindow);

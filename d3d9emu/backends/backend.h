@@ -143,6 +143,7 @@ bool isDepthFormat(D3DFORMAT format);
 bool isRenderTargetFormat(D3DFORMAT format);
 
 // Makes the backend named by D3D9EMU_BACKEND; null (with one line on stderr) if unknown.
-std::unique_ptr<Backend> createBackend(const std::string &name, unsigned threads);
+// perPixelLighting: D3D9EMU_LIGHTING=per-pixel.
+std::unique_ptr<Backend> createBackend(const std::string &name, unsigned threads, bool perPixelLighting);
 
 } // namespace d3d9emu::backend

@@ -35,9 +35,9 @@ bool isRenderTargetFormat(D3DFORMAT format)
     return format == D3DFMT_A8R8G8B8 || format == D3DFMT_X8R8G8B8;
 }
 
-std::unique_ptr<Backend> createBackend(const std::string &name, unsigned threads)
+std::unique_ptr<Backend> createBackend(const std::string &name, unsigned threads, bool perPixelLighting)
 {
-    if (name == "cpu") return std::make_unique<cpu::CpuBackend>(threads);
+    if (name == "cpu") return std::make_unique<cpu::CpuBackend>(threads, perPixelLighting);
     logError("D3D9EMU_BACKEND=%s is not a backend this build has (choose: cpu)", name.c_str());
     return nullptr;
 }

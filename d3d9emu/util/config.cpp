@@ -20,6 +20,7 @@ Config Config::fromEnvironment()
         if (n > 0) config.framesToRun = unsigned(n);
     }
     if (const char *v = std::getenv("D3D9EMU_DEBUG"); v && *v && *v != '0') config.debug = true;
+    if (const char *v = std::getenv("D3D9EMU_LIGHTING"); v && *v) config.lighting = v;
     config.headless = runHeadless();
     return config;
 }

@@ -13,6 +13,7 @@ struct Config {
     unsigned framesToRun = 0;     // D3D9EMU_FRAMES: close the device window after N presents
     bool headless = false;        // no display, or D3D9EMU_HEADLESS=1
     bool debug = false;           // D3D9EMU_DEBUG=1: report leaked objects at device release
+    std::string lighting = "per-vertex"; // D3D9EMU_LIGHTING: per-vertex (D3D9) or per-pixel (an extension)
 
     static Config fromEnvironment();
 };

@@ -21,7 +21,10 @@ uint32_t packClearColor(D3DCOLOR c, D3DFORMAT format)
 
 } // namespace
 
-CpuBackend::CpuBackend(unsigned threads) : pool_(threads), rasterizer_(pool_) {}
+CpuBackend::CpuBackend(unsigned threads, bool perPixelLighting)
+    : perPixelLighting_(perPixelLighting), pool_(threads), rasterizer_(pool_)
+{
+}
 
 std::unique_ptr<Buffer> CpuBackend::createBuffer(uint32_t size) { return std::make_unique<CpuBuffer>(size); }
 
@@ -114,6 +117,7 @@ bool CpuBackend::toScreen(const ClipVertex &v, ScreenVertex &s) const
     s.z = viewport_.MinZ + v.z * rhw * (viewport_.MaxZ - viewport_.MinZ);
     s.rhw = rhw;
     std::memcpy(s.color, v.color, sizeof s.color);
+    std::memcpy(s.surface, v.surface, sizeof s.surface);
     return rasterizable(s);
 }
 
@@ -228,9 +232,13 @@ void CpuBackend::draw(const DrawCall &call)
     const uint8_t *base = call.stream.data;
     if (call.stream.buffer) base = static_cast<CpuBuffer *>(call.stream.buffer)->data();
     base += call.stream.offset + size_t(call.minIndex) * call.stream.stride;
+    // Per-pixel lighting applies to lit, Gouraud-shaded, filled draws; the vertex colours
+    // are still computed, for what is drawn otherwise (flat triangles, lines, points).
+    const bool perPixel = perPixelLighting_ && call.key.lighting && !call.key.transformed && call.key.hasNormal &&
+                          call.output.shade != D3DSHADE_FLAT && call.output.fill == D3DFILL_SOLID;
     processed_.resize(call.vertexCount);
     vertices_.run(call.key, *call.constants, call.layout, VertexInput{base, call.stream.stride, call.vertexCount},
-                  processed_.data());
+                  processed_.data(), perPixel);
     stats_.vertices += call.vertexCount;
 
     // 2. Primitive assembly in local vertex numbers (0 = minIndex).
@@ -261,7 +269,8 @@ void CpuBackend::draw(const DrawCall &call)
     // 3. Clip, set up and rasterise.
     viewport_ = call.output.viewport;
     clipper_.setViewport(float(viewport_.Width), float(viewport_.Height));
-    if (!rasterizer_.begin(call.output, rt, ds, call.occlusionCounter)) return;
+    const VertexRoutine *litPixels = perPixel ? &vertices_.routineFor(call.key) : nullptr;
+    if (!rasterizer_.begin(call.output, rt, ds, call.occlusionCounter, litPixels, call.constants)) return;
     const uint32_t *ix = indices_.data();
     const uint32_t n = call.primitiveCount;
     switch (call.primitive) {

@@ -15,7 +15,8 @@ namespace d3d9emu::backend::cpu {
 
 class CpuBackend final : public Backend {
 public:
-    explicit CpuBackend(unsigned threads);
+    // perPixelLighting: D3D9EMU_LIGHTING=per-pixel, an extension beyond D3D9 (see README).
+    CpuBackend(unsigned threads, bool perPixelLighting);
 
     const char *name() const override { return "cpu"; }
     std::unique_ptr<Buffer> createBuffer(uint32_t size) override;
@@ -38,6 +39,7 @@ private:
     // fill, the outline or corners of the triangles that survive culling.
     void emitPolygon(const DrawCall &call, const ScreenVertex *screen, unsigned count, bool flat);
 
+    const bool perPixelLighting_;
     ThreadPool pool_;
     VertexProcessor vertices_;
     Clipper clipper_;

@@ -70,9 +70,11 @@ bool Rasterizer::passesCull(D3DCULL cull, int64_t doubleArea)
 }
 
 bool Rasterizer::begin(const OutputState &output, CpuSurface *renderTarget, CpuSurface *depthStencil,
-                       uint64_t *occlusion)
+                       uint64_t *occlusion, const VertexRoutine *perPixel, const FfpConstants *constants)
 {
     out_ = output;
+    perPixel_ = perPixel;
+    constants_ = constants;
     rt_ = renderTarget;
     ds_ = depthStencil;
     occlusion_ = occlusion;
@@ -93,6 +95,7 @@ bool Rasterizer::begin(const OutputState &output, CpuSurface *renderTarget, CpuS
         clipBottom_ = std::min(clipBottom_, int(ds_->desc().height));
     }
     triangles_.clear();
+    surfaces_.clear();
     lines_.clear();
     points_.clear();
     tilesX_ = int((d.width + kTileSize - 1) / kTileSize);
@@ -142,6 +145,13 @@ void Rasterizer::addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, con
         const ScreenVertex &src = flat ? v0 : *v[k];
         for (int ch = 0; ch < 8; ++ch)
             t.attr[k][ch] = flat ? double(src.color[ch]) : double(src.color[ch]) * double(v[k]->rhw);
+    }
+    if (perPixel_ && !flat) {
+        Surface s;
+        for (int k = 0; k < 3; ++k)
+            for (int i = 0; i < kSurfaceFloats; ++i) s.s[k][i] = double(v[k]->surface[i]) * double(v[k]->rhw);
+        t.surface = int32_t(surfaces_.size());
+        surfaces_.push_back(s);
     }
     const uint32_t index = uint32_t(triangles_.size());
     triangles_.push_back(t);
@@ -205,8 +215,61 @@ void Rasterizer::shadePixel(int x, int y, double z, const double *color, uint64_
     *pixel = (*pixel & keep) | (value & ~keep);
 }
 
+// Per-pixel lighting: the surface interpolated perspective-correctly at each covered
+// pixel (the normal renormalised, as interpolation shortens it), gathered into batches,
+// lit by the draw's vertex routine, then written as any pixel is.
+void Rasterizer::shadeLitTriangle(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples)
+{
+    const Surface &surface = surfaces_[size_t(t.surface)];
+    VertexBatch batch;
+    ClipVertex lit[kVertexBatch];
+    int px[kVertexBatch];
+    double pz[kVertexBatch];
+    batch.count = 0;
+    auto flush = [&](int y) {
+        if (batch.count == 0) return;
+        lightBatch(*perPixel_, *constants_, batch, lit);
+        for (unsigned i = 0; i < batch.count; ++i) {
+            double color[8];
+            for (int ch = 0; ch < 8; ++ch) color[ch] = lit[i].color[ch];
+            shadePixel(px[i], y, pz[i], color, samples);
+        }
+        batch.count = 0;
+    };
+    for (int y = y0; y <= y1; ++y) {
+        double e[3];
+        for (int k = 0; k < 3; ++k) e[k] = double(t.a[k] * x0 + t.b[k] * y + t.c[k]);
+        for (int x = x0; x <= x1; ++x, e[0] += double(t.a[0]), e[1] += double(t.a[1]), e[2] += double(t.a[2])) {
+            if (e[0] + double(t.bias[0]) < 0 || e[1] + double(t.bias[1]) < 0 || e[2] + double(t.bias[2]) < 0) continue;
+            const double l0 = e[0] * t.invArea, l1 = e[1] * t.invArea, l2 = (1.0 - l0) - l1;
+            const double w = l0 * t.rhw[0] + l1 * t.rhw[1] + l2 * t.rhw[2];
+            const double inv = w != 0.0 ? 1.0 / w : 0.0;
+            float s[kSurfaceFloats];
+            for (int i = 0; i < kSurfaceFloats; ++i)
+                s[i] = float((l0 * surface.s[0][i] + l1 * surface.s[1][i] + l2 * surface.s[2][i]) * inv);
+            const float n2 = s[3] * s[3] + s[4] * s[4] + s[5] * s[5];
+            const float invN = n2 > 0.0f ? 1.0f / std::sqrt(n2) : 0.0f;
+            const unsigned i = batch.count++;
+            batch.px[i] = s[0], batch.py[i] = s[1], batch.pz[i] = s[2];
+            batch.nx[i] = s[3] * invN, batch.ny[i] = s[4] * invN, batch.nz[i] = s[5] * invN;
+            for (int ch = 0; ch < 4; ++ch) {
+                batch.diffuse[ch][i] = s[6 + ch];
+                batch.specular[ch][i] = s[10 + ch];
+            }
+            px[i] = x;
+            pz[i] = interpolateDepth(e, t.invArea, t.z);
+            if (batch.count == kVertexBatch) flush(y);
+        }
+        flush(y);
+    }
+}
+
 void Rasterizer::shadeTriangleInTile(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples)
 {
+    if (t.surface >= 0) {
+        shadeLitTriangle(t, x0, y0, x1, y1, samples);
+        return;
+    }
     if (fastSpans_ && !t.flat) {
         SpanJob job;
         job.count = x1 - x0 + 1;

@@ -10,6 +10,7 @@
 
 #include "backends/backend.h"
 #include "backends/cpu/cpu_resources.h"
+#include "backends/cpu/vertex_processor.h"
 #include "util/thread_pool.h"
 
 #include <cstdint>
@@ -21,6 +22,7 @@ namespace d3d9emu::backend::cpu {
 struct ScreenVertex {
     float x, y, z, rhw;
     float color[8]; // diffuse RGBA, specular RGBA
+    float surface[kSurfaceFloats]; // per-pixel lighting's inputs (see ClipVertex)
 };
 
 constexpr int kSubpixelBits = 8;
@@ -31,7 +33,10 @@ public:
     explicit Rasterizer(ThreadPool &pool) : pool_(pool) {}
 
     // Starts a draw into these targets. Returns false if nothing can be drawn (empty clip).
-    bool begin(const OutputState &output, CpuSurface *renderTarget, CpuSurface *depthStencil, uint64_t *occlusion);
+    // With `perPixel`, filled triangles (not flat ones) are lit at every pixel by that
+    // routine from their interpolated surfaces, instead of taking the vertex colours.
+    bool begin(const OutputState &output, CpuSurface *renderTarget, CpuSurface *depthStencil, uint64_t *occlusion,
+               const VertexRoutine *perPixel = nullptr, const FfpConstants *constants = nullptr);
     // Queues a triangle; `flat` means every pixel takes v0's colours. Culling happens here.
     void addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, const ScreenVertex &v2, bool flat);
     void addLine(const ScreenVertex &v0, const ScreenVertex &v1);
@@ -51,12 +56,17 @@ public:
         double rhw[3];
         double attr[3][8]; // colours times rhw, for perspective correction (flat: v0's colours)
         bool flat;
+        int32_t surface = -1; // per-pixel lighting: index into surfaces_
+    };
+    struct Surface {
+        double s[3][kSurfaceFloats]; // the vertices' surfaces times rhw
     };
 
 private:
     void rasterizeTile(unsigned tile);
     void shadeTriangleInTile(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples);
     void shadePixel(int x, int y, double z, const double *color, uint64_t &samples);
+    void shadeLitTriangle(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples);
 
     ThreadPool &pool_;
     OutputState out_;
@@ -66,7 +76,10 @@ private:
     bool fastSpans_ = false; // no blending and every channel written: shadeSpan() does the pixels
     int clipLeft_ = 0, clipTop_ = 0, clipRight_ = 0, clipBottom_ = 0; // [left, right) x [top, bottom)
     int tilesX_ = 0, tilesY_ = 0;
+    const VertexRoutine *perPixel_ = nullptr;
+    const FfpConstants *constants_ = nullptr;
     std::vector<Triangle> triangles_;
+    std::vector<Surface> surfaces_;
     std::vector<std::vector<uint32_t>> bins_;
     std::vector<unsigned> busyTiles_;
     std::vector<uint64_t> tileSamples_;

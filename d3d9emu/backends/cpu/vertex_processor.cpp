@@ -325,8 +325,20 @@ const VertexRoutine &VertexProcessor::routineFor(const FfpKey &key)
     return *last_;
 }
 
+void lightBatch(const VertexRoutine &r, const FfpConstants &constants, VertexBatch &batch, ClipVertex *out)
+{
+    const size_t n = batch.count * sizeof(float);
+    for (int ch = 0; ch < 3; ++ch) {
+        std::memset(batch.ambientSum[ch], 0, n);
+        std::memset(batch.diffuseSum[ch], 0, n);
+    }
+    for (int ch = 0; ch < 4; ++ch) std::memset(batch.specularSum[ch], 0, n);
+    for (unsigned l = 0; l < r.lightCount; ++l) r.lights[l](constants.lights[l], constants.materialPower, batch);
+    r.finish(constants, batch, out);
+}
+
 void VertexProcessor::run(const FfpKey &key, const FfpConstants &constants, const FvfLayout &layout,
-                          const VertexInput &input, ClipVertex *out)
+                          const VertexInput &input, ClipVertex *out, bool keepSurface)
 {
     const VertexRoutine &r = routineFor(key);
     VertexBatch batch;
@@ -334,14 +346,16 @@ void VertexProcessor::run(const FfpKey &key, const FfpConstants &constants, cons
         batch.count = std::min<uint32_t>(kVertexBatch, input.count - first);
         r.fetch(constants, layout, input, first, batch, out + first);
         if (!r.finish) continue;
-        const size_t n = batch.count * sizeof(float);
-        for (int ch = 0; ch < 3; ++ch) {
-            std::memset(batch.ambientSum[ch], 0, n);
-            std::memset(batch.diffuseSum[ch], 0, n);
+        lightBatch(r, constants, batch, out + first);
+        if (!keepSurface) continue;
+        for (unsigned i = 0; i < batch.count; ++i) {
+            float *s = out[first + i].surface;
+            const float in[kSurfaceFloats] = {batch.px[i], batch.py[i], batch.pz[i], batch.nx[i], batch.ny[i],
+                                              batch.nz[i], batch.diffuse[0][i], batch.diffuse[1][i],
+                                              batch.diffuse[2][i], batch.diffuse[3][i], batch.specular[0][i],
+                                              batch.specular[1][i], batch.specular[2][i], batch.specular[3][i]};
+            std::copy(in, in + kSurfaceFloats, s);
         }
-        for (int ch = 0; ch < 4; ++ch) std::memset(batch.specularSum[ch], 0, n);
-        for (unsigned l = 0; l < r.lightCount; ++l) r.lights[l](constants.lights[l], constants.materialPower, batch);
-        r.finish(constants, batch, out + first);
     }
 }
 

@@ -12,11 +12,17 @@
 
 namespace d3d9emu::backend::cpu {
 
+// What per-pixel lighting (D3D9EMU_LIGHTING=per-pixel) interpolates: the camera-space
+// position and normal, and the vertex's own diffuse and specular colours.
+constexpr int kSurfaceFloats = 14;
+
 // A processed vertex: clip-space position (or, for XYZRHW input, screen x, y, z and 1/w),
-// then the diffuse and specular colours, RGBA each.
+// then the diffuse and specular colours, RGBA each; with per-pixel lighting also the
+// lighting inputs.
 struct ClipVertex {
     float x, y, z, w;
     float color[8];
+    float surface[kSurfaceFloats];
 };
 
 constexpr unsigned kVertexBatch = 64;
@@ -54,17 +60,21 @@ struct VertexRoutine {
 // Builds the routine of a key (exposed for tests that look at the composition).
 VertexRoutine buildVertexRoutine(const FfpKey &key);
 
+// Runs a lit routine's light and combine stages over a batch whose positions, normals and
+// vertex colours are filled in: per vertex, or per pixel.
+void lightBatch(const VertexRoutine &routine, const FfpConstants &constants, VertexBatch &batch, ClipVertex *out);
+
 class VertexProcessor {
 public:
+    // keepSurface: also store each lit vertex's lighting inputs, for per-pixel lighting.
     void run(const FfpKey &key, const FfpConstants &constants, const FvfLayout &layout, const VertexInput &input,
-             ClipVertex *out);
+             ClipVertex *out, bool keepSurface = false);
+    const VertexRoutine &routineFor(const FfpKey &key);
 
     uint64_t keysSeen() const { return routines_.size(); }
     uint64_t cacheHits() const { return hits_; }
 
 private:
-    const VertexRoutine &routineFor(const FfpKey &key);
-
     std::unordered_map<FfpKey, VertexRoutine, FfpKeyHash> routines_;
     const VertexRoutine *last_ = nullptr;
     FfpKey lastKey_;
