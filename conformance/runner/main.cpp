@@ -2,7 +2,8 @@
 // frame with the reference, and writes results.json and results.md. Exits 1 when a
 // backend is outside a scene's tolerance (the scene's note says why if it may be).
 //
-//   d3d9emu_conformance --scenes DIR --out DIR [--backends cpu] [--filter TEXT] [--skip A,B] [--time]
+//   d3d9emu_conformance --scenes DIR --out DIR [--backends cpu] [--variants cpu/per-pixel] [--filter TEXT]
+//                       [--skip A,B] [--time]
 //                       [--images]   (every scene's expected and actual image as PNG, under DIR/images)
 #include "reference/reference.h"
 #include "runner/render_d3d9.h"
@@ -80,8 +81,10 @@ void writePng(const Image &image, const fs::path &path)
     std::vector<uint8_t> rgb;
     for (uint32_t p : image.pixels) rgb.insert(rgb.end(), {uint8_t(p >> 16), uint8_t(p >> 8), uint8_t(p)});
     auto out = OIIO::ImageOutput::create(path.string());
-    if (!out) return;
-    out->open(path.string(), OIIO::ImageSpec(image.width, image.height, 3, OIIO::TypeDesc::UINT8));
+    if (!out || !out->open(path.string(), OIIO::ImageSpec(image.width, image.height, 3, OIIO::TypeDesc::UINT8))) {
+        std::fprintf(stderr, "d3d9emu_conformance: cannot write %s\n", path.c_str());
+        return;
+    }
     out->write_image(OIIO::TypeDesc::UINT8, rgb.data());
     out->close();
 }
@@ -100,7 +103,7 @@ std::vector<std::string> split(const std::string &s, char sep)
 int main(int argc, char **argv)
 {
     std::string scenesDir, outDir = ".", filter;
-    std::vector<std::string> backends = {"cpu"}, skip;
+    std::vector<std::string> backends = {"cpu"}, skip, variants;
     bool timing = false, images = false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -113,6 +116,7 @@ int main(int argc, char **argv)
         else if (a == "--backends") backends = split(next(), ',');
         else if (a == "--filter") filter = next();
         else if (a == "--skip") skip = split(next(), ',');
+        else if (a == "--variants") variants = split(next(), ',');
         else if (a == "--time") timing = true;
         else if (a == "--images") images = true;
         else {
@@ -140,7 +144,14 @@ int main(int argc, char **argv)
         const Scene scene = loadScene(file.string());
         std::vector<Image> expected;
         for (size_t f = 0; f < scene.frameCount(); ++f) expected.push_back(renderReference(scene, f));
-        for (const std::string &backend : backends) {
+        // Variants (methods beyond D3D9, such as per-pixel lighting) are charted, not judged.
+        std::vector<std::string> methods = backends;
+        if (scene.category == "chart" || scene.category == "tessellation")
+            methods.insert(methods.end(), variants.begin(), variants.end());
+        for (const std::string &backend : methods) {
+            const bool variant = std::find(backends.begin(), backends.end(), backend) == backends.end();
+            std::string file = backend; // for file names: "cpu/per-pixel" -> "cpu-per-pixel"
+            std::replace(file.begin(), file.end(), '/', '-');
             json r;
             r["scene"] = scene.name;
             r["category"] = scene.category;
@@ -163,10 +174,11 @@ int main(int argc, char **argv)
                 if (images) {
                     fs::create_directories(fs::path(outDir) / "images");
                     writePng(expected[0], fs::path(outDir) / "images" / (scene.name + "_expected.png"));
-                    writePng(actual[0], fs::path(outDir) / "images" / (scene.name + "_" + backend + ".png"));
+                    writePng(actual[0], fs::path(outDir) / "images" / (scene.name + "_" + file + ".png"));
                 }
                 const bool later = renderer.laterDrawsUnaffected();
-                const bool pass = worst.beyond == 0 && (!scene.exactCoverage || worst.coverage == 0) && later;
+                const bool pass = variant || (worst.beyond == 0 && (!scene.exactCoverage || worst.coverage == 0) && later);
+                if (variant) r["variant"] = true;
                 r["max_error"] = worst.maxError;
                 r["mean_error"] = std::round(worst.meanError * 1000) / 1000;
                 r["beyond_tolerance"] = worst.beyond;
@@ -204,7 +216,7 @@ int main(int argc, char **argv)
                     ++failures;
                     fs::create_directories(fs::path(outDir) / "failures");
                     writePng(expected[0], fs::path(outDir) / "failures" / (scene.name + "_expected.png"));
-                    writePng(actual[0], fs::path(outDir) / "failures" / (scene.name + "_" + backend + ".png"));
+                    writePng(actual[0], fs::path(outDir) / "failures" / (scene.name + "_" + file + ".png"));
                     std::fprintf(stderr, "FAIL %s on %s: max %d/255, %zu beyond, %zu coverage, later draws %s\n",
                                  scene.name.c_str(), backend.c_str(), worst.maxError, worst.beyond, worst.coverage,
                                  later ? "ok" : "WRONG");

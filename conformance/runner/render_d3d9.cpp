@@ -82,9 +82,14 @@ struct D3D9Renderer::Impl {
     }
 };
 
-D3D9Renderer::D3D9Renderer(const std::string &backend, const Scene &scene) : impl_(new Impl)
+D3D9Renderer::D3D9Renderer(const std::string &method, const Scene &scene) : impl_(new Impl)
 {
+    // A method is a backend, optionally with a lighting mode: "cpu", "cpu/per-pixel".
+    const size_t slash = method.find('/');
+    const std::string backend = method.substr(0, slash);
     setenv("D3D9EMU_BACKEND", backend.c_str(), 1);
+    if (slash == std::string::npos) unsetenv("D3D9EMU_LIGHTING");
+    else setenv("D3D9EMU_LIGHTING", method.substr(slash + 1).c_str(), 1);
     Impl &m = *impl_;
     m.scene = &scene;
     m.d3d = Direct3DCreate9(D3D_SDK_VERSION);

@@ -10,8 +10,9 @@ namespace conformance {
 
 class D3D9Renderer {
 public:
-    // A device for the scene on `backend` (D3D9EMU_BACKEND), with its buffers filled.
-    D3D9Renderer(const std::string &backend, const Scene &scene);
+    // A device for the scene by `method`, a backend (D3D9EMU_BACKEND) with an optional
+    // lighting mode after a slash (D3D9EMU_LIGHTING): "cpu", "cpu/per-pixel".
+    D3D9Renderer(const std::string &method, const Scene &scene);
     ~D3D9Renderer();
 
     // The frame's image; coverage is found by rendering over two clear colours.
