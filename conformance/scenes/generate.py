@@ -321,8 +321,11 @@ def stability():
             {"p": [0.0, 1.0, 2.0], "n": [0, 0, -1.0]}]
     case("near_plane_crossing", "triangles through and behind the near plane are clipped at z = 0",
          vertices=near, indices=None, lights=[light(DIRECTIONAL)], states={"CULLMODE": CULL_NONE})
-    # One vertex a hair in front of the eye (w ~ 1e-7), two in the scene.
-    wzero = [{"p": [0.0, 3.0 - 3e-7 / math.sqrt(34), -5.0 + 5e-7 / math.sqrt(34)], "n": [0, 0, -1.0]},
+    # One vertex a hair in front of the eye's plane (w ~ 1e-7, half a unit above the eye along the
+    # camera's up axis, so that the triangle's plane misses the eye), two in the scene.
+    up = [0.0, 5.0 / math.sqrt(34), 3.0 / math.sqrt(34)]
+    wzero = [{"p": [0.5 * up[0], 3.0 + 0.5 * up[1] - 3e-7 / math.sqrt(34), -5.0 + 0.5 * up[2] + 5e-7 / math.sqrt(34)],
+              "n": [0, 0, -1.0]},
              {"p": [-1.0, -0.5, 0.0], "n": [0, 0, -1.0]}, {"p": [1.0, -0.5, 0.0], "n": [0, 0, -1.0]}]
     case("w_near_zero", "vertices with w near 0 (at the eye plane) are clipped, not divided", vertices=wzero,
          indices=None, lights=[light(DIRECTIONAL)], states={"CULLMODE": CULL_NONE})
@@ -339,8 +342,9 @@ def stability():
         nan_pos[k] = {"p": ["nan", sv[k]["p"][1], "inf"], "n": sv[k]["n"]}
     case("nan_inf_positions", "triangles with a NaN or Inf position are not drawn; the rest are",
          vertices=nan_pos, lights=[light(DIRECTIONAL)])
-    nan_n = [{"p": v["p"], "n": ["nan", v["n"][1], v["n"][2]] if k % 5 == 0 else v["n"]} for k, v in enumerate(sv)]
-    case("nan_normals", "a NaN normal lights to NaN, which saturates to 0: ambient and emissive stay",
+    nan_n = [{"p": v["p"], "n": ["nan", v["n"][1], v["n"][2]] if k % 5 == 0 else
+              ["inf", v["n"][1], "-inf"] if k % 5 == 1 else v["n"]} for k, v in enumerate(sv)]
+    case("nan_inf_normals", "a NaN or Inf normal lights to NaN or Inf, which saturate: never garbage",
          vertices=nan_n, lights=[light(DIRECTIONAL)], states={"SPECULARENABLE": 1})
     case("nan_material_and_light_colours", "NaN colours saturate to 0 (never garbage)",
          material=dict(MATERIAL_DEFAULT, diffuse=["nan", 0.5, 0.5, 1.0], specular=[0.5, "inf", 0.5, 1.0]),
@@ -401,6 +405,9 @@ def series():
 def main():
     outdir = sys.argv[1]
     os.makedirs(outdir, exist_ok=True)
+    for old in os.listdir(outdir):  # scenes renamed or removed since the last run
+        if old.endswith(".json"):
+            os.remove(os.path.join(outdir, old))
     scenes = ffp_cross() + one_at_a_time() + raster() + stability() + series()
     names = set()
     for s in scenes:
