@@ -10,7 +10,8 @@ cd "$(dirname "$0")"
 
 packages=(cmake ninja-build g++ pkg-config python3 libglm-dev libopenimageio-dev libhwy-dev
           libgtest-dev libgmock-dev libbenchmark-dev mingw-w64-common libsdl2-dev xvfb
-          g++-mingw-w64-x86-64 clang libclang-rt-14-dev valgrind nlohmann-json3-dev python3-matplotlib)
+          g++-mingw-w64-x86-64 clang libclang-rt-14-dev valgrind nlohmann-json3-dev python3-matplotlib
+          libosmesa6-dev)
 
 install_missing() {
     local missing=()

@@ -1,0 +1,10 @@
+# Benchmarks (see the README's Performance section). bench_frames needs OSMesa
+# (Debian libosmesa6-dev) for its peer, Mesa's OpenGL fixed-function pipeline on llvmpipe.
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+if(OSMESA_FOUND)
+  add_executable(bench_frames frames/main.cpp frames/scenes.cpp frames/d3d9_renderer.cpp peers/gl_renderer.cpp)
+  target_include_directories(bench_frames PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(bench_frames PRIVATE d3d9emu PkgConfig::OSMESA)
+else()
+  message(STATUS "OSMesa not found: bench_frames is not built (apt-get install libosmesa6-dev)")
+endif()

@@ -1,0 +1,158 @@
+#include "frames/scenes.h"
+
+#include <cmath>
+
+namespace bench {
+
+namespace {
+
+const float kPi = 3.14159265358979f;
+
+void identity(float m[16])
+{
+    for (int i = 0; i < 16; ++i) m[i] = i % 5 == 0 ? 1.0f : 0.0f;
+}
+
+// The Lights tutorial's camera: eye (0, 3, -5) looking at the origin, y up, 45 degrees.
+void tutorialCamera(Scene &s)
+{
+    const float e[3] = {0, 3, -5};
+    float z[3] = {0 - e[0], 0 - e[1], 0 - e[2]};
+    const float zl = std::sqrt(z[0] * z[0] + z[1] * z[1] + z[2] * z[2]);
+    for (float &c : z) c /= zl;
+    float x[3] = {z[2], 0, -z[0]}; // cross((0,1,0), z)
+    const float xl = std::sqrt(x[0] * x[0] + x[2] * x[2]);
+    x[0] /= xl, x[2] /= xl;
+    const float y[3] = {z[1] * x[2] - z[2] * x[1], z[2] * x[0] - z[0] * x[2], z[0] * x[1] - z[1] * x[0]};
+    const float v[16] = {x[0], y[0], z[0], 0, x[1], y[1], z[1], 0, x[2], y[2], z[2], 0,
+                         -(x[0] * e[0] + x[1] * e[1] + x[2] * e[2]), -(y[0] * e[0] + y[1] * e[1] + y[2] * e[2]),
+                         -(z[0] * e[0] + z[1] * e[1] + z[2] * e[2]), 1};
+    for (int i = 0; i < 16; ++i) s.view[i] = v[i];
+    const float h = 1.0f / std::tan(kPi / 8), w = h / (float(s.width) / float(s.height)), zn = 1, zf = 100;
+    const float p[16] = {w, 0, 0, 0, 0, h, 0, 0, 0, 0, zf / (zf - zn), 1, 0, 0, -zn * zf / (zf - zn), 0};
+    for (int i = 0; i < 16; ++i) s.projection[i] = p[i];
+}
+
+Light directional(float x, float y, float z, float r, float g, float b)
+{
+    Light l{};
+    l.type = 3;
+    l.diffuse[0] = r, l.diffuse[1] = g, l.diffuse[2] = b, l.diffuse[3] = 1;
+    l.specular[0] = l.specular[1] = l.specular[2] = l.specular[3] = 1;
+    l.direction[0] = x, l.direction[1] = y, l.direction[2] = z;
+    l.range = 1000;
+    return l;
+}
+
+} // namespace
+
+void worldOf(int frame, float out[16])
+{
+    const float a = float(frame) * 0.02f, c = std::cos(a), s = std::sin(a);
+    const float m[16] = {1, 0, 0, 0, 0, c, s, 0, 0, -s, c, 0, 0, 0, 0, 1};
+    for (int i = 0; i < 16; ++i) out[i] = m[i];
+}
+
+Scene lightsScene(int width, int height)
+{
+    Scene s;
+    s.name = "lights_" + std::to_string(width) + "x" + std::to_string(height);
+    s.width = width, s.height = height;
+    for (int i = 0; i < 50; ++i) { // the tutorial's cylinder
+        const float t = 2 * kPi * float(i) / 49, x = std::sin(t), z = std::cos(t);
+        s.vertices.push_back({x, -1, z, x, 0, z, 0});
+        s.vertices.push_back({x, 1, z, x, 0, z, 0});
+    }
+    tutorialCamera(s);
+    s.lights.push_back(directional(std::cos(0.6f), 1, std::sin(0.6f), 1, 1, 1));
+    s.material = {{1, 1, 0, 1}, {1, 1, 0, 1}, {0, 0, 0, 0}, {0, 0, 0, 0}, 0};
+    return s;
+}
+
+Scene manyLightsScene()
+{
+    Scene s;
+    s.name = "many_lights_200k";
+    s.width = 1280, s.height = 720;
+    const int stacks = 300, slices = 664; // 301 x 665 = 200,165 vertices
+    for (int i = 0; i <= stacks; ++i)
+        for (int j = 0; j <= slices; ++j) {
+            const float phi = kPi * float(i) / stacks, th = 2 * kPi * float(j) / slices;
+            const float nx = std::sin(phi) * std::cos(th), ny = std::cos(phi), nz = std::sin(phi) * std::sin(th);
+            s.vertices.push_back({1.5f * nx, 1.5f * ny, 1.5f * nz, nx, ny, nz, 0});
+        }
+    for (int i = 0; i < stacks; ++i)
+        for (int j = 0; j < slices; ++j) {
+            const uint32_t a = uint32_t(i * (slices + 1) + j), b = uint32_t((i + 1) * (slices + 1) + j);
+            s.indices.insert(s.indices.end(), {a, a + 1, b, b, a + 1, b + 1});
+        }
+    tutorialCamera(s);
+    for (int k = 0; k < 8; ++k) { // directional and point lights around the sphere, specular on
+        const float a = 2 * kPi * float(k) / 8;
+        Light l = directional(-std::cos(a), -0.7f, -std::sin(a), 0.25f + 0.05f * (k % 3), 0.2f, 0.15f + 0.04f * k);
+        if (k % 2) {
+            l.type = 1;
+            l.position[0] = 3 * std::cos(a), l.position[1] = 2, l.position[2] = 3 * std::sin(a) - 1;
+            l.attenuation[0] = 1, l.attenuation[1] = 0.1f;
+            l.range = 100;
+        }
+        s.lights.push_back(l);
+    }
+    s.material = {{0.8f, 0.7f, 0.4f, 1}, {0.3f, 0.3f, 0.3f, 1}, {0.9f, 0.9f, 0.9f, 1}, {0, 0, 0, 0}, 16};
+    s.specular = true;
+    return s;
+}
+
+namespace {
+
+// A scene of pre-transformed quads: no camera, no lights.
+Scene quadScene(const std::string &name, Kind kind, int width, int height, int quads)
+{
+    Scene s;
+    s.name = name;
+    s.kind = kind;
+    s.width = width, s.height = height;
+    s.quads = quads;
+    identity(s.view);
+    identity(s.projection);
+    return s;
+}
+
+} // namespace
+
+Scene fillScene() { return quadScene("fill_8_blended_quads_1080p", Kind::Fill, 1920, 1080, 8); }
+
+Scene drawCallScene() { return quadScene("draw_calls_10000", Kind::DrawCalls, 1280, 720, 10000); }
+
+} // namespace bench
+
+#include "frames/renderer.h"
+
+namespace bench {
+
+std::vector<Corner> fillQuads(const Scene &s)
+{
+    std::vector<Corner> out;
+    const float w = float(s.width), h = float(s.height);
+    for (int k = 0; k < s.quads; ++k) {
+        const uint32_t c = 0x4C000000u | uint32_t((40 + 25 * k) & 0xFF) << 16 | uint32_t((200 - 20 * k) & 0xFF) << 8 |
+                           uint32_t((90 * k) & 0xFF);
+        out.insert(out.end(), {{0, 0, c}, {w, 0, c}, {0, h, c}, {w, h, c}});
+    }
+    return out;
+}
+
+std::vector<Corner> drawCallQuads(const Scene &s)
+{
+    std::vector<Corner> out;
+    const int cols = 125, rows = (s.quads + cols - 1) / cols;
+    const float cw = float(s.width) / cols, ch = float(s.height) / rows;
+    for (int i = 0; i < s.quads; ++i) {
+        const float x = float(i % cols) * cw, y = float(i / cols) * ch;
+        const uint32_t c = 0xFF000000u | (uint32_t(i) * 2654435761u & 0x00FFFFFFu);
+        out.insert(out.end(), {{x + 1, y + 1, c}, {x + cw - 1, y + 1, c}, {x + 1, y + ch - 1, c}, {x + cw - 1, y + ch - 1, c}});
+    }
+    return out;
+}
+
+} // namespace bench

@@ -1,0 +1,58 @@
+// The benchmark scenes, as data both implementations draw: ours through D3D9, the peer
+// through Mesa's legacy OpenGL fixed-function pipeline (OSMesa, llvmpipe). Matrices are in
+// D3D's row-vector, left-handed form; the peer converts them.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace bench {
+
+struct Vertex {
+    float x, y, z;
+    float nx, ny, nz;
+    uint32_t color; // D3DCOLOR, used by the unlit scenes
+};
+
+struct Light {
+    int type; // 1 point, 2 spot, 3 directional (D3DLIGHTTYPE)
+    float diffuse[4], specular[4], ambient[4];
+    float position[3], direction[3];
+    float range, attenuation[3], theta, phi, falloff;
+};
+
+struct Material {
+    float diffuse[4], ambient[4], specular[4], emissive[4];
+    float power;
+};
+
+enum class Kind {
+    Lit,       // one indexed or strip mesh, lit, depth-tested, the world rotating with the frame
+    Fill,      // full-screen pre-transformed quads, blended
+    DrawCalls, // many small unlit quads, each its own draw with state changes between
+};
+
+struct Scene {
+    std::string name;
+    Kind kind = Kind::Lit;
+    int width = 640, height = 480;
+    std::vector<Vertex> vertices;
+    std::vector<uint32_t> indices; // empty: a triangle strip of the vertices
+    float view[16], projection[16];
+    std::vector<Light> lights;
+    Material material{};
+    bool specular = false;
+    uint32_t ambient = 0x00202020;
+    int quads = 0; // Fill: full-screen layers; DrawCalls: draws per frame
+};
+
+// The world matrix of frame f of a lit scene (a rotation about x, as the Lights tutorial).
+void worldOf(int frame, float out[16]);
+
+Scene lightsScene(int width, int height);
+Scene manyLightsScene();
+Scene fillScene();
+Scene drawCallScene();
+
+} // namespace bench
