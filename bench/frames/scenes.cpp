@@ -137,7 +137,8 @@ std::vector<Corner> fillQuads(const Scene &s)
     for (int k = 0; k < s.quads; ++k) {
         const uint32_t c = 0x4C000000u | uint32_t((40 + 25 * k) & 0xFF) << 16 | uint32_t((200 - 20 * k) & 0xFF) << 8 |
                            uint32_t((90 * k) & 0xFF);
-        out.insert(out.end(), {{0, 0, c}, {w, 0, c}, {0, h, c}, {w, h, c}});
+        // Edges between pixel centres: the two fill conventions never have to break a tie.
+        out.insert(out.end(), {{-0.5f, -0.5f, c}, {w - 0.5f, -0.5f, c}, {-0.5f, h - 0.5f, c}, {w - 0.5f, h - 0.5f, c}});
     }
     return out;
 }
@@ -150,7 +151,10 @@ std::vector<Corner> drawCallQuads(const Scene &s)
     for (int i = 0; i < s.quads; ++i) {
         const float x = float(i % cols) * cw, y = float(i / cols) * ch;
         const uint32_t c = 0xFF000000u | (uint32_t(i) * 2654435761u & 0x00FFFFFFu);
-        out.insert(out.end(), {{x + 1, y + 1, c}, {x + cw - 1, y + 1, c}, {x + 1, y + ch - 1, c}, {x + cw - 1, y + ch - 1, c}});
+        // Edges a quarter pixel off the centres: D3D's top-left rule and GL's differ on ties.
+        const float x0 = std::floor(x) + 0.75f, x1 = std::floor(x + cw) - 0.75f;
+        const float y0 = std::floor(y) + 0.75f, y1 = std::floor(y + ch) - 0.75f;
+        out.insert(out.end(), {{x0, y0, c}, {x1, y0, c}, {x0, y1, c}, {x1, y1, c}});
     }
     return out;
 }

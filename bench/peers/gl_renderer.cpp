@@ -95,7 +95,10 @@ private:
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LEQUAL);
         if (!s_.indices.empty()) {
-            glEnable(GL_CULL_FACE); // D3D's CULL_CCW on screen is GL's back faces with y up
+            // OSMesa's top-row-first layout renders y down, as D3D does, so the winding D3D
+            // keeps (clockwise on screen, CULL_CCW) is GL's clockwise too.
+            glEnable(GL_CULL_FACE);
+            glFrontFace(GL_CW);
             glCullFace(GL_BACK);
         }
         glEnableClientState(GL_VERTEX_ARRAY);
