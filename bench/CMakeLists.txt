@@ -8,3 +8,9 @@ if(OSMESA_FOUND)
 else()
   message(STATUS "OSMesa not found: bench_frames is not built (apt-get install libosmesa6-dev)")
 endif()
+
+# Micro-benchmarks of the CPU backend's stages, against its internal headers.
+find_package(benchmark CONFIG REQUIRED)
+add_executable(bench_micro micro/micro.cpp)
+target_include_directories(bench_micro PRIVATE ${PROJECT_SOURCE_DIR}/d3d9emu)
+target_link_libraries(bench_micro PRIVATE d3d9emu benchmark::benchmark glm::glm hwy::hwy)
