@@ -41,7 +41,7 @@ public:
             throw std::runtime_error("no D3D9 device");
         d_->CreateOffscreenPlainSurface(UINT(s.width), UINT(s.height), D3DFMT_X8R8G8B8, D3DPOOL_SYSTEMMEM, &copy_,
                                         nullptr);
-        if (s.kind == Kind::Lit) setUpLit();
+        if (s.kind == Kind::Lit || s.kind == Kind::KeyChanges) setUpLit();
         else setUpQuads(s.kind == Kind::Fill ? fillQuads(s) : drawCallQuads(s));
     }
 
@@ -55,7 +55,8 @@ public:
     {
         d_->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0xFF000000u, 1.0f, 0);
         d_->BeginScene();
-        if (s_.kind == Kind::Lit) {
+        if (s_.kind == Kind::KeyChanges && f % 50 == 0) changeKey(f / 50);
+        if (s_.kind == Kind::Lit || s_.kind == Kind::KeyChanges) {
             float w[16];
             worldOf(f, w);
             const D3DMATRIX world = matrix(w);
@@ -139,6 +140,16 @@ private:
         d_->SetRenderState(D3DRS_AMBIENT, s_.ambient);
         d_->SetRenderState(D3DRS_SPECULARENABLE, s_.specular);
         d_->SetRenderState(D3DRS_CULLMODE, s_.indices.empty() ? D3DCULL_NONE : D3DCULL_CCW);
+    }
+
+    // Phase k: 1 + k % 8 lights on, and the specular, local-viewer and normalize states
+    // from k's bits: a key the device has not seen in the first 8 phases.
+    void changeKey(int k)
+    {
+        for (DWORD i = 0; i < DWORD(s_.lights.size()); ++i) d_->LightEnable(i, int(i) <= k % 8);
+        d_->SetRenderState(D3DRS_SPECULARENABLE, (k & 1) != 0);
+        d_->SetRenderState(D3DRS_LOCALVIEWER, (k & 2) == 0);
+        d_->SetRenderState(D3DRS_NORMALIZENORMALS, (k & 4) != 0);
     }
 
     void setUpQuads(const std::vector<Corner> &corners)

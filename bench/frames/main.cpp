@@ -100,7 +100,7 @@ int main(int argc, char **argv)
     }
     setenv("D3D9EMU_HEADLESS", "1", 1);
     const std::vector<Scene> scenes = {lightsScene(640, 480), lightsScene(1920, 1080), manyLightsScene(), fillScene(),
-                                       drawCallScene()};
+                                       drawCallScene(), keyChangeScene()};
     const double bandwidth = writeBandwidth();
     std::printf("write bandwidth: %.2f GB/s (median of 7 memsets of 256 MiB)\n", bandwidth);
     std::printf("%-28s %12s %12s %8s %10s %8s\n", "scene", "ours ms", "GL ms", "GL/ours", "max diff", "% >2");
@@ -108,6 +108,26 @@ int main(int argc, char **argv)
     bool firstScene = true;
     for (const Scene &s : scenes) {
         if (s.name.find(filter) == std::string::npos) continue;
+        if (s.kind == Kind::KeyChanges) {
+            // Frame-time stability: every frame timed once, from a fresh device, so that each
+            // new key costs what it costs the first time.
+            auto fresh = makeD3D9Renderer(s);
+            const std::vector<double> t = timeFrames(*fresh, 0, 400);
+            const double med = median(t);
+            // Frame 0 also pays for the device's first frame (pages of the targets, the
+            // workers starting); the keys that follow appear at frames 50, 100, ...
+            const size_t worst = size_t(std::max_element(t.begin() + 1, t.end()) - t.begin());
+            std::printf("%-28s %12.3f %12s  first frame %.3f ms; worst later frame %zu: %.3f ms = %.2fx the median\n",
+                        s.name.c_str(), med, "-", t[0], worst, t[worst], t[worst] / med);
+            char line[512];
+            std::snprintf(line, sizeof line,
+                          "%s    {\"scene\": \"%s\", \"ours_median_ms\": %.4f, \"first_frame_ms\": %.4f, "
+                          "\"ours_worst_ms\": %.4f, \"worst_frame\": %zu, \"worst_over_median\": %.3f}",
+                          firstScene ? "" : ",\n", s.name.c_str(), med, t[0], t[worst], worst, t[worst] / med);
+            json += line;
+            firstScene = false;
+            continue;
+        }
         auto ours = makeD3D9Renderer(s);
         auto gl = makeGlRenderer(s);
         timeFrames(*ours, 0, 3); // warm up: caches, routines, pages

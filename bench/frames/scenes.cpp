@@ -44,6 +44,22 @@ Light directional(float x, float y, float z, float r, float g, float b)
     return l;
 }
 
+// A lat-long sphere of radius 1.5, indexed, clockwise from outside.
+void sphere(Scene &s, int stacks, int slices)
+{
+    for (int i = 0; i <= stacks; ++i)
+        for (int j = 0; j <= slices; ++j) {
+            const float phi = kPi * float(i) / stacks, th = 2 * kPi * float(j) / slices;
+            const float nx = std::sin(phi) * std::cos(th), ny = std::cos(phi), nz = std::sin(phi) * std::sin(th);
+            s.vertices.push_back({1.5f * nx, 1.5f * ny, 1.5f * nz, nx, ny, nz, 0});
+        }
+    for (int i = 0; i < stacks; ++i)
+        for (int j = 0; j < slices; ++j) {
+            const uint32_t a = uint32_t(i * (slices + 1) + j), b = uint32_t((i + 1) * (slices + 1) + j);
+            s.indices.insert(s.indices.end(), {a, a + 1, b, b, a + 1, b + 1});
+        }
+}
+
 } // namespace
 
 void worldOf(int frame, float out[16])
@@ -74,18 +90,7 @@ Scene manyLightsScene()
     Scene s;
     s.name = "many_lights_200k";
     s.width = 1280, s.height = 720;
-    const int stacks = 300, slices = 664; // 301 x 665 = 200,165 vertices
-    for (int i = 0; i <= stacks; ++i)
-        for (int j = 0; j <= slices; ++j) {
-            const float phi = kPi * float(i) / stacks, th = 2 * kPi * float(j) / slices;
-            const float nx = std::sin(phi) * std::cos(th), ny = std::cos(phi), nz = std::sin(phi) * std::sin(th);
-            s.vertices.push_back({1.5f * nx, 1.5f * ny, 1.5f * nz, nx, ny, nz, 0});
-        }
-    for (int i = 0; i < stacks; ++i)
-        for (int j = 0; j < slices; ++j) {
-            const uint32_t a = uint32_t(i * (slices + 1) + j), b = uint32_t((i + 1) * (slices + 1) + j);
-            s.indices.insert(s.indices.end(), {a, a + 1, b, b, a + 1, b + 1});
-        }
+    sphere(s, 300, 664); // 301 x 665 = 200,165 vertices
     tutorialCamera(s);
     for (int k = 0; k < 8; ++k) { // directional and point lights around the sphere, specular on
         const float a = 2 * kPi * float(k) / 8;
@@ -119,6 +124,20 @@ Scene quadScene(const std::string &name, Kind kind, int width, int height, int q
 }
 
 } // namespace
+
+// A 20k-vertex sphere under the 8 lights of the many-lights scene, of which a different
+// number, with different lighting states, is on every 50 frames: each change is a new key.
+Scene keyChangeScene()
+{
+    Scene s = manyLightsScene();
+    s.name = "key_changes_every_50_frames";
+    s.kind = Kind::KeyChanges;
+    s.width = 640, s.height = 480;
+    s.vertices.clear();
+    s.indices.clear();
+    sphere(s, 100, 198);
+    return s;
+}
 
 Scene fillScene() { return quadScene("fill_8_blended_quads_1080p", Kind::Fill, 1920, 1080, 8); }
 

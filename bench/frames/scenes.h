@@ -31,6 +31,7 @@ enum class Kind {
     Lit,       // one indexed or strip mesh, lit, depth-tested, the world rotating with the frame
     Fill,      // full-screen pre-transformed quads, blended
     DrawCalls, // many small unlit quads, each its own draw with state changes between
+    KeyChanges, // Lit, but every 50 frames the light count and lighting states change (ours only)
 };
 
 struct Scene {
@@ -54,5 +55,6 @@ Scene lightsScene(int width, int height);
 Scene manyLightsScene();
 Scene fillScene();
 Scene drawCallScene();
+Scene keyChangeScene();
 
 } // namespace bench
