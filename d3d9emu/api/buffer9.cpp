@@ -29,16 +29,8 @@ HRESULT BufferLocks::unlock(backend::Buffer &buffer)
 VertexBuffer9::VertexBuffer9(Device9 *device, std::unique_ptr<backend::Buffer> buffer, DWORD usage, DWORD fvf,
                              D3DPOOL pool)
     : Resource9(device, false, IID_IDirect3DVertexBuffer9, "IDirect3DVertexBuffer9"), buffer_(std::move(buffer)),
-      usage_(usage), fvf_(fvf), pool_(pool)
+      usage_(usage), fvf_(fvf), pool_(pool), memory_(device, buffer_->size(), pool == D3DPOOL_DEFAULT)
 {
-    device->countResource(pool_, +1);
-    device->countMemory(buffer_->size());
-}
-
-VertexBuffer9::~VertexBuffer9()
-{
-    device_->countResource(pool_, -1);
-    device_->countMemory(-int64_t(buffer_->size()));
 }
 
 HRESULT VertexBuffer9::Lock(UINT offset, UINT size, void **data, DWORD flags)
@@ -68,16 +60,8 @@ HRESULT VertexBuffer9::GetDesc(D3DVERTEXBUFFER_DESC *desc)
 IndexBuffer9::IndexBuffer9(Device9 *device, std::unique_ptr<backend::Buffer> buffer, DWORD usage, D3DFORMAT format,
                            D3DPOOL pool)
     : Resource9(device, false, IID_IDirect3DIndexBuffer9, "IDirect3DIndexBuffer9"), buffer_(std::move(buffer)),
-      usage_(usage), format_(format), pool_(pool)
+      usage_(usage), format_(format), pool_(pool), memory_(device, buffer_->size(), pool == D3DPOOL_DEFAULT)
 {
-    device->countResource(pool_, +1);
-    device->countMemory(buffer_->size());
-}
-
-IndexBuffer9::~IndexBuffer9()
-{
-    device_->countResource(pool_, -1);
-    device_->countMemory(-int64_t(buffer_->size()));
 }
 
 HRESULT IndexBuffer9::Lock(UINT offset, UINT size, void **data, DWORD flags)

@@ -28,11 +28,12 @@ public:
     D3DPOOL pool() const { return pool_; }
 
 private:
-    ~VertexBuffer9() override;
+    ~VertexBuffer9() override = default;
     std::unique_ptr<backend::Buffer> buffer_;
     DWORD usage_;
     DWORD fvf_;
     D3DPOOL pool_;
+    DeviceMemory memory_;
     BufferLocks locks_;
 };
 
@@ -50,11 +51,12 @@ public:
     D3DPOOL pool() const { return pool_; }
 
 private:
-    ~IndexBuffer9() override;
+    ~IndexBuffer9() override = default;
     std::unique_ptr<backend::Buffer> buffer_;
     DWORD usage_;
     D3DFORMAT format_;
     D3DPOOL pool_;
+    DeviceMemory memory_;
     BufferLocks locks_;
 };
 

@@ -198,9 +198,17 @@ void Device9::resetState()
     ffpDirty_ = true;
 }
 
-void Device9::countResource(D3DPOOL pool, int delta)
+DeviceMemory::DeviceMemory(Device9 *device, uint64_t bytes, bool blocksReset)
+    : device_(device), bytes_(bytes), blocksReset_(blocksReset)
 {
-    if (pool == D3DPOOL_DEFAULT) defaultPoolResources_ += delta;
+    device_->memoryInUse_ += bytes_;
+    if (blocksReset_) ++device_->defaultPoolResources_;
+}
+
+DeviceMemory::~DeviceMemory()
+{
+    device_->memoryInUse_ -= bytes_;
+    if (blocksReset_) --device_->defaultPoolResources_;
 }
 
 void Device9::beginOcclusionQuery(Query9 *query)

@@ -28,13 +28,14 @@ namespace d3d9emu::api {
 class Direct3D9;
 
 class Device9 final : public IDirect3DDevice9 {
+    friend class DeviceMemory;
+
 public:
     // Creates the device, or returns the HRESULT that CreateDevice should report.
     static HRESULT create(Direct3D9 *parent, const Config &config, D3DDEVTYPE type, HWND focusWindow,
                           DWORD behaviorFlags, D3DPRESENT_PARAMETERS *params, Device9 **out);
 
     backend::Backend &backend() { return *backend_; }
-    void countResource(D3DPOOL pool, int delta);
     void beginOcclusionQuery(Query9 *query);
     void endOcclusionQuery(Query9 *query);
     // A child's reference on the device, counted apart so that the leak report can tell
@@ -48,10 +49,9 @@ public:
         return multithreaded_ ? std::unique_lock<std::recursive_mutex>(mutex_)
                               : std::unique_lock<std::recursive_mutex>(mutex_, std::defer_lock);
     }
-    // Bytes of buffers and surfaces alive, counted by the objects themselves; creation
-    // fails past the budget, as a card runs out of memory.
+    // Bytes of buffers and surfaces alive, counted by their DeviceMemory; creation fails
+    // past the budget, as a card runs out of memory.
     bool memoryFits(uint64_t bytes) const;
-    void countMemory(int64_t delta) { memoryInUse_ += uint64_t(delta); }
     const DeviceState &state() const { return state_; }
 
     // IUnknown

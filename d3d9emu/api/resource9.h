@@ -11,6 +11,22 @@ namespace d3d9emu::api {
 
 IDirect3DDevice9 *deviceInterface(Device9 *device);
 
+// What a buffer or surface holds of its device while it lives: its bytes of the device's
+// memory budget and, for the application's D3DPOOL_DEFAULT resources, a place in the
+// count that makes Reset refuse. (Defined in device9.cpp.)
+class DeviceMemory {
+public:
+    DeviceMemory(Device9 *device, uint64_t bytes, bool blocksReset);
+    ~DeviceMemory();
+    DeviceMemory(const DeviceMemory &) = delete;
+    DeviceMemory &operator=(const DeviceMemory &) = delete;
+
+private:
+    Device9 *device_;
+    uint64_t bytes_;
+    bool blocksReset_;
+};
+
 struct GuidLess {
     bool operator()(const GUID &a, const GUID &b) const { return std::memcmp(&a, &b, sizeof(GUID)) < 0; }
 };

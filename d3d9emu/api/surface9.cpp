@@ -7,16 +7,9 @@ namespace d3d9emu::api {
 Surface9::Surface9(Device9 *device, bool ownedByDevice, std::unique_ptr<backend::Surface> surface, DWORD usage,
                    D3DPOOL pool, bool lockable)
     : Resource9(device, ownedByDevice, IID_IDirect3DSurface9, "IDirect3DSurface9"), surface_(std::move(surface)),
-      usage_(usage), pool_(pool), lockable_(lockable), counted_(!ownedByDevice)
+      usage_(usage), pool_(pool), lockable_(lockable),
+      memory_(device, backend::surfaceBytes(surface_->desc()), !ownedByDevice && pool == D3DPOOL_DEFAULT)
 {
-    if (counted_) device->countResource(pool_, +1);
-    device->countMemory(int64_t(backend::surfaceBytes(surface_->desc())));
-}
-
-Surface9::~Surface9()
-{
-    if (counted_) device_->countResource(pool_, -1);
-    device_->countMemory(-int64_t(backend::surfaceBytes(surface_->desc())));
 }
 
 HRESULT Surface9::GetContainer(REFIID riid, void **container)

@@ -13,7 +13,6 @@ class Surface9 final : public Resource9<IDirect3DSurface9, D3DRTYPE_SURFACE> {
 public:
     Surface9(Device9 *device, bool ownedByDevice, std::unique_ptr<backend::Surface> surface, DWORD usage,
              D3DPOOL pool, bool lockable);
-    ~Surface9() override;
 
     HRESULT STDMETHODCALLTYPE GetContainer(REFIID riid, void **container) override;
     HRESULT STDMETHODCALLTYPE GetDesc(D3DSURFACE_DESC *desc) override;
@@ -34,7 +33,8 @@ private:
     D3DPOOL pool_;
     bool lockable_;
     bool locked_ = false;
-    bool counted_; // the device's own surfaces do not count as the application's resources
+    // The device's own surfaces do not count as the application's resources for Reset.
+    DeviceMemory memory_;
 };
 
 } // namespace d3d9emu::api
