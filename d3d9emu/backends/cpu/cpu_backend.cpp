@@ -237,8 +237,9 @@ void CpuBackend::draw(const DrawCall &call)
     const bool perPixel = perPixelLighting_ && call.key.lighting && !call.key.transformed && call.key.hasNormal &&
                           call.output.shade != D3DSHADE_FLAT && call.output.fill == D3DFILL_SOLID;
     processed_.resize(call.vertexCount);
-    vertices_.run(call.key, *call.constants, call.layout, VertexInput{base, call.stream.stride, call.vertexCount},
-                  processed_.data(), perPixel);
+    const VertexRoutine &routine = vertices_.run(call.key, *call.constants, call.layout,
+                                                 VertexInput{base, call.stream.stride, call.vertexCount},
+                                                 processed_.data(), perPixel);
     stats_.vertices += call.vertexCount;
 
     // 2. Primitive assembly in local vertex numbers (0 = minIndex).
@@ -269,8 +270,8 @@ void CpuBackend::draw(const DrawCall &call)
     // 3. Clip, set up and rasterise.
     viewport_ = call.output.viewport;
     clipper_.setViewport(float(viewport_.Width), float(viewport_.Height));
-    const VertexRoutine *litPixels = perPixel ? &vertices_.routineFor(call.key) : nullptr;
-    if (!rasterizer_.begin(call.output, rt, ds, call.occlusionCounter, litPixels, call.constants)) return;
+    if (!rasterizer_.begin(call.output, rt, ds, call.occlusionCounter, perPixel ? &routine : nullptr, call.constants))
+        return;
     const uint32_t *ix = indices_.data();
     const uint32_t n = call.primitiveCount;
     switch (call.primitive) {

@@ -337,8 +337,8 @@ void lightBatch(const VertexRoutine &r, const FfpConstants &constants, VertexBat
     r.finish(constants, batch, out);
 }
 
-void VertexProcessor::run(const FfpKey &key, const FfpConstants &constants, const FvfLayout &layout,
-                          const VertexInput &input, ClipVertex *out, bool keepSurface)
+const VertexRoutine &VertexProcessor::run(const FfpKey &key, const FfpConstants &constants, const FvfLayout &layout,
+                                          const VertexInput &input, ClipVertex *out, bool keepSurface)
 {
     const VertexRoutine &r = routineFor(key);
     VertexBatch batch;
@@ -357,6 +357,7 @@ void VertexProcessor::run(const FfpKey &key, const FfpConstants &constants, cons
             std::copy(in, in + kSurfaceFloats, s);
         }
     }
+    return r;
 }
 
 } // namespace d3d9emu::backend::cpu

@@ -67,14 +67,15 @@ void lightBatch(const VertexRoutine &routine, const FfpConstants &constants, Ver
 class VertexProcessor {
 public:
     // keepSurface: also store each lit vertex's lighting inputs, for per-pixel lighting.
-    void run(const FfpKey &key, const FfpConstants &constants, const FvfLayout &layout, const VertexInput &input,
-             ClipVertex *out, bool keepSurface = false);
-    const VertexRoutine &routineFor(const FfpKey &key);
+    // Returns the key's routine, which per-pixel lighting runs again at the pixels.
+    const VertexRoutine &run(const FfpKey &key, const FfpConstants &constants, const FvfLayout &layout,
+                             const VertexInput &input, ClipVertex *out, bool keepSurface = false);
 
     uint64_t keysSeen() const { return routines_.size(); }
     uint64_t cacheHits() const { return hits_; }
 
 private:
+    const VertexRoutine &routineFor(const FfpKey &key);
     std::unordered_map<FfpKey, VertexRoutine, FfpKeyHash> routines_;
     const VertexRoutine *last_ = nullptr;
     FfpKey lastKey_;
