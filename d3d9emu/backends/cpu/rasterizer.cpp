@@ -59,6 +59,25 @@ inline Rgba unpack(uint32_t c, bool hasAlpha)
             hasAlpha ? (c >> 24) / 255.0 : 1.0};
 }
 
+// Calls pixel(x, y, e) for each pixel of [x0, x1] x [y0, y1] inside the triangle, with the
+// pixel's edge values (an edge value of 0 counts on top and left edges only), and
+// endRow(y) after each row. Always inlined: as a call, the blended fill path ran 20%
+// slower (bench_micro FillBlended, 26.6 -> 32.4 ms).
+template <class Pixel, class EndRow>
+[[gnu::always_inline]] inline void forEachCoveredPixel(const Rasterizer::Triangle &t, int x0, int y0, int x1,
+                                                       int y1, Pixel pixel, EndRow endRow)
+{
+    for (int y = y0; y <= y1; ++y) {
+        double e[3];
+        for (int k = 0; k < 3; ++k) e[k] = double(t.a[k] * x0 + t.b[k] * y + t.c[k]);
+        for (int x = x0; x <= x1; ++x, e[0] += double(t.a[0]), e[1] += double(t.a[1]), e[2] += double(t.a[2])) {
+            if (e[0] + double(t.bias[0]) < 0 || e[1] + double(t.bias[1]) < 0 || e[2] + double(t.bias[2]) < 0) continue;
+            pixel(x, y, e);
+        }
+        endRow(y);
+    }
+}
+
 } // namespace
 
 bool Rasterizer::passesCull(D3DCULL cull, int64_t doubleArea)
@@ -236,32 +255,27 @@ void Rasterizer::shadeLitTriangle(const Triangle &t, int x0, int y0, int x1, int
         }
         batch.count = 0;
     };
-    for (int y = y0; y <= y1; ++y) {
-        double e[3];
-        for (int k = 0; k < 3; ++k) e[k] = double(t.a[k] * x0 + t.b[k] * y + t.c[k]);
-        for (int x = x0; x <= x1; ++x, e[0] += double(t.a[0]), e[1] += double(t.a[1]), e[2] += double(t.a[2])) {
-            if (e[0] + double(t.bias[0]) < 0 || e[1] + double(t.bias[1]) < 0 || e[2] + double(t.bias[2]) < 0) continue;
-            const double l0 = e[0] * t.invArea, l1 = e[1] * t.invArea, l2 = (1.0 - l0) - l1;
-            const double w = l0 * t.rhw[0] + l1 * t.rhw[1] + l2 * t.rhw[2];
-            const double inv = w != 0.0 ? 1.0 / w : 0.0;
-            float s[kSurfaceFloats];
-            for (int i = 0; i < kSurfaceFloats; ++i)
-                s[i] = float((l0 * surface.s[0][i] + l1 * surface.s[1][i] + l2 * surface.s[2][i]) * inv);
-            const float n2 = s[3] * s[3] + s[4] * s[4] + s[5] * s[5];
-            const float invN = n2 > 0.0f ? 1.0f / std::sqrt(n2) : 0.0f;
-            const unsigned i = batch.count++;
-            batch.px[i] = s[0], batch.py[i] = s[1], batch.pz[i] = s[2];
-            batch.nx[i] = s[3] * invN, batch.ny[i] = s[4] * invN, batch.nz[i] = s[5] * invN;
-            for (int ch = 0; ch < 4; ++ch) {
-                batch.diffuse[ch][i] = s[6 + ch];
-                batch.specular[ch][i] = s[10 + ch];
-            }
-            px[i] = x;
-            pz[i] = interpolateDepth(e, t.invArea, t.z);
-            if (batch.count == kVertexBatch) flush(y);
+    auto litPixel = [&](int x, int y, const double e[3]) {
+        const double l0 = e[0] * t.invArea, l1 = e[1] * t.invArea, l2 = (1.0 - l0) - l1;
+        const double w = l0 * t.rhw[0] + l1 * t.rhw[1] + l2 * t.rhw[2];
+        const double inv = w != 0.0 ? 1.0 / w : 0.0;
+        float s[kSurfaceFloats];
+        for (int i = 0; i < kSurfaceFloats; ++i)
+            s[i] = float((l0 * surface.s[0][i] + l1 * surface.s[1][i] + l2 * surface.s[2][i]) * inv);
+        const float n2 = s[3] * s[3] + s[4] * s[4] + s[5] * s[5];
+        const float invN = n2 > 0.0f ? 1.0f / std::sqrt(n2) : 0.0f;
+        const unsigned i = batch.count++;
+        batch.px[i] = s[0], batch.py[i] = s[1], batch.pz[i] = s[2];
+        batch.nx[i] = s[3] * invN, batch.ny[i] = s[4] * invN, batch.nz[i] = s[5] * invN;
+        for (int ch = 0; ch < 4; ++ch) {
+            batch.diffuse[ch][i] = s[6 + ch];
+            batch.specular[ch][i] = s[10 + ch];
         }
-        flush(y);
-    }
+        px[i] = x;
+        pz[i] = interpolateDepth(e, t.invArea, t.z);
+        if (batch.count == kVertexBatch) flush(y);
+    };
+    forEachCoveredPixel(t, x0, y0, x1, y1, litPixel, flush);
 }
 
 void Rasterizer::shadeTriangleInTile(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples)
@@ -297,17 +311,15 @@ void Rasterizer::shadeTriangleInTile(const Triangle &t, int x0, int y0, int x1, 
     }
     double color[8];
     if (t.flat) std::copy(t.attr[0], t.attr[0] + 8, color);
-    for (int y = y0; y <= y1; ++y) {
-        double e[3];
-        for (int k = 0; k < 3; ++k) e[k] = double(t.a[k] * x0 + t.b[k] * y + t.c[k]);
-        for (int x = x0; x <= x1; ++x, e[0] += double(t.a[0]), e[1] += double(t.a[1]), e[2] += double(t.a[2])) {
-            if (e[0] + double(t.bias[0]) < 0 || e[1] + double(t.bias[1]) < 0 || e[2] + double(t.bias[2]) < 0) continue;
+    forEachCoveredPixel(
+        t, x0, y0, x1, y1,
+        [&](int x, int y, const double e[3]) {
             double z;
             if (t.flat) z = interpolateDepth(e, t.invArea, t.z); // colours stay v0's
             else interpolate(e, t.invArea, t.z, t.rhw, t.attr, z, color);
             shadePixel(x, y, z, color, samples);
-        }
-    }
+        },
+        [](int) {});
 }
 
 void Rasterizer::rasterizeTile(unsigned tile)
