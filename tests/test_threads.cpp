@@ -8,15 +8,6 @@
 
 namespace {
 
-IDirect3DDevice9 *createMultithreaded(IDirect3D9 *d3d, UINT size)
-{
-    D3DPRESENT_PARAMETERS pp = windowedParams(size, size);
-    IDirect3DDevice9 *device = nullptr;
-    d3d->CreateDevice(0, D3DDEVTYPE_HAL, nullptr, D3DCREATE_HARDWARE_VERTEXPROCESSING | D3DCREATE_MULTITHREADED,
-                      &pp, &device);
-    return device;
-}
-
 // A full-target quad of one colour, drawn from a vertex buffer.
 void fillQuad(IDirect3DVertexBuffer9 *vb, float size, D3DCOLOR color)
 {
@@ -29,25 +20,12 @@ void fillQuad(IDirect3DVertexBuffer9 *vb, float size, D3DCOLOR color)
     }
 }
 
-uint32_t pixelAt(IDirect3DDevice9 *d, IDirect3DSurface9 *copy, UINT x, UINT y)
-{
-    IDirect3DSurface9 *bb = nullptr;
-    d->GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO, &bb);
-    d->GetRenderTargetData(bb, copy);
-    bb->Release();
-    D3DLOCKED_RECT lr;
-    copy->LockRect(&lr, nullptr, D3DLOCK_READONLY);
-    const uint32_t p = static_cast<const uint32_t *>(lr.pBits)[y * (lr.Pitch / 4) + x];
-    copy->UnlockRect();
-    return p;
-}
-
 } // namespace
 
 TEST(Threads, MultithreadedDeviceFillsBuffersOnWorkersWhileOneThreadDraws)
 {
     IDirect3D9 *d3d = Direct3DCreate9(D3D_SDK_VERSION);
-    IDirect3DDevice9 *d = createMultithreaded(d3d, 32);
+    IDirect3DDevice9 *d = createDevice(d3d, 32, 32, D3DCREATE_MULTITHREADED);
     ASSERT_NE(d, nullptr);
     constexpr int kWorkers = 3, kRounds = 200, kFrames = 40;
     IDirect3DVertexBuffer9 *own[kWorkers] = {};
@@ -58,8 +36,6 @@ TEST(Threads, MultithreadedDeviceFillsBuffersOnWorkersWhileOneThreadDraws)
     IDirect3DVertexBuffer9 *drawn = nullptr;
     ASSERT_EQ(d->CreateVertexBuffer(4 * sizeof(TlVertex), 0, kTlFvf, D3DPOOL_MANAGED, &drawn, nullptr), D3D_OK);
     fillQuad(drawn, 32, 0xff00ff00);
-    IDirect3DSurface9 *copy = nullptr;
-    ASSERT_EQ(d->CreateOffscreenPlainSurface(32, 32, D3DFMT_X8R8G8B8, D3DPOOL_SYSTEMMEM, &copy, nullptr), D3D_OK);
 
     std::atomic<bool> go{false};
     std::vector<std::thread> workers;
@@ -82,7 +58,8 @@ TEST(Threads, MultithreadedDeviceFillsBuffersOnWorkersWhileOneThreadDraws)
         EXPECT_EQ(d->DrawPrimitive(D3DPT_TRIANGLESTRIP, 0, 2), D3D_OK);
         d->EndScene();
         EXPECT_EQ(d->Present(nullptr, nullptr, nullptr, nullptr), D3D_OK);
-        correct += pixelAt(d, copy, 16, 16) == 0xff00ff00u;
+        const std::vector<uint32_t> px = readBackBuffer(d);
+        correct += px.size() == 32 * 32 && px[16 * 32 + 16] == 0xff00ff00u;
     }
     for (auto &t : workers) t.join();
     EXPECT_EQ(correct, kFrames);
@@ -95,7 +72,6 @@ TEST(Threads, MultithreadedDeviceFillsBuffersOnWorkersWhileOneThreadDraws)
         own[w]->Release();
     }
     drawn->Release();
-    copy->Release();
     EXPECT_EQ(d->Release(), 0u);
     d3d->Release();
 }
@@ -111,9 +87,7 @@ TEST(Threads, SeparateDevicesOnSeparateThreads)
             IDirect3DDevice9 *d = createDevice(d3d, 24, 24);
             if (!d) return;
             IDirect3DVertexBuffer9 *vb = nullptr;
-            IDirect3DSurface9 *copy = nullptr;
             d->CreateVertexBuffer(4 * sizeof(TlVertex), 0, kTlFvf, D3DPOOL_MANAGED, &vb, nullptr);
-            d->CreateOffscreenPlainSurface(24, 24, D3DFMT_X8R8G8B8, D3DPOOL_SYSTEMMEM, &copy, nullptr);
             const D3DCOLOR color = 0xff000000u | DWORD(0x40 << (8 * t));
             d->SetRenderState(D3DRS_LIGHTING, FALSE);
             d->SetFVF(kTlFvf);
@@ -126,11 +100,11 @@ TEST(Threads, SeparateDevicesOnSeparateThreads)
                 d->DrawPrimitive(D3DPT_TRIANGLESTRIP, 0, 2);
                 d->EndScene();
                 d->Present(nullptr, nullptr, nullptr, nullptr);
-                ok = ok && pixelAt(d, copy, 12, 12) == color;
+                const std::vector<uint32_t> px = readBackBuffer(d);
+                ok = ok && px.size() == 24 * 24 && px[12 * 24 + 12] == color;
             }
             correct += ok;
             vb->Release();
-            copy->Release();
             d->Release();
         });
     for (auto &t : threads) t.join();

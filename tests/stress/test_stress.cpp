@@ -33,36 +33,6 @@ struct Vertex { // D3DFVF_XYZRHW | D3DFVF_DIFFUSE
     DWORD color;
 };
 
-IDirect3DDevice9 *makeDevice(IDirect3D9 *d3d, UINT w, UINT h)
-{
-    D3DPRESENT_PARAMETERS pp = windowedParams(w, h);
-    pp.EnableAutoDepthStencil = TRUE;
-    pp.AutoDepthStencilFormat = D3DFMT_D24S8;
-    IDirect3DDevice9 *d = nullptr;
-    d3d->CreateDevice(0, D3DDEVTYPE_HAL, nullptr, D3DCREATE_HARDWARE_VERTEXPROCESSING, &pp, &d);
-    return d;
-}
-
-std::vector<uint32_t> readTarget(IDirect3DDevice9 *d, IDirect3DSurface9 *target)
-{
-    D3DSURFACE_DESC desc;
-    target->GetDesc(&desc);
-    IDirect3DSurface9 *copy = nullptr;
-    std::vector<uint32_t> pixels;
-    if (FAILED(d->CreateOffscreenPlainSurface(desc.Width, desc.Height, desc.Format, D3DPOOL_SYSTEMMEM, &copy, nullptr)))
-        return pixels;
-    D3DLOCKED_RECT lr;
-    if (SUCCEEDED(d->GetRenderTargetData(target, copy)) && SUCCEEDED(copy->LockRect(&lr, nullptr, D3DLOCK_READONLY))) {
-        pixels.resize(size_t(desc.Width) * desc.Height);
-        for (UINT y = 0; y < desc.Height; ++y)
-            std::memcpy(&pixels[size_t(y) * desc.Width], static_cast<uint8_t *>(lr.pBits) + size_t(y) * lr.Pitch,
-                        desc.Width * 4);
-        copy->UnlockRect();
-    }
-    copy->Release();
-    return pixels;
-}
-
 // 10,000 small quads a frame, each its own draw, with render and transform state changed
 // before every one; each quad's centre pixel is checked.
 void drawCallFrames(IDirect3DDevice9 *d)
@@ -92,7 +62,7 @@ void drawCallFrames(IDirect3DDevice9 *d)
     }
     IDirect3DSurface9 *bb = nullptr;
     d->GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO, &bb);
-    const std::vector<uint32_t> px = readTarget(d, bb);
+    const std::vector<uint32_t> px = readSurface(d, bb);
     bb->Release();
     int wrong = 0;
     for (int i = 0; i < kCols * kRows; ++i) {
@@ -148,7 +118,7 @@ void hugeBufferIntoHugeTarget(IDirect3DDevice9 *d)
     EXPECT_EQ(d->DrawPrimitive(D3DPT_TRIANGLELIST, 0, kVertices / 3), D3D_OK);
     ASSERT_EQ(d->EndScene(), D3D_OK);
     d->SetRenderState(D3DRS_ALPHABLENDENABLE, FALSE);
-    const std::vector<uint32_t> px = readTarget(d, rt);
+    const std::vector<uint32_t> px = readSurface(d, rt);
     ASSERT_EQ(px.size(), size_t(kSize) * kSize);
     size_t missed = 0, twice = 0;
     for (uint32_t p : px) {
@@ -217,7 +187,7 @@ void expectOneCorrectFrame(IDirect3DDevice9 *d)
     d->EndScene();
     IDirect3DSurface9 *bb = nullptr;
     d->GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO, &bb);
-    const std::vector<uint32_t> px = readTarget(d, bb);
+    const std::vector<uint32_t> px = readSurface(d, bb);
     bb->Release();
     EXPECT_EQ(px[50 * 800 + 50], 0xff40c0ffu);
     EXPECT_EQ(px[300 * 800 + 300], 0xff000000u);
@@ -231,14 +201,14 @@ TEST(Stress, LoadLeavesFramesCorrectAndMemoryWhereItWas)
     ASSERT_NE(d3d, nullptr);
     // One short session first, so that what lives for the process (dispatch tables, the
     // logger) is in the baseline.
-    IDirect3DDevice9 *warm = makeDevice(d3d, 800, 800);
+    IDirect3DDevice9 *warm = createDevice(d3d, 800, 800, 0, D3DFMT_D24S8);
     ASSERT_NE(warm, nullptr);
     expectOneCorrectFrame(warm);
     warm->Release();
 
     const size_t heapBefore = heapInUse();
     const size_t rssBefore = residentKiB();
-    IDirect3DDevice9 *d = makeDevice(d3d, 800, 800);
+    IDirect3DDevice9 *d = createDevice(d3d, 800, 800, 0, D3DFMT_D24S8);
     ASSERT_NE(d, nullptr);
     drawCallFrames(d);
     hugeBufferIntoHugeTarget(d);

@@ -29,13 +29,50 @@ inline D3DPRESENT_PARAMETERS windowedParams(UINT width, UINT height)
     return pp;
 }
 
-// A device with no window and no depth buffer, or null.
-inline IDirect3DDevice9 *createDevice(IDirect3D9 *d3d, UINT width, UINT height)
+// A device with no window, or null; `flags` are added to hardware vertex processing,
+// and `depth` (when not D3DFMT_UNKNOWN) is its automatic depth-stencil format.
+inline IDirect3DDevice9 *createDevice(IDirect3D9 *d3d, UINT width, UINT height, DWORD flags = 0,
+                                      D3DFORMAT depth = D3DFMT_UNKNOWN)
 {
     D3DPRESENT_PARAMETERS pp = windowedParams(width, height);
+    pp.EnableAutoDepthStencil = depth != D3DFMT_UNKNOWN;
+    pp.AutoDepthStencilFormat = depth;
     IDirect3DDevice9 *device = nullptr;
-    d3d->CreateDevice(0, D3DDEVTYPE_HAL, nullptr, D3DCREATE_HARDWARE_VERTEXPROCESSING, &pp, &device);
+    d3d->CreateDevice(0, D3DDEVTYPE_HAL, nullptr, D3DCREATE_HARDWARE_VERTEXPROCESSING | flags, &pp, &device);
     return device;
+}
+
+// A render target's pixels (D3DCOLOR, row-major) through GetRenderTargetData; empty on failure.
+inline std::vector<uint32_t> readSurface(IDirect3DDevice9 *device, IDirect3DSurface9 *target)
+{
+    std::vector<uint32_t> pixels;
+    D3DSURFACE_DESC desc;
+    IDirect3DSurface9 *copy = nullptr;
+    target->GetDesc(&desc);
+    if (SUCCEEDED(device->CreateOffscreenPlainSurface(desc.Width, desc.Height, desc.Format, D3DPOOL_SYSTEMMEM, &copy,
+                                                      nullptr)) &&
+        SUCCEEDED(device->GetRenderTargetData(target, copy))) {
+        D3DLOCKED_RECT locked;
+        if (SUCCEEDED(copy->LockRect(&locked, nullptr, D3DLOCK_READONLY))) {
+            pixels.resize(size_t(desc.Width) * desc.Height);
+            for (UINT y = 0; y < desc.Height; ++y)
+                std::memcpy(&pixels[size_t(y) * desc.Width], static_cast<uint8_t *>(locked.pBits) + y * locked.Pitch,
+                            desc.Width * 4);
+            copy->UnlockRect();
+        }
+    }
+    if (copy) copy->Release();
+    return pixels;
+}
+
+// The back buffer's pixels.
+inline std::vector<uint32_t> readBackBuffer(IDirect3DDevice9 *device)
+{
+    IDirect3DSurface9 *back = nullptr;
+    if (FAILED(device->GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO, &back))) return {};
+    std::vector<uint32_t> pixels = readSurface(device, back);
+    back->Release();
+    return pixels;
 }
 
 // A device with no window; releases everything in its destructor.
@@ -65,29 +102,7 @@ public:
     explicit operator bool() const { return device != nullptr; }
 
     // The back buffer's pixels (D3DCOLOR, row-major) through GetRenderTargetData.
-    std::vector<uint32_t> readBack() const
-    {
-        std::vector<uint32_t> pixels;
-        IDirect3DSurface9 *back = nullptr, *copy = nullptr;
-        if (FAILED(device->GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO, &back))) return pixels;
-        D3DSURFACE_DESC desc;
-        back->GetDesc(&desc);
-        if (SUCCEEDED(device->CreateOffscreenPlainSurface(desc.Width, desc.Height, desc.Format, D3DPOOL_SYSTEMMEM,
-                                                          &copy, nullptr)) &&
-            SUCCEEDED(device->GetRenderTargetData(back, copy))) {
-            D3DLOCKED_RECT locked;
-            if (SUCCEEDED(copy->LockRect(&locked, nullptr, D3DLOCK_READONLY))) {
-                pixels.resize(size_t(desc.Width) * desc.Height);
-                for (UINT y = 0; y < desc.Height; ++y)
-                    std::memcpy(&pixels[size_t(y) * desc.Width], static_cast<uint8_t *>(locked.pBits) + y * locked.Pitch,
-                                desc.Width * 4);
-                copy->UnlockRect();
-            }
-        }
-        if (copy) copy->Release();
-        back->Release();
-        return pixels;
-    }
+    std::vector<uint32_t> readBack() const { return readBackBuffer(device); }
 
     // Draws pre-transformed, unlit triangles (lighting does not apply to XYZRHW).
     HRESULT drawTl(D3DPRIMITIVETYPE type, UINT count, const TlVertex *v) const
