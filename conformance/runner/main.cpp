@@ -41,6 +41,11 @@ int pixelDiff(uint32_t a, uint32_t b)
     return std::max({channelDiff(a, b, 16), channelDiff(a, b, 8), channelDiff(a, b, 0)});
 }
 
+double meanChannelDiff(uint32_t a, uint32_t b)
+{
+    return (channelDiff(a, b, 16) + channelDiff(a, b, 8) + channelDiff(a, b, 0)) / 3.0;
+}
+
 Comparison compare(const Image &expected, const Image &actual, double tolerance)
 {
     Comparison c;
@@ -57,10 +62,27 @@ Comparison compare(const Image &expected, const Image &actual, double tolerance)
         const uint32_t e = expected.pixels[i], a = actual.pixels[i];
         const int d = pixelDiff(e, a);
         c.maxError = std::max(c.maxError, d);
-        sum += (channelDiff(e, a, 16) + channelDiff(e, a, 8) + channelDiff(e, a, 0)) / 3.0;
+        sum += meanChannelDiff(e, a);
         if (d > tolerance) ++c.beyond;
     }
     c.meanError = both ? sum / double(both) : 0;
+    return c;
+}
+
+// Against an ideal image every pixel either covers counts, an uncovered one as the clear
+// colour: the error of covering too much or too little is part of the approximation.
+Comparison compareWithIdeal(const Image &ideal, const Image &actual)
+{
+    Comparison c;
+    double sum = 0;
+    size_t n = 0;
+    for (size_t i = 0; i < ideal.pixels.size(); ++i) {
+        if (!ideal.covered[i] && !actual.covered[i]) continue;
+        sum += meanChannelDiff(ideal.pixels[i], actual.pixels[i]);
+        c.maxError = std::max(c.maxError, pixelDiff(ideal.pixels[i], actual.pixels[i]));
+        ++n;
+    }
+    c.meanError = n ? sum / double(n) : 0;
     return c;
 }
 
@@ -193,22 +215,11 @@ int main(int argc, char **argv)
                 }
                 if (timing) r["ms_per_frame"] = renderer.millisecondsPerFrame(0, 5);
                 if (scene.idealRadius > 0) {
-                    // Against the exactly lit ideal surface: every pixel either covers counts,
-                    // an uncovered one as the clear colour.
                     const Image ideal = renderIdealCylinder(scene, 0);
                     if (images) writePng(ideal, fs::path(outDir) / "images" / (scene.name + "_ideal.png"));
-                    double sum = 0;
-                    int largest = 0;
-                    size_t n = 0;
-                    for (size_t i = 0; i < ideal.pixels.size(); ++i) {
-                        if (!ideal.covered[i] && !actual[0].covered[i]) continue;
-                        const uint32_t e = ideal.pixels[i], a = actual[0].pixels[i];
-                        sum += (channelDiff(e, a, 16) + channelDiff(e, a, 8) + channelDiff(e, a, 0)) / 3.0;
-                        largest = std::max(largest, pixelDiff(e, a));
-                        ++n;
-                    }
-                    r["ideal_mean_error"] = n ? std::round(sum / double(n) * 1000) / 1000 : 0.0;
-                    r["ideal_max_error"] = largest;
+                    const Comparison c = compareWithIdeal(ideal, actual[0]);
+                    r["ideal_mean_error"] = std::round(c.meanError * 1000) / 1000;
+                    r["ideal_max_error"] = c.maxError;
                 }
                 r["pass"] = pass;
                 if (!scene.note.empty()) r["note"] = scene.note;
