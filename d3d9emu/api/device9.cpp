@@ -153,12 +153,12 @@ void Device9::printStatistics() const
 HRESULT Device9::createSwapChainSurfaces(const D3DPRESENT_PARAMETERS &p)
 {
     backend::SurfaceDesc color{p.BackBufferWidth, p.BackBufferHeight, p.BackBufferFormat, false};
-    backend::SurfaceDesc dd{p.BackBufferWidth, p.BackBufferHeight, p.AutoDepthStencilFormat, true};
     const bool lockable = (p.Flags & D3DPRESENTFLAG_LOCKABLE_BACKBUFFER) != 0;
     Surface9 *backBuffer = new Surface9(this, true, backend_->createSurface(color), D3DUSAGE_RENDERTARGET,
                                         D3DPOOL_DEFAULT, lockable);
     Surface9 *depth = nullptr;
     if (p.EnableAutoDepthStencil) {
+        backend::SurfaceDesc dd{p.BackBufferWidth, p.BackBufferHeight, p.AutoDepthStencilFormat, true};
         depth = new Surface9(this, true, backend_->createSurface(dd), D3DUSAGE_DEPTHSTENCIL, D3DPOOL_DEFAULT, false);
     }
     presentParams_ = p;
