@@ -18,6 +18,11 @@ add_library(d3d9emu SHARED
   backends/cpu/pixel_span.cpp
   backends/cpu/rasterizer.cpp
   backends/cpu/vertex_processor.cpp
+  backends/vulkan/ffp_shaders.cpp
+  backends/vulkan/shader_cache.cpp
+  backends/vulkan/vulkan_api.cpp
+  backends/vulkan/vulkan_backend.cpp
+  backends/vulkan/vulkan_device.cpp
   d3dx/d3dx_image.cpp
   d3dx/d3dx_math.cpp
   ffp/ffp_reduce.cpp
@@ -36,7 +41,22 @@ target_include_directories(d3d9emu
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/d3d9emu-api>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(d3d9emu PRIVATE -Wall -Wextra)
-target_link_libraries(d3d9emu PRIVATE glm::glm hwy::hwy SDL2::SDL2 PkgConfig::OIIO Threads::Threads)
+target_link_libraries(d3d9emu PRIVATE glm::glm hwy::hwy SDL2::SDL2 PkgConfig::OIIO Threads::Threads ${CMAKE_DL_LIBS})
+# Vulkan: headers only (the loader is opened at run time), and glslang as static libraries.
+# Debian's glslang CMake package wants the glslangValidator tool, so the libraries are found one by one.
+find_path(VULKAN_INCLUDE_DIR vulkan/vulkan.h REQUIRED)
+find_path(GLSLANG_INCLUDE_DIR glslang/Public/ShaderLang.h REQUIRED)
+foreach(lib glslang SPIRV MachineIndependent GenericCodeGen OSDependent OGLCompiler glslang-default-resource-limits
+            SPIRV-Tools-opt SPIRV-Tools)
+  find_library(GLSLANG_LIB_${lib} NAMES ${lib} REQUIRED)
+  list(APPEND GLSLANG_LIBRARIES ${GLSLANG_LIB_${lib}})
+endforeach()
+target_include_directories(d3d9emu SYSTEM PRIVATE ${VULKAN_INCLUDE_DIR} ${GLSLANG_INCLUDE_DIR})
+# Listed twice: the static libraries refer to each other in a circle.
+target_link_libraries(d3d9emu PRIVATE ${GLSLANG_LIBRARIES} ${GLSLANG_LIBRARIES})
+# Vulkan structures are written {sType} with the rest zero, as Vulkan code is.
+set_source_files_properties(backends/vulkan/shader_cache.cpp backends/vulkan/vulkan_backend.cpp
+  backends/vulkan/vulkan_device.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
 set_target_properties(d3d9emu PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # The Win32 layer the SDK tutorials need (<windows.h>), on SDL2: an optional library.

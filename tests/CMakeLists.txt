@@ -30,12 +30,18 @@ gtest_discover_tests(d3d9emu_win32_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRON
 
 # The tutorials unchanged, headless: a fixed clock, D3D9EMU_FRAMES to end them through
 # their own message loops, and the last captured frame against its golden image.
+# The Vulkan backend (lavapipe on a machine without a GPU), validation layer on: any
+# validation message aborts the test. The Vulkan tests share one shader cache folder.
+set(vulkan_env "D3D9EMU_BACKEND=vulkan;D3D9EMU_VK_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/vulkan-cache")
 foreach(tutorial createdevice vertices matrices lights)
-  add_test(NAME tutorial_${tutorial}_headless
-    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:tutorial_${tutorial}> -DCOMPARE=$<TARGET_FILE:compare_images>
-            -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/tutorial_${tutorial}.png
-            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/tutorial_${tutorial}
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_tutorial.cmake)
+  foreach(prefix "" vulkan_)
+    add_test(NAME ${prefix}tutorial_${tutorial}_headless
+      COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:tutorial_${tutorial}> -DCOMPARE=$<TARGET_FILE:compare_images>
+              -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/tutorial_${tutorial}.png
+              -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${prefix}tutorial_${tutorial}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_tutorial.cmake)
+  endforeach()
+  set_tests_properties(vulkan_tutorial_${tutorial}_headless PROPERTIES ENVIRONMENT "${vulkan_env}")
 endforeach()
 
 # The same tutorial sources compile for Windows, against the Windows headers.
@@ -70,10 +76,13 @@ endforeach()
 add_executable(compare_images golden/compare_images.cpp)
 target_link_libraries(compare_images PRIVATE PkgConfig::OIIO)
 foreach(sample lights vertices matrices)
-  add_test(NAME golden_${sample}
-    COMMAND ${CMAKE_COMMAND} -DSAMPLE=$<TARGET_FILE:${sample}> -DCOMPARE=$<TARGET_FILE:compare_images>
-            -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/${sample}.png -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${sample}.png
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
+  foreach(prefix "" vulkan_)
+    add_test(NAME ${prefix}golden_${sample}
+      COMMAND ${CMAKE_COMMAND} -DSAMPLE=$<TARGET_FILE:${sample}> -DCOMPARE=$<TARGET_FILE:compare_images>
+              -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/${sample}.png -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${prefix}${sample}.png
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
+  endforeach()
+  set_tests_properties(vulkan_golden_${sample} PROPERTIES ENVIRONMENT "${vulkan_env}")
 endforeach()
 
 # An outside program built against the installed library with pkg-config only.
@@ -97,5 +106,39 @@ target_include_directories(d3d9emu_stress PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(d3d9emu_stress PRIVATE d3d9emu GTest::gtest_main)
 add_test(NAME stress_load COMMAND d3d9emu_stress)
 set_tests_properties(stress_load PROPERTIES TIMEOUT 600)
+
+# The unit tests again, on Vulkan, in one process (a process per test would start the
+# driver 230 times). Per-pixel lighting is a CPU backend option (README).
+add_test(NAME vulkan_unit_tests COMMAND d3d9emu_tests --gtest_filter=-Device.PerPixelLighting*)
+add_test(NAME vulkan_uber_shader_unit_tests COMMAND d3d9emu_tests --gtest_filter=-Device.PerPixelLighting*)
+set_tests_properties(vulkan_unit_tests PROPERTIES ENVIRONMENT "${vulkan_env}")
+set_tests_properties(vulkan_uber_shader_unit_tests PROPERTIES ENVIRONMENT "${vulkan_env};D3D9EMU_VK_SHADERS=uber")
+add_test(NAME vulkan_stress_load COMMAND d3d9emu_stress)
+set_tests_properties(vulkan_stress_load PROPERTIES ENVIRONMENT "${vulkan_env}" TIMEOUT 600)
+foreach(sample lights vertices matrices)
+  # CPU and Vulkan side by side: at most 1/255 apart on every pixel. Known exception: in
+  # the matrices sample's last frame (a triangle seen almost edge-on) the CPU backend
+  # leaves pixel (320, 153) of the one-pixel-wide sliver black; Vulkan covers it, as the
+  # pixels above and below it are covered. To be fixed in the CPU rasteriser.
+  set(except 0)
+  if(sample STREQUAL "matrices")
+    set(except 1)
+  endif()
+  add_test(NAME backends_agree_${sample}
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${sample}> -DSAMPLE=1 -DCOMPARE=$<TARGET_FILE:compare_images>
+            -DMAX_DIFFERENCE=1 -DEXCEPT_PIXELS=${except} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/backends_${sample}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_backends.cmake)
+endforeach()
+foreach(tutorial createdevice vertices matrices lights)
+  add_test(NAME backends_agree_tutorial_${tutorial}
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:tutorial_${tutorial}> -DCOMPARE=$<TARGET_FILE:compare_images>
+            -DMAX_DIFFERENCE=1 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/backends_tutorial_${tutorial}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_backends.cmake)
+endforeach()
+set_tests_properties(backends_agree_lights backends_agree_vertices backends_agree_matrices
+  backends_agree_tutorial_createdevice backends_agree_tutorial_vertices backends_agree_tutorial_matrices
+  backends_agree_tutorial_lights PROPERTIES ENVIRONMENT "D3D9EMU_VK_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/vulkan-cache")
+add_test(NAME vulkan_shader_cache_second_run_compiles_nothing
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vulkan/shader_cache_test.sh $<TARGET_FILE:lights> ${CMAKE_CURRENT_BINARY_DIR}/shader_cache_test)
 
 add_subdirectory(fuzz)

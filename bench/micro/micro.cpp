@@ -101,7 +101,7 @@ struct TlVertex {
 // A CPU backend with a 1920x1080 X8R8G8B8 target, drawing pre-transformed triangles.
 struct Target {
     static constexpr UINT kWidth = 1920, kHeight = 1080;
-    std::unique_ptr<backend::Backend> backend = backend::createBackend("cpu", 0, false);
+    std::unique_ptr<backend::Backend> backend = backend::createBackend(Config{});
     std::unique_ptr<backend::Surface> color =
         backend->createSurface(backend::SurfaceDesc{kWidth, kHeight, D3DFMT_X8R8G8B8, false});
     std::unique_ptr<backend::Surface> depth =

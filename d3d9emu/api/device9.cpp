@@ -100,8 +100,7 @@ HRESULT Device9::create(Direct3D9 *parent, const Config &config, D3DDEVTYPE type
         logError("D3D9EMU_LIGHTING=%s is not a lighting mode (choose: per-vertex, per-pixel)", config.lighting.c_str());
         return D3DERR_NOTAVAILABLE;
     }
-    std::unique_ptr<backend::Backend> backend =
-        backend::createBackend(config.backend, config.threads, config.lighting == "per-pixel");
+    std::unique_ptr<backend::Backend> backend = backend::createBackend(config);
     if (!backend) return D3DERR_NOTAVAILABLE;
     Device9 *device = new Device9(parent, config, std::move(backend), type, focusWindow, behaviorFlags);
     device->window_ = deviceWindow(p, focusWindow);
@@ -148,6 +147,13 @@ void Device9::printStatistics() const
                  (unsigned long long)s.vertices, (unsigned long long)s.primitives, (unsigned long long)ffpReductions_,
                  (unsigned long long)ffpReuses_, (unsigned long long)s.keysSeen,
                  (unsigned long long)s.routineCacheHits);
+    if (s.compilesShaders)
+        std::fprintf(stderr,
+                     "d3d9emu stats: shader-compiles=%llu compile-ms=%.1f shader-cache-hits=%llu shader-disk-hits=%llu "
+                     "pipelines=%llu pipeline-cache-hits=%llu\n",
+                     (unsigned long long)s.shaderCompiles, double(s.compileMicros) / 1000.0,
+                     (unsigned long long)s.shaderCacheHits, (unsigned long long)s.shaderDiskHits,
+                     (unsigned long long)s.pipelines, (unsigned long long)s.pipelineCacheHits);
 }
 
 HRESULT Device9::createSwapChainSurfaces(const D3DPRESENT_PARAMETERS &p)

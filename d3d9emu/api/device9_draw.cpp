@@ -11,20 +11,9 @@
 
 namespace d3d9emu::api {
 
-namespace {
+using backend::verticesFor;
 
-// Vertices (or indices) a primitive count reads; 0 for an unknown primitive type.
-uint64_t verticesFor(D3DPRIMITIVETYPE type, uint64_t count)
-{
-    switch (type) {
-    case D3DPT_POINTLIST: return count;
-    case D3DPT_LINELIST: return count * 2;
-    case D3DPT_LINESTRIP: return count + 1;
-    case D3DPT_TRIANGLELIST: return count * 3;
-    case D3DPT_TRIANGLESTRIP: case D3DPT_TRIANGLEFAN: return count + 2;
-    default: return 0;
-    }
-}
+namespace {
 
 float floatState(DWORD bits)
 {

@@ -5,6 +5,7 @@
 
 #include "ffp/ffp_key.h"
 #include "ffp/fvf.h"
+#include "util/config.h"
 
 #include <d3d9.h>
 
@@ -116,7 +117,15 @@ struct Statistics {
     uint64_t vertices = 0;
     uint64_t primitives = 0;
     uint64_t keysSeen = 0;
-    uint64_t routineCacheHits = 0;
+    uint64_t routineCacheHits = 0; // draws whose routine (CPU) or pipeline (Vulkan) was made before
+    // Backends that generate shaders:
+    bool compilesShaders = false;
+    uint64_t shaderCompiles = 0;
+    uint64_t compileMicros = 0;
+    uint64_t shaderCacheHits = 0; // found in memory
+    uint64_t shaderDiskHits = 0;  // found in the on-disk cache
+    uint64_t pipelines = 0;
+    uint64_t pipelineCacheHits = 0; // pipelines the driver's pipeline cache already held
 };
 
 class Backend {
@@ -135,6 +144,9 @@ public:
     virtual Statistics statistics() const = 0;
 };
 
+// Vertices (or indices) a primitive count reads; 0 for an unknown primitive type.
+uint64_t verticesFor(D3DPRIMITIVETYPE type, uint64_t count);
+
 // Bytes per pixel of the colour formats surfaces can hold, 0 for any other.
 unsigned bytesPerPixel(D3DFORMAT format);
 // The memory a surface takes (depth-stencil: 4 bytes a pixel).
@@ -142,8 +154,13 @@ uint64_t surfaceBytes(const SurfaceDesc &desc);
 bool isDepthFormat(D3DFORMAT format);
 bool isRenderTargetFormat(D3DFORMAT format);
 
-// Makes the backend named by D3D9EMU_BACKEND; null (with one line on stderr) if unknown.
-// perPixelLighting: D3D9EMU_LIGHTING=per-pixel.
-std::unique_ptr<Backend> createBackend(const std::string &name, unsigned threads, bool perPixelLighting);
+// Copies src's pixels (srcRect of them, or all) to dst (dstRect, or all), point-sampled
+// when the sizes differ: the memory side of Backend::copy, for surfaces in D3D9's layout.
+void copyPixels(const uint8_t *src, uint32_t srcPitch, const SurfaceDesc &srcDesc, const RECT *srcRect, uint8_t *dst,
+                uint32_t dstPitch, const SurfaceDesc &dstDesc, const RECT *dstRect);
+
+// Makes the backend D3D9EMU_BACKEND names; null (with one line on stderr) if it is
+// unknown or cannot start on this machine.
+std::unique_ptr<Backend> createBackend(const Config &config);
 
 } // namespace d3d9emu::backend

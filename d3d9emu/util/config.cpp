@@ -21,6 +21,9 @@ Config Config::fromEnvironment()
     }
     if (const char *v = std::getenv("D3D9EMU_DEBUG"); v && *v && *v != '0') config.debug = true;
     if (const char *v = std::getenv("D3D9EMU_LIGHTING"); v && *v) config.lighting = v;
+    if (const char *v = std::getenv("D3D9EMU_VK_DEVICE"); v && *v) config.vkDevice = v;
+    if (const char *v = std::getenv("D3D9EMU_VK_SHADERS"); v && *v) config.vkShaders = v;
+    if (const char *v = std::getenv("D3D9EMU_VK_VALIDATION"); v && *v && *v != '0') config.vkValidation = true;
     config.headless = runHeadless();
     return config;
 }

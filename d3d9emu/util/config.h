@@ -14,6 +14,9 @@ struct Config {
     bool headless = false;        // no display, or D3D9EMU_HEADLESS=1
     bool debug = false;           // D3D9EMU_DEBUG=1: report leaked objects at device release
     std::string lighting = "per-vertex"; // D3D9EMU_LIGHTING: per-vertex (D3D9) or per-pixel (an extension)
+    std::string vkDevice;         // D3D9EMU_VK_DEVICE: index or part of the name of the Vulkan device
+    std::string vkShaders = "specialized"; // D3D9EMU_VK_SHADERS: specialized or uber
+    bool vkValidation = false;    // D3D9EMU_VK_VALIDATION=1: Khronos validation layer, any message aborts
 
     static Config fromEnvironment();
 };

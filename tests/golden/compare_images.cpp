@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 static bool load(const char *path, int &w, int &h, std::vector<unsigned char> &rgb)
@@ -26,8 +27,16 @@ static bool load(const char *path, int &w, int &h, std::vector<unsigned char> &r
 
 int main(int argc, char **argv)
 {
-    if (argc != 3) {
-        std::fprintf(stderr, "usage: compare_images ACTUAL EXPECTED\n");
+    // Against a golden image: at most 1 pixel in 1000 beyond 2/255. With --max-difference N
+    // (two backends' pictures of one scene): no channel of any pixel more than N/255 apart,
+    // so no pixel covered by one and not the other either.
+    // --except-pixels K lets K pixels differ more (a known defect, named where it is used).
+    int maxDifference = -1;
+    size_t exceptPixels = 0;
+    if (argc >= 5 && std::string(argv[3]) == "--max-difference") maxDifference = std::atoi(argv[4]);
+    if (argc == 7 && std::string(argv[5]) == "--except-pixels") exceptPixels = size_t(std::atoi(argv[6]));
+    if (argc != 3 && argc != 5 && !(argc == 7 && exceptPixels > 0)) {
+        std::fprintf(stderr, "usage: compare_images ACTUAL EXPECTED [--max-difference N [--except-pixels K]]\n");
         return 2;
     }
     int w1, h1, w2, h2;
@@ -37,13 +46,22 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "compare_images: size %dx%d, expected %dx%d\n", w1, h1, w2, h2);
         return 1;
     }
-    size_t beyond = 0;
+    size_t beyond = 0, beyondMax = 0;
     int worst = 0;
     for (size_t i = 0; i < size_t(w1) * h1; ++i) {
         int d = 0;
         for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a[i * 3 + c]) - int(b[i * 3 + c])));
         worst = std::max(worst, d);
         if (d > 2) ++beyond;
+        if (maxDifference >= 0 && d > maxDifference) {
+            ++beyondMax;
+            std::printf("compare_images: pixel (%zu, %zu) differs by %d/255\n", i % size_t(w1), i / size_t(w1), d);
+        }
+    }
+    if (maxDifference >= 0) {
+        std::printf("compare_images: max channel difference %d/255, %zu pixels beyond %d/255 (allowed %zu)\n", worst,
+                    beyondMax, maxDifference, exceptPixels);
+        return beyondMax <= exceptPixels ? 0 : 1;
     }
     const size_t allowed = size_t(w1) * h1 / 1000;
     std::printf("compare_images: max channel difference %d/255, %zu pixels beyond 2/255 (allowed %zu)\n", worst,

@@ -75,23 +75,7 @@ void CpuBackend::copy(Surface &src, const RECT *srcRect, Surface &dst, const REC
 {
     auto &s = static_cast<CpuSurface &>(src);
     auto &d = static_cast<CpuSurface &>(dst);
-    const RECT sr = srcRect ? *srcRect : RECT{0, 0, LONG(s.desc().width), LONG(s.desc().height)};
-    const RECT dr = dstRect ? *dstRect : RECT{0, 0, LONG(d.desc().width), LONG(d.desc().height)};
-    const unsigned bpp = bytesPerPixel(s.desc().format);
-    const LONG sw = sr.right - sr.left, sh = sr.bottom - sr.top;
-    const LONG dw = dr.right - dr.left, dh = dr.bottom - dr.top;
-    if (sw <= 0 || sh <= 0 || dw <= 0 || dh <= 0 || bpp == 0) return;
-    for (LONG y = 0; y < dh; ++y) {
-        const LONG sy = sr.top + LONG((int64_t(y) * sh) / dh);
-        uint8_t *out = d.row(UINT(dr.top + y)) + size_t(dr.left) * bpp;
-        const uint8_t *in = s.row(UINT(sy)) + size_t(sr.left) * bpp;
-        if (sw == dw) {
-            std::memcpy(out, in, size_t(dw) * bpp);
-            continue;
-        }
-        for (LONG x = 0; x < dw; ++x)
-            std::memcpy(out + size_t(x) * bpp, in + size_t((int64_t(x) * sw) / dw) * bpp, bpp);
-    }
+    copyPixels(s.row(0), s.pitch(), s.desc(), srcRect, d.row(0), d.pitch(), d.desc(), dstRect);
 }
 
 namespace {
@@ -243,14 +227,7 @@ void CpuBackend::draw(const DrawCall &call)
     stats_.vertices += call.vertexCount;
 
     // 2. Primitive assembly in local vertex numbers (0 = minIndex).
-    uint32_t indexCount = 0;
-    switch (call.primitive) {
-    case D3DPT_POINTLIST: indexCount = call.primitiveCount; break;
-    case D3DPT_LINELIST: indexCount = call.primitiveCount * 2; break;
-    case D3DPT_LINESTRIP: indexCount = call.primitiveCount + 1; break;
-    case D3DPT_TRIANGLELIST: indexCount = call.primitiveCount * 3; break;
-    default: indexCount = call.primitiveCount + 2; break; // strips and fans
-    }
+    const uint32_t indexCount = uint32_t(verticesFor(call.primitive, call.primitiveCount));
     indices_.resize(indexCount);
     if (call.indexed) {
         const uint8_t *idx = call.indices.data;

@@ -1,0 +1,356 @@
+#include "backends/vulkan/ffp_shaders.h"
+
+#include <cfloat>
+#include <string>
+
+namespace d3d9emu::backend::vk {
+
+size_t ShaderKeyHash::operator()(const ShaderKey &k) const
+{
+    const unsigned char *p = reinterpret_cast<const unsigned char *>(&k);
+    uint64_t h = 1469598103934665603ull; // FNV-1a
+    for (size_t i = 0; i < sizeof k; ++i) h = (h ^ p[i]) * 1099511628211ull;
+    return size_t(h);
+}
+
+ShaderKey shaderKeyFor(const DrawCall &call, bool uber)
+{
+    ShaderKey k;
+    if (uber) {
+        k.vertex.transformed = call.key.transformed;
+        k.vertex.hasNormal = call.key.hasNormal;
+        k.vertex.hasDiffuse = call.key.hasDiffuse;
+        k.vertex.hasSpecular = call.key.hasSpecular;
+    } else {
+        k.vertex = call.key;
+    }
+    k.flat = call.output.shade == D3DSHADE_FLAT;
+    k.addSpecular = call.output.specularEnable;
+    k.uber = uber;
+    return k;
+}
+
+namespace {
+
+void copy4(const Color4 &c, float out[4])
+{
+    out[0] = c.r;
+    out[1] = c.g;
+    out[2] = c.b;
+    out[3] = c.a;
+}
+
+// D3D9's row-vector matrix, row i stored as GLSL's column i: GLSL's M * v is then v * M.
+void copyMatrix(const float (*m)[4], int n, float out[16])
+{
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) out[r * 4 + c] = (r < n && c < n) ? m[r][c] : 0.0f;
+}
+
+} // namespace
+
+void fillUniforms(const DrawCall &call, uint32_t targetWidth, uint32_t targetHeight, FfpUniforms &u)
+{
+    std::memset(&u, 0, sizeof u);
+    const FfpConstants &c = *call.constants;
+    const FfpKey &key = call.key;
+    copyMatrix(c.worldView, 4, u.worldView);
+    copyMatrix(c.worldViewProj, 4, u.worldViewProj);
+    for (int r = 0; r < 3; ++r)
+        for (int col = 0; col < 3; ++col) u.normalMatrix[r * 4 + col] = c.normalMatrix[r][col];
+    copy4(c.materialDiffuse, u.materialDiffuse);
+    copy4(c.materialAmbient, u.materialAmbient);
+    copy4(c.materialSpecular, u.materialSpecular);
+    copy4(c.materialEmissive, u.materialEmissive);
+    copy4(c.globalAmbient, u.globalAmbient);
+    const D3DVIEWPORT9 &vp = call.output.viewport;
+    u.viewport[0] = float(vp.X);
+    u.viewport[1] = float(vp.Y);
+    u.viewport[2] = float(vp.Width);
+    u.viewport[3] = float(vp.Height);
+    u.target[0] = 2.0f / float(targetWidth);
+    u.target[1] = 2.0f / float(targetHeight);
+    u.target[2] = call.output.pointSize;
+    u.target[3] = c.materialPower;
+    // Filled triangles are snapped as the CPU backend snaps them; its lines and points are not.
+    const bool triangles = call.primitive == D3DPT_TRIANGLELIST || call.primitive == D3DPT_TRIANGLESTRIP ||
+                           call.primitive == D3DPT_TRIANGLEFAN;
+    u.flags[3] = triangles && call.output.fill == D3DFILL_SOLID;
+    u.flags[0] = call.layout.positionFloats == 4;
+    u.flags[1] = key.lighting ? key.lightCount : 0;
+    u.flags[2] = (key.lighting ? kUberLighting : 0) | (key.specular ? kUberSpecular : 0) |
+                 (key.localViewer ? kUberLocalViewer : 0) | (key.normalize ? kUberNormalize : 0);
+    u.sources[0] = int32_t(key.diffuseSource);
+    u.sources[1] = int32_t(key.ambientSource);
+    u.sources[2] = int32_t(key.specularSource);
+    u.sources[3] = int32_t(key.emissiveSource);
+    for (unsigned i = 0; i < key.lightCount && key.lighting; ++i) {
+        const LightConstants &l = c.lights[i];
+        FfpUniforms::Light &o = u.lights[i];
+        copy4(l.diffuse, o.diffuse);
+        copy4(l.specular, o.specular);
+        copy4(l.ambient, o.ambient);
+        o.position[0] = l.position[0];
+        o.position[1] = l.position[1];
+        o.position[2] = l.position[2];
+        o.position[3] = l.range;
+        o.direction[0] = l.direction[0];
+        o.direction[1] = l.direction[1];
+        o.direction[2] = l.direction[2];
+        o.direction[3] = l.falloff;
+        o.attenuation[0] = l.attenuation[0];
+        o.attenuation[1] = l.attenuation[1];
+        o.attenuation[2] = l.attenuation[2];
+        o.attenuation[3] = l.cosHalfTheta;
+        o.cone[0] = l.cosHalfPhi;
+        o.cone[1] = float(int(key.lightKinds[i]));
+    }
+}
+
+namespace {
+
+const char *kUniformBlock = R"(struct Light {
+    vec4 diffuse, specular, ambient, position, direction, attenuation, cone;
+};
+layout(std140, set = 0, binding = 0) uniform Ffp {
+    mat4 worldView, worldViewProj, normalMatrix;
+    vec4 materialDiffuse, materialAmbient, materialSpecular, materialEmissive, globalAmbient;
+    vec4 viewport, target;
+    ivec4 flags, sources;
+    Light lights[8];
+} u;
+float sat(float v) { return v > 0.0 ? min(v, 1.0) : 0.0; }
+vec4 sat(vec4 v) { return vec4(sat(v.x), sat(v.y), sat(v.z), sat(v.w)); }
+// The CPU backend's 1/256-pixel grid, rounding half away from zero.
+vec2 snap(vec2 s) { return sign(s) * floor(abs(s) * 256.0 + 0.5) / 256.0; }
+// A D3D9 screen position (pixel centres at integers) in the clip space of a Vulkan
+// viewport covering the whole target (pixel centres at halves).
+vec4 screenToClip(vec2 s, float z, float w) { return vec4(((s + 0.5) * u.target.xy - 1.0) * w, z, w); }
+// D3D9's viewport transform, as the CPU backend computes it, so that both backends
+// snap a vertex to the same point of the grid; lines, points and vertices behind the
+// eye keep the exact (unsnapped) mapping, written so that it holds for any w.
+vec4 d3d9ClipToVulkan(vec4 c) {
+    vec4 v = u.viewport;
+    if (u.flags.w != 0 && c.w > 0.0) {
+        precise float rhw = 1.0 / c.w;
+        precise float sx = v.x + (1.0 + c.x * rhw) * v.z * 0.5;
+        precise float sy = v.y + (1.0 - c.y * rhw) * v.w * 0.5;
+        return screenToClip(snap(vec2(sx, sy)), c.z, c.w);
+    }
+    vec2 scale = v.zw * u.target.xy * 0.5;
+    vec2 offset = (2.0 * v.xy + 1.0 + v.zw) * u.target.xy * 0.5 - 1.0;
+    return vec4(c.x * scale.x + c.w * offset.x, -c.y * scale.y + c.w * offset.y, c.z, c.w);
+}
+)";
+
+// Writes GLSL where each optional term is either decided now (specialised: the term is
+// there or not) or at run time (uber: the term sits behind a test of the uniforms).
+class Writer {
+public:
+    explicit Writer(bool uber) : uber_(uber) {}
+
+    void line(const std::string &s) { text_ += std::string(indent_ * 4, ' ') + s + "\n"; }
+    // Opens a term; returns whether its body must be written. Close with end(opened).
+    bool begin(bool known, const std::string &runtimeTest)
+    {
+        if (!uber_) return known;
+        line("if (" + runtimeTest + ") {");
+        ++indent_;
+        return true;
+    }
+    void end(bool opened)
+    {
+        if (!uber_ || !opened) return;
+        --indent_;
+        line("}");
+    }
+    void push() { ++indent_; }
+    void pop() { --indent_; }
+    bool uber() const { return uber_; }
+    const std::string &text() const { return text_; }
+
+private:
+    bool uber_;
+    int indent_ = 1;
+    std::string text_;
+};
+
+const char *sourceColor(ColorSource s, const char *material)
+{
+    if (s == ColorSource::VertexDiffuse) return "diffuse";
+    if (s == ColorSource::VertexSpecular) return "specular";
+    return material;
+}
+
+// One light's contribution; `l` is its uniform, `kind` its type where known.
+void writeLight(Writer &w, const FfpKey &key, const std::string &l, LightKind kind)
+{
+    const bool uber = w.uber();
+    w.line("{");
+    w.push();
+    w.line("vec3 L;");
+    w.line("float atten = 1.0;");
+    if (uber) w.line("int kind = int(" + l + ".cone.y);");
+    if (w.begin(kind == LightKind::Directional, "kind == 3")) w.line("L = -" + l + ".direction.xyz;");
+    w.end(true);
+    if (w.begin(kind != LightKind::Directional, "kind != 3")) {
+        w.line("vec3 toLight = " + l + ".position.xyz - P;");
+        w.line("float d2 = dot(toLight, toLight);");
+        w.line("float dist = sqrt(d2);");
+        w.line("L = toLight * (dist > 0.0 ? 1.0 / dist : 0.0);");
+        w.line("vec3 a = " + l + ".attenuation.xyz;");
+        // All-zero coefficients: FLT_MAX, not +inf, so that a black light stays black.
+        w.line("atten = min(1.0 / (a.x + a.y * dist + a.z * d2), 3.40282347e38);");
+        w.line("if (!(dist <= " + l + ".position.w)) atten = 0.0;");
+        if (w.begin(kind == LightKind::Spot, "kind == 2")) {
+            w.line("float rho = -dot(L, " + l + ".direction.xyz);");
+            w.line("float cosTheta = " + l + ".attenuation.w, cosPhi = " + l + ".cone.x;");
+            w.line("atten *= rho > cosTheta ? 1.0 : (rho <= cosPhi ? 0.0 : pow((rho - cosPhi) / (cosTheta - cosPhi), " +
+                   l + ".direction.w));");
+        }
+        w.end(kind == LightKind::Spot || uber);
+    }
+    w.end(true);
+    w.line("ambientSum += atten * " + l + ".ambient.rgb;");
+    if (key.hasNormal) { // no normal: N.L = 0, ambient only
+        w.line("float ndotl = dot(N, L);");
+        w.line("if (ndotl > 0.0) {");
+        w.push();
+        w.line("diffuseSum += ndotl * atten * " + l + ".diffuse.rgb;");
+        if (w.begin(key.specular, "(u.flags.z & 2) != 0")) {
+            if (w.begin(key.localViewer, "(u.flags.z & 4) != 0")) {
+                w.line("float p2 = dot(P, P);");
+                w.line("V = p2 > 0.0 ? -P * inversesqrt(p2) : vec3(0.0);");
+            }
+            w.end(key.localViewer || uber);
+            w.line("vec3 H = L + V;");
+            w.line("float h2 = dot(H, H);");
+            // Light and viewer opposite: the half vector has no direction, so no highlight.
+            w.line("if (h2 >= 1e-6) {");
+            w.push();
+            w.line("float ndoth = dot(N, H) * inversesqrt(h2);");
+            w.line("if (ndoth > 0.0) specularSum += pow(ndoth, u.target.w) * atten * " + l + ".specular;");
+            w.pop();
+            w.line("}");
+        }
+        w.end(key.specular || uber);
+        w.pop();
+        w.line("}");
+    }
+    w.pop();
+    w.line("}");
+}
+
+void writeLighting(Writer &w, const FfpKey &key)
+{
+    const bool uber = w.uber();
+    w.line("vec4 cameraPosition = u.worldView * position;");
+    w.line("vec3 P = cameraPosition.xyz;");
+    w.line("if (u.flags.x != 0 && cameraPosition.w != 0.0) P /= cameraPosition.w;");
+    if (key.hasNormal) {
+        w.line("vec3 N = mat3(u.normalMatrix) * inNormal;");
+        if (w.begin(key.normalize, "(u.flags.z & 8) != 0")) {
+            w.line("float n2 = dot(N, N);");
+            // A normal so long its square overflows: scale it down first.
+            w.line("if (isinf(n2)) { N /= max(abs(N.x), max(abs(N.y), abs(N.z))); n2 = dot(N, N); }");
+            w.line("N *= n2 > 0.0 ? inversesqrt(n2) : 0.0;");
+        }
+        w.end(key.normalize || uber);
+    }
+    w.line("vec3 ambientSum = vec3(0.0), diffuseSum = vec3(0.0);");
+    w.line("vec4 specularSum = vec4(0.0);");
+    w.line("vec3 V = vec3(0.0, 0.0, -1.0); // orthogonal viewer");
+    if (uber) {
+        w.line("for (int i = 0; i < u.flags.y; ++i) {");
+        w.push();
+        writeLight(w, key, "u.lights[i]", LightKind::Point);
+        w.pop();
+        w.line("}");
+        w.line("vec4 sourceColors[3] = vec4[3](vec4(0.0), diffuse, specular);");
+        w.line("vec4 cd = u.sources.x == 0 ? u.materialDiffuse : sourceColors[u.sources.x];");
+        w.line("vec4 ca = u.sources.y == 0 ? u.materialAmbient : sourceColors[u.sources.y];");
+        w.line("vec4 cs = u.sources.z == 0 ? u.materialSpecular : sourceColors[u.sources.z];");
+        w.line("vec4 ce = u.sources.w == 0 ? u.materialEmissive : sourceColors[u.sources.w];");
+    } else {
+        for (unsigned i = 0; i < key.lightCount; ++i)
+            writeLight(w, key, "u.lights[" + std::to_string(i) + "]", key.lightKinds[i]);
+        w.line(std::string("vec4 cd = ") + sourceColor(key.diffuseSource, "u.materialDiffuse") + ";");
+        w.line(std::string("vec4 ca = ") + sourceColor(key.ambientSource, "u.materialAmbient") + ";");
+        if (key.specular) w.line(std::string("vec4 cs = ") + sourceColor(key.specularSource, "u.materialSpecular") + ";");
+        w.line(std::string("vec4 ce = ") + sourceColor(key.emissiveSource, "u.materialEmissive") + ";");
+    }
+    w.line("vec3 lit = ce.rgb + ca.rgb * (u.globalAmbient.rgb + ambientSum) + cd.rgb * diffuseSum;");
+    w.line("outDiffuse = vec4(sat(lit.r), sat(lit.g), sat(lit.b), sat(cd.a));");
+    if (uber) w.line("outSpecular = (u.flags.z & 2) != 0 ? sat(cs * specularSum) : vec4(0.0);");
+    else w.line(key.specular ? "outSpecular = sat(cs * specularSum);" : "outSpecular = vec4(0.0);");
+}
+
+} // namespace
+
+std::string vertexShaderGlsl(const ShaderKey &shader)
+{
+    const FfpKey &key = shader.vertex;
+    const char *interpolation = shader.flat ? "flat " : "";
+    std::string s = "#version 450\n";
+    s += shader.uber ? "// d3d9emu fixed-function uber-shader\n" : "// d3d9emu fixed-function vertex shader\n";
+    s += "layout(location = 0) in vec4 inPosition;\n";
+    if (key.hasNormal) s += "layout(location = 1) in vec3 inNormal;\n";
+    if (key.hasDiffuse) s += "layout(location = 2) in vec4 inDiffuse;\n";
+    if (key.hasSpecular) s += "layout(location = 3) in vec4 inSpecular;\n";
+    s += std::string("layout(location = 0) ") + interpolation + "out vec4 outDiffuse;\n";
+    s += std::string("layout(location = 1) ") + interpolation + "out vec4 outSpecular;\n";
+    s += kUniformBlock;
+    s += "void main() {\n";
+    Writer w(shader.uber);
+    // The vertex's colours, or D3D9's defaults: opaque white diffuse, zero specular.
+    w.line(key.hasDiffuse ? "vec4 diffuse = inDiffuse;" : "vec4 diffuse = vec4(1.0);");
+    w.line(key.hasSpecular ? "vec4 specular = inSpecular;" : "vec4 specular = vec4(0.0);");
+    if (key.transformed) {
+        // XYZRHW: a screen position; w = 1/rhw for perspective-correct colours.
+        w.line("float rhw = inPosition.w;");
+        w.line("float clipW = rhw > 0.0 && !isinf(1.0 / rhw) ? 1.0 / rhw : 1.0;");
+        w.line("vec2 s = u.flags.w != 0 ? snap(inPosition.xy) : inPosition.xy;");
+        w.line("gl_Position = screenToClip(s, inPosition.z * clipW, clipW);");
+        w.line("outDiffuse = diffuse;");
+        w.line("outSpecular = specular;");
+    } else {
+        w.line("vec4 position = inPosition;");
+        w.line("gl_Position = d3d9ClipToVulkan(u.worldViewProj * position);");
+        const bool lit = shader.uber || key.lighting;
+        if (w.begin(key.lighting, "(u.flags.z & 1) != 0")) writeLighting(w, key);
+        w.end(lit);
+        if (shader.uber) {
+            w.line("else {");
+            w.push();
+        }
+        if (shader.uber || !key.lighting) {
+            w.line("outDiffuse = diffuse;");
+            w.line("outSpecular = specular;");
+        }
+        if (shader.uber) {
+            w.pop();
+            w.line("}");
+        }
+    }
+    w.line("gl_PointSize = u.target.z;");
+    s += w.text();
+    s += "}\n";
+    return s;
+}
+
+std::string fragmentShaderGlsl(const ShaderKey &shader)
+{
+    const char *interpolation = shader.flat ? "flat " : "";
+    std::string s = "#version 450\n";
+    s += std::string("layout(location = 0) ") + interpolation + "in vec4 inDiffuse;\n";
+    s += std::string("layout(location = 1) ") + interpolation + "in vec4 inSpecular;\n";
+    s += "layout(location = 0) out vec4 outColor;\n";
+    s += "void main() {\n";
+    // Specular is added after diffuse (after the texture stages, when there are some).
+    if (shader.addSpecular) s += "    outColor = clamp(inDiffuse + vec4(inSpecular.rgb, 0.0), 0.0, 1.0);\n";
+    else s += "    outColor = inDiffuse;\n";
+    s += "}\n";
+    return s;
+}
+
+} // namespace d3d9emu::backend::vk

@@ -1,0 +1,59 @@
+// GLSL for the fixed-function pipeline. A specialised pair is written for each ShaderKey
+// and holds only the terms that key needs; the uber-shader pair holds every term and
+// branches on FfpUniforms. Both read one uniform block laid out as FfpUniforms (std140).
+#pragma once
+
+#include "backends/backend.h"
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+
+namespace d3d9emu::backend::vk {
+
+// What a draw's shaders are made from: the vertex program, and the two fragment choices.
+struct ShaderKey {
+    FfpKey vertex;        // uber: only transformed and the has* fields are kept
+    uint8_t flat = 0;     // D3DSHADE_FLAT: colours from the provoking vertex
+    uint8_t addSpecular = 0; // D3DRS_SPECULARENABLE: specular added after diffuse
+    uint8_t uber = 0;
+
+    ShaderKey() { std::memset(static_cast<void *>(this), 0, sizeof *this); }
+    bool operator==(const ShaderKey &o) const { return std::memcmp(this, &o, sizeof *this) == 0; }
+};
+
+struct ShaderKeyHash {
+    size_t operator()(const ShaderKey &k) const;
+};
+
+ShaderKey shaderKeyFor(const DrawCall &call, bool uber);
+
+// The uniform block, std140: every member a vec4 or mat4, so C++ and GLSL agree on offsets.
+struct FfpUniforms {
+    struct Light {
+        float diffuse[4], specular[4], ambient[4];
+        float position[4];    // w: range
+        float direction[4];   // w: falloff
+        float attenuation[4]; // w: cos(theta / 2)
+        float cone[4];        // x: cos(phi / 2), y: LightKind (uber)
+    };
+    float worldView[16], worldViewProj[16], normalMatrix[16];
+    float materialDiffuse[4], materialAmbient[4], materialSpecular[4], materialEmissive[4], globalAmbient[4];
+    float viewport[4];  // D3D9's viewport: X, Y, Width, Height
+    float target[4];    // xy: 2 / render target size, z: point size, w: material power
+    int32_t flags[4];   // x: position has w, y: light count, z: uber bits (kUber*), w: snap positions
+    int32_t sources[4]; // uber: diffuse, ambient, specular, emissive ColorSource
+    Light lights[kMaxActiveLights];
+};
+
+enum : int32_t { kUberLighting = 1, kUberSpecular = 2, kUberLocalViewer = 4, kUberNormalize = 8 };
+
+void fillUniforms(const DrawCall &call, uint32_t targetWidth, uint32_t targetHeight, FfpUniforms &out);
+
+std::string vertexShaderGlsl(const ShaderKey &key);
+std::string fragmentShaderGlsl(const ShaderKey &key);
+
+// Vertex attribute locations.
+enum : uint32_t { kPositionLocation = 0, kNormalLocation = 1, kDiffuseLocation = 2, kSpecularLocation = 3 };
+
+} // namespace d3d9emu::backend::vk

@@ -1,0 +1,900 @@
+#include "backends/vulkan/vulkan_backend.h"
+#include "util/log.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+namespace d3d9emu::backend::vk {
+
+namespace {
+
+constexpr VkFormat kColorFormat = VK_FORMAT_B8G8R8A8_UNORM; // D3DFMT_A8R8G8B8's bytes in memory
+constexpr VkDeviceSize kUploadChunkSize = 4ull << 20;
+constexpr uint32_t kSetsPerPool = 64;
+
+bool hasStencil(VkFormat f) { return f == VK_FORMAT_D24_UNORM_S8_UINT || f == VK_FORMAT_D32_SFLOAT_S8_UINT; }
+
+bool makeBuffer(VulkanDevice &device, VkDeviceSize size, VkBufferUsageFlags usage, VkBuffer &buffer, Allocation &memory)
+{
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.size = std::max<VkDeviceSize>(size, 4);
+    info.usage = usage;
+    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    if (vkCreateBuffer(device.device(), &info, nullptr, &buffer) != VK_SUCCESS) return false;
+    VkMemoryRequirements req;
+    vkGetBufferMemoryRequirements(device.device(), buffer, &req);
+    if (!device.memory().allocate(req, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
+                                  memory)) {
+        vkDestroyBuffer(device.device(), buffer, nullptr);
+        buffer = VK_NULL_HANDLE;
+        return false;
+    }
+    vkBindBufferMemory(device.device(), buffer, memory.memory, memory.offset);
+    return true;
+}
+
+void destroyBufferLater(VulkanDevice &device, VkBuffer buffer, const Allocation &memory)
+{
+    if (!buffer) return;
+    device.releaseLater([&device, buffer, memory] {
+        vkDestroyBuffer(device.device(), buffer, nullptr);
+        device.memory().free(memory);
+    });
+}
+
+VkBlendFactor blendFactor(D3DBLEND f, bool targetHasAlpha)
+{
+    switch (f) {
+    case D3DBLEND_ZERO: return VK_BLEND_FACTOR_ZERO;
+    case D3DBLEND_ONE: return VK_BLEND_FACTOR_ONE;
+    case D3DBLEND_SRCCOLOR: return VK_BLEND_FACTOR_SRC_COLOR;
+    case D3DBLEND_INVSRCCOLOR: return VK_BLEND_FACTOR_ONE_MINUS_SRC_COLOR;
+    case D3DBLEND_SRCALPHA: return VK_BLEND_FACTOR_SRC_ALPHA;
+    case D3DBLEND_INVSRCALPHA: return VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    // X8R8G8B8 has no alpha: its destination alpha reads as 1.
+    case D3DBLEND_DESTALPHA: return targetHasAlpha ? VK_BLEND_FACTOR_DST_ALPHA : VK_BLEND_FACTOR_ONE;
+    case D3DBLEND_INVDESTALPHA: return targetHasAlpha ? VK_BLEND_FACTOR_ONE_MINUS_DST_ALPHA : VK_BLEND_FACTOR_ZERO;
+    case D3DBLEND_DESTCOLOR: return VK_BLEND_FACTOR_DST_COLOR;
+    case D3DBLEND_INVDESTCOLOR: return VK_BLEND_FACTOR_ONE_MINUS_DST_COLOR;
+    case D3DBLEND_SRCALPHASAT: return targetHasAlpha ? VK_BLEND_FACTOR_SRC_ALPHA_SATURATE : VK_BLEND_FACTOR_ZERO;
+    case D3DBLEND_BLENDFACTOR: return VK_BLEND_FACTOR_CONSTANT_COLOR;
+    case D3DBLEND_INVBLENDFACTOR: return VK_BLEND_FACTOR_ONE_MINUS_CONSTANT_COLOR;
+    default: return VK_BLEND_FACTOR_ZERO; // dual-source factors: not in fixed function
+    }
+}
+
+VkBlendOp blendOp(D3DBLENDOP op)
+{
+    switch (op) {
+    case D3DBLENDOP_SUBTRACT: return VK_BLEND_OP_SUBTRACT;
+    case D3DBLENDOP_REVSUBTRACT: return VK_BLEND_OP_REVERSE_SUBTRACT;
+    case D3DBLENDOP_MIN: return VK_BLEND_OP_MIN;
+    case D3DBLENDOP_MAX: return VK_BLEND_OP_MAX;
+    default: return VK_BLEND_OP_ADD;
+    }
+}
+
+VkPrimitiveTopology topology(D3DPRIMITIVETYPE p)
+{
+    switch (p) {
+    case D3DPT_POINTLIST: return VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
+    case D3DPT_LINELIST: return VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+    case D3DPT_LINESTRIP: return VK_PRIMITIVE_TOPOLOGY_LINE_STRIP;
+    case D3DPT_TRIANGLESTRIP: return VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
+    case D3DPT_TRIANGLEFAN: return VK_PRIMITIVE_TOPOLOGY_TRIANGLE_FAN;
+    default: return VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    }
+}
+
+} // namespace
+
+// --- Buffers ------------------------------------------------------------------------------
+
+bool VulkanBuffer::makeVersion(Version &out)
+{
+    out = Version{};
+    return makeBuffer(owner_.device(), size_,
+                      VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT, out.buffer, out.memory);
+}
+
+bool VulkanBuffer::init()
+{
+    if (!makeVersion(current_)) return false;
+    std::memset(current_.memory.mapped, 0, size_);
+    return true;
+}
+
+VulkanBuffer::~VulkanBuffer()
+{
+    destroyBufferLater(owner_.device(), current_.buffer, current_.memory);
+    for (const Version &v : retired_) destroyBufferLater(owner_.device(), v.buffer, v.memory);
+}
+
+uint8_t *VulkanBuffer::lock(uint32_t offset, uint32_t, DWORD flags)
+{
+    VulkanDevice &device = owner_.device();
+    const bool inFlight = !device.completed(current_.lastUse);
+    if (locks_++ > 0 || !inFlight || (flags & (D3DLOCK_NOOVERWRITE | D3DLOCK_READONLY))) {
+        // NOOVERWRITE promises not to touch what the GPU reads; the GPU never writes buffers.
+    } else if (flags & D3DLOCK_DISCARD) {
+        // New memory, so that the draws in flight still read the old contents.
+        retired_.push_back(current_);
+        auto done = std::find_if(retired_.begin(), retired_.end() - 1,
+                                 [&](const Version &v) { return device.completed(v.lastUse); });
+        if (done != retired_.end() - 1) {
+            current_ = *done;
+            retired_.erase(done);
+        } else if (!makeVersion(current_)) {
+            current_ = retired_.back(); // out of memory: wait instead of renaming
+            retired_.pop_back();
+            device.waitFor(current_.lastUse);
+        }
+    } else {
+        device.waitFor(current_.lastUse); // only the batches up to the last that read it
+    }
+    return current_.memory.mapped + offset;
+}
+
+void VulkanBuffer::unlock()
+{
+    if (locks_ > 0) --locks_;
+}
+
+VkBuffer VulkanBuffer::use()
+{
+    current_.lastUse = owner_.device().recordingSerial();
+    return current_.buffer;
+}
+
+// --- Surfaces -----------------------------------------------------------------------------
+
+VulkanSurface::VulkanSurface(VulkanBackend &owner, const SurfaceDesc &desc) : Surface(desc), owner_(owner)
+{
+    if (!desc.depthStencil) {
+        pitch_ = desc.width * bytesPerPixel(desc.format);
+        memory_.assign(size_t(pitch_) * desc.height, 0);
+    }
+}
+
+VulkanSurface::~VulkanSurface()
+{
+    if (owner_.renderTarget_ == this || owner_.depthStencil_ == this) owner_.endRendering();
+    if (owner_.renderTarget_ == this) owner_.renderTarget_ = nullptr;
+    if (owner_.depthStencil_ == this) owner_.depthStencil_ = nullptr;
+    VulkanDevice &device = owner_.device();
+    if (image_) {
+        const VkImage image = image_;
+        const VkImageView view = view_;
+        const Allocation memory = imageMemory_;
+        device.releaseLater([&device, image, view, memory] {
+            vkDestroyImageView(device.device(), view, nullptr);
+            vkDestroyImage(device.device(), image, nullptr);
+            device.memory().free(memory);
+        });
+    }
+    destroyBufferLater(device, readback_, readbackMemory_);
+}
+
+uint8_t *VulkanSurface::lock(const RECT *rect, DWORD flags, INT *pitch)
+{
+    if (desc_.depthStencil) return nullptr;
+    if (newer_ == Newer::Image) owner_.readBack(*this);
+    lockFlags_ = flags;
+    *pitch = INT(pitch_);
+    const size_t offset = rect ? size_t(rect->top) * pitch_ + size_t(rect->left) * bytesPerPixel(desc_.format) : 0;
+    return memory_.data() + offset;
+}
+
+void VulkanSurface::unlock()
+{
+    if (!(lockFlags_ & D3DLOCK_READONLY)) newer_ = Newer::Memory;
+}
+
+// --- The backend --------------------------------------------------------------------------
+
+size_t VulkanBackend::PipelineKeyHash::operator()(const PipelineKey &k) const
+{
+    const unsigned char *p = reinterpret_cast<const unsigned char *>(&k);
+    uint64_t h = 1469598103934665603ull; // FNV-1a
+    for (size_t i = 0; i < sizeof k; ++i) h = (h ^ p[i]) * 1099511628211ull;
+    return size_t(h);
+}
+
+std::unique_ptr<Backend> VulkanBackend::create(const Config &config)
+{
+    if (config.vkShaders != "specialized" && config.vkShaders != "uber") {
+        logError("D3D9EMU_VK_SHADERS=%s is not a shader mode (choose: specialized, uber)", config.vkShaders.c_str());
+        return nullptr;
+    }
+    std::string error;
+    std::unique_ptr<VulkanDevice> device = VulkanDevice::create(DeviceOptions{config.vkDevice, config.vkValidation}, error);
+    if (!device) {
+        logError("D3D9EMU_BACKEND=vulkan: %s", error.c_str());
+        return nullptr;
+    }
+    std::unique_ptr<VulkanBackend> backend(new VulkanBackend(config, std::move(device)));
+    if (!backend->init()) {
+        logError("D3D9EMU_BACKEND=vulkan: the device could not make its pipeline layout");
+        return nullptr;
+    }
+    return backend;
+}
+
+VulkanBackend::VulkanBackend(const Config &config, std::unique_ptr<VulkanDevice> device)
+    : config_(config), device_(std::move(device)), uber_(config.vkShaders == "uber")
+{
+    stats_.compilesShaders = true;
+}
+
+bool VulkanBackend::init()
+{
+    VkDevice dev = device_->device();
+    cacheDir_ = cacheDirectory();
+    shaders_ = std::make_unique<ShaderCache>(dev, cacheDir_);
+    loadPipelineCache();
+    VkDescriptorSetLayoutBinding binding{};
+    binding.binding = 0;
+    binding.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+    binding.descriptorCount = 1;
+    binding.stageFlags = VK_SHADER_STAGE_VERTEX_BIT;
+    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    setInfo.bindingCount = 1;
+    setInfo.pBindings = &binding;
+    if (vkCreateDescriptorSetLayout(dev, &setInfo, nullptr, &setLayout_) != VK_SUCCESS) return false;
+    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.setLayoutCount = 1;
+    layoutInfo.pSetLayouts = &setLayout_;
+    return vkCreatePipelineLayout(dev, &layoutInfo, nullptr, &pipelineLayout_) == VK_SUCCESS;
+}
+
+VulkanBackend::~VulkanBackend()
+{
+    endRendering();
+    device_->waitIdle();
+    savePipelineCache();
+    VkDevice dev = device_->device();
+    for (auto &entry : pipelines_) vkDestroyPipeline(dev, entry.second, nullptr);
+    if (pipelineCache_) vkDestroyPipelineCache(dev, pipelineCache_, nullptr);
+    if (occlusion_) vkDestroyQueryPool(dev, occlusion_, nullptr);
+    for (auto &chunk : chunks_) {
+        vkDestroyBuffer(dev, chunk->buffer, nullptr);
+        device_->memory().free(chunk->memory);
+    }
+    for (VkDescriptorPool pool : descriptorPools_) vkDestroyDescriptorPool(dev, pool, nullptr);
+    if (pipelineLayout_) vkDestroyPipelineLayout(dev, pipelineLayout_, nullptr);
+    if (setLayout_) vkDestroyDescriptorSetLayout(dev, setLayout_, nullptr);
+    shaders_.reset();
+    device_.reset();
+}
+
+namespace {
+
+std::string pipelineCachePath(const std::string &dir, const VkPhysicalDeviceProperties &p)
+{
+    char name[64];
+    std::snprintf(name, sizeof name, "/pipelines-%04x-%04x.bin", p.vendorID, p.deviceID);
+    return dir + name;
+}
+
+} // namespace
+
+void VulkanBackend::loadPipelineCache()
+{
+    std::vector<char> data;
+    if (!cacheDir_.empty()) {
+        std::ifstream in(pipelineCachePath(cacheDir_, device_->properties()), std::ios::binary);
+        data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    // The driver checks the header (vendor, device, cache UUID) and ignores data not its own.
+    VkPipelineCacheCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+    info.initialDataSize = data.size();
+    info.pInitialData = data.empty() ? nullptr : data.data();
+    if (vkCreatePipelineCache(device_->device(), &info, nullptr, &pipelineCache_) != VK_SUCCESS) {
+        info.initialDataSize = 0;
+        info.pInitialData = nullptr;
+        vkCreatePipelineCache(device_->device(), &info, nullptr, &pipelineCache_);
+    }
+}
+
+void VulkanBackend::savePipelineCache()
+{
+    if (cacheDir_.empty() || !pipelineCache_) return;
+    size_t size = 0;
+    if (vkGetPipelineCacheData(device_->device(), pipelineCache_, &size, nullptr) != VK_SUCCESS || size == 0) return;
+    std::vector<char> data(size);
+    if (vkGetPipelineCacheData(device_->device(), pipelineCache_, &size, data.data()) != VK_SUCCESS) return;
+    const std::string path = pipelineCachePath(cacheDir_, device_->properties());
+    const std::string temporary = path + ".tmp" + std::to_string(reinterpret_cast<uintptr_t>(this));
+    {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        out.write(data.data(), std::streamsize(size));
+    }
+    std::rename(temporary.c_str(), path.c_str());
+}
+
+Statistics VulkanBackend::statistics() const
+{
+    Statistics s = stats_;
+    const ShaderCacheStats c = shaders_->stats();
+    s.shaderCompiles = c.compiles;
+    s.compileMicros = c.compileMicros;
+    s.shaderCacheHits = c.memoryHits;
+    s.shaderDiskHits = c.diskHits;
+    s.pipelines = pipelines_.size();
+    return s;
+}
+
+std::unique_ptr<Buffer> VulkanBackend::createBuffer(uint32_t size)
+{
+    auto buffer = std::make_unique<VulkanBuffer>(*this, size);
+    if (!buffer->init()) return nullptr;
+    return buffer;
+}
+
+std::unique_ptr<Surface> VulkanBackend::createSurface(const SurfaceDesc &desc)
+{
+    return std::make_unique<VulkanSurface>(*this, desc);
+}
+
+VulkanBackend::Upload VulkanBackend::upload(VkDeviceSize size, VkDeviceSize alignment)
+{
+    if (chunk_) {
+        const VkDeviceSize start = (chunk_->used + alignment - 1) / alignment * alignment;
+        if (start + size <= chunk_->size) {
+            chunk_->used = start + size;
+            chunk_->lastUse = device_->recordingSerial();
+            return Upload{chunk_, start, chunk_->memory.mapped + start};
+        }
+    }
+    // The next chunk: one the GPU has finished with, or a new one.
+    chunk_ = nullptr;
+    for (auto &c : chunks_)
+        if (c->size >= size && device_->completed(c->lastUse)) {
+            chunk_ = c.get();
+            break;
+        }
+    if (!chunk_) {
+        auto c = std::make_unique<UploadChunk>();
+        c->size = std::max(kUploadChunkSize, size);
+        if (!makeBuffer(*device_, c->size,
+                        VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT |
+                            VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
+                            VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                        c->buffer, c->memory)) {
+            logError("the Vulkan device is out of memory for uploads");
+            std::abort();
+        }
+        if (setsLeft_ == 0) {
+            VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, kSetsPerPool};
+            VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+            info.maxSets = kSetsPerPool;
+            info.poolSizeCount = 1;
+            info.pPoolSizes = &poolSize;
+            VkDescriptorPool pool;
+            vkCreateDescriptorPool(device_->device(), &info, nullptr, &pool);
+            descriptorPools_.push_back(pool);
+            setsLeft_ = kSetsPerPool;
+        }
+        VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+        alloc.descriptorPool = descriptorPools_.back();
+        alloc.descriptorSetCount = 1;
+        alloc.pSetLayouts = &setLayout_;
+        vkAllocateDescriptorSets(device_->device(), &alloc, &c->uniforms);
+        --setsLeft_;
+        VkDescriptorBufferInfo bufferInfo{c->buffer, 0, sizeof(FfpUniforms)};
+        VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        write.dstSet = c->uniforms;
+        write.dstBinding = 0;
+        write.descriptorCount = 1;
+        write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+        write.pBufferInfo = &bufferInfo;
+        vkUpdateDescriptorSets(device_->device(), 1, &write, 0, nullptr);
+        chunks_.push_back(std::move(c));
+        chunk_ = chunks_.back().get();
+    }
+    chunk_->used = size;
+    chunk_->lastUse = device_->recordingSerial();
+    return Upload{chunk_, 0, chunk_->memory.mapped};
+}
+
+void VulkanBackend::barrier()
+{
+    // One full barrier between copies and rendering: simple, and these switches are rare.
+    VkMemoryBarrier b{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    b.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
+    b.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT | VK_ACCESS_HOST_READ_BIT;
+    vkCmdPipelineBarrier(device_->commands(), VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
+                         VK_PIPELINE_STAGE_ALL_COMMANDS_BIT | VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &b, 0, nullptr, 0,
+                         nullptr);
+}
+
+void VulkanBackend::endRendering()
+{
+    if (!rendering_) return;
+    vkCmdEndRendering(device_->commands());
+    rendering_ = false;
+}
+
+bool VulkanBackend::ensureImage(VulkanSurface &s)
+{
+    if (s.image_) return true;
+    const SurfaceDesc &d = s.desc();
+    VkFormat format = kColorFormat;
+    VkImageUsageFlags usage = VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+    if (d.depthStencil) {
+        format = d.format == D3DFMT_D16 ? VK_FORMAT_D16_UNORM : VK_FORMAT_D24_UNORM_S8_UINT;
+        if (!device_->formatSupports(format, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
+            format = VK_FORMAT_D32_SFLOAT_S8_UINT;
+        usage |= VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+        aspect = VK_IMAGE_ASPECT_DEPTH_BIT | (hasStencil(format) ? VK_IMAGE_ASPECT_STENCIL_BIT : 0);
+    } else {
+        if (!isRenderTargetFormat(d.format)) return false;
+        usage |= VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+    }
+    VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+    info.imageType = VK_IMAGE_TYPE_2D;
+    info.format = format;
+    info.extent = {d.width, d.height, 1};
+    info.mipLevels = 1;
+    info.arrayLayers = 1;
+    info.samples = VK_SAMPLE_COUNT_1_BIT;
+    info.tiling = VK_IMAGE_TILING_OPTIMAL;
+    info.usage = usage;
+    info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkDevice dev = device_->device();
+    if (vkCreateImage(dev, &info, nullptr, &s.image_) != VK_SUCCESS) return false;
+    VkMemoryRequirements req;
+    vkGetImageMemoryRequirements(dev, s.image_, &req);
+    if (!device_->memory().allocate(req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, s.imageMemory_) &&
+        !device_->memory().allocate(req, 0, s.imageMemory_)) {
+        vkDestroyImage(dev, s.image_, nullptr);
+        s.image_ = VK_NULL_HANDLE;
+        return false;
+    }
+    vkBindImageMemory(dev, s.image_, s.imageMemory_.memory, s.imageMemory_.offset);
+    VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    view.image = s.image_;
+    view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    view.format = format;
+    view.subresourceRange = {aspect, 0, 1, 0, 1};
+    vkCreateImageView(dev, &view, nullptr, &s.view_);
+    s.format_ = format;
+
+    // Every image lives in the GENERAL layout: it is drawn into, copied from and copied to.
+    endRendering();
+    VkCommandBuffer cmd = device_->commands();
+    VkImageMemoryBarrier toGeneral{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+    toGeneral.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
+    toGeneral.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    toGeneral.newLayout = VK_IMAGE_LAYOUT_GENERAL;
+    toGeneral.srcQueueFamilyIndex = toGeneral.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    toGeneral.image = s.image_;
+    toGeneral.subresourceRange = view.subresourceRange;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0, nullptr, 0,
+                         nullptr, 1, &toGeneral);
+    if (d.depthStencil) {
+        // The CPU backend's depth-stencil memory starts as zeros; so does this one.
+        const VkClearDepthStencilValue zero{0.0f, 0};
+        vkCmdClearDepthStencilImage(cmd, s.image_, VK_IMAGE_LAYOUT_GENERAL, &zero, 1, &view.subresourceRange);
+        barrier();
+    } else {
+        s.newer_ = VulkanSurface::Newer::Memory;
+    }
+    return true;
+}
+
+void VulkanBackend::syncImage(VulkanSurface &s)
+{
+    if (!ensureImage(s) || s.newer_ != VulkanSurface::Newer::Memory) return;
+    endRendering();
+    const SurfaceDesc &d = s.desc();
+    const Upload staging = upload(s.memory_.size(), 16);
+    std::memcpy(staging.data, s.memory_.data(), s.memory_.size());
+    VkCommandBuffer cmd = device_->commands();
+    barrier();
+    VkBufferImageCopy region{};
+    region.bufferOffset = staging.offset;
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {d.width, d.height, 1};
+    vkCmdCopyBufferToImage(cmd, staging.chunk->buffer, s.image_, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
+    barrier();
+    s.newer_ = VulkanSurface::Newer::Neither;
+}
+
+void VulkanBackend::readBack(VulkanSurface &s)
+{
+    if (s.newer_ != VulkanSurface::Newer::Image) return;
+    const SurfaceDesc &d = s.desc();
+    if (!s.readback_ && !makeBuffer(*device_, s.memory_.size(), VK_BUFFER_USAGE_TRANSFER_DST_BIT, s.readback_,
+                                    s.readbackMemory_)) {
+        logError("the Vulkan device is out of memory for a readback");
+        return;
+    }
+    endRendering();
+    VkCommandBuffer cmd = device_->commands();
+    barrier();
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {d.width, d.height, 1};
+    vkCmdCopyImageToBuffer(cmd, s.image_, VK_IMAGE_LAYOUT_GENERAL, s.readback_, 1, &region);
+    barrier();
+    device_->waitIdle();
+    std::memcpy(s.memory_.data(), s.readbackMemory_.mapped, s.memory_.size());
+    if (d.format == D3DFMT_X8R8G8B8) { // no alpha to keep: its byte reads as 0xFF, as on the CPU backend
+        for (size_t i = 3; i < s.memory_.size(); i += 4) s.memory_[i] = 0xFF;
+    }
+    s.newer_ = VulkanSurface::Newer::Neither;
+}
+
+void VulkanBackend::beginRendering(VulkanSurface *target, VulkanSurface *depth)
+{
+    if (rendering_ && target == renderTarget_ && depth == depthStencil_) return;
+    endRendering();
+    barrier();
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    VkRenderingAttachmentInfo depthAttachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    uint32_t width = UINT32_MAX, height = UINT32_MAX;
+    if (target) {
+        color.imageView = target->view_;
+        color.imageLayout = VK_IMAGE_LAYOUT_GENERAL;
+        color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+        color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        info.colorAttachmentCount = 1;
+        info.pColorAttachments = &color;
+        width = target->desc().width;
+        height = target->desc().height;
+    }
+    if (depth) {
+        depthAttachment.imageView = depth->view_;
+        depthAttachment.imageLayout = VK_IMAGE_LAYOUT_GENERAL;
+        depthAttachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+        depthAttachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        info.pDepthAttachment = &depthAttachment;
+        if (hasStencil(depth->format_)) info.pStencilAttachment = &depthAttachment;
+        width = std::min(width, depth->desc().width);
+        height = std::min(height, depth->desc().height);
+    }
+    info.renderArea = {{0, 0}, {width, height}};
+    info.layerCount = 1;
+    vkCmdBeginRendering(device_->commands(), &info);
+    rendering_ = true;
+    renderTarget_ = target;
+    depthStencil_ = depth;
+}
+
+void VulkanBackend::clear(const ClearCall &call)
+{
+    auto *rt = (call.flags & D3DCLEAR_TARGET) ? static_cast<VulkanSurface *>(call.renderTarget) : nullptr;
+    auto *ds = (call.flags & (D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL)) ? static_cast<VulkanSurface *>(call.depthStencil)
+                                                                      : nullptr;
+    if (rt) syncImage(*rt);
+    if (ds) syncImage(*ds);
+    if ((rt && !rt->image_) || (ds && !ds->image_) || (!rt && !ds)) return;
+    // Keep the rendering in progress when it has these attachments.
+    VulkanSurface *target = rt, *depth = ds;
+    if (rendering_ && (!rt || rt == renderTarget_) && (!ds || ds == depthStencil_)) {
+        target = renderTarget_;
+        depth = depthStencil_;
+    }
+    beginRendering(target, depth);
+    uint32_t width = UINT32_MAX, height = UINT32_MAX;
+    if (target) width = target->desc().width, height = target->desc().height;
+    if (depth) width = std::min(width, depth->desc().width), height = std::min(height, depth->desc().height);
+
+    VkClearAttachment attachments[2];
+    uint32_t count = 0;
+    if (rt) {
+        const D3DCOLOR c = rt->desc().format == D3DFMT_X8R8G8B8 ? (call.color | 0xFF000000u) : call.color;
+        VkClearAttachment &a = attachments[count++];
+        a.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
+        a.colorAttachment = 0;
+        a.clearValue.color.float32[0] = float((c >> 16) & 0xFF) / 255.0f;
+        a.clearValue.color.float32[1] = float((c >> 8) & 0xFF) / 255.0f;
+        a.clearValue.color.float32[2] = float(c & 0xFF) / 255.0f;
+        a.clearValue.color.float32[3] = float(c >> 24) / 255.0f;
+        rt->newer_ = VulkanSurface::Newer::Image;
+    }
+    if (ds) {
+        VkClearAttachment &a = attachments[count++];
+        a.aspectMask = 0;
+        if (call.flags & D3DCLEAR_ZBUFFER) a.aspectMask |= VK_IMAGE_ASPECT_DEPTH_BIT;
+        if ((call.flags & D3DCLEAR_STENCIL) && hasStencil(ds->format_)) a.aspectMask |= VK_IMAGE_ASPECT_STENCIL_BIT;
+        a.colorAttachment = 0;
+        a.clearValue.depthStencil = {call.z, call.stencil & 0xFFu};
+        if (a.aspectMask == 0) --count;
+    }
+    std::vector<VkClearRect> rects;
+    for (DWORD r = 0; r < call.rectCount; ++r) {
+        const D3DRECT &d = call.rects[r];
+        const LONG x2 = std::min<LONG>(d.x2, LONG(width)), y2 = std::min<LONG>(d.y2, LONG(height));
+        if (d.x1 >= x2 || d.y1 >= y2 || d.x1 < 0 || d.y1 < 0) continue;
+        rects.push_back(VkClearRect{{{d.x1, d.y1}, {uint32_t(x2 - d.x1), uint32_t(y2 - d.y1)}}, 0, 1});
+    }
+    if (count && !rects.empty())
+        vkCmdClearAttachments(device_->commands(), count, attachments, uint32_t(rects.size()), rects.data());
+}
+
+VkPipeline VulkanBackend::pipelineFor(const PipelineKey &key)
+{
+    if (auto it = pipelines_.find(key); it != pipelines_.end()) {
+        ++stats_.routineCacheHits;
+        return it->second;
+    }
+    VkShaderModule vs = shaders_->module(vertexShaderGlsl(key.shader), VK_SHADER_STAGE_VERTEX_BIT);
+    VkShaderModule fs = shaders_->module(fragmentShaderGlsl(key.shader), VK_SHADER_STAGE_FRAGMENT_BIT);
+    if (!vs || !fs) return VK_NULL_HANDLE;
+    VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
+                                                 {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
+    stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+    stages[0].module = vs;
+    stages[0].pName = "main";
+    stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+    stages[1].module = fs;
+    stages[1].pName = "main";
+
+    const FfpKey &fk = key.shader.vertex;
+    VkVertexInputBindingDescription binding{0, key.stride, VK_VERTEX_INPUT_RATE_VERTEX};
+    VkVertexInputAttributeDescription attributes[4];
+    uint32_t attributeCount = 0;
+    attributes[attributeCount++] = {kPositionLocation, 0,
+                                    key.positionFloats == 4 ? VK_FORMAT_R32G32B32A32_SFLOAT : VK_FORMAT_R32G32B32_SFLOAT, 0};
+    if (fk.hasNormal) attributes[attributeCount++] = {kNormalLocation, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(key.normal)};
+    if (fk.hasDiffuse) attributes[attributeCount++] = {kDiffuseLocation, 0, VK_FORMAT_B8G8R8A8_UNORM, uint32_t(key.diffuse)};
+    if (fk.hasSpecular)
+        attributes[attributeCount++] = {kSpecularLocation, 0, VK_FORMAT_B8G8R8A8_UNORM, uint32_t(key.specular)};
+    VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    vertexInput.vertexBindingDescriptionCount = 1;
+    vertexInput.pVertexBindingDescriptions = &binding;
+    vertexInput.vertexAttributeDescriptionCount = attributeCount;
+    vertexInput.pVertexAttributeDescriptions = attributes;
+
+    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    assembly.topology = VkPrimitiveTopology(key.topology);
+    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    viewport.viewportCount = 1;
+    viewport.scissorCount = 1;
+
+    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    // Pre-transformed vertices are not clipped by depth in D3D9: clamped instead.
+    raster.depthClampEnable = fk.transformed ? VK_TRUE : VK_FALSE;
+    raster.polygonMode = key.fill == D3DFILL_WIREFRAME ? VK_POLYGON_MODE_LINE
+                         : key.fill == D3DFILL_POINT   ? VK_POLYGON_MODE_POINT
+                                                       : VK_POLYGON_MODE_FILL;
+    // After the vertex shader's y flip, Vulkan's framebuffer is D3D9's screen: clockwise
+    // there is D3D9's clockwise, and D3DCULL_CCW (the default) culls the other winding.
+    raster.frontFace = VK_FRONT_FACE_CLOCKWISE;
+    raster.cullMode = key.cull == D3DCULL_CCW ? VK_CULL_MODE_BACK_BIT
+                      : key.cull == D3DCULL_CW ? VK_CULL_MODE_FRONT_BIT
+                                               : VK_CULL_MODE_NONE;
+    raster.lineWidth = 1.0f;
+    VkPipelineRasterizationLineStateCreateInfoEXT lines{
+        VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_LINE_STATE_CREATE_INFO_EXT};
+    if (device_->bresenhamLines()) { // D3D9 draws lines by the diamond rule, as Bresenham lines do
+        lines.lineRasterizationMode = VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT;
+        raster.pNext = &lines;
+    }
+    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+
+    VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    depth.depthTestEnable = key.zEnable;
+    depth.depthWriteEnable = key.zEnable && key.zWrite;
+    depth.depthCompareOp = VkCompareOp(std::clamp<int>(key.zFunc, D3DCMP_NEVER, D3DCMP_ALWAYS) - 1);
+
+    VkPipelineColorBlendAttachmentState blend{};
+    blend.blendEnable = key.blendEnable;
+    const bool alpha = key.targetHasAlpha;
+    D3DBLEND src = D3DBLEND(key.srcBlend), dst = D3DBLEND(key.destBlend);
+    if (src == D3DBLEND_BOTHSRCALPHA) src = D3DBLEND_SRCALPHA, dst = D3DBLEND_INVSRCALPHA;
+    else if (src == D3DBLEND_BOTHINVSRCALPHA) src = D3DBLEND_INVSRCALPHA, dst = D3DBLEND_SRCALPHA;
+    blend.srcColorBlendFactor = blend.srcAlphaBlendFactor = blendFactor(src, alpha);
+    blend.dstColorBlendFactor = blend.dstAlphaBlendFactor = blendFactor(dst, alpha);
+    if (src == D3DBLEND_SRCALPHASAT) blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    if (dst == D3DBLEND_SRCALPHASAT) blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    blend.colorBlendOp = blend.alphaBlendOp = blendOp(D3DBLENDOP(key.blendOp));
+    // D3DCOLORWRITEENABLE_RED/GREEN/BLUE/ALPHA are bits 0..3, as VK_COLOR_COMPONENT_R/G/B/A.
+    blend.colorWriteMask = key.writeMask & 0xF;
+    VkPipelineColorBlendStateCreateInfo blendState{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    blendState.attachmentCount = 1;
+    blendState.pAttachments = &blend;
+
+    const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
+                                            VK_DYNAMIC_STATE_BLEND_CONSTANTS};
+    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dynamic.dynamicStateCount = uint32_t(std::size(dynamicStates));
+    dynamic.pDynamicStates = dynamicStates;
+
+    const VkFormat colorFormat = kColorFormat;
+    VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachmentFormats = &colorFormat;
+    rendering.depthAttachmentFormat = VkFormat(key.depthFormat);
+    rendering.stencilAttachmentFormat = hasStencil(VkFormat(key.depthFormat)) ? VkFormat(key.depthFormat)
+                                                                               : VK_FORMAT_UNDEFINED;
+    VkPipelineCreationFeedback feedback{};
+    VkPipelineCreationFeedbackCreateInfo feedbackInfo{VK_STRUCTURE_TYPE_PIPELINE_CREATION_FEEDBACK_CREATE_INFO};
+    feedbackInfo.pPipelineCreationFeedback = &feedback;
+    rendering.pNext = &feedbackInfo;
+
+    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+    info.pNext = &rendering;
+    info.stageCount = 2;
+    info.pStages = stages;
+    info.pVertexInputState = &vertexInput;
+    info.pInputAssemblyState = &assembly;
+    info.pViewportState = &viewport;
+    info.pRasterizationState = &raster;
+    info.pMultisampleState = &multisample;
+    info.pDepthStencilState = &depth;
+    info.pColorBlendState = &blendState;
+    info.pDynamicState = &dynamic;
+    info.layout = pipelineLayout_;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    if (vkCreateGraphicsPipelines(device_->device(), pipelineCache_, 1, &info, nullptr, &pipeline) != VK_SUCCESS) {
+        logError("vkCreateGraphicsPipelines failed");
+        return VK_NULL_HANDLE;
+    }
+    if (feedback.flags & VK_PIPELINE_CREATION_FEEDBACK_APPLICATION_PIPELINE_CACHE_HIT_BIT) ++stats_.pipelineCacheHits;
+    pipelines_.emplace(key, pipeline);
+    return pipeline;
+}
+
+void VulkanBackend::draw(const DrawCall &call)
+{
+    ++stats_.draws;
+    auto *rt = static_cast<VulkanSurface *>(call.output.renderTarget);
+    auto *ds = static_cast<VulkanSurface *>(call.output.depthStencil);
+    const D3DVIEWPORT9 &vp = call.output.viewport;
+    if (!rt || call.vertexCount == 0 || call.primitiveCount == 0 || vp.Width == 0 || vp.Height == 0) return;
+    syncImage(*rt);
+    if (ds) syncImage(*ds);
+    if (!rt->image_ || (ds && !ds->image_)) return;
+
+    // D3D9 draws inside the viewport (and the scissor rectangle), as the CPU backend's clip rectangle.
+    const SurfaceDesc &target = rt->desc();
+    int32_t left = int32_t(vp.X), top = int32_t(vp.Y);
+    int32_t right = int32_t(std::min<uint64_t>(uint64_t(vp.X) + vp.Width, target.width));
+    int32_t bottom = int32_t(std::min<uint64_t>(uint64_t(vp.Y) + vp.Height, target.height));
+    if (call.output.scissorEnable) {
+        left = std::max<int32_t>(left, call.output.scissor.left);
+        top = std::max<int32_t>(top, call.output.scissor.top);
+        right = std::min<int32_t>(right, call.output.scissor.right);
+        bottom = std::min<int32_t>(bottom, call.output.scissor.bottom);
+    }
+    if (ds) {
+        right = std::min<int32_t>(right, int32_t(ds->desc().width));
+        bottom = std::min<int32_t>(bottom, int32_t(ds->desc().height));
+    }
+    if (left >= right || top >= bottom) return;
+    stats_.vertices += call.vertexCount;
+    stats_.primitives += call.primitiveCount;
+    if (keys_.insert(call.key).second) ++stats_.keysSeen;
+
+    PipelineKey key;
+    key.shader = shaderKeyFor(call, uber_);
+    key.stride = call.layout.stride;
+    key.normal = call.layout.normal;
+    key.diffuse = call.layout.diffuse;
+    key.specular = call.layout.specular;
+    key.positionFloats = call.layout.positionFloats;
+    key.topology = uint8_t(topology(call.primitive));
+    key.cull = uint8_t(call.output.cull);
+    key.fill = uint8_t(call.output.fill);
+    key.zEnable = ds && call.output.zEnable;
+    key.zWrite = call.output.zWriteEnable;
+    key.zFunc = uint8_t(call.output.zFunc);
+    key.blendEnable = call.output.blendEnable;
+    key.srcBlend = uint8_t(call.output.srcBlend);
+    key.destBlend = uint8_t(call.output.destBlend);
+    key.blendOp = uint8_t(call.output.blendOp);
+    key.writeMask = uint8_t(call.output.colorWriteMask & 0xF);
+    key.targetHasAlpha = target.format == D3DFMT_A8R8G8B8;
+    key.depthFormat = ds ? uint32_t(ds->format_) : uint32_t(VK_FORMAT_UNDEFINED);
+    const VkPipeline pipeline = pipelineFor(key);
+    if (!pipeline) return;
+
+    // Vertices: the range the draw reaches, from the buffer or copied from the caller.
+    const uint32_t indices = uint32_t(verticesFor(call.primitive, call.primitiveCount));
+    const VkDeviceSize vertexBytes = VkDeviceSize(call.vertexCount) * call.stream.stride;
+    const VkDeviceSize firstByte = call.stream.offset + VkDeviceSize(call.minIndex) * call.stream.stride;
+    VkBuffer vertexBuffer;
+    VkDeviceSize vertexOffset;
+    if (call.stream.buffer) {
+        vertexBuffer = static_cast<VulkanBuffer *>(call.stream.buffer)->use();
+        vertexOffset = firstByte;
+    } else {
+        const Upload up = upload(vertexBytes, 16);
+        std::memcpy(up.data, call.stream.data + firstByte, vertexBytes);
+        vertexBuffer = up.chunk->buffer;
+        vertexOffset = up.offset;
+    }
+    VkBuffer indexBuffer = VK_NULL_HANDLE;
+    VkDeviceSize indexOffset = 0;
+    uint32_t firstIndex = 0;
+    if (call.indexed) {
+        const uint32_t size = call.indices.index32 ? 4 : 2;
+        if (call.indices.buffer) {
+            indexBuffer = static_cast<VulkanBuffer *>(call.indices.buffer)->use();
+            firstIndex = call.startIndex;
+        } else {
+            const Upload up = upload(VkDeviceSize(indices) * size, 4);
+            std::memcpy(up.data, call.indices.data + size_t(call.startIndex) * size, size_t(indices) * size);
+            indexBuffer = up.chunk->buffer;
+            indexOffset = up.offset;
+        }
+    }
+    const VkDeviceSize uniformAlign = std::max<VkDeviceSize>(device_->properties().limits.minUniformBufferOffsetAlignment, 16);
+    const Upload uniforms = upload(sizeof(FfpUniforms), uniformAlign);
+    fillUniforms(call, target.width, target.height, *reinterpret_cast<FfpUniforms *>(uniforms.data));
+
+    VkCommandBuffer cmd = device_->commands();
+    if (call.occlusionCounter) { // counted one draw at a time: reset, draw, read
+        endRendering();
+        if (!occlusion_) {
+            VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+            info.queryType = VK_QUERY_TYPE_OCCLUSION;
+            info.queryCount = 1;
+            vkCreateQueryPool(device_->device(), &info, nullptr, &occlusion_);
+        }
+        vkCmdResetQueryPool(cmd, occlusion_, 0, 1);
+    }
+    beginRendering(rt, ds);
+    // The vertex shader does D3D9's viewport transform for x and y (see ffp_shaders.cpp); Vulkan's
+    // viewport covers the target, with D3D9's depth range (pre-transformed z is already final).
+    const bool transformed = call.key.transformed;
+    const VkViewport whole{0.0f, 0.0f, float(target.width), float(target.height), transformed ? 0.0f : vp.MinZ,
+                           transformed ? 1.0f : vp.MaxZ};
+    vkCmdSetViewport(cmd, 0, 1, &whole);
+    const VkRect2D scissor{{left, top}, {uint32_t(right - left), uint32_t(bottom - top)}};
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    const D3DCOLOR f = call.output.blendFactor;
+    const float constants[4] = {float((f >> 16) & 0xFF) / 255.0f, float((f >> 8) & 0xFF) / 255.0f,
+                                float(f & 0xFF) / 255.0f, float(f >> 24) / 255.0f};
+    vkCmdSetBlendConstants(cmd, constants);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    const uint32_t dynamicOffset = uint32_t(uniforms.offset);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &uniforms.chunk->uniforms, 1,
+                            &dynamicOffset);
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &vertexOffset);
+    if (call.occlusionCounter) vkCmdBeginQuery(cmd, occlusion_, 0, 0);
+    if (call.indexed) {
+        vkCmdBindIndexBuffer(cmd, indexBuffer, indexOffset, call.indices.index32 ? VK_INDEX_TYPE_UINT32 : VK_INDEX_TYPE_UINT16);
+        vkCmdDrawIndexed(cmd, indices, 1, firstIndex, int32_t(int64_t(call.baseVertex) - int64_t(call.minIndex)), 0);
+    } else {
+        vkCmdDraw(cmd, indices, 1, 0, 0);
+    }
+    rt->newer_ = VulkanSurface::Newer::Image;
+    if (call.occlusionCounter) {
+        vkCmdEndQuery(cmd, occlusion_, 0);
+        endRendering();
+        device_->waitIdle();
+        uint64_t samples = 0;
+        vkGetQueryPoolResults(device_->device(), occlusion_, 0, 1, sizeof samples, &samples, sizeof samples,
+                              VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
+        *call.occlusionCounter += samples;
+    }
+}
+
+void VulkanBackend::copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect)
+{
+    auto &s = static_cast<VulkanSurface &>(src);
+    auto &d = static_cast<VulkanSurface &>(dst);
+    if (s.desc().depthStencil || d.desc().depthStencil) return;
+    readBack(s);
+    readBack(d);
+    copyPixels(s.memory_.data(), s.pitch_, s.desc(), srcRect, d.memory_.data(), d.pitch_, d.desc(), dstRect);
+    d.newer_ = VulkanSurface::Newer::Memory;
+}
+
+void VulkanBackend::wait()
+{
+    endRendering();
+    device_->waitIdle();
+}
+
+} // namespace d3d9emu::backend::vk

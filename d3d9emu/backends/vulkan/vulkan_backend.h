@@ -1,0 +1,163 @@
+// The Vulkan backend: each draw's FfpKey becomes a pair of generated shaders, and each
+// (shaders, vertex layout, topology, output state) a pipeline; D3D9's pixel rules are
+// mapped in the vertex shader and the pipeline state, so that it covers and colours the
+// same pixels as the CPU backend. Work is recorded into batches and submitted when a
+// result is needed: a lock of what the GPU wrote, a copy, Present (through wait()).
+#pragma once
+
+#include "backends/backend.h"
+#include "backends/vulkan/ffp_shaders.h"
+#include "backends/vulkan/shader_cache.h"
+#include "backends/vulkan/vulkan_device.h"
+#include "util/config.h"
+
+#include <memory>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+namespace d3d9emu::backend::vk {
+
+class VulkanBackend;
+
+class VulkanBuffer final : public Buffer {
+public:
+    VulkanBuffer(VulkanBackend &owner, uint32_t size) : owner_(owner), size_(size) {}
+    ~VulkanBuffer() override;
+    bool init();
+    uint32_t size() const override { return size_; }
+    uint8_t *lock(uint32_t offset, uint32_t size, DWORD flags) override;
+    void unlock() override;
+    // The current memory, marked as read by the batch being recorded.
+    VkBuffer use();
+
+private:
+    struct Version {
+        VkBuffer buffer = VK_NULL_HANDLE;
+        Allocation memory;
+        uint64_t lastUse = 0; // the batch that last read it
+    };
+    bool makeVersion(Version &out);
+
+    VulkanBackend &owner_;
+    uint32_t size_;
+    Version current_;
+    std::vector<Version> retired_; // earlier memory of DISCARD locks, reused once the GPU is done
+    unsigned locks_ = 0;
+};
+
+class VulkanSurface final : public Surface {
+public:
+    VulkanSurface(VulkanBackend &owner, const SurfaceDesc &desc);
+    ~VulkanSurface() override;
+    uint8_t *lock(const RECT *rect, DWORD flags, INT *pitch) override;
+    void unlock() override;
+
+private:
+    friend class VulkanBackend;
+    // Which copy is newer: the memory Lock returns, or the image the GPU draws into.
+    enum class Newer { Neither, Memory, Image };
+
+    VulkanBackend &owner_;
+    std::vector<uint8_t> memory_; // colour surfaces: D3D9's layout, pitch = width * bytes per pixel
+    uint32_t pitch_ = 0;
+    VkImage image_ = VK_NULL_HANDLE; // made when first drawn into or cleared
+    VkImageView view_ = VK_NULL_HANDLE;
+    VkFormat format_ = VK_FORMAT_UNDEFINED;
+    Allocation imageMemory_;
+    VkBuffer readback_ = VK_NULL_HANDLE;
+    Allocation readbackMemory_;
+    Newer newer_ = Newer::Neither;
+    DWORD lockFlags_ = 0;
+};
+
+class VulkanBackend final : public Backend {
+public:
+    // Null with one line on stderr when there is no usable Vulkan device.
+    static std::unique_ptr<Backend> create(const Config &config);
+    ~VulkanBackend() override;
+
+    const char *name() const override { return "vulkan"; }
+    std::unique_ptr<Buffer> createBuffer(uint32_t size) override;
+    std::unique_ptr<Surface> createSurface(const SurfaceDesc &desc) override;
+    void clear(const ClearCall &call) override;
+    void draw(const DrawCall &call) override;
+    void copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect) override;
+    void wait() override;
+    Statistics statistics() const override;
+
+    VulkanDevice &device() { return *device_; }
+    // Ends dynamic rendering so that copies and barriers can be recorded.
+    void endRendering();
+    // Brings the surface's memory up to date with its image (submits and waits).
+    void readBack(VulkanSurface &surface);
+
+private:
+    friend class VulkanSurface;
+
+    struct UploadChunk {
+        VkBuffer buffer = VK_NULL_HANDLE;
+        Allocation memory;
+        VkDeviceSize size = 0, used = 0;
+        uint64_t lastUse = 0;
+        VkDescriptorSet uniforms = VK_NULL_HANDLE;
+    };
+    struct Upload {
+        UploadChunk *chunk;
+        VkDeviceSize offset;
+        uint8_t *data;
+    };
+    struct PipelineKey {
+        ShaderKey shader;
+        uint32_t stride;
+        int16_t normal, diffuse, specular;
+        uint8_t positionFloats, topology, cull, fill, zEnable, zWrite, zFunc, blendEnable, srcBlend, destBlend,
+            blendOp, writeMask, targetHasAlpha;
+        uint32_t depthFormat;
+
+        PipelineKey() { std::memset(static_cast<void *>(this), 0, sizeof *this); }
+        bool operator==(const PipelineKey &o) const { return std::memcmp(this, &o, sizeof *this) == 0; }
+    };
+    struct PipelineKeyHash {
+        size_t operator()(const PipelineKey &k) const;
+    };
+
+    VulkanBackend(const Config &config, std::unique_ptr<VulkanDevice> device);
+    bool init();
+    Upload upload(VkDeviceSize size, VkDeviceSize alignment);
+    bool ensureImage(VulkanSurface &surface);
+    // The image holds the newest pixels: uploads the memory's if they are newer.
+    void syncImage(VulkanSurface &surface);
+    void beginRendering(VulkanSurface *target, VulkanSurface *depth);
+    void barrier();
+    VkPipeline pipelineFor(const PipelineKey &key);
+    void loadPipelineCache();
+    void savePipelineCache();
+
+    const Config config_;
+    std::unique_ptr<VulkanDevice> device_;
+    std::unique_ptr<ShaderCache> shaders_;
+    std::string cacheDir_;
+    VkPipelineCache pipelineCache_ = VK_NULL_HANDLE;
+    VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
+    VkPipelineLayout pipelineLayout_ = VK_NULL_HANDLE;
+    std::vector<VkDescriptorPool> descriptorPools_;
+    uint32_t setsLeft_ = 0;
+    std::vector<std::unique_ptr<UploadChunk>> chunks_;
+    UploadChunk *chunk_ = nullptr; // the one being filled
+    std::unordered_map<PipelineKey, VkPipeline, PipelineKeyHash> pipelines_;
+    const PipelineKey *lastKey_ = nullptr;
+    VkPipeline lastPipeline_ = VK_NULL_HANDLE;
+
+    // The attachments of the rendering in progress, if one is.
+    bool rendering_ = false;
+    VulkanSurface *renderTarget_ = nullptr;
+    VulkanSurface *depthStencil_ = nullptr;
+    bool uber_ = false;
+    VkQueryPool occlusion_ = VK_NULL_HANDLE;
+
+    std::unordered_set<FfpKey, FfpKeyHash> keys_;
+    Statistics stats_;
+};
+
+} // namespace d3d9emu::backend::vk
