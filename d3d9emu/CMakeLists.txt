@@ -55,8 +55,12 @@ target_include_directories(d3d9emu SYSTEM PRIVATE ${VULKAN_INCLUDE_DIR} ${GLSLAN
 # Listed twice: the static libraries refer to each other in a circle.
 target_link_libraries(d3d9emu PRIVATE ${GLSLANG_LIBRARIES} ${GLSLANG_LIBRARIES})
 # Vulkan structures are written {sType} with the rest zero, as Vulkan code is.
-set_source_files_properties(backends/vulkan/shader_cache.cpp backends/vulkan/vulkan_backend.cpp
-  backends/vulkan/vulkan_device.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
+set_source_files_properties(backends/vulkan/vulkan_backend.cpp backends/vulkan/vulkan_device.cpp
+  PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
+# glslang is built without RTTI: the file that uses its classes is too (else UBSan's vptr
+# check refers to type information the library does not have).
+set_source_files_properties(backends/vulkan/shader_cache.cpp
+  PROPERTIES COMPILE_OPTIONS "-Wno-missing-field-initializers;-fno-rtti")
 set_target_properties(d3d9emu PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # The Win32 layer the SDK tutorials need (<windows.h>), on SDL2: an optional library.

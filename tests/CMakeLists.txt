@@ -14,6 +14,7 @@ add_executable(d3d9emu_tests
   test_state_defaults.cpp
   test_threads.cpp
   test_validation.cpp
+  test_vulkan.cpp
 )
 target_include_directories(d3d9emu_tests PRIVATE ${PROJECT_SOURCE_DIR}/d3d9emu ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(d3d9emu_tests PRIVATE d3d9emu GTest::gtest_main glm::glm hwy::hwy)
@@ -32,7 +33,10 @@ gtest_discover_tests(d3d9emu_win32_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRON
 # their own message loops, and the last captured frame against its golden image.
 # The Vulkan backend (lavapipe on a machine without a GPU), validation layer on: any
 # validation message aborts the test. The Vulkan tests share one shader cache folder.
-set(vulkan_env "D3D9EMU_BACKEND=vulkan;D3D9EMU_VK_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/vulkan-cache")
+# Under the asan preset LeakSanitizer is off for them: lavapipe leaks a little from code the
+# loader has unloaded by exit, which no suppression can name (valgrind finds nothing of ours).
+set(vulkan_common_env "D3D9EMU_VK_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/vulkan-cache;ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1")
+set(vulkan_env "D3D9EMU_BACKEND=vulkan;${vulkan_common_env}")
 foreach(tutorial createdevice vertices matrices lights)
   foreach(prefix "" vulkan_)
     add_test(NAME ${prefix}tutorial_${tutorial}_headless
@@ -137,8 +141,9 @@ foreach(tutorial createdevice vertices matrices lights)
 endforeach()
 set_tests_properties(backends_agree_lights backends_agree_vertices backends_agree_matrices
   backends_agree_tutorial_createdevice backends_agree_tutorial_vertices backends_agree_tutorial_matrices
-  backends_agree_tutorial_lights PROPERTIES ENVIRONMENT "D3D9EMU_VK_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/vulkan-cache")
+  backends_agree_tutorial_lights PROPERTIES ENVIRONMENT "${vulkan_common_env}")
 add_test(NAME vulkan_shader_cache_second_run_compiles_nothing
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vulkan/shader_cache_test.sh $<TARGET_FILE:lights> ${CMAKE_CURRENT_BINARY_DIR}/shader_cache_test)
+set_tests_properties(vulkan_shader_cache_second_run_compiles_nothing PROPERTIES ENVIRONMENT "${vulkan_common_env}")
 
 add_subdirectory(fuzz)

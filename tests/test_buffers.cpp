@@ -149,3 +149,43 @@ TEST(Buffers, ThirtyTwoBitIndicesAndIndexedUserPointerDraws)
     vb->Release();
     ib->Release();
 }
+
+// D3DLOCK_DISCARD while a draw that reads the buffer has not run yet (the Vulkan backend
+// records draws and runs them at Present or readback): the lock returns other memory and
+// the earlier draw still draws the old vertices.
+TEST(Buffers, DiscardWhileADrawIsInFlightRenamesTheBuffer)
+{
+    TestDevice t(64, 32);
+    IDirect3DDevice9 *d = t.device;
+    IDirect3DVertexBuffer9 *vb = nullptr;
+    ASSERT_EQ(d->CreateVertexBuffer(3 * sizeof(TlVertex), D3DUSAGE_DYNAMIC | D3DUSAGE_WRITEONLY, kTlFvf,
+                                    D3DPOOL_DEFAULT, &vb, nullptr),
+              D3D_OK);
+    auto triangle = [](float x0, DWORD color, TlVertex *v) {
+        v[0] = {x0, 0, 0.5f, 1, color};
+        v[1] = {x0 + 32, 0, 0.5f, 1, color};
+        v[2] = {x0, 32, 0.5f, 1, color};
+    };
+    d->Clear(0, nullptr, D3DCLEAR_TARGET, 0, 1.0f, 0);
+    d->BeginScene();
+    d->SetFVF(kTlFvf);
+    d->SetStreamSource(0, vb, 0, sizeof(TlVertex));
+    TlVertex *first = nullptr;
+    ASSERT_EQ(vb->Lock(0, 0, reinterpret_cast<void **>(&first), D3DLOCK_DISCARD), D3D_OK);
+    triangle(0, 0xFFFF0000, first);
+    vb->Unlock();
+    d->DrawPrimitive(D3DPT_TRIANGLELIST, 0, 1);
+    TlVertex *second = nullptr;
+    ASSERT_EQ(vb->Lock(0, 0, reinterpret_cast<void **>(&second), D3DLOCK_DISCARD), D3D_OK);
+    const char *backend = std::getenv("D3D9EMU_BACKEND");
+    if (backend && std::string(backend) == "vulkan") EXPECT_NE(second, first) << "DISCARD did not rename";
+    triangle(32, 0xFF00FF00, second);
+    vb->Unlock();
+    d->DrawPrimitive(D3DPT_TRIANGLELIST, 0, 1);
+    d->EndScene();
+    const std::vector<uint32_t> px = readBackBuffer(d);
+    ASSERT_EQ(px.size(), 64u * 32u);
+    EXPECT_EQ(px[4 * 64 + 4] & 0xFFFFFF, 0xFF0000u);  // the first draw kept the first contents
+    EXPECT_EQ(px[4 * 64 + 36] & 0xFFFFFF, 0x00FF00u); // the second draw read the new ones
+    vb->Release();
+}

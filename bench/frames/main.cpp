@@ -1,6 +1,8 @@
-// bench_frames: each scene on our CPU backend and on GL-on-llvmpipe (OSMesa), in
-// alternating rounds, medians and the ratio printed and written to JSON; the images of
-// both compared; this machine's write bandwidth and the floor it sets for a 1080p frame.
+// bench_frames: each scene on our CPU backend, our Vulkan backend (lavapipe without a GPU)
+// and GL-on-llvmpipe (OSMesa), in alternating rounds, medians and the ratios printed and
+// written to JSON; the images compared with GL's; this machine's write bandwidth and the
+// floor it sets for a 1080p frame; the Vulkan backend's first frame with a cold and a
+// warm shader cache.
 //
 //   bench_frames [--rounds N] [--frames N] [--out results.json] [--filter TEXT] [--images DIR]
 #include "frames/renderer.h"
@@ -10,14 +12,24 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 using namespace bench;
 using Clock = std::chrono::steady_clock;
 
 namespace {
+
+// A renderer on one of our backends (the backend is read when its device is made).
+std::unique_ptr<Renderer> makeOurs(const Scene &s, const char *backend)
+{
+    setenv("D3D9EMU_BACKEND", backend, 1);
+    return makeD3D9Renderer(s);
+}
 
 double median(std::vector<double> v)
 {
@@ -103,69 +115,96 @@ int main(int argc, char **argv)
                                        drawCallScene(), keyChangeScene()};
     const double bandwidth = writeBandwidth();
     std::printf("write bandwidth: %.2f GB/s (median of 7 memsets of 256 MiB)\n", bandwidth);
-    std::printf("%-28s %12s %12s %8s %10s %8s\n", "scene", "ours ms", "GL ms", "GL/ours", "max diff", "% >2");
+    std::printf("%-28s %10s %10s %10s %8s %8s %6s %6s\n", "scene", "cpu ms", "vulkan ms", "GL ms", "GL/cpu",
+                "GL/vk", "cpu~GL", "vk~GL");
     std::string json = "{\n  \"write_bandwidth_gb_s\": " + std::to_string(bandwidth) + ",\n  \"scenes\": [\n";
     bool firstScene = true;
     for (const Scene &s : scenes) {
         if (s.name.find(filter) == std::string::npos) continue;
         if (s.kind == Kind::KeyChanges) {
             // Frame-time stability: every frame timed once, from a fresh device, so that each
-            // new key costs what it costs the first time.
-            auto fresh = makeD3D9Renderer(s);
-            const std::vector<double> t = timeFrames(*fresh, 0, 400);
-            const double med = median(t);
-            // Frame 0 also pays for the device's first frame (pages of the targets, the
-            // workers starting); the keys that follow appear at frames 50, 100, ...
-            const size_t worst = size_t(std::max_element(t.begin() + 1, t.end()) - t.begin());
-            std::printf("%-28s %12.3f %12s  first frame %.3f ms; worst later frame %zu: %.3f ms = %.2fx the median\n",
-                        s.name.c_str(), med, "-", t[0], worst, t[worst], t[worst] / med);
-            char line[512];
-            std::snprintf(line, sizeof line,
-                          "%s    {\"scene\": \"%s\", \"ours_median_ms\": %.4f, \"first_frame_ms\": %.4f, "
-                          "\"ours_worst_ms\": %.4f, \"worst_frame\": %zu, \"worst_over_median\": %.3f}",
-                          firstScene ? "" : ",\n", s.name.c_str(), med, t[0], t[worst], worst, t[worst] / med);
-            json += line;
-            firstScene = false;
+            // new key costs what it costs the first time (on Vulkan: a warm shader cache).
+            for (const char *backend : {"cpu", "vulkan"}) {
+                auto fresh = makeOurs(s, backend);
+                const std::vector<double> t = timeFrames(*fresh, 0, 400);
+                const double med = median(t);
+                // Frame 0 also pays for the device's first frame (pages of the targets, the
+                // workers starting); the keys that follow appear at frames 50, 100, ...
+                const size_t worst = size_t(std::max_element(t.begin() + 1, t.end()) - t.begin());
+                const std::string name = s.name + " (" + backend + ")";
+                std::printf("%-28s %10.3f  first frame %.3f ms; worst later frame %zu: %.3f ms = %.2fx the median\n",
+                            name.c_str(), med, t[0], worst, t[worst], t[worst] / med);
+                char line[512];
+                std::snprintf(line, sizeof line,
+                              "%s    {\"scene\": \"%s\", \"backend\": \"%s\", \"median_ms\": %.4f, "
+                              "\"first_frame_ms\": %.4f, \"worst_ms\": %.4f, \"worst_frame\": %zu, "
+                              "\"worst_over_median\": %.3f}",
+                              firstScene ? "" : ",\n", s.name.c_str(), backend, med, t[0], t[worst], worst,
+                              t[worst] / med);
+                json += line;
+                firstScene = false;
+            }
             continue;
         }
-        auto ours = makeD3D9Renderer(s);
+        auto cpu = makeOurs(s, "cpu");
+        auto vulkan = makeOurs(s, "vulkan");
         auto gl = makeGlRenderer(s);
-        timeFrames(*ours, 0, 3); // warm up: caches, routines, pages
-        timeFrames(*gl, 0, 3);
-        std::vector<double> tOurs, tGl;
-        for (int r = 0; r < rounds; ++r) { // alternate, so both see the same machine
-            const std::vector<double> a = timeFrames(*ours, r * frames, frames);
-            const std::vector<double> b = timeFrames(*gl, r * frames, frames);
-            tOurs.insert(tOurs.end(), a.begin(), a.end());
-            tGl.insert(tGl.end(), b.begin(), b.end());
+        Renderer *all[3] = {cpu.get(), vulkan.get(), gl.get()};
+        for (Renderer *r : all) timeFrames(*r, 0, 3); // warm up: caches, routines, pipelines, pages
+        std::vector<double> t[3];
+        for (int r = 0; r < rounds; ++r) // alternate, so all see the same machine
+            for (int k = 0; k < 3; ++k) {
+                const std::vector<double> a = timeFrames(*all[k], r * frames, frames);
+                t[k].insert(t[k].end(), a.begin(), a.end());
+            }
+        std::vector<uint32_t> px[3];
+        for (int k = 0; k < 3; ++k) {
+            all[k]->frame(7);
+            px[k] = all[k]->pixels();
         }
-        ours->frame(7);
-        gl->frame(7);
-        const std::vector<uint32_t> po = ours->pixels(), pg = gl->pixels();
-        const Agreement g = compare(po, pg);
+        const Agreement gc = compare(px[0], px[2]), gv = compare(px[1], px[2]);
         if (!images.empty()) {
-            writePpm(po, s.width, s.height, images + "/" + s.name + "_ours.ppm");
-            writePpm(pg, s.width, s.height, images + "/" + s.name + "_gl.ppm");
+            writePpm(px[0], s.width, s.height, images + "/" + s.name + "_cpu.ppm");
+            writePpm(px[1], s.width, s.height, images + "/" + s.name + "_vulkan.ppm");
+            writePpm(px[2], s.width, s.height, images + "/" + s.name + "_gl.ppm");
         }
-        const double mo = median(tOurs), mg = median(tGl);
-        std::printf("%-28s %12.3f %12.3f %8.2f %10d %8.3f\n", s.name.c_str(), mo, mg, mg / mo, g.maxDiff, g.percentOver2);
-        char line[512];
+        const double mc = median(t[0]), mv = median(t[1]), mg = median(t[2]);
+        std::printf("%-28s %10.3f %10.3f %10.3f %8.2f %8.2f %6d %6d\n", s.name.c_str(), mc, mv, mg, mg / mc, mg / mv,
+                    gc.maxDiff, gv.maxDiff);
+        char line[640];
         std::snprintf(line, sizeof line,
-                      "%s    {\"scene\": \"%s\", \"width\": %d, \"height\": %d, \"ours_ms\": %.4f, \"gl_ms\": %.4f, "
-                      "\"ratio_gl_over_ours\": %.3f, \"image_max_diff\": %d, \"image_percent_over_2\": %.3f}",
-                      firstScene ? "" : ",\n", s.name.c_str(), s.width, s.height, mo, mg, mg / mo, g.maxDiff,
-                      g.percentOver2);
+                      "%s    {\"scene\": \"%s\", \"width\": %d, \"height\": %d, \"cpu_ms\": %.4f, \"vulkan_ms\": %.4f, "
+                      "\"gl_ms\": %.4f, \"gl_over_cpu\": %.3f, \"gl_over_vulkan\": %.3f, \"cpu_max_diff_to_gl\": %d, "
+                      "\"vulkan_max_diff_to_gl\": %d}",
+                      firstScene ? "" : ",\n", s.name.c_str(), s.width, s.height, mc, mv, mg, mg / mc, mg / mv,
+                      gc.maxDiff, gv.maxDiff);
         json += line;
         firstScene = false;
         if (s.name == "lights_1920x1080") {
             // The least a frame must write: colour and depth cleared once.
             const double bytes = double(s.width) * s.height * 8;
             const double floorMs = bytes / (bandwidth * 1e9) * 1e3;
-            std::printf("  1080p Lights: %.1f MB of colour+depth per frame, %.3f ms at %.2f GB/s; ours is %.1fx that\n",
-                        bytes / 1e6, floorMs, bandwidth, mo / floorMs);
+            std::printf("  1080p Lights: %.1f MB of colour+depth per frame, %.3f ms at %.2f GB/s; the CPU backend is %.1fx that\n",
+                        bytes / 1e6, floorMs, bandwidth, mc / floorMs);
         }
     }
-    json += "\n  ]\n}\n";
+    json += "\n  ],\n";
+    // The Vulkan backend's first frame (device made, shaders and pipelines created, drawn,
+    // presented): with an empty shader cache, then with the cache the first run left.
+    const std::string cache = "/tmp/d3d9emu-bench-cache-" + std::to_string(getpid());
+    setenv("XDG_CACHE_HOME", cache.c_str(), 1);
+    double firstFrame[2];
+    for (int run = 0; run < 2; ++run) {
+        const auto t0 = Clock::now();
+        auto r = makeOurs(lightsScene(640, 480), "vulkan");
+        r->frame(0);
+        firstFrame[run] = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    }
+    std::filesystem::remove_all(cache);
+    std::printf("Vulkan first frame of the Lights scene (device creation included): cold shader cache %.1f ms, "
+                "warm %.1f ms\n", firstFrame[0], firstFrame[1]);
+    json += "  \"vulkan_first_frame_ms\": {\"cold_cache\": " + std::to_string(firstFrame[0]) +
+            ", \"warm_cache\": " + std::to_string(firstFrame[1]) + "}\n}\n";
     std::ofstream(out) << json;
     std::printf("wrote %s\n", out.c_str());
     return 0;

@@ -84,12 +84,16 @@ struct D3D9Renderer::Impl {
 
 D3D9Renderer::D3D9Renderer(const std::string &method, const Scene &scene) : impl_(new Impl)
 {
-    // A method is a backend, optionally with a lighting mode: "cpu", "cpu/per-pixel".
+    // A method is a backend, optionally with a mode: "cpu", "cpu/per-pixel" (D3D9EMU_LIGHTING),
+    // "vulkan/uber" (D3D9EMU_VK_SHADERS).
     const size_t slash = method.find('/');
     const std::string backend = method.substr(0, slash);
+    const std::string mode = slash == std::string::npos ? "" : method.substr(slash + 1);
     setenv("D3D9EMU_BACKEND", backend.c_str(), 1);
-    if (slash == std::string::npos) unsetenv("D3D9EMU_LIGHTING");
-    else setenv("D3D9EMU_LIGHTING", method.substr(slash + 1).c_str(), 1);
+    unsetenv("D3D9EMU_LIGHTING");
+    unsetenv("D3D9EMU_VK_SHADERS");
+    if (mode == "uber") setenv("D3D9EMU_VK_SHADERS", "uber", 1);
+    else if (!mode.empty()) setenv("D3D9EMU_LIGHTING", mode.c_str(), 1);
     Impl &m = *impl_;
     m.scene = &scene;
     m.d3d = Direct3DCreate9(D3D_SDK_VERSION);
