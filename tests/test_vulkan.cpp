@@ -49,6 +49,16 @@ TEST(VulkanBackend, TheDeviceIsChosenByIndexOrName)
     EXPECT_NE(testing::internal::GetCapturedStderr().find("D3D9EMU_VK_DEVICE=no such device"), std::string::npos);
 }
 
+TEST(VulkanBackend, PerPixelLightingIsNotAvailableOnIt)
+{
+    ScopedEnv backend("D3D9EMU_BACKEND", "vulkan");
+    ScopedEnv lighting("D3D9EMU_LIGHTING", "per-pixel");
+    IDirect3DDevice9 *device = nullptr;
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(createVulkanDevice(&device), D3DERR_NOTAVAILABLE);
+    EXPECT_NE(testing::internal::GetCapturedStderr().find("CPU backend only"), std::string::npos);
+}
+
 TEST(VulkanBackend, AnUnknownShaderModeIsNotAvailable)
 {
     ScopedEnv backend("D3D9EMU_BACKEND", "vulkan");

@@ -209,6 +209,10 @@ std::unique_ptr<Backend> VulkanBackend::create(const Config &config)
         logError("D3D9EMU_VK_SHADERS=%s is not a shader mode (choose: specialized, uber)", config.vkShaders.c_str());
         return nullptr;
     }
+    if (config.lighting == "per-pixel") {
+        logError("D3D9EMU_LIGHTING=per-pixel is an option of the CPU backend only, not yet of D3D9EMU_BACKEND=vulkan");
+        return nullptr;
+    }
     std::string error;
     std::unique_ptr<VulkanDevice> device = VulkanDevice::create(DeviceOptions{config.vkDevice, config.vkValidation}, error);
     if (!device) {
