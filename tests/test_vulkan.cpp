@@ -17,6 +17,17 @@ HRESULT createVulkanDevice(IDirect3DDevice9 **device)
     return hr;
 }
 
+// With `name=value` set, CreateDevice on Vulkan fails and stderr says `why`.
+void expectNotAvailable(const char *name, const char *value, const char *why)
+{
+    ScopedEnv backend("D3D9EMU_BACKEND", "vulkan");
+    ScopedEnv setting(name, value);
+    IDirect3DDevice9 *device = nullptr;
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(createVulkanDevice(&device), D3DERR_NOTAVAILABLE) << name << "=" << value;
+    EXPECT_NE(testing::internal::GetCapturedStderr().find(why), std::string::npos) << why;
+}
+
 } // namespace
 
 TEST(VulkanBackend, WithoutADriverCreateDeviceIsNotAvailableAndNamesThePackage)
@@ -42,29 +53,11 @@ TEST(VulkanBackend, TheDeviceIsChosenByIndexOrName)
         EXPECT_EQ(createVulkanDevice(&device), D3D_OK) << select;
         if (device) device->Release();
     }
-    ScopedEnv choice("D3D9EMU_VK_DEVICE", "no such device");
-    IDirect3DDevice9 *device = nullptr;
-    testing::internal::CaptureStderr();
-    EXPECT_EQ(createVulkanDevice(&device), D3DERR_NOTAVAILABLE);
-    EXPECT_NE(testing::internal::GetCapturedStderr().find("D3D9EMU_VK_DEVICE=no such device"), std::string::npos);
+    expectNotAvailable("D3D9EMU_VK_DEVICE", "no such device", "D3D9EMU_VK_DEVICE=no such device");
 }
 
-TEST(VulkanBackend, PerPixelLightingIsNotAvailableOnIt)
+TEST(VulkanBackend, PerPixelLightingAndUnknownShaderModesAreNotAvailable)
 {
-    ScopedEnv backend("D3D9EMU_BACKEND", "vulkan");
-    ScopedEnv lighting("D3D9EMU_LIGHTING", "per-pixel");
-    IDirect3DDevice9 *device = nullptr;
-    testing::internal::CaptureStderr();
-    EXPECT_EQ(createVulkanDevice(&device), D3DERR_NOTAVAILABLE);
-    EXPECT_NE(testing::internal::GetCapturedStderr().find("CPU backend only"), std::string::npos);
-}
-
-TEST(VulkanBackend, AnUnknownShaderModeIsNotAvailable)
-{
-    ScopedEnv backend("D3D9EMU_BACKEND", "vulkan");
-    ScopedEnv mode("D3D9EMU_VK_SHADERS", "fast");
-    IDirect3DDevice9 *device = nullptr;
-    testing::internal::CaptureStderr();
-    EXPECT_EQ(createVulkanDevice(&device), D3DERR_NOTAVAILABLE);
-    EXPECT_NE(testing::internal::GetCapturedStderr().find("D3D9EMU_VK_SHADERS=fast"), std::string::npos);
+    expectNotAvailable("D3D9EMU_LIGHTING", "per-pixel", "CPU backend only");
+    expectNotAvailable("D3D9EMU_VK_SHADERS", "fast", "D3D9EMU_VK_SHADERS=fast");
 }
