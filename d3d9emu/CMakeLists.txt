@@ -23,6 +23,7 @@ add_library(d3d9emu SHARED
   backends/vulkan/vulkan_api.cpp
   backends/vulkan/vulkan_backend.cpp
   backends/vulkan/vulkan_device.cpp
+  backends/vulkan/vulkan_swapchain.cpp
   d3dx/d3dx_image.cpp
   d3dx/d3dx_math.cpp
   ffp/ffp_reduce.cpp
@@ -56,7 +57,7 @@ target_include_directories(d3d9emu SYSTEM PRIVATE ${VULKAN_INCLUDE_DIR} ${GLSLAN
 target_link_libraries(d3d9emu PRIVATE ${GLSLANG_LIBRARIES} ${GLSLANG_LIBRARIES})
 # Vulkan structures are written {sType} with the rest zero, as Vulkan code is.
 set_source_files_properties(backends/vulkan/vulkan_backend.cpp backends/vulkan/vulkan_device.cpp
-  PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
+  backends/vulkan/vulkan_swapchain.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
 # glslang is built without RTTI: the file that uses its classes is too (else UBSan's vptr
 # check refers to type information the library does not have).
 set_source_files_properties(backends/vulkan/shader_cache.cpp

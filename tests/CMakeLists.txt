@@ -53,8 +53,11 @@ add_test(NAME tutorials_compile_against_windows_headers
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/headers/compile_for_windows.sh ${PROJECT_SOURCE_DIR}/samples/tutorials)
 
 # One tutorial in a real window on Xvfb, started and stopped by the test script.
-add_test(NAME tutorial_lights_in_a_window_on_xvfb
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/test_xvfb.sh $<TARGET_FILE:tutorial_lights>)
+# On Vulkan the frames reach the window through a Vulkan swap chain (VK_KHR_xlib_surface).
+foreach(prefix "" vulkan_)
+  add_test(NAME ${prefix}tutorial_lights_in_a_window_on_xvfb
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/test_xvfb.sh $<TARGET_FILE:tutorial_lights>)
+endforeach()
 
 # Every value the headers declare, printed by a program generated from the headers
 # themselves, then compared with mingw-w64's copy of the Windows SDK headers.
@@ -115,7 +118,7 @@ set_tests_properties(stress_load PROPERTIES TIMEOUT 600)
 # driver 230 times). Per-pixel lighting is a CPU backend option (README).
 add_test(NAME vulkan_unit_tests COMMAND d3d9emu_tests --gtest_filter=-Device.PerPixelLighting*)
 add_test(NAME vulkan_uber_shader_unit_tests COMMAND d3d9emu_tests --gtest_filter=-Device.PerPixelLighting*)
-set_tests_properties(vulkan_unit_tests PROPERTIES ENVIRONMENT "${vulkan_env}")
+set_tests_properties(vulkan_unit_tests vulkan_tutorial_lights_in_a_window_on_xvfb PROPERTIES ENVIRONMENT "${vulkan_env}")
 set_tests_properties(vulkan_uber_shader_unit_tests PROPERTIES ENVIRONMENT "${vulkan_env};D3D9EMU_VK_SHADERS=uber")
 add_test(NAME vulkan_stress_load COMMAND d3d9emu_stress)
 set_tests_properties(vulkan_stress_load PROPERTIES ENVIRONMENT "${vulkan_env}" TIMEOUT 600)

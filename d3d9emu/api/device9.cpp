@@ -150,10 +150,11 @@ void Device9::printStatistics() const
     if (s.compilesShaders)
         std::fprintf(stderr,
                      "d3d9emu stats: shader-compiles=%llu compile-ms=%.1f shader-cache-hits=%llu shader-disk-hits=%llu "
-                     "pipelines=%llu pipeline-cache-hits=%llu\n",
+                     "pipelines=%llu pipeline-cache-hits=%llu swapchain-presents=%llu\n",
                      (unsigned long long)s.shaderCompiles, double(s.compileMicros) / 1000.0,
                      (unsigned long long)s.shaderCacheHits, (unsigned long long)s.shaderDiskHits,
-                     (unsigned long long)s.pipelines, (unsigned long long)s.pipelineCacheHits);
+                     (unsigned long long)s.pipelines, (unsigned long long)s.pipelineCacheHits,
+                     (unsigned long long)s.swapchainPresents);
 }
 
 HRESULT Device9::createSwapChainSurfaces(const D3DPRESENT_PARAMETERS &p)
@@ -364,7 +365,7 @@ HRESULT Device9::Present(const RECT *, const RECT *, HWND, const RGNDATA *)
     if (lost_) return D3DERR_DEVICELOST;
     backend_->wait();
     if (capture_) capture_->write(backBuffer_->surface(), presents_);
-    if (presenter_) presenter_->present(backBuffer_->surface());
+    if (presenter_ && !backend_->present(backBuffer_->surface(), window_)) presenter_->present(backBuffer_->surface());
     ++presents_;
     advanceFrameClock();
     // D3D9EMU_FRAMES=N: after N frames the window is closed as if by its user, so that an

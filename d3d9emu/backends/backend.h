@@ -126,6 +126,7 @@ struct Statistics {
     uint64_t shaderDiskHits = 0;  // found in the on-disk cache
     uint64_t pipelines = 0;
     uint64_t pipelineCacheHits = 0; // pipelines the driver's pipeline cache already held
+    uint64_t swapchainPresents = 0; // frames shown through the backend's own swap chain
 };
 
 class Backend {
@@ -141,6 +142,9 @@ public:
     virtual void copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect) = 0;
     // Waits until every earlier call has reached memory.
     virtual void wait() = 0;
+    // Shows the back buffer in the device's window (an SDL_Window); false leaves that to
+    // the device, which reads the surface and shows it through SDL.
+    virtual bool present(Surface &, HWND) { return false; }
     virtual Statistics statistics() const = 0;
 };
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs a tutorial in a real window on a private Xvfb server: it must present its frames
-# there (captured on the side) and end through its own message loop with exit code 0.
+# there (captured on the side), show them on the screen (a screenshot taken while it runs
+# has the tutorial's yellow cylinder) and end through its own message loop with exit code 0.
 set -euo pipefail
 program=$1
 display=":$((90 + $$ % 100))"
@@ -12,7 +13,20 @@ for _ in $(seq 50); do
     [ -e "/tmp/.X11-unix/X${display#:}" ] && break
     sleep 0.1
 done
-DISPLAY=$display D3D9EMU_HEADLESS=0 D3D9EMU_FRAMES=20 D3D9EMU_CAPTURE=$out timeout 60 "$program"
+DISPLAY=$display D3D9EMU_HEADLESS=0 D3D9EMU_FRAMES=60 D3D9EMU_CAPTURE=$out D3D9EMU_STATS=1 timeout 60 "$program" \
+    2> "$out.stderr" &
+app=$!
+for _ in $(seq 300); do
+    [ -e "$out/frame_00030.png" ] && break
+    sleep 0.05
+done
+xwd -root -silent -display "$display" > "$out.xwd"
+wait "$app"
 frames=$(ls "$out" | wc -l)
 echo "test_xvfb: $frames frames presented in a window on $display"
-[ "$frames" -eq 20 ]
+[ "$frames" -eq 60 ]
+cat "$out.stderr" >&2
+python3 "$(dirname "$0")/screen_has_picture.py" "$out.xwd" 1000
+# The Vulkan backend shows its frames through its own swap chain, not through SDL.
+if [ "${D3D9EMU_BACKEND:-cpu}" = vulkan ]; then grep -q "swapchain-presents=60" "$out.stderr"; fi
+rm -f "$out.xwd" "$out.stderr"

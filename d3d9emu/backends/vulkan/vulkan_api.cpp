@@ -7,6 +7,7 @@ namespace d3d9emu::backend::vk {
 
 #define D3D9EMU_VK_DEFINE(name) PFN_##name name = nullptr;
 D3D9EMU_VK_GLOBAL_FUNCTIONS(D3D9EMU_VK_DEFINE)
+D3D9EMU_VK_WSI_FUNCTIONS(D3D9EMU_VK_DEFINE)
 D3D9EMU_VK_INSTANCE_FUNCTIONS(D3D9EMU_VK_DEFINE)
 D3D9EMU_VK_DEBUG_FUNCTIONS(D3D9EMU_VK_DEFINE)
 D3D9EMU_VK_DEVICE_FUNCTIONS(D3D9EMU_VK_DEFINE)
@@ -47,8 +48,14 @@ void loadInstanceFunctions(VkInstance instance)
         D3D9EMU_VK_INSTANCE_FUNCTIONS(D3D9EMU_VK_LOAD)
         D3D9EMU_VK_DEBUG_FUNCTIONS(D3D9EMU_VK_LOAD)
         D3D9EMU_VK_DEVICE_FUNCTIONS(D3D9EMU_VK_LOAD)
+        D3D9EMU_VK_WSI_FUNCTIONS(D3D9EMU_VK_LOAD)
 #undef D3D9EMU_VK_LOAD
     });
+}
+
+PFN_vkVoidFunction instanceFunction(VkInstance instance, const char *name)
+{
+    return getInstanceProcAddr(instance, name);
 }
 
 } // namespace d3d9emu::backend::vk

@@ -22,6 +22,14 @@ namespace d3d9emu::backend::vk {
 
 #define D3D9EMU_VK_DEBUG_FUNCTIONS(X) X(vkCreateDebugUtilsMessengerEXT) X(vkDestroyDebugUtilsMessengerEXT)
 
+// Window-system functions (VK_KHR_surface, VK_KHR_swapchain): null where the loader or
+// driver lacks them. (vkCreateXlibSurfaceKHR is looked up where X11's headers are included.)
+#define D3D9EMU_VK_WSI_FUNCTIONS(X)                                                                              \
+    X(vkDestroySurfaceKHR) X(vkGetPhysicalDeviceSurfaceSupportKHR) X(vkGetPhysicalDeviceSurfaceCapabilitiesKHR) \
+    X(vkGetPhysicalDeviceSurfaceFormatsKHR) X(vkCreateSwapchainKHR)                   \
+    X(vkDestroySwapchainKHR) X(vkGetSwapchainImagesKHR) X(vkAcquireNextImageKHR) X(vkQueuePresentKHR)          \
+    X(vkCreateSemaphore) X(vkDestroySemaphore) X(vkCmdBlitImage)
+
 #define D3D9EMU_VK_DEVICE_FUNCTIONS(X)                                                                           \
     X(vkDestroyDevice) X(vkGetDeviceQueue) X(vkQueueSubmit) X(vkDeviceWaitIdle) X(vkAllocateMemory)             \
     X(vkFreeMemory) X(vkMapMemory) X(vkCreateBuffer) X(vkDestroyBuffer) X(vkGetBufferMemoryRequirements)        \
@@ -42,6 +50,7 @@ namespace d3d9emu::backend::vk {
 
 #define D3D9EMU_VK_DECLARE(name) extern PFN_##name name;
 D3D9EMU_VK_GLOBAL_FUNCTIONS(D3D9EMU_VK_DECLARE)
+D3D9EMU_VK_WSI_FUNCTIONS(D3D9EMU_VK_DECLARE)
 D3D9EMU_VK_INSTANCE_FUNCTIONS(D3D9EMU_VK_DECLARE)
 D3D9EMU_VK_DEBUG_FUNCTIONS(D3D9EMU_VK_DECLARE)
 D3D9EMU_VK_DEVICE_FUNCTIONS(D3D9EMU_VK_DECLARE)
@@ -53,5 +62,6 @@ bool loadGlobalFunctions(std::string &error);
 // loader's entry points, which find each call's driver (and layers) from its handle, so
 // they serve every instance and device of the process.
 void loadInstanceFunctions(VkInstance instance);
+PFN_vkVoidFunction instanceFunction(VkInstance instance, const char *name);
 
 } // namespace d3d9emu::backend::vk

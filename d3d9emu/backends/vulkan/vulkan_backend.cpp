@@ -256,6 +256,7 @@ bool VulkanBackend::init()
 
 VulkanBackend::~VulkanBackend()
 {
+    swapchain_.reset();
     endRendering();
     device_->waitIdle();
     savePipelineCache();
@@ -328,6 +329,7 @@ Statistics VulkanBackend::statistics() const
     s.shaderCacheHits = c.memoryHits;
     s.shaderDiskHits = c.diskHits;
     s.pipelines = pipelines_.size();
+    s.swapchainPresents = swapchain_ ? swapchain_->presents() : 0;
     return s;
 }
 
@@ -893,6 +895,28 @@ void VulkanBackend::copy(Surface &src, const RECT *srcRect, Surface &dst, const 
     readBack(d);
     copyPixels(s.memory_.data(), s.pitch_, s.desc(), srcRect, d.memory_.data(), d.pitch_, d.desc(), dstRect);
     d.newer_ = VulkanSurface::Newer::Memory;
+}
+
+bool VulkanBackend::present(Surface &backBuffer, HWND window)
+{
+    if (swapchainFailed_ || !window) return false;
+    if (!swapchain_ || swapchainWindow_ != window) {
+        swapchain_.reset();
+        std::string error;
+        swapchain_ = Swapchain::create(*device_, reinterpret_cast<SDL_Window *>(window), error);
+        if (!swapchain_) {
+            logWarning("presenting through SDL, not a Vulkan swap chain: %s", error.c_str());
+            swapchainFailed_ = true;
+            return false;
+        }
+        swapchainWindow_ = window;
+    }
+    auto &s = static_cast<VulkanSurface &>(backBuffer);
+    syncImage(s);
+    if (!s.image_) return false;
+    endRendering();
+    barrier();
+    return swapchain_->present(s.image_, s.desc().width, s.desc().height);
 }
 
 void VulkanBackend::wait()

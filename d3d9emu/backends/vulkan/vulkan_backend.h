@@ -9,6 +9,7 @@
 #include "backends/vulkan/ffp_shaders.h"
 #include "backends/vulkan/shader_cache.h"
 #include "backends/vulkan/vulkan_device.h"
+#include "backends/vulkan/vulkan_swapchain.h"
 #include "util/config.h"
 
 #include <memory>
@@ -84,6 +85,7 @@ public:
     void draw(const DrawCall &call) override;
     void copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect) override;
     void wait() override;
+    bool present(Surface &backBuffer, HWND window) override;
     Statistics statistics() const override;
 
     VulkanDevice &device() { return *device_; }
@@ -155,6 +157,9 @@ private:
     VulkanSurface *depthStencil_ = nullptr;
     bool uber_ = false;
     VkQueryPool occlusion_ = VK_NULL_HANDLE;
+    std::unique_ptr<Swapchain> swapchain_;
+    HWND swapchainWindow_ = nullptr;
+    bool swapchainFailed_ = false; // said once why, then the device presents through SDL
 
     std::unordered_set<FfpKey, FfpKeyHash> keys_;
     Statistics stats_;

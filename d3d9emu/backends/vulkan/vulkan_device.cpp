@@ -111,6 +111,17 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFl
     std::abort();
 }
 
+bool hasInstanceExtension(const char *name)
+{
+    uint32_t n = 0;
+    vkEnumerateInstanceExtensionProperties(nullptr, &n, nullptr);
+    std::vector<VkExtensionProperties> extensions(n);
+    vkEnumerateInstanceExtensionProperties(nullptr, &n, extensions.data());
+    for (const auto &e : extensions)
+        if (std::strcmp(e.extensionName, name) == 0) return true;
+    return false;
+}
+
 bool hasLayer(const char *name)
 {
     uint32_t n = 0;
@@ -178,6 +189,13 @@ std::unique_ptr<VulkanDevice> VulkanDevice::create(const DeviceOptions &options,
         layers.push_back("VK_LAYER_KHRONOS_validation");
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     }
+    // Windows are X11 windows under SDL here (Xvfb included); elsewhere the device shows
+    // frames through SDL instead.
+    if (hasInstanceExtension("VK_KHR_surface") && hasInstanceExtension("VK_KHR_xlib_surface")) {
+        extensions.push_back("VK_KHR_surface");
+        extensions.push_back("VK_KHR_xlib_surface");
+        d->x11Surfaces_ = true;
+    }
     VkInstanceCreateInfo instanceInfo{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
     instanceInfo.pApplicationInfo = &app;
     instanceInfo.enabledLayerCount = uint32_t(layers.size());
@@ -238,6 +256,10 @@ std::unique_ptr<VulkanDevice> VulkanDevice::create(const DeviceOptions &options,
     features13.dynamicRendering = VK_TRUE;
     VkPhysicalDeviceLineRasterizationFeaturesEXT lines{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_LINE_RASTERIZATION_FEATURES_EXT};
     std::vector<const char *> deviceExtensions;
+    if (hasDeviceExtension(d->physical_, VK_KHR_SWAPCHAIN_EXTENSION_NAME)) {
+        deviceExtensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+        d->swapchains_ = true;
+    }
     if (hasDeviceExtension(d->physical_, VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME)) {
         VkPhysicalDeviceLineRasterizationFeaturesEXT query{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_LINE_RASTERIZATION_FEATURES_EXT};
         VkPhysicalDeviceFeatures2 features2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
@@ -267,6 +289,7 @@ std::unique_ptr<VulkanDevice> VulkanDevice::create(const DeviceOptions &options,
         return nullptr;
     }
     vkGetDeviceQueue(d->device_, family, 0, &d->queue_);
+    d->queueFamily_ = family;
     VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     poolInfo.queueFamilyIndex = family;
@@ -326,13 +349,24 @@ VkCommandBuffer VulkanDevice::commands()
     return recording_.commands;
 }
 
-void VulkanDevice::submit()
+void VulkanDevice::submit(VkSemaphore wait, VkSemaphore signal)
 {
+    if (wait || signal) commands();
     if (!recordingBegun_) return;
     vkEndCommandBuffer(recording_.commands);
     VkSubmitInfo info{VK_STRUCTURE_TYPE_SUBMIT_INFO};
     info.commandBufferCount = 1;
     info.pCommandBuffers = &recording_.commands;
+    const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_TRANSFER_BIT;
+    if (wait) {
+        info.waitSemaphoreCount = 1;
+        info.pWaitSemaphores = &wait;
+        info.pWaitDstStageMask = &waitStage;
+    }
+    if (signal) {
+        info.signalSemaphoreCount = 1;
+        info.pSignalSemaphores = &signal;
+    }
     if (vkQueueSubmit(queue_, 1, &info, recording_.fence) != VK_SUCCESS) {
         logError("vkQueueSubmit failed: the Vulkan device is lost");
         std::abort();

@@ -64,6 +64,12 @@ public:
     static std::unique_ptr<VulkanDevice> create(const DeviceOptions &options, std::string &error);
     ~VulkanDevice();
 
+    VkInstance instance() const { return instance_; }
+    VkPhysicalDevice physical() const { return physical_; }
+    VkQueue queue() const { return queue_; }
+    uint32_t queueFamily() const { return queueFamily_; }
+    // VK_KHR_xlib_surface on the instance and VK_KHR_swapchain on the device.
+    bool canPresentToX11() const { return x11Surfaces_ && swapchains_; }
     VkDevice device() const { return device_; }
     const VkPhysicalDeviceProperties &properties() const { return properties_; }
     bool bresenhamLines() const { return bresenhamLines_; }
@@ -74,8 +80,9 @@ public:
     VkCommandBuffer commands();
     // The number of the batch being recorded; work recorded now completes with it.
     uint64_t recordingSerial() const { return serial_; }
-    // Submits the recorded batch, if anything was recorded.
-    void submit();
+    // Submits the recorded batch, if anything was recorded (always, when it must wait for
+    // or signal a semaphore).
+    void submit(VkSemaphore wait = VK_NULL_HANDLE, VkSemaphore signal = VK_NULL_HANDLE);
     // Waits until batch `serial` has completed, submitting it first if it is the current one.
     void waitFor(uint64_t serial);
     void waitIdle() { waitFor(serial_); }
@@ -101,6 +108,9 @@ private:
     VkPhysicalDeviceProperties properties_{};
     VkDevice device_ = VK_NULL_HANDLE;
     VkQueue queue_ = VK_NULL_HANDLE;
+    uint32_t queueFamily_ = 0;
+    bool x11Surfaces_ = false;
+    bool swapchains_ = false;
     VkCommandPool pool_ = VK_NULL_HANDLE;
     bool bresenhamLines_ = false;
     MemoryAllocator memory_;
