@@ -115,9 +115,9 @@ add_test(NAME stress_load COMMAND d3d9emu_stress)
 set_tests_properties(stress_load PROPERTIES TIMEOUT 600)
 
 # The unit tests again, on Vulkan, in one process (a process per test would start the
-# driver 230 times). Per-pixel lighting is a CPU backend option (README).
-add_test(NAME vulkan_unit_tests COMMAND d3d9emu_tests --gtest_filter=-Device.PerPixelLighting*)
-add_test(NAME vulkan_uber_shader_unit_tests COMMAND d3d9emu_tests --gtest_filter=-Device.PerPixelLighting*)
+# driver 230 times), with specialised shaders and with the uber-shader.
+add_test(NAME vulkan_unit_tests COMMAND d3d9emu_tests)
+add_test(NAME vulkan_uber_shader_unit_tests COMMAND d3d9emu_tests)
 set_tests_properties(vulkan_unit_tests vulkan_tutorial_lights_in_a_window_on_xvfb PROPERTIES ENVIRONMENT "${vulkan_env}")
 set_tests_properties(vulkan_uber_shader_unit_tests PROPERTIES ENVIRONMENT "${vulkan_env};D3D9EMU_VK_SHADERS=uber")
 add_test(NAME vulkan_stress_load COMMAND d3d9emu_stress)

@@ -56,8 +56,7 @@ TEST(VulkanBackend, TheDeviceIsChosenByIndexOrName)
     expectNotAvailable("D3D9EMU_VK_DEVICE", "no such device", "D3D9EMU_VK_DEVICE=no such device");
 }
 
-TEST(VulkanBackend, PerPixelLightingAndUnknownShaderModesAreNotAvailable)
+TEST(VulkanBackend, AnUnknownShaderModeIsNotAvailable)
 {
-    expectNotAvailable("D3D9EMU_LIGHTING", "per-pixel", "CPU backend only");
     expectNotAvailable("D3D9EMU_VK_SHADERS", "fast", "D3D9EMU_VK_SHADERS=fast");
 }

@@ -13,7 +13,7 @@ size_t ShaderKeyHash::operator()(const ShaderKey &k) const
     return size_t(h);
 }
 
-ShaderKey shaderKeyFor(const DrawCall &call, bool uber)
+ShaderKey shaderKeyFor(const DrawCall &call, bool uber, bool perPixelLighting)
 {
     ShaderKey k;
     if (uber) {
@@ -27,6 +27,14 @@ ShaderKey shaderKeyFor(const DrawCall &call, bool uber)
     k.flat = call.output.shade == D3DSHADE_FLAT;
     k.addSpecular = call.output.specularEnable;
     k.uber = uber;
+    // As on the CPU backend: lit, Gouraud-shaded, filled triangles with normals.
+    const bool triangles = call.primitive == D3DPT_TRIANGLELIST || call.primitive == D3DPT_TRIANGLESTRIP ||
+                           call.primitive == D3DPT_TRIANGLEFAN;
+    k.perPixel = perPixelLighting && call.key.lighting && !call.key.transformed && call.key.hasNormal && !k.flat &&
+                 call.output.fill == D3DFILL_SOLID && triangles;
+    if (k.perPixel && uber) { // the uber-shader branches on these; the fragment shader needs them
+        k.vertex.lighting = 1;
+    }
     return k;
 }
 
@@ -108,6 +116,13 @@ void fillUniforms(const DrawCall &call, uint32_t targetWidth, uint32_t targetHei
 }
 
 namespace {
+
+// Per-pixel lighting: what the vertex shader hands on for the fragment shader to light.
+const char *kSurfaceOutputs = R"(layout(location = 2) out vec3 outPosition;
+layout(location = 3) out vec3 outNormal;
+layout(location = 4) out vec4 outVertexDiffuse;
+layout(location = 5) out vec4 outVertexSpecular;
+)";
 
 const char *kUniformBlock = R"(struct Light {
     vec4 diffuse, specular, ambient, position, direction, attenuation, cone;
@@ -241,22 +256,28 @@ void writeLight(Writer &w, const FfpKey &key, const std::string &l, LightKind ki
     w.line("}");
 }
 
-void writeLighting(Writer &w, const FfpKey &key)
+// Camera-space position P and normal N of the vertex.
+void writeSurface(Writer &w, const FfpKey &key)
 {
-    const bool uber = w.uber();
     w.line("vec4 cameraPosition = u.worldView * position;");
     w.line("vec3 P = cameraPosition.xyz;");
     w.line("if (u.flags.x != 0 && cameraPosition.w != 0.0) P /= cameraPosition.w;");
-    if (key.hasNormal) {
-        w.line("vec3 N = mat3(u.normalMatrix) * inNormal;");
-        if (w.begin(key.normalize, "(u.flags.z & 8) != 0")) {
-            w.line("float n2 = dot(N, N);");
-            // A normal so long its square overflows: scale it down first.
-            w.line("if (isinf(n2)) { N /= max(abs(N.x), max(abs(N.y), abs(N.z))); n2 = dot(N, N); }");
-            w.line("N *= n2 > 0.0 ? inversesqrt(n2) : 0.0;");
-        }
-        w.end(key.normalize || uber);
+    if (!key.hasNormal) return;
+    w.line("vec3 N = mat3(u.normalMatrix) * inNormal;");
+    if (w.begin(key.normalize, "(u.flags.z & 8) != 0")) {
+        w.line("float n2 = dot(N, N);");
+        // A normal so long its square overflows: scale it down first.
+        w.line("if (isinf(n2)) { N /= max(abs(N.x), max(abs(N.y), abs(N.z))); n2 = dot(N, N); }");
+        w.line("N *= n2 > 0.0 ? inversesqrt(n2) : 0.0;");
     }
+    w.end(key.normalize || w.uber());
+}
+
+// The lights and the material at P and N, from the vertex colours `diffuse` and
+// `specular`, into `litDiffuse` and `litSpecular`.
+void writeLightSum(Writer &w, const FfpKey &key)
+{
+    const bool uber = w.uber();
     w.line("vec3 ambientSum = vec3(0.0), diffuseSum = vec3(0.0);");
     w.line("vec4 specularSum = vec4(0.0);");
     w.line("vec3 V = vec3(0.0, 0.0, -1.0); // orthogonal viewer");
@@ -280,9 +301,9 @@ void writeLighting(Writer &w, const FfpKey &key)
         w.line(std::string("vec4 ce = ") + sourceColor(key.emissiveSource, "u.materialEmissive") + ";");
     }
     w.line("vec3 lit = ce.rgb + ca.rgb * (u.globalAmbient.rgb + ambientSum) + cd.rgb * diffuseSum;");
-    w.line("outDiffuse = vec4(sat(lit.r), sat(lit.g), sat(lit.b), sat(cd.a));");
-    if (uber) w.line("outSpecular = (u.flags.z & 2) != 0 ? sat(cs * specularSum) : vec4(0.0);");
-    else w.line(key.specular ? "outSpecular = sat(cs * specularSum);" : "outSpecular = vec4(0.0);");
+    w.line("vec4 litDiffuse = vec4(sat(lit.r), sat(lit.g), sat(lit.b), sat(cd.a));");
+    if (uber) w.line("vec4 litSpecular = (u.flags.z & 2) != 0 ? sat(cs * specularSum) : vec4(0.0);");
+    else w.line(key.specular ? "vec4 litSpecular = sat(cs * specularSum);" : "vec4 litSpecular = vec4(0.0);");
 }
 
 } // namespace
@@ -299,6 +320,7 @@ std::string vertexShaderGlsl(const ShaderKey &shader)
     if (key.hasSpecular) s += "layout(location = 3) in vec4 inSpecular;\n";
     s += std::string("layout(location = 0) ") + interpolation + "out vec4 outDiffuse;\n";
     s += std::string("layout(location = 1) ") + interpolation + "out vec4 outSpecular;\n";
+    if (shader.perPixel) s += kSurfaceOutputs;
     s += kUniformBlock;
     s += "void main() {\n";
     Writer w(shader.uber);
@@ -317,17 +339,30 @@ std::string vertexShaderGlsl(const ShaderKey &shader)
         w.line("vec4 position = inPosition;");
         w.line("gl_Position = d3d9ClipToVulkan(u.worldViewProj * position);");
         const bool lit = shader.uber || key.lighting;
-        if (w.begin(key.lighting, "(u.flags.z & 1) != 0")) writeLighting(w, key);
-        w.end(lit);
-        if (shader.uber) {
+        if (shader.perPixel) { // lit in the fragment shader, from the interpolated surface
+            writeSurface(w, key);
+            w.line("outPosition = P;");
+            w.line("outNormal = N;");
+            w.line("outVertexDiffuse = diffuse;");
+            w.line("outVertexSpecular = specular;");
+            w.line("outDiffuse = diffuse;");
+            w.line("outSpecular = specular;");
+        } else if (w.begin(key.lighting, "(u.flags.z & 1) != 0")) {
+            writeSurface(w, key);
+            writeLightSum(w, key);
+            w.line("outDiffuse = litDiffuse;");
+            w.line("outSpecular = litSpecular;");
+        }
+        if (!shader.perPixel) w.end(lit);
+        if (shader.uber && !shader.perPixel) {
             w.line("else {");
             w.push();
         }
-        if (shader.uber || !key.lighting) {
+        if ((shader.uber || !key.lighting) && !shader.perPixel) {
             w.line("outDiffuse = diffuse;");
             w.line("outSpecular = specular;");
         }
-        if (shader.uber) {
+        if (shader.uber && !shader.perPixel) {
             w.pop();
             w.line("}");
         }
@@ -345,11 +380,31 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
     s += std::string("layout(location = 0) ") + interpolation + "in vec4 inDiffuse;\n";
     s += std::string("layout(location = 1) ") + interpolation + "in vec4 inSpecular;\n";
     s += "layout(location = 0) out vec4 outColor;\n";
-    s += "void main() {\n";
+    Writer w(shader.uber);
+    if (shader.perPixel) {
+        // D3D9EMU_LIGHTING=per-pixel: the vertex lighting at each pixel, on the interpolated
+        // surface with the normal renormalised (interpolation shortens it).
+        std::string in = kSurfaceOutputs;
+        for (size_t at; (at = in.find(" out ")) != std::string::npos;) in.replace(at, 5, " in ");
+        for (size_t at; (at = in.find("outPosition")) != std::string::npos;) in.replace(at, 11, "surfacePosition");
+        for (size_t at; (at = in.find("outNormal")) != std::string::npos;) in.replace(at, 9, "surfaceNormal");
+        for (size_t at; (at = in.find("outVertex")) != std::string::npos;) in.replace(at, 9, "surfaceVertex");
+        s += in;
+        s += kUniformBlock;
+        w.line("vec3 P = surfacePosition;");
+        w.line("float n2 = dot(surfaceNormal, surfaceNormal);");
+        w.line("vec3 N = surfaceNormal * (n2 > 0.0 ? inversesqrt(n2) : 0.0);");
+        w.line("vec4 diffuse = surfaceVertexDiffuse;");
+        w.line("vec4 specular = surfaceVertexSpecular;");
+        writeLightSum(w, shader.vertex);
+    } else {
+        w.line("vec4 litDiffuse = inDiffuse;");
+        w.line("vec4 litSpecular = inSpecular;");
+    }
     // Specular is added after diffuse (after the texture stages, when there are some).
-    if (shader.addSpecular) s += "    outColor = clamp(inDiffuse + vec4(inSpecular.rgb, 0.0), 0.0, 1.0);\n";
-    else s += "    outColor = inDiffuse;\n";
-    s += "}\n";
+    if (shader.addSpecular) w.line("outColor = clamp(litDiffuse + vec4(litSpecular.rgb, 0.0), 0.0, 1.0);");
+    else w.line("outColor = litDiffuse;");
+    s += "void main() {\n" + w.text() + "}\n";
     return s;
 }
 

@@ -17,6 +17,7 @@ struct ShaderKey {
     uint8_t flat = 0;     // D3DSHADE_FLAT: colours from the provoking vertex
     uint8_t addSpecular = 0; // D3DRS_SPECULARENABLE: specular added after diffuse
     uint8_t uber = 0;
+    uint8_t perPixel = 0;    // D3D9EMU_LIGHTING=per-pixel: lit in the fragment shader
 
     ShaderKey() { std::memset(static_cast<void *>(this), 0, sizeof *this); }
     bool operator==(const ShaderKey &o) const { return std::memcmp(this, &o, sizeof *this) == 0; }
@@ -26,7 +27,7 @@ struct ShaderKeyHash {
     size_t operator()(const ShaderKey &k) const;
 };
 
-ShaderKey shaderKeyFor(const DrawCall &call, bool uber);
+ShaderKey shaderKeyFor(const DrawCall &call, bool uber, bool perPixelLighting);
 
 // The uniform block, std140: every member a vec4 or mat4, so C++ and GLSL agree on offsets.
 struct FfpUniforms {

@@ -209,10 +209,6 @@ std::unique_ptr<Backend> VulkanBackend::create(const Config &config)
         logError("D3D9EMU_VK_SHADERS=%s is not a shader mode (choose: specialized, uber)", config.vkShaders.c_str());
         return nullptr;
     }
-    if (config.lighting == "per-pixel") {
-        logError("D3D9EMU_LIGHTING=per-pixel is an option of the CPU backend only, not yet of D3D9EMU_BACKEND=vulkan");
-        return nullptr;
-    }
     std::string error;
     std::unique_ptr<VulkanDevice> device = VulkanDevice::create(DeviceOptions{config.vkDevice, config.vkValidation}, error);
     if (!device) {
@@ -243,7 +239,7 @@ bool VulkanBackend::init()
     binding.binding = 0;
     binding.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
     binding.descriptorCount = 1;
-    binding.stageFlags = VK_SHADER_STAGE_VERTEX_BIT;
+    binding.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     setInfo.bindingCount = 1;
     setInfo.pBindings = &binding;
@@ -782,7 +778,7 @@ void VulkanBackend::draw(const DrawCall &call)
     if (keys_.insert(call.key).second) ++stats_.keysSeen;
 
     PipelineKey key;
-    key.shader = shaderKeyFor(call, uber_);
+    key.shader = shaderKeyFor(call, uber_, config_.lighting == "per-pixel");
     key.stride = call.layout.stride;
     key.normal = call.layout.normal;
     key.diffuse = call.layout.diffuse;
