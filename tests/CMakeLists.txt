@@ -123,17 +123,10 @@ set_tests_properties(vulkan_uber_shader_unit_tests PROPERTIES ENVIRONMENT "${vul
 add_test(NAME vulkan_stress_load COMMAND d3d9emu_stress)
 set_tests_properties(vulkan_stress_load PROPERTIES ENVIRONMENT "${vulkan_env}" TIMEOUT 600)
 foreach(sample lights vertices matrices)
-  # CPU and Vulkan side by side: at most 1/255 apart on every pixel. Known exception: in
-  # the matrices sample's last frame (a triangle seen almost edge-on) the CPU backend
-  # leaves pixel (320, 153) of the one-pixel-wide sliver black; Vulkan covers it, as the
-  # pixels above and below it are covered. To be fixed in the CPU rasteriser.
-  set(except 0)
-  if(sample STREQUAL "matrices")
-    set(except 1)
-  endif()
+  # CPU and Vulkan side by side: at most 1/255 apart on every pixel.
   add_test(NAME backends_agree_${sample}
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${sample}> -DSAMPLE=1 -DCOMPARE=$<TARGET_FILE:compare_images>
-            -DMAX_DIFFERENCE=1 -DEXCEPT_PIXELS=${except} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/backends_${sample}
+            -DMAX_DIFFERENCE=1 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/backends_${sample}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_backends.cmake)
 endforeach()
 foreach(tutorial createdevice vertices matrices lights)

@@ -41,8 +41,9 @@ inline SampleOptions parseSampleOptions(int argc, char **argv, const char *defau
     return o;
 }
 
-// A windowed device with no window: an explicit back buffer size and a D16 depth buffer.
-inline IDirect3DDevice9 *createHeadlessDevice(IDirect3D9 *d3d, UINT width, UINT height)
+// A windowed device with no window: an explicit back buffer size and, when asked, a D16
+// depth buffer.
+inline IDirect3DDevice9 *createHeadlessDevice(IDirect3D9 *d3d, UINT width, UINT height, bool depth)
 {
     D3DPRESENT_PARAMETERS pp;
     ZeroMemory(&pp, sizeof pp);
@@ -51,7 +52,7 @@ inline IDirect3DDevice9 *createHeadlessDevice(IDirect3D9 *d3d, UINT width, UINT 
     pp.BackBufferFormat = D3DFMT_UNKNOWN;
     pp.BackBufferWidth = width;
     pp.BackBufferHeight = height;
-    pp.EnableAutoDepthStencil = TRUE;
+    pp.EnableAutoDepthStencil = depth;
     pp.AutoDepthStencilFormat = D3DFMT_D16;
     IDirect3DDevice9 *device = NULL;
     if (FAILED(d3d->CreateDevice(D3DADAPTER_DEFAULT, D3DDEVTYPE_HAL, NULL, D3DCREATE_SOFTWARE_VERTEXPROCESSING, &pp,
@@ -110,6 +111,7 @@ struct SampleHooks {
     void (*render)(IDirect3DDevice9 *device);  // one frame, Clear to Present
     void (*cleanup)();                         // releases what init created
     DWORD *clock;                              // the sample's timeGetTime(), or NULL
+    bool depth;                                // a depth buffer, as the SDK tutorial has one
 };
 
 inline int runHeadlessSample(int argc, char **argv, const SampleHooks &hooks)
@@ -117,7 +119,7 @@ inline int runHeadlessSample(int argc, char **argv, const SampleHooks &hooks)
     const SampleOptions options = parseSampleOptions(argc, argv, (std::string(hooks.name) + ".png").c_str());
     IDirect3D9 *d3d = Direct3DCreate9(D3D_SDK_VERSION);
     if (!d3d) return 1;
-    IDirect3DDevice9 *device = createHeadlessDevice(d3d, options.width, options.height);
+    IDirect3DDevice9 *device = createHeadlessDevice(d3d, options.width, options.height, hooks.depth);
     if (!device) {
         std::fprintf(stderr, "%s: CreateDevice failed\n", hooks.name);
         d3d->Release();

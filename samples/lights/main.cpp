@@ -109,6 +109,6 @@ static void Cleanup()
 
 int main(int argc, char **argv)
 {
-    const SampleHooks hooks = {"lights", Init, Render, Cleanup, &g_time};
+    const SampleHooks hooks = {"lights", Init, Render, Cleanup, &g_time, true};
     return runHeadlessSample(argc, argv, hooks);
 }

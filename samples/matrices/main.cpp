@@ -77,6 +77,6 @@ static void Cleanup()
 
 int main(int argc, char **argv)
 {
-    const SampleHooks hooks = {"matrices", Init, Render, Cleanup, &g_time};
+    const SampleHooks hooks = {"matrices", Init, Render, Cleanup, &g_time, false};
     return runHeadlessSample(argc, argv, hooks);
 }

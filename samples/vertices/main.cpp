@@ -52,6 +52,6 @@ static void Cleanup()
 
 int main(int argc, char **argv)
 {
-    const SampleHooks hooks = {"vertices", Init, Render, Cleanup, NULL};
+    const SampleHooks hooks = {"vertices", Init, Render, Cleanup, NULL, false};
     return runHeadlessSample(argc, argv, hooks);
 }

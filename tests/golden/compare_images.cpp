@@ -30,13 +30,10 @@ int main(int argc, char **argv)
     // Against a golden image: at most 1 pixel in 1000 beyond 2/255. With --max-difference N
     // (two backends' pictures of one scene): no channel of any pixel more than N/255 apart,
     // so no pixel covered by one and not the other either.
-    // --except-pixels K lets K pixels differ more (a known defect, named where it is used).
     int maxDifference = -1;
-    size_t exceptPixels = 0;
-    if (argc >= 5 && std::string(argv[3]) == "--max-difference") maxDifference = std::atoi(argv[4]);
-    if (argc == 7 && std::string(argv[5]) == "--except-pixels") exceptPixels = size_t(std::atoi(argv[6]));
-    if (argc != 3 && argc != 5 && !(argc == 7 && exceptPixels > 0)) {
-        std::fprintf(stderr, "usage: compare_images ACTUAL EXPECTED [--max-difference N [--except-pixels K]]\n");
+    if (argc == 5 && std::string(argv[3]) == "--max-difference") maxDifference = std::atoi(argv[4]);
+    else if (argc != 3) {
+        std::fprintf(stderr, "usage: compare_images ACTUAL EXPECTED [--max-difference N]\n");
         return 2;
     }
     int w1, h1, w2, h2;
@@ -59,9 +56,8 @@ int main(int argc, char **argv)
         }
     }
     if (maxDifference >= 0) {
-        std::printf("compare_images: max channel difference %d/255, %zu pixels beyond %d/255 (allowed %zu)\n", worst,
-                    beyondMax, maxDifference, exceptPixels);
-        return beyondMax <= exceptPixels ? 0 : 1;
+        std::printf("compare_images: max channel difference %d/255 (allowed %d/255)\n", worst, maxDifference);
+        return beyondMax == 0 ? 0 : 1;
     }
     const size_t allowed = size_t(w1) * h1 / 1000;
     std::printf("compare_images: max channel difference %d/255, %zu pixels beyond 2/255 (allowed %zu)\n", worst,
