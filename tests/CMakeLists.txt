@@ -115,10 +115,14 @@ add_test(NAME stress_load COMMAND d3d9emu_stress)
 set_tests_properties(stress_load PROPERTIES TIMEOUT 600)
 
 # The unit tests again, on Vulkan, in one process (a process per test would start the
-# driver 230 times), with specialised shaders and with the uber-shader.
+# driver 230 times): with specialised shaders, with the uber-shader alone, and with
+# specialised shaders compiled on a thread while the uber-shader stands in (async).
 add_test(NAME vulkan_unit_tests COMMAND d3d9emu_tests)
 add_test(NAME vulkan_uber_shader_unit_tests COMMAND d3d9emu_tests)
+# (Not the statistics line's exact pipeline reuse count: with a compiler thread it depends on timing.)
+add_test(NAME vulkan_async_shader_unit_tests COMMAND d3d9emu_tests --gtest_filter=-Device.StatisticsLineAtRelease)
 set_tests_properties(vulkan_unit_tests vulkan_tutorial_lights_in_a_window_on_xvfb PROPERTIES ENVIRONMENT "${vulkan_env}")
+set_tests_properties(vulkan_async_shader_unit_tests PROPERTIES ENVIRONMENT "${vulkan_env};D3D9EMU_VK_SHADERS=async")
 set_tests_properties(vulkan_uber_shader_unit_tests PROPERTIES ENVIRONMENT "${vulkan_env};D3D9EMU_VK_SHADERS=uber")
 add_test(NAME vulkan_stress_load COMMAND d3d9emu_stress)
 set_tests_properties(vulkan_stress_load PROPERTIES ENVIRONMENT "${vulkan_env}" TIMEOUT 600)

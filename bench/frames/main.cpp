@@ -124,9 +124,19 @@ int main(int argc, char **argv)
         if (s.kind == Kind::KeyChanges) {
             // Frame-time stability: every frame timed once, from a fresh device, so that each
             // new key costs what it costs the first time (on Vulkan: a warm shader cache).
-            for (const char *backend : {"cpu", "vulkan"}) {
-                auto fresh = makeOurs(s, backend);
+            // Vulkan: each key's shaders compiled before its first draw (the default), and
+            // compiled on a thread while the uber-shader draws (D3D9EMU_VK_SHADERS=async).
+            for (const char *backend : {"cpu", "vulkan", "vulkan/async"}) {
+                const bool async = std::string(backend) == "vulkan/async";
+                if (async) setenv("D3D9EMU_VK_SHADERS", "async", 1);
+                // Each run from an empty shader cache: every key is new to the machine.
+                const std::string cache = "/tmp/d3d9emu-bench-keys-" + std::to_string(getpid()) + (async ? "-a" : "");
+                setenv("XDG_CACHE_HOME", cache.c_str(), 1);
+                auto fresh = makeOurs(s, async ? "vulkan" : backend);
+                unsetenv("D3D9EMU_VK_SHADERS");
                 const std::vector<double> t = timeFrames(*fresh, 0, 400);
+                fresh.reset();
+                std::filesystem::remove_all(cache);
                 const double med = median(t);
                 // Frame 0 also pays for the device's first frame (pages of the targets, the
                 // workers starting); the keys that follow appear at frames 50, 100, ...

@@ -150,11 +150,11 @@ void Device9::printStatistics() const
     if (s.compilesShaders)
         std::fprintf(stderr,
                      "d3d9emu stats: shader-compiles=%llu compile-ms=%.1f shader-cache-hits=%llu shader-disk-hits=%llu "
-                     "pipelines=%llu pipeline-cache-hits=%llu swapchain-presents=%llu\n",
+                     "pipelines=%llu pipeline-cache-hits=%llu uber-stand-ins=%llu swapchain-presents=%llu\n",
                      (unsigned long long)s.shaderCompiles, double(s.compileMicros) / 1000.0,
                      (unsigned long long)s.shaderCacheHits, (unsigned long long)s.shaderDiskHits,
                      (unsigned long long)s.pipelines, (unsigned long long)s.pipelineCacheHits,
-                     (unsigned long long)s.swapchainPresents);
+                     (unsigned long long)s.uberStandIns, (unsigned long long)s.swapchainPresents);
 }
 
 HRESULT Device9::createSwapChainSurfaces(const D3DPRESENT_PARAMETERS &p)

@@ -127,6 +127,7 @@ struct Statistics {
     uint64_t pipelines = 0;
     uint64_t pipelineCacheHits = 0; // pipelines the driver's pipeline cache already held
     uint64_t swapchainPresents = 0; // frames shown through the backend's own swap chain
+    uint64_t uberStandIns = 0; // draws that took the uber-shader while their own compiled
 };
 
 class Backend {

@@ -25,7 +25,7 @@ ShaderKey shaderKeyFor(const DrawCall &call, bool uber, bool perPixelLighting)
         k.vertex = call.key;
     }
     k.flat = call.output.shade == D3DSHADE_FLAT;
-    k.addSpecular = call.output.specularEnable;
+    k.addSpecular = call.output.specularEnable && !uber; // the uber-shader reads it from kUberAddSpecular
     k.uber = uber;
     // As on the CPU backend: lit, Gouraud-shaded, filled triangles with normals.
     const bool triangles = call.primitive == D3DPT_TRIANGLELIST || call.primitive == D3DPT_TRIANGLESTRIP ||
@@ -87,7 +87,8 @@ void fillUniforms(const DrawCall &call, uint32_t targetWidth, uint32_t targetHei
     u.flags[0] = call.layout.positionFloats == 4;
     u.flags[1] = key.lighting ? key.lightCount : 0;
     u.flags[2] = (key.lighting ? kUberLighting : 0) | (key.specular ? kUberSpecular : 0) |
-                 (key.localViewer ? kUberLocalViewer : 0) | (key.normalize ? kUberNormalize : 0);
+                 (key.localViewer ? kUberLocalViewer : 0) | (key.normalize ? kUberNormalize : 0) |
+                 (call.output.specularEnable ? kUberAddSpecular : 0);
     u.sources[0] = int32_t(key.diffuseSource);
     u.sources[1] = int32_t(key.ambientSource);
     u.sources[2] = int32_t(key.specularSource);
@@ -402,8 +403,11 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
         w.line("vec4 litSpecular = inSpecular;");
     }
     // Specular is added after diffuse (after the texture stages, when there are some).
-    if (shader.addSpecular) w.line("outColor = clamp(litDiffuse + vec4(litSpecular.rgb, 0.0), 0.0, 1.0);");
-    else w.line("outColor = litDiffuse;");
+    w.line("outColor = litDiffuse;");
+    if (w.begin(shader.addSpecular, "(u.flags.z & 16) != 0"))
+        w.line("outColor = clamp(litDiffuse + vec4(litSpecular.rgb, 0.0), 0.0, 1.0);");
+    w.end(true);
+    if (shader.uber && !shader.perPixel) s += kUniformBlock;
     s += "void main() {\n" + w.text() + "}\n";
     return s;
 }

@@ -47,7 +47,7 @@ struct FfpUniforms {
     Light lights[kMaxActiveLights];
 };
 
-enum : int32_t { kUberLighting = 1, kUberSpecular = 2, kUberLocalViewer = 4, kUberNormalize = 8 };
+enum : int32_t { kUberLighting = 1, kUberSpecular = 2, kUberLocalViewer = 4, kUberNormalize = 8, kUberAddSpecular = 16 };
 
 void fillUniforms(const DrawCall &call, uint32_t targetWidth, uint32_t targetHeight, FfpUniforms &out);
 

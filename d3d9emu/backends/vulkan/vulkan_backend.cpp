@@ -205,8 +205,8 @@ size_t VulkanBackend::PipelineKeyHash::operator()(const PipelineKey &k) const
 
 std::unique_ptr<Backend> VulkanBackend::create(const Config &config)
 {
-    if (config.vkShaders != "specialized" && config.vkShaders != "uber") {
-        logError("D3D9EMU_VK_SHADERS=%s is not a shader mode (choose: specialized, uber)", config.vkShaders.c_str());
+    if (config.vkShaders != "specialized" && config.vkShaders != "async" && config.vkShaders != "uber") {
+        logError("D3D9EMU_VK_SHADERS=%s is not a shader mode (choose: specialized, async, uber)", config.vkShaders.c_str());
         return nullptr;
     }
     std::string error;
@@ -224,7 +224,10 @@ std::unique_ptr<Backend> VulkanBackend::create(const Config &config)
 }
 
 VulkanBackend::VulkanBackend(const Config &config, std::unique_ptr<VulkanDevice> device)
-    : config_(config), device_(std::move(device)), uber_(config.vkShaders == "uber")
+    : config_(config), device_(std::move(device)),
+      mode_(config.vkShaders == "uber"    ? ShaderMode::Uber
+            : config.vkShaders == "async" ? ShaderMode::Async
+                                          : ShaderMode::Specialized)
 {
     stats_.compilesShaders = true;
 }
@@ -252,6 +255,16 @@ bool VulkanBackend::init()
 
 VulkanBackend::~VulkanBackend()
 {
+    if (compiler_.joinable()) {
+        {
+            const std::lock_guard<std::mutex> guard(compileMutex_);
+            stopping_ = true;
+        }
+        compileWake_.notify_one();
+        compiler_.join();
+    }
+    for (auto &entry : compiled_)
+        if (entry.second) vkDestroyPipeline(device_->device(), entry.second, nullptr);
     swapchain_.reset();
     endRendering();
     device_->waitIdle();
@@ -325,6 +338,10 @@ Statistics VulkanBackend::statistics() const
     s.shaderCacheHits = c.memoryHits;
     s.shaderDiskHits = c.diskHits;
     s.pipelines = pipelines_.size();
+    {
+        const std::lock_guard<std::mutex> guard(compileMutex_);
+        s.pipelineCacheHits = pipelineCacheHits_;
+    }
     s.swapchainPresents = swapchain_ ? swapchain_->presents() : 0;
     return s;
 }
@@ -627,6 +644,54 @@ VkPipeline VulkanBackend::pipelineFor(const PipelineKey &key)
         ++stats_.routineCacheHits;
         return it->second;
     }
+    if (mode_ == ShaderMode::Async && !key.shader.uber) {
+        // Made on the compiler thread; until it is there the draw takes the uber-shader.
+        const std::lock_guard<std::mutex> guard(compileMutex_);
+        if (auto done = compiled_.find(key); done != compiled_.end()) {
+            const VkPipeline pipeline = done->second;
+            compiled_.erase(done);
+            if (pipeline) pipelines_.emplace(key, pipeline);
+            return pipeline;
+        }
+        if (compiling_.insert(key).second) {
+            compileQueue_.push_back(key);
+            if (!compiler_.joinable()) compiler_ = std::thread([this] { compileLoop(); });
+            compileWake_.notify_one();
+        }
+        return VK_NULL_HANDLE;
+    }
+    bool cacheHit = false;
+    const VkPipeline pipeline = createPipeline(key, cacheHit);
+    if (!pipeline) return VK_NULL_HANDLE;
+    if (cacheHit) {
+        const std::lock_guard<std::mutex> guard(compileMutex_);
+        ++pipelineCacheHits_;
+    }
+    pipelines_.emplace(key, pipeline);
+    return pipeline;
+}
+
+void VulkanBackend::compileLoop()
+{
+    std::unique_lock<std::mutex> lock(compileMutex_);
+    for (;;) {
+        compileWake_.wait(lock, [this] { return stopping_ || !compileQueue_.empty(); });
+        // At the end the queue is finished first, so that the disk cache has every shader.
+        if (compileQueue_.empty()) return;
+        const PipelineKey key = compileQueue_.front();
+        compileQueue_.pop_front();
+        lock.unlock();
+        bool cacheHit = false;
+        const VkPipeline pipeline = createPipeline(key, cacheHit);
+        lock.lock();
+        compiling_.erase(key);
+        compiled_[key] = pipeline; // null too: the key then keeps the uber-shader
+        if (cacheHit) ++pipelineCacheHits_;
+    }
+}
+
+VkPipeline VulkanBackend::createPipeline(const PipelineKey &key, bool &cacheHit)
+{
     VkShaderModule vs = shaders_->module(vertexShaderGlsl(key.shader), VK_SHADER_STAGE_VERTEX_BIT);
     VkShaderModule fs = shaders_->module(fragmentShaderGlsl(key.shader), VK_SHADER_STAGE_FRAGMENT_BIT);
     if (!vs || !fs) return VK_NULL_HANDLE;
@@ -741,8 +806,7 @@ VkPipeline VulkanBackend::pipelineFor(const PipelineKey &key)
         logError("vkCreateGraphicsPipelines failed");
         return VK_NULL_HANDLE;
     }
-    if (feedback.flags & VK_PIPELINE_CREATION_FEEDBACK_APPLICATION_PIPELINE_CACHE_HIT_BIT) ++stats_.pipelineCacheHits;
-    pipelines_.emplace(key, pipeline);
+    cacheHit = (feedback.flags & VK_PIPELINE_CREATION_FEEDBACK_APPLICATION_PIPELINE_CACHE_HIT_BIT) != 0;
     return pipeline;
 }
 
@@ -778,7 +842,8 @@ void VulkanBackend::draw(const DrawCall &call)
     if (keys_.insert(call.key).second) ++stats_.keysSeen;
 
     PipelineKey key;
-    key.shader = shaderKeyFor(call, uber_, config_.lighting == "per-pixel");
+    const bool perPixel = config_.lighting == "per-pixel";
+    key.shader = shaderKeyFor(call, mode_ == ShaderMode::Uber, perPixel);
     key.stride = call.layout.stride;
     key.normal = call.layout.normal;
     key.diffuse = call.layout.diffuse;
@@ -797,7 +862,12 @@ void VulkanBackend::draw(const DrawCall &call)
     key.writeMask = uint8_t(call.output.colorWriteMask & 0xF);
     key.targetHasAlpha = target.format == D3DFMT_A8R8G8B8;
     key.depthFormat = ds ? uint32_t(ds->format_) : uint32_t(VK_FORMAT_UNDEFINED);
-    const VkPipeline pipeline = pipelineFor(key);
+    VkPipeline pipeline = pipelineFor(key);
+    if (!pipeline && !key.shader.uber) { // its own shaders are still being compiled
+        key.shader = shaderKeyFor(call, true, perPixel);
+        pipeline = pipelineFor(key);
+        ++stats_.uberStandIns;
+    }
     if (!pipeline) return;
 
     // Vertices: the range the draw reaches, from the buffer or copied from the caller.

@@ -12,7 +12,11 @@
 #include "backends/vulkan/vulkan_swapchain.h"
 #include "util/config.h"
 
+#include <condition_variable>
+#include <deque>
 #include <memory>
+#include <mutex>
+#include <thread>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -132,7 +136,11 @@ private:
     void syncImage(VulkanSurface &surface);
     void beginRendering(VulkanSurface *target, VulkanSurface *depth);
     void barrier();
+    // The pipeline for `key`; null while the compiler thread makes it (async mode) or when
+    // it cannot be made.
     VkPipeline pipelineFor(const PipelineKey &key);
+    VkPipeline createPipeline(const PipelineKey &key, bool &cacheHit);
+    void compileLoop();
     void loadPipelineCache();
     void savePipelineCache();
 
@@ -155,7 +163,17 @@ private:
     bool rendering_ = false;
     VulkanSurface *renderTarget_ = nullptr;
     VulkanSurface *depthStencil_ = nullptr;
-    bool uber_ = false;
+    // D3D9EMU_VK_SHADERS: specialized (a key's shaders compiled before its first draw),
+    // async (compiled on a thread while the uber-shader draws), uber (the uber-shader only).
+    enum class ShaderMode { Specialized, Async, Uber } mode_;
+    mutable std::mutex compileMutex_;
+    std::condition_variable compileWake_;
+    std::deque<PipelineKey> compileQueue_;
+    std::unordered_set<PipelineKey, PipelineKeyHash> compiling_;
+    std::unordered_map<PipelineKey, VkPipeline, PipelineKeyHash> compiled_; // made, not yet taken
+    std::thread compiler_;
+    bool stopping_ = false;
+    uint64_t pipelineCacheHits_ = 0; // guarded by compileMutex_: both threads make pipelines
     VkQueryPool occlusion_ = VK_NULL_HANDLE;
     std::unique_ptr<Swapchain> swapchain_;
     HWND swapchainWindow_ = nullptr;
