@@ -22,11 +22,9 @@ set_tests_properties(conformance_generate_scenes PROPERTIES FIXTURES_SETUP confo
 add_test(NAME conformance_fast_subset
   COMMAND d3d9emu_conformance --scenes ${scenes} --out ${CMAKE_CURRENT_BINARY_DIR}/fast --skip chart_,tessellation_)
 set_tests_properties(conformance_fast_subset PROPERTIES FIXTURES_REQUIRED conformance_scenes TIMEOUT 600)
-# The same on Vulkan (lavapipe), validation on. Skipped here, and shown failing in
-# conformance/README.md, are the known differences still open: D3D9's line rule
-# (lines, LASTPIXEL, wireframe) and point fill against Vulkan's.
+# The same on Vulkan (lavapipe), validation on.
 add_test(NAME conformance_fast_subset_vulkan
   COMMAND d3d9emu_conformance --scenes ${scenes} --out ${CMAKE_CURRENT_BINARY_DIR}/fast-vulkan --backends vulkan
-          --skip chart_,tessellation_,primitive_lines_lastpixel,raster_fill_point,raster_fill_wireframe)
+          --skip chart_,tessellation_)
 set_tests_properties(conformance_fast_subset_vulkan PROPERTIES FIXTURES_REQUIRED conformance_scenes TIMEOUT 600
   ENVIRONMENT "D3D9EMU_VK_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/vulkan-cache")

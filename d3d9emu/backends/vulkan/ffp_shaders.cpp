@@ -13,7 +13,7 @@ size_t ShaderKeyHash::operator()(const ShaderKey &k) const
     return size_t(h);
 }
 
-ShaderKey shaderKeyFor(const DrawCall &call, bool uber, bool perPixelLighting)
+ShaderKey shaderKeyFor(const DrawCall &call, bool uber, bool perPixelLighting, bool d3d9Raster)
 {
     ShaderKey k;
     if (uber) {
@@ -34,6 +34,11 @@ ShaderKey shaderKeyFor(const DrawCall &call, bool uber, bool perPixelLighting)
                  call.output.fill == D3DFILL_SOLID && triangles;
     if (k.perPixel && uber) { // the uber-shader branches on these; the fragment shader needs them
         k.vertex.lighting = 1;
+    }
+    if (d3d9Raster) {
+        if (call.primitive == D3DPT_LINELIST || call.primitive == D3DPT_LINESTRIP) k.raster = RasterRule::Lines;
+        else if (triangles && call.output.fill == D3DFILL_WIREFRAME) k.raster = RasterRule::Wireframe;
+        else if (triangles && call.output.fill == D3DFILL_POINT) k.raster = RasterRule::PointFill;
     }
     return k;
 }
@@ -84,6 +89,10 @@ void fillUniforms(const DrawCall &call, uint32_t targetWidth, uint32_t targetHei
     const bool triangles = call.primitive == D3DPT_TRIANGLELIST || call.primitive == D3DPT_TRIANGLESTRIP ||
                            call.primitive == D3DPT_TRIANGLEFAN;
     u.flags[3] = triangles && call.output.fill == D3DFILL_SOLID;
+    u.depth[0] = vp.MinZ;
+    u.depth[1] = vp.MaxZ;
+    u.depth[2] = call.output.lastPixel ? 1.0f : 0.0f;
+    u.depth[3] = float(call.output.cull);
     u.flags[0] = call.layout.positionFloats == 4;
     u.flags[1] = key.lighting ? key.lightCount : 0;
     u.flags[2] = (key.lighting ? kUberLighting : 0) | (key.specular ? kUberSpecular : 0) |
@@ -125,13 +134,22 @@ layout(location = 4) out vec4 outVertexDiffuse;
 layout(location = 5) out vec4 outVertexSpecular;
 )";
 
+// Lines and points by D3D9's rules: both ends (or the point) for the fragment shader.
+const char *kRasterVaryings = R"(layout(location = 0) flat out vec4 primDiffuseA;
+layout(location = 1) flat out vec4 primSpecularA;
+layout(location = 2) flat out vec4 primDiffuseB;
+layout(location = 3) flat out vec4 primSpecularB;
+layout(location = 4) flat out vec4 primScreenA;
+layout(location = 5) flat out vec4 primScreenB;
+)";
+
 const char *kUniformBlock = R"(struct Light {
     vec4 diffuse, specular, ambient, position, direction, attenuation, cone;
 };
 layout(std140, set = 0, binding = 0) uniform Ffp {
     mat4 worldView, worldViewProj, normalMatrix;
     vec4 materialDiffuse, materialAmbient, materialSpecular, materialEmissive, globalAmbient;
-    vec4 viewport, target;
+    vec4 viewport, target, depth;
     ivec4 flags, sources;
     Light lights[8];
 } u;
@@ -154,8 +172,19 @@ vec4 d3d9ClipToVulkan(vec4 c) {
         return screenToClip(snap(vec2(sx, sy)), c.z, c.w);
     }
     vec2 scale = v.zw * u.target.xy * 0.5;
+    // (the unsnapped mapping follows)
     vec2 offset = (2.0 * v.xy + 1.0 + v.zw) * u.target.xy * 0.5 - 1.0;
     return vec4(c.x * scale.x + c.w * offset.x, -c.y * scale.y + c.w * offset.y, c.z, c.w);
+}
+// The CPU backend's screen position (x, y, depth, 1/w) of a vertex inside the near and
+// far planes; w = 0 marks one outside them, whose lines and points are not drawn.
+vec4 d3d9Screen(vec4 c) {
+    if (!(c.w > 0.0) || !(c.z >= 0.0) || !(c.z <= c.w)) return vec4(0.0);
+    precise float rhw = 1.0 / c.w;
+    precise float sx = u.viewport.x + (1.0 + c.x * rhw) * u.viewport.z * 0.5;
+    precise float sy = u.viewport.y + (1.0 - c.y * rhw) * u.viewport.w * 0.5;
+    precise float sz = u.depth.x + c.z * rhw * (u.depth.y - u.depth.x);
+    return vec4(sx, sy, sz, rhw);
 }
 )";
 
@@ -312,7 +341,8 @@ void writeLightSum(Writer &w, const FfpKey &key)
 std::string vertexShaderGlsl(const ShaderKey &shader)
 {
     const FfpKey &key = shader.vertex;
-    const char *interpolation = shader.flat ? "flat " : "";
+    const bool raster = shader.raster != RasterRule::Vulkan; // the geometry shader takes flat shading
+    const char *interpolation = shader.flat && !raster ? "flat " : "";
     std::string s = "#version 450\n";
     s += shader.uber ? "// d3d9emu fixed-function uber-shader\n" : "// d3d9emu fixed-function vertex shader\n";
     s += "layout(location = 0) in vec4 inPosition;\n";
@@ -322,6 +352,7 @@ std::string vertexShaderGlsl(const ShaderKey &shader)
     s += std::string("layout(location = 0) ") + interpolation + "out vec4 outDiffuse;\n";
     s += std::string("layout(location = 1) ") + interpolation + "out vec4 outSpecular;\n";
     if (shader.perPixel) s += kSurfaceOutputs;
+    if (raster) s += "layout(location = 6) out vec4 outScreen;\n";
     s += kUniformBlock;
     s += "void main() {\n";
     Writer w(shader.uber);
@@ -334,11 +365,14 @@ std::string vertexShaderGlsl(const ShaderKey &shader)
         w.line("float clipW = rhw > 0.0 && !isinf(1.0 / rhw) ? 1.0 / rhw : 1.0;");
         w.line("vec2 s = u.flags.w != 0 ? snap(inPosition.xy) : inPosition.xy;");
         w.line("gl_Position = screenToClip(s, inPosition.z * clipW, clipW);");
+        if (raster) w.line("outScreen = inPosition;");
         w.line("outDiffuse = diffuse;");
         w.line("outSpecular = specular;");
     } else {
         w.line("vec4 position = inPosition;");
-        w.line("gl_Position = d3d9ClipToVulkan(u.worldViewProj * position);");
+        w.line("vec4 clipPosition = u.worldViewProj * position;");
+        w.line("gl_Position = d3d9ClipToVulkan(clipPosition);");
+        if (raster) w.line("outScreen = d3d9Screen(clipPosition);");
         const bool lit = shader.uber || key.lighting;
         if (shader.perPixel) { // lit in the fragment shader, from the interpolated surface
             writeSurface(w, key);
@@ -378,11 +412,43 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
 {
     const char *interpolation = shader.flat ? "flat " : "";
     std::string s = "#version 450\n";
-    s += std::string("layout(location = 0) ") + interpolation + "in vec4 inDiffuse;\n";
-    s += std::string("layout(location = 1) ") + interpolation + "in vec4 inSpecular;\n";
     s += "layout(location = 0) out vec4 outColor;\n";
     Writer w(shader.uber);
-    if (shader.perPixel) {
+    if (shader.raster != RasterRule::Vulkan) {
+        s += kRasterVaryings;
+        for (size_t at; (at = s.find(" out vec4 prim")) != std::string::npos;) s.replace(at, 5, " in ");
+        s += kUniformBlock;
+        if (shader.raster == RasterRule::PointFill) {
+            w.line("vec4 litDiffuse = primDiffuseA;");
+            w.line("vec4 litSpecular = primSpecularA;");
+            w.line("gl_FragDepth = primScreenA.z;");
+        } else {
+            // The CPU backend's line rule, with its float arithmetic: the pixels from the
+            // first centre at or after the start along the major axis, to the last before
+            // the end (or at it, with D3DRS_LASTPIXEL), the minor coordinate rounded.
+            w.line("vec2 pixel = gl_FragCoord.xy - 0.5;");
+            w.line("vec4 a = primScreenA, b = primScreenB;");
+            w.line("precise float dx = b.x - a.x, dy = b.y - a.y;");
+            w.line("bool xMajor = abs(dx) >= abs(dy);");
+            w.line("float major0 = xMajor ? a.x : a.y, major1 = xMajor ? b.x : b.y;");
+            w.line("precise float len = major1 - major0;");
+            w.line("if (len == 0.0 || isinf(len) || isnan(len)) discard;");
+            w.line("float dir = len > 0.0 ? 1.0 : -1.0;");
+            w.line("float first = len > 0.0 ? ceil(major0 - 0.5) : floor(major0 + 0.5);");
+            w.line("float last = (len > 0.0 ? ceil(major1 - 0.5) - 1.0 : floor(major1 + 0.5) + 1.0) + (u.depth.z != 0.0 ? dir : 0.0);");
+            w.line("float count = (last - first) * dir;");
+            w.line("float m = xMajor ? pixel.x : pixel.y;");
+            w.line("if (!(count >= 0.0) || count > 65536.0 || (m - first) * dir < 0.0 || (last - m) * dir < 0.0) discard;");
+            w.line("precise float t = (m - major0) / len;");
+            w.line("precise float minor = xMajor ? a.y + dy * t : a.x + dx * t;");
+            w.line("if (floor(minor + 0.5) != (xMajor ? pixel.y : pixel.x)) discard;");
+            w.line("float r = a.w + (b.w - a.w) * t;");
+            w.line("float inv = r != 0.0 ? 1.0 / r : 0.0;");
+            w.line("vec4 litDiffuse = (primDiffuseA * a.w + (primDiffuseB * b.w - primDiffuseA * a.w) * t) * inv;");
+            w.line("vec4 litSpecular = (primSpecularA * a.w + (primSpecularB * b.w - primSpecularA * a.w) * t) * inv;");
+            w.line("gl_FragDepth = a.z + (b.z - a.z) * t;");
+        }
+    } else if (shader.perPixel) {
         // D3D9EMU_LIGHTING=per-pixel: the vertex lighting at each pixel, on the interpolated
         // surface with the normal renormalised (interpolation shortens it).
         std::string in = kSurfaceOutputs;
@@ -399,6 +465,8 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
         w.line("vec4 specular = surfaceVertexSpecular;");
         writeLightSum(w, shader.vertex);
     } else {
+        s += std::string("layout(location = 0) ") + interpolation + "in vec4 inDiffuse;\n";
+        s += std::string("layout(location = 1) ") + interpolation + "in vec4 inSpecular;\n";
         w.line("vec4 litDiffuse = inDiffuse;");
         w.line("vec4 litSpecular = inSpecular;");
     }
@@ -407,8 +475,69 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
     if (w.begin(shader.addSpecular, "(u.flags.z & 16) != 0"))
         w.line("outColor = clamp(litDiffuse + vec4(litSpecular.rgb, 0.0), 0.0, 1.0);");
     w.end(true);
-    if (shader.uber && !shader.perPixel) s += kUniformBlock;
+    if (shader.uber && !shader.perPixel && shader.raster == RasterRule::Vulkan) s += kUniformBlock;
     s += "void main() {\n" + w.text() + "}\n";
+    return s;
+}
+
+std::string geometryShaderGlsl(const ShaderKey &shader)
+{
+    const bool lines = shader.raster == RasterRule::Lines;
+    std::string s = "#version 450\n";
+    s += lines ? "layout(lines) in;\n" : "layout(triangles) in;\n";
+    s += "layout(triangle_strip, max_vertices = 12) out;\n";
+    s += "layout(location = 0) in vec4 inDiffuse[];\n";
+    s += "layout(location = 1) in vec4 inSpecular[];\n";
+    s += "layout(location = 6) in vec4 inScreen[];\n";
+    s += kRasterVaryings;
+    s += kUniformBlock;
+    s += R"(vec4 dA, sA, dB, sB, pA, pB;
+// A rectangle of whole pixels, lo to hi (exclusive) in framebuffer pixel coordinates.
+void emitRect(vec2 lo, vec2 hi) {
+    for (int i = 0; i < 4; ++i) {
+        vec2 corner = vec2((i & 1) != 0 ? hi.x : lo.x, (i & 2) != 0 ? hi.y : lo.y);
+        gl_Position = vec4(corner * u.target.xy - 1.0, 0.5, 1.0);
+        primDiffuseA = dA; primSpecularA = sA; primDiffuseB = dB; primSpecularB = sB;
+        primScreenA = pA; primScreenB = pB;
+        EmitVertex();
+    }
+    EndPrimitive();
+}
+bool drawable(vec4 p) { return p.w != 0.0 && !any(isnan(p)) && !any(isinf(p)); }
+)";
+    // Flat shading: the first vertex's colours for the whole primitive.
+    s += std::string("int colourOf(int i) { return ") + (shader.flat ? "0" : "i") + "; }\n";
+    s += R"(void line(int i, int j) {
+    pA = inScreen[i]; pB = inScreen[j];
+    if (!drawable(pA) || !drawable(pB)) return;
+    dA = inDiffuse[colourOf(i)]; sA = inSpecular[colourOf(i)];
+    dB = inDiffuse[colourOf(j)]; sB = inSpecular[colourOf(j)];
+    emitRect(floor(min(pA.xy, pB.xy)) - 1.0, floor(max(pA.xy, pB.xy)) + 2.0);
+}
+void point(int i) {
+    pA = pB = inScreen[i];
+    if (!drawable(pA)) return;
+    dA = dB = inDiffuse[colourOf(i)]; sA = sB = inSpecular[colourOf(i)];
+    float halfSize = u.target.z * 0.5;
+    emitRect(ceil(pA.xy - halfSize), ceil(pA.xy + halfSize));
+}
+)";
+    if (!lines)
+        s += R"(// D3D9's culling of the triangle whose outline or corners are drawn.
+bool visible() {
+    vec4 a = inScreen[0], b = inScreen[1], c = inScreen[2];
+    float area = (c.x - b.x) * (a.y - b.y) - (c.y - b.y) * (a.x - b.x);
+    int cull = int(u.depth.w);
+    if (area == 0.0) return false;
+    return cull == 3 ? area > 0.0 : (cull == 2 ? area < 0.0 : true);
+}
+)";
+    s += R"(void main() {
+)";
+    if (lines) s += "    line(0, 1);\n";
+    else if (shader.raster == RasterRule::Wireframe) s += "    if (visible()) { line(0, 1); line(1, 2); line(2, 0); }\n";
+    else s += "    if (visible()) { point(0); point(1); point(2); }\n";
+    s += "}\n";
     return s;
 }
 

@@ -11,6 +11,11 @@
 
 namespace d3d9emu::backend::vk {
 
+// Lines (and wireframe edges) drawn by D3D9's rule, one pixel per column or row whose
+// centre the line crosses, and point fill's squares: the geometry shader makes a
+// rectangle around each, the fragment shader keeps the pixels the CPU backend draws.
+enum class RasterRule : uint8_t { Vulkan = 0, Lines = 1, Wireframe = 2, PointFill = 3 };
+
 // What a draw's shaders are made from: the vertex program, and the two fragment choices.
 struct ShaderKey {
     FfpKey vertex;        // uber: only transformed and the has* fields are kept
@@ -18,6 +23,8 @@ struct ShaderKey {
     uint8_t addSpecular = 0; // D3DRS_SPECULARENABLE: specular added after diffuse
     uint8_t uber = 0;
     uint8_t perPixel = 0;    // D3D9EMU_LIGHTING=per-pixel: lit in the fragment shader
+    // D3D9's rules for what Vulkan rasterises otherwise, through a geometry shader:
+    RasterRule raster = RasterRule::Vulkan;
 
     ShaderKey() { std::memset(static_cast<void *>(this), 0, sizeof *this); }
     bool operator==(const ShaderKey &o) const { return std::memcmp(this, &o, sizeof *this) == 0; }
@@ -27,7 +34,8 @@ struct ShaderKeyHash {
     size_t operator()(const ShaderKey &k) const;
 };
 
-ShaderKey shaderKeyFor(const DrawCall &call, bool uber, bool perPixelLighting);
+// d3d9Raster: the device has geometry shaders, so lines and point fill follow D3D9's rules.
+ShaderKey shaderKeyFor(const DrawCall &call, bool uber, bool perPixelLighting, bool d3d9Raster);
 
 // The uniform block, std140: every member a vec4 or mat4, so C++ and GLSL agree on offsets.
 struct FfpUniforms {
@@ -42,6 +50,7 @@ struct FfpUniforms {
     float materialDiffuse[4], materialAmbient[4], materialSpecular[4], materialEmissive[4], globalAmbient[4];
     float viewport[4];  // D3D9's viewport: X, Y, Width, Height
     float target[4];    // xy: 2 / render target size, z: point size, w: material power
+    float depth[4];     // x: viewport MinZ, y: MaxZ, z: D3DRS_LASTPIXEL, w: D3DRS_CULLMODE
     int32_t flags[4];   // x: position has w, y: light count, z: uber bits (kUber*), w: snap positions
     int32_t sources[4]; // uber: diffuse, ambient, specular, emissive ColorSource
     Light lights[kMaxActiveLights];
@@ -53,6 +62,8 @@ void fillUniforms(const DrawCall &call, uint32_t targetWidth, uint32_t targetHei
 
 std::string vertexShaderGlsl(const ShaderKey &key);
 std::string fragmentShaderGlsl(const ShaderKey &key);
+// For keys whose raster rule is not Vulkan's.
+std::string geometryShaderGlsl(const ShaderKey &key);
 
 // Vertex attribute locations.
 enum : uint32_t { kPositionLocation = 0, kNormalLocation = 1, kDiffuseLocation = 2, kSpecularLocation = 3 };

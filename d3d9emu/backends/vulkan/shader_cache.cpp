@@ -5,11 +5,14 @@
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+
+#include <unistd.h>
 
 namespace d3d9emu::backend::vk {
 
@@ -23,6 +26,12 @@ uint64_t hashText(const std::string &text, uint32_t salt)
 }
 
 } // namespace
+
+std::string temporaryPathFor(const std::string &path)
+{
+    static std::atomic<uint64_t> counter{0};
+    return path + ".tmp" + std::to_string(getpid()) + "-" + std::to_string(counter++);
+}
 
 std::string cacheDirectory()
 {
@@ -41,7 +50,9 @@ bool compileGlsl(const std::string &glsl, VkShaderStageFlagBits stage, std::vect
 {
     static const bool initialised = glslang::InitializeProcess();
     (void)initialised;
-    const EShLanguage language = stage == VK_SHADER_STAGE_VERTEX_BIT ? EShLangVertex : EShLangFragment;
+    const EShLanguage language = stage == VK_SHADER_STAGE_VERTEX_BIT     ? EShLangVertex
+                                 : stage == VK_SHADER_STAGE_GEOMETRY_BIT ? EShLangGeometry
+                                                                         : EShLangFragment;
     glslang::TShader shader(language);
     const char *text = glsl.c_str();
     shader.setStrings(&text, 1);
@@ -91,8 +102,9 @@ bool ShaderCache::load(const std::string &path, std::vector<uint32_t> &spirv) co
 
 void ShaderCache::store(const std::string &path, const std::vector<uint32_t> &spirv) const
 {
-    // Written beside, then renamed: a reader never sees half a file.
-    const std::string temporary = path + ".tmp" + std::to_string(reinterpret_cast<uintptr_t>(this));
+    // Written beside, then renamed: a reader never sees half a file, and two processes
+    // sharing the folder never write the same file.
+    const std::string temporary = temporaryPathFor(path);
     {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
         if (!out) return;

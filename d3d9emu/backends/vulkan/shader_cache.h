@@ -14,6 +14,8 @@ namespace d3d9emu::backend::vk {
 
 // $XDG_CACHE_HOME/d3d9emu/v1 (else ~/.cache/d3d9emu/v1), made if missing; "" if it cannot be.
 std::string cacheDirectory();
+// A name beside `path` that no other writer, in this process or another, uses.
+std::string temporaryPathFor(const std::string &path);
 
 struct ShaderCacheStats {
     uint64_t compiles = 0;

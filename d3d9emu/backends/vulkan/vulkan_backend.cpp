@@ -242,7 +242,7 @@ bool VulkanBackend::init()
     binding.binding = 0;
     binding.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
     binding.descriptorCount = 1;
-    binding.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    binding.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     setInfo.bindingCount = 1;
     setInfo.pBindings = &binding;
@@ -321,7 +321,7 @@ void VulkanBackend::savePipelineCache()
     std::vector<char> data(size);
     if (vkGetPipelineCacheData(device_->device(), pipelineCache_, &size, data.data()) != VK_SUCCESS) return;
     const std::string path = pipelineCachePath(cacheDir_, device_->properties());
-    const std::string temporary = path + ".tmp" + std::to_string(reinterpret_cast<uintptr_t>(this));
+    const std::string temporary = temporaryPathFor(path);
     {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
         out.write(data.data(), std::streamsize(size));
@@ -694,15 +694,20 @@ VkPipeline VulkanBackend::createPipeline(const PipelineKey &key, bool &cacheHit)
 {
     VkShaderModule vs = shaders_->module(vertexShaderGlsl(key.shader), VK_SHADER_STAGE_VERTEX_BIT);
     VkShaderModule fs = shaders_->module(fragmentShaderGlsl(key.shader), VK_SHADER_STAGE_FRAGMENT_BIT);
-    if (!vs || !fs) return VK_NULL_HANDLE;
-    VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
-                                                 {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
-    stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-    stages[0].module = vs;
-    stages[0].pName = "main";
-    stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-    stages[1].module = fs;
-    stages[1].pName = "main";
+    const bool d3d9Raster = key.shader.raster != RasterRule::Vulkan;
+    VkShaderModule gs = d3d9Raster ? shaders_->module(geometryShaderGlsl(key.shader), VK_SHADER_STAGE_GEOMETRY_BIT)
+                                   : VK_NULL_HANDLE;
+    if (!vs || !fs || (d3d9Raster && !gs)) return VK_NULL_HANDLE;
+    VkPipelineShaderStageCreateInfo stages[3];
+    const VkShaderStageFlagBits stageBits[3] = {VK_SHADER_STAGE_VERTEX_BIT, VK_SHADER_STAGE_FRAGMENT_BIT,
+                                                VK_SHADER_STAGE_GEOMETRY_BIT};
+    const VkShaderModule modules[3] = {vs, fs, gs};
+    for (int i = 0; i < 3; ++i) {
+        stages[i] = VkPipelineShaderStageCreateInfo{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+        stages[i].stage = stageBits[i];
+        stages[i].module = modules[i];
+        stages[i].pName = "main";
+    }
 
     const FfpKey &fk = key.shader.vertex;
     VkVertexInputBindingDescription binding{0, key.stride, VK_VERTEX_INPUT_RATE_VERTEX};
@@ -729,15 +734,17 @@ VkPipeline VulkanBackend::createPipeline(const PipelineKey &key, bool &cacheHit)
     VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
     // Pre-transformed vertices are not clipped by depth in D3D9: clamped instead.
     raster.depthClampEnable = fk.transformed ? VK_TRUE : VK_FALSE;
-    raster.polygonMode = key.fill == D3DFILL_WIREFRAME ? VK_POLYGON_MODE_LINE
-                         : key.fill == D3DFILL_POINT   ? VK_POLYGON_MODE_POINT
-                                                       : VK_POLYGON_MODE_FILL;
+    // With D3D9's raster rules the geometry shader culls and outputs filled rectangles.
+    raster.polygonMode = d3d9Raster || key.fill == D3DFILL_SOLID ? VK_POLYGON_MODE_FILL
+                         : key.fill == D3DFILL_WIREFRAME        ? VK_POLYGON_MODE_LINE
+                                                                : VK_POLYGON_MODE_POINT;
     // After the vertex shader's y flip, Vulkan's framebuffer is D3D9's screen: clockwise
     // there is D3D9's clockwise, and D3DCULL_CCW (the default) culls the other winding.
     raster.frontFace = VK_FRONT_FACE_CLOCKWISE;
-    raster.cullMode = key.cull == D3DCULL_CCW ? VK_CULL_MODE_BACK_BIT
-                      : key.cull == D3DCULL_CW ? VK_CULL_MODE_FRONT_BIT
-                                               : VK_CULL_MODE_NONE;
+    raster.cullMode = d3d9Raster                ? VK_CULL_MODE_NONE
+                      : key.cull == D3DCULL_CCW ? VK_CULL_MODE_BACK_BIT
+                      : key.cull == D3DCULL_CW  ? VK_CULL_MODE_FRONT_BIT
+                                                : VK_CULL_MODE_NONE;
     raster.lineWidth = 1.0f;
     VkPipelineRasterizationLineStateCreateInfoEXT lines{
         VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_LINE_STATE_CREATE_INFO_EXT};
@@ -790,7 +797,7 @@ VkPipeline VulkanBackend::createPipeline(const PipelineKey &key, bool &cacheHit)
 
     VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
     info.pNext = &rendering;
-    info.stageCount = 2;
+    info.stageCount = d3d9Raster ? 3 : 2;
     info.pStages = stages;
     info.pVertexInputState = &vertexInput;
     info.pInputAssemblyState = &assembly;
@@ -843,7 +850,8 @@ void VulkanBackend::draw(const DrawCall &call)
 
     PipelineKey key;
     const bool perPixel = config_.lighting == "per-pixel";
-    key.shader = shaderKeyFor(call, mode_ == ShaderMode::Uber, perPixel);
+    const bool d3d9Raster = device_->geometryShaders();
+    key.shader = shaderKeyFor(call, mode_ == ShaderMode::Uber, perPixel, d3d9Raster);
     key.stride = call.layout.stride;
     key.normal = call.layout.normal;
     key.diffuse = call.layout.diffuse;
@@ -864,7 +872,7 @@ void VulkanBackend::draw(const DrawCall &call)
     key.depthFormat = ds ? uint32_t(ds->format_) : uint32_t(VK_FORMAT_UNDEFINED);
     VkPipeline pipeline = pipelineFor(key);
     if (!pipeline && !key.shader.uber) { // its own shaders are still being compiled
-        key.shader = shaderKeyFor(call, true, perPixel);
+        key.shader = shaderKeyFor(call, true, perPixel, d3d9Raster);
         pipeline = pipelineFor(key);
         ++stats_.uberStandIns;
     }

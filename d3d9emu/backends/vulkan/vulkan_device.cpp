@@ -252,6 +252,8 @@ std::unique_ptr<VulkanDevice> VulkanDevice::create(const DeviceOptions &options,
     enabled.fillModeNonSolid = supported.fillModeNonSolid;
     enabled.depthClamp = supported.depthClamp;
     enabled.largePoints = supported.largePoints;
+    enabled.geometryShader = supported.geometryShader; // D3D9's line and point-fill rules
+    d->geometryShaders_ = supported.geometryShader;
     VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     features13.dynamicRendering = VK_TRUE;
     VkPhysicalDeviceLineRasterizationFeaturesEXT lines{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_LINE_RASTERIZATION_FEATURES_EXT};

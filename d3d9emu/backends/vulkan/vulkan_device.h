@@ -73,6 +73,7 @@ public:
     VkDevice device() const { return device_; }
     const VkPhysicalDeviceProperties &properties() const { return properties_; }
     bool bresenhamLines() const { return bresenhamLines_; }
+    bool geometryShaders() const { return geometryShaders_; }
     MemoryAllocator &memory() { return memory_; }
     bool formatSupports(VkFormat format, VkFormatFeatureFlags features) const;
 
@@ -113,6 +114,7 @@ private:
     bool swapchains_ = false;
     VkCommandPool pool_ = VK_NULL_HANDLE;
     bool bresenhamLines_ = false;
+    bool geometryShaders_ = false;
     MemoryAllocator memory_;
 
     Batch recording_;
