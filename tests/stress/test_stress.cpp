@@ -203,9 +203,17 @@ TEST(Stress, LoadLeavesFramesCorrectAndMemoryWhereItWas)
     ASSERT_NE(d3d, nullptr);
     // One short session first, so that what lives for the process (dispatch tables, the
     // logger) is in the baseline.
+    // On Vulkan the whole load once: the shader compiler keeps tables for what it has
+    // compiled once (per process, not per device), and the cache folder may start empty.
+    const char *backend = std::getenv("D3D9EMU_BACKEND");
+    const bool vulkan = backend && std::string(backend) == "vulkan";
     IDirect3DDevice9 *warm = createDevice(d3d, 800, 800, 0, D3DFMT_D24S8);
     ASSERT_NE(warm, nullptr);
     expectOneCorrectFrame(warm);
+    if (vulkan) {
+        drawCallFrames(warm);
+        hugeBufferIntoHugeTarget(warm);
+    }
     warm->Release();
 
     const size_t heapBefore = heapInUse();
@@ -227,8 +235,7 @@ TEST(Stress, LoadLeavesFramesCorrectAndMemoryWhereItWas)
     // Every byte the device took comes back (64 KiB of slack for the allocator's own books).
     // Vulkan: the loader and lavapipe keep about 10 KiB more for each instance made and
     // destroyed, which valgrind shows freed at exit (not leaked): 64 KiB more slack.
-    const char *backend = std::getenv("D3D9EMU_BACKEND");
-    const size_t slack = (backend && std::string(backend) == "vulkan" ? 128 : 64) * 1024;
+    const size_t slack = (vulkan ? 128 : 64) * 1024;
     EXPECT_LE(heapAfter, heapBefore + slack);
     d3d->Release();
 }
