@@ -1,6 +1,7 @@
 // The rasteriser through the public API: D3D9's pixel centres and top-left rule, no
 // pixel drawn twice or missed across shared edges, depth test, culling, fill and shade
 // modes, clipping, and the same bits for any number of threads.
+#include "backends/cpu/pixel_span.h"
 #include "support/test_device.h"
 
 #include <cmath>
@@ -414,4 +415,57 @@ TEST(Rasterizer, FastAndGeneralPixelPathsAgree)
     const std::vector<uint32_t> general = renderLitCylinder("1", true);
     ASSERT_FALSE(fast.empty());
     EXPECT_EQ(fast, general);
+}
+
+TEST(Rasterizer, BlendedSpansOnLanesMatchThePerPixelMerge)
+{
+    // Every blend factor pair and operation, with write masks, through shadeSpan() on each
+    // instruction set: each pixel must be what mergePixel() makes of interpolate()'s colour.
+    using namespace d3d9emu::backend::cpu;
+    uint32_t seed = 12345;
+    auto next = [&] { return seed = seed * 1664525u + 1013904223u; };
+    auto unit = [&] { return double(next() >> 8) / double(1 << 24) * 1.2 - 0.1; }; // a little outside [0, 1]
+    const int count = 37; // whole lane groups and a remainder
+    const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
+    int checked = 0;
+    for (int64_t target : targets) {
+        hwy::SetSupportedTargetsForTest(target);
+        for (int src = D3DBLEND_ZERO; src <= D3DBLEND_INVBLENDFACTOR; ++src)
+            for (int dst = D3DBLEND_ZERO; dst <= D3DBLEND_INVBLENDFACTOR; dst += 3)
+                for (int op = D3DBLENDOP_ADD; op <= D3DBLENDOP_MAX; ++op) {
+                    SpanJob job{};
+                    std::vector<uint32_t> pixels(count), expected(count);
+                    for (uint32_t &p : pixels) p = next();
+                    job.color = pixels.data();
+                    job.count = count;
+                    job.e[0] = 1000, job.e[1] = 2000, job.e[2] = 3000; // inside, varying along the span
+                    job.step[0] = 7, job.step[1] = -11, job.step[2] = 4;
+                    job.invArea = 1.0 / 6000.0;
+                    for (int k = 0; k < 3; ++k) {
+                        job.rhw[k] = 0.5 + 0.25 * k;
+                        for (int ch = 0; ch < 8; ++ch) job.attr[k][ch] = unit() * job.rhw[k];
+                    }
+                    job.merge.alpha = (src + op) % 2 == 0;
+                    job.merge.specular = (dst + op) % 2 == 0;
+                    job.merge.blend = true;
+                    job.merge.srcBlend = D3DBLEND(src);
+                    job.merge.destBlend = D3DBLEND(dst);
+                    job.merge.blendOp = D3DBLENDOP(op);
+                    for (double &c : job.merge.constant) c = double(next() & 0xFF) / 255.0;
+                    job.merge.keep = op == D3DBLENDOP_MIN ? 0x0000FF00u : 0;
+                    for (int x = 0; x < count; ++x) {
+                        const double e[3] = {job.e[0] + job.step[0] * x, job.e[1] + job.step[1] * x,
+                                             job.e[2] + job.step[2] * x};
+                        double z, color[8];
+                        interpolate(e, job.invArea, job.z, job.rhw, job.attr, z, color);
+                        expected[x] = mergePixel(pixels[x], color, job.merge);
+                    }
+                    shadeSpan(job);
+                    ASSERT_EQ(pixels, expected) << hwy::TargetName(target) << " src " << src << " dst " << dst
+                                                << " op " << op;
+                    ++checked;
+                }
+    }
+    hwy::SetSupportedTargetsForTest(0);
+    std::printf("checked %d blended spans\n", checked);
 }

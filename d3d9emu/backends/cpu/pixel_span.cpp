@@ -44,7 +44,73 @@ HWY_INLINE hn::Mask<DU> narrowMask(DU du, DD dd, hn::Mask<DD> m)
     return hn::MaskFromVec(hn::TruncateTo(du, hn::BitCast(du64, hn::VecFromMask(dd, m))));
 }
 
-uint64_t ShadeSpan(const SpanJob &job)
+// Lane-wise saturate to [0, 1] with NaN as 0: the scalar saturate().
+template <class D, class V>
+HWY_INLINE V saturateLanes(D d, V v)
+{
+    v = hn::IfThenElseZero(hn::Gt(v, hn::Zero(d)), v);
+    return hn::IfThenElse(hn::Lt(v, hn::Set(d, 1.0)), v, hn::Set(d, 1.0));
+}
+
+// mergePixel()'s blend on lanes, with its arithmetic in its order: `c` (RGBA, specular
+// added) becomes the blended colour over the pixels `old`.
+template <class DD, class DI, class DU, class VU, class VD = hn::Vec<DD>>
+HWY_INLINE void blendLanes(DD dd, DI di, DU, const OutputMerge &m, VU old, VD c[4])
+{
+    const VD one = hn::Set(dd, 1.0), k255 = hn::Set(dd, 255.0);
+    VD s[4], d[4], k[4];
+    for (int ch = 0; ch < 4; ++ch) {
+        s[ch] = saturateLanes(dd, c[ch]);
+        k[ch] = hn::Set(dd, m.constant[ch]);
+    }
+    auto byteOf = [&](int shift) {
+        const VU b = hn::And(hn::ShiftRightSame(old, shift), hn::Set(DU(), 0xFFu));
+        return hn::Div(hn::PromoteTo(dd, hn::BitCast(di, b)), k255);
+    };
+    d[0] = byteOf(16);
+    d[1] = byteOf(8);
+    d[2] = byteOf(0);
+    d[3] = m.alpha ? byteOf(24) : one;
+    auto factor = [&](D3DBLEND f, int ch) -> VD {
+        switch (f) {
+        case D3DBLEND_ZERO: return hn::Zero(dd);
+        case D3DBLEND_ONE: return one;
+        case D3DBLEND_SRCCOLOR: return s[ch];
+        case D3DBLEND_INVSRCCOLOR: return hn::Sub(one, s[ch]);
+        case D3DBLEND_SRCALPHA: return s[3];
+        case D3DBLEND_INVSRCALPHA: return hn::Sub(one, s[3]);
+        case D3DBLEND_DESTALPHA: return d[3];
+        case D3DBLEND_INVDESTALPHA: return hn::Sub(one, d[3]);
+        case D3DBLEND_DESTCOLOR: return d[ch];
+        case D3DBLEND_INVDESTCOLOR: return hn::Sub(one, d[ch]);
+        case D3DBLEND_SRCALPHASAT: {
+            const VD inv = hn::Sub(one, d[3]); // std::min(a, b): b only when b < a
+            return ch == 3 ? one : hn::IfThenElse(hn::Lt(inv, s[3]), inv, s[3]);
+        }
+        case D3DBLEND_BLENDFACTOR: return k[ch];
+        case D3DBLEND_INVBLENDFACTOR: return hn::Sub(one, k[ch]);
+        default: return hn::Zero(dd);
+        }
+    };
+    const bool both = m.srcBlend == D3DBLEND_BOTHSRCALPHA || m.srcBlend == D3DBLEND_BOTHINVSRCALPHA;
+    const VD bothA = m.srcBlend == D3DBLEND_BOTHSRCALPHA ? s[3] : hn::Sub(one, s[3]);
+    for (int ch = 0; ch < 4; ++ch) {
+        const VD fs = both ? bothA : factor(m.srcBlend, ch);
+        const VD fd = both ? hn::Sub(one, bothA) : factor(m.destBlend, ch);
+        switch (m.blendOp) {
+        case D3DBLENDOP_SUBTRACT: c[ch] = hn::Sub(hn::Mul(s[ch], fs), hn::Mul(d[ch], fd)); break;
+        case D3DBLENDOP_REVSUBTRACT: c[ch] = hn::Sub(hn::Mul(d[ch], fd), hn::Mul(s[ch], fs)); break;
+        case D3DBLENDOP_MIN: c[ch] = hn::IfThenElse(hn::Lt(d[ch], s[ch]), d[ch], s[ch]); break;
+        case D3DBLENDOP_MAX: c[ch] = hn::IfThenElse(hn::Lt(s[ch], d[ch]), d[ch], s[ch]); break;
+        default: c[ch] = hn::Add(hn::Mul(s[ch], fs), hn::Mul(d[ch], fd)); break;
+        }
+    }
+}
+
+// Merge: blending or a write mask (the pixels already there are read); without, the
+// lanes only write, and the loop carries none of the merge's code.
+template <bool Merge>
+uint64_t shadeSpanLanes(const SpanJob &job)
 {
     const hn::ScalableTag<double> dd;
     const hn::Rebind<int32_t, decltype(dd)> di;
@@ -61,6 +127,7 @@ uint64_t ShadeSpan(const SpanJob &job)
         e[k] = hn::Add(hn::Set(dd, job.e[k]), hn::Mul(iota, hn::Set(dd, job.step[k])));
         bias[k] = hn::Set(dd, job.bias[k]);
     }
+    const OutputMerge &m = job.merge;
     const VD zero = hn::Zero(dd), one = hn::Set(dd, 1.0), invArea = hn::Set(dd, job.invArea);
     const VD depthMax = hn::Set(dd, double(job.depthMax));
 
@@ -100,12 +167,18 @@ uint64_t ShadeSpan(const SpanJob &job)
                 const VD inv = hn::IfThenElseZero(hn::Ne(r, zero), hn::Div(one, r));
                 VD c[4];
                 for (int ch = 0; ch < 4; ++ch) c[ch] = hn::Mul(weigh(&job.attr[0][ch], 8), inv);
-                if (job.specular)
+                if (m.specular)
                     for (int ch = 0; ch < 3; ++ch) c[ch] = hn::Add(c[ch], hn::Mul(weigh(&job.attr[0][4 + ch], 8), inv));
+                const auto old = Merge ? hn::LoadU(du, job.color + x) : hn::Zero(du);
+                if (Merge && m.blend) blendLanes(dd, di, du, m, old, c);
                 auto channel = [&](const VD &v) { return hn::BitCast(du, hn::DemoteTo(di, byteLanes(dd, v))); };
-                const auto a = job.alpha ? channel(c[3]) : hn::Set(du, 0xFFu);
-                const auto pixel = hn::Or(hn::Or(hn::ShiftLeft<24>(a), hn::ShiftLeft<16>(channel(c[0]))),
-                                          hn::Or(hn::ShiftLeft<8>(channel(c[1])), channel(c[2])));
+                const auto a = m.alpha ? channel(c[3]) : hn::Set(du, 0xFFu);
+                auto pixel = hn::Or(hn::Or(hn::ShiftLeft<24>(a), hn::ShiftLeft<16>(channel(c[0]))),
+                                    hn::Or(hn::ShiftLeft<8>(channel(c[1])), channel(c[2])));
+                if (Merge && m.keep) {
+                    const auto keep = hn::Set(du, m.keep);
+                    pixel = hn::Or(hn::And(old, keep), hn::AndNot(keep, pixel));
+                }
                 hn::BlendedStore(pixel, store, du, job.color + x);
             }
         }
@@ -125,9 +198,14 @@ uint64_t ShadeSpan(const SpanJob &job)
             if (job.depthWrite) job.depth[x] = (job.depth[x] & ~job.depthMax) | q;
         }
         ++samples;
-        job.color[x] = packColor(color, job.specular, job.alpha);
+        job.color[x] = mergePixel(job.color[x], color, job.merge);
     }
     return samples;
+}
+
+uint64_t ShadeSpan(const SpanJob &job)
+{
+    return job.merge.plain() ? shadeSpanLanes<false>(job) : shadeSpanLanes<true>(job);
 }
 
 } // namespace d3d9emu::backend::cpu::HWY_NAMESPACE

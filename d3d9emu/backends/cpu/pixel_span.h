@@ -6,10 +6,27 @@
 
 #include <d3d9.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
 namespace d3d9emu::backend::cpu {
+
+// What the output merger does with a shaded pixel's colour: specular added, D3D9's
+// blend with the pixel already there, the colour write mask.
+struct OutputMerge {
+    bool alpha = false;    // A8R8G8B8 (else the alpha byte is 0xFF)
+    bool specular = false; // add the specular colour
+    bool blend = false;
+    D3DBLEND srcBlend = D3DBLEND_ONE;
+    D3DBLEND destBlend = D3DBLEND_ZERO;
+    D3DBLENDOP blendOp = D3DBLENDOP_ADD;
+    double constant[4] = {1, 1, 1, 1}; // D3DRS_BLENDFACTOR, RGBA in [0, 1]
+    uint32_t keep = 0;     // the bits of the old pixel the write mask keeps
+
+    // Plain writes: shadeSpan's fastest lanes.
+    bool plain() const { return !blend && keep == 0; }
+};
 
 struct SpanJob {
     uint32_t *color;      // the target row, at the span's first pixel
@@ -24,8 +41,7 @@ struct SpanJob {
     uint32_t depthMax;    // 0xFFFF or 0xFFFFFF
     D3DCMPFUNC depthFunc;
     bool depthWrite;
-    bool alpha;           // A8R8G8B8 (else the alpha byte is 0xFF)
-    bool specular;        // add the specular colour
+    OutputMerge merge;
 };
 
 // Shades the span; returns the number of pixels that passed the depth test.
@@ -75,13 +91,81 @@ inline void interpolate(const double e[3], double invArea, const double zs[3], c
     for (int ch = 0; ch < 8; ++ch) color[ch] = ((attr[0][ch] * l0 + attr[1][ch] * l1) + attr[2][ch] * l2) * inv;
 }
 
-// A D3DCOLOR from RGBA (plus specular RGB when asked), without blending.
-inline uint32_t packColor(const double c[8], bool specular, bool alpha)
+struct Rgba {
+    double r, g, b, a;
+};
+
+// The colour factor of one blend operand; BOTH* factors are resolved by the caller.
+inline Rgba blendFactor(D3DBLEND f, const Rgba &src, const Rgba &dst, const Rgba &constant)
 {
-    const double r = specular ? c[0] + c[4] : c[0];
-    const double g = specular ? c[1] + c[5] : c[1];
-    const double b = specular ? c[2] + c[6] : c[2];
-    return ((alpha ? toByte(c[3]) : 0xFFu) << 24) | (toByte(r) << 16) | (toByte(g) << 8) | toByte(b);
+    switch (f) {
+    case D3DBLEND_ZERO: return {0, 0, 0, 0};
+    case D3DBLEND_ONE: return {1, 1, 1, 1};
+    case D3DBLEND_SRCCOLOR: return src;
+    case D3DBLEND_INVSRCCOLOR: return {1 - src.r, 1 - src.g, 1 - src.b, 1 - src.a};
+    case D3DBLEND_SRCALPHA: return {src.a, src.a, src.a, src.a};
+    case D3DBLEND_INVSRCALPHA: return {1 - src.a, 1 - src.a, 1 - src.a, 1 - src.a};
+    case D3DBLEND_DESTALPHA: return {dst.a, dst.a, dst.a, dst.a};
+    case D3DBLEND_INVDESTALPHA: return {1 - dst.a, 1 - dst.a, 1 - dst.a, 1 - dst.a};
+    case D3DBLEND_DESTCOLOR: return dst;
+    case D3DBLEND_INVDESTCOLOR: return {1 - dst.r, 1 - dst.g, 1 - dst.b, 1 - dst.a};
+    case D3DBLEND_SRCALPHASAT: {
+        const double f2 = std::min(src.a, 1 - dst.a);
+        return {f2, f2, f2, 1};
+    }
+    case D3DBLEND_BLENDFACTOR: return constant;
+    case D3DBLEND_INVBLENDFACTOR: return {1 - constant.r, 1 - constant.g, 1 - constant.b, 1 - constant.a};
+    default: return {0, 0, 0, 0}; // dual-source factors: not available in fixed function
+    }
+}
+
+inline double blendOp(D3DBLENDOP op, double s, double fs, double d, double fd)
+{
+    switch (op) {
+    case D3DBLENDOP_SUBTRACT: return s * fs - d * fd;
+    case D3DBLENDOP_REVSUBTRACT: return d * fd - s * fs;
+    case D3DBLENDOP_MIN: return std::min(s, d);
+    case D3DBLENDOP_MAX: return std::max(s, d);
+    default: return s * fs + d * fd;
+    }
+}
+
+inline Rgba unpack(uint32_t c, bool hasAlpha)
+{
+    return {((c >> 16) & 0xff) / 255.0, ((c >> 8) & 0xff) / 255.0, (c & 0xff) / 255.0,
+            hasAlpha ? (c >> 24) / 255.0 : 1.0};
+}
+
+// The pixel the output merger writes over `old` for a shaded colour (RGBA, specular RGB).
+inline uint32_t mergePixel(uint32_t old, const double color[8], const OutputMerge &m)
+{
+    Rgba src = {color[0], color[1], color[2], color[3]};
+    if (m.specular) {
+        src.r += color[4];
+        src.g += color[5];
+        src.b += color[6];
+    }
+    src = {saturate(src.r), saturate(src.g), saturate(src.b), saturate(src.a)};
+    if (m.blend) {
+        const Rgba dst = unpack(old, m.alpha);
+        const Rgba constant = {m.constant[0], m.constant[1], m.constant[2], m.constant[3]};
+        const D3DBLEND sf = m.srcBlend, df = m.destBlend;
+        Rgba fs, fd;
+        if (sf == D3DBLEND_BOTHSRCALPHA || sf == D3DBLEND_BOTHINVSRCALPHA) {
+            const double a = sf == D3DBLEND_BOTHSRCALPHA ? src.a : 1 - src.a;
+            fs = {a, a, a, a};
+            fd = {1 - a, 1 - a, 1 - a, 1 - a};
+        } else {
+            fs = blendFactor(sf, src, dst, constant);
+            fd = blendFactor(df, src, dst, constant);
+        }
+        src = {blendOp(m.blendOp, src.r, fs.r, dst.r, fd.r), blendOp(m.blendOp, src.g, fs.g, dst.g, fd.g),
+               blendOp(m.blendOp, src.b, fs.b, dst.b, fd.b), blendOp(m.blendOp, src.a, fs.a, dst.a, fd.a)};
+    }
+    // X8R8G8B8 has no alpha to keep: its byte is written as 0xFF.
+    const uint32_t value = ((m.alpha ? toByte(src.a) : 0xFFu) << 24) | (toByte(src.r) << 16) |
+                           (toByte(src.g) << 8) | toByte(src.b);
+    return (old & m.keep) | (value & ~m.keep);
 }
 
 } // namespace d3d9emu::backend::cpu

@@ -14,51 +14,6 @@ inline int32_t toFixed(float v) { return int32_t(std::lround(v * float(1 << kSub
 inline int32_t ceilPixel(int64_t f) { return int32_t((f + (1 << kSubpixelBits) - 1) >> kSubpixelBits); }
 inline int32_t floorPixel(int64_t f) { return int32_t(f >> kSubpixelBits); }
 
-struct Rgba {
-    double r, g, b, a;
-};
-
-// The colour factor of one blend operand; BOTH* factors are resolved by the caller.
-inline Rgba blendFactor(D3DBLEND f, const Rgba &src, const Rgba &dst, const Rgba &constant)
-{
-    switch (f) {
-    case D3DBLEND_ZERO: return {0, 0, 0, 0};
-    case D3DBLEND_ONE: return {1, 1, 1, 1};
-    case D3DBLEND_SRCCOLOR: return src;
-    case D3DBLEND_INVSRCCOLOR: return {1 - src.r, 1 - src.g, 1 - src.b, 1 - src.a};
-    case D3DBLEND_SRCALPHA: return {src.a, src.a, src.a, src.a};
-    case D3DBLEND_INVSRCALPHA: return {1 - src.a, 1 - src.a, 1 - src.a, 1 - src.a};
-    case D3DBLEND_DESTALPHA: return {dst.a, dst.a, dst.a, dst.a};
-    case D3DBLEND_INVDESTALPHA: return {1 - dst.a, 1 - dst.a, 1 - dst.a, 1 - dst.a};
-    case D3DBLEND_DESTCOLOR: return dst;
-    case D3DBLEND_INVDESTCOLOR: return {1 - dst.r, 1 - dst.g, 1 - dst.b, 1 - dst.a};
-    case D3DBLEND_SRCALPHASAT: {
-        const double f2 = std::min(src.a, 1 - dst.a);
-        return {f2, f2, f2, 1};
-    }
-    case D3DBLEND_BLENDFACTOR: return constant;
-    case D3DBLEND_INVBLENDFACTOR: return {1 - constant.r, 1 - constant.g, 1 - constant.b, 1 - constant.a};
-    default: return {0, 0, 0, 0}; // dual-source factors: not available in fixed function
-    }
-}
-
-inline double blendOp(D3DBLENDOP op, double s, double fs, double d, double fd)
-{
-    switch (op) {
-    case D3DBLENDOP_SUBTRACT: return s * fs - d * fd;
-    case D3DBLENDOP_REVSUBTRACT: return d * fd - s * fs;
-    case D3DBLENDOP_MIN: return std::min(s, d);
-    case D3DBLENDOP_MAX: return std::max(s, d);
-    default: return s * fs + d * fd;
-    }
-}
-
-inline Rgba unpack(uint32_t c, bool hasAlpha)
-{
-    return {((c >> 16) & 0xff) / 255.0, ((c >> 8) & 0xff) / 255.0, (c & 0xff) / 255.0,
-            hasAlpha ? (c >> 24) / 255.0 : 1.0};
-}
-
 // Calls pixel(x, y, e) for each pixel of [x0, x1] x [y0, y1] inside the triangle, with the
 // pixel's edge values (an edge value of 0 counts on top and left edges only), and
 // endRow(y) after each row. Always inlined: as a call, the blended fill path ran 20%
@@ -97,8 +52,22 @@ bool Rasterizer::begin(const OutputState &output, CpuSurface *renderTarget, CpuS
     rt_ = renderTarget;
     ds_ = depthStencil;
     occlusion_ = occlusion;
-    fastSpans_ = !output.blendEnable && (output.colorWriteMask & 0xF) == 0xF;
     const SurfaceDesc &d = rt_->desc();
+    merge_ = OutputMerge{};
+    merge_.alpha = d.format == D3DFMT_A8R8G8B8;
+    merge_.specular = output.specularEnable;
+    merge_.blend = output.blendEnable;
+    merge_.srcBlend = output.srcBlend;
+    merge_.destBlend = output.destBlend;
+    merge_.blendOp = output.blendOp;
+    const Rgba constant = unpack(output.blendFactor, true);
+    merge_.constant[0] = constant.r, merge_.constant[1] = constant.g, merge_.constant[2] = constant.b,
+    merge_.constant[3] = constant.a;
+    const DWORD mask = output.colorWriteMask;
+    if (!(mask & D3DCOLORWRITEENABLE_RED)) merge_.keep |= 0x00FF0000u;
+    if (!(mask & D3DCOLORWRITEENABLE_GREEN)) merge_.keep |= 0x0000FF00u;
+    if (!(mask & D3DCOLORWRITEENABLE_BLUE)) merge_.keep |= 0x000000FFu;
+    if (!(mask & D3DCOLORWRITEENABLE_ALPHA) && merge_.alpha) merge_.keep |= 0xFF000000u;
     clipLeft_ = int(output.viewport.X);
     clipTop_ = int(output.viewport.Y);
     clipRight_ = int(std::min<uint64_t>(uint64_t(output.viewport.X) + output.viewport.Width, d.width));
@@ -194,44 +163,7 @@ void Rasterizer::shadePixel(int x, int y, double z, const double *color, uint64_
     ++samples;
 
     uint32_t *pixel = reinterpret_cast<uint32_t *>(rt_->row(UINT(y))) + x;
-    const bool hasAlpha = rt_->desc().format == D3DFMT_A8R8G8B8;
-    if (fastSpans_) { // the same arithmetic as shadeSpan()
-        *pixel = packColor(color, out_.specularEnable, hasAlpha);
-        return;
-    }
-    Rgba src = {color[0], color[1], color[2], color[3]};
-    if (out_.specularEnable) {
-        src.r += color[4];
-        src.g += color[5];
-        src.b += color[6];
-    }
-    src = {saturate(src.r), saturate(src.g), saturate(src.b), saturate(src.a)};
-    if (out_.blendEnable) {
-        const Rgba dst = unpack(*pixel, hasAlpha);
-        const Rgba constant = unpack(out_.blendFactor, true);
-        const D3DBLEND sf = out_.srcBlend, df = out_.destBlend;
-        Rgba fs, fd;
-        if (sf == D3DBLEND_BOTHSRCALPHA || sf == D3DBLEND_BOTHINVSRCALPHA) {
-            const double a = sf == D3DBLEND_BOTHSRCALPHA ? src.a : 1 - src.a;
-            fs = {a, a, a, a};
-            fd = {1 - a, 1 - a, 1 - a, 1 - a};
-        } else {
-            fs = blendFactor(sf, src, dst, constant);
-            fd = blendFactor(df, src, dst, constant);
-        }
-        src = {blendOp(out_.blendOp, src.r, fs.r, dst.r, fd.r), blendOp(out_.blendOp, src.g, fs.g, dst.g, fd.g),
-               blendOp(out_.blendOp, src.b, fs.b, dst.b, fd.b), blendOp(out_.blendOp, src.a, fs.a, dst.a, fd.a)};
-    }
-    // X8R8G8B8 has no alpha to keep: its byte is written as 0xFF.
-    const uint32_t value = ((hasAlpha ? toByte(src.a) : 0xFFu) << 24) | (toByte(src.r) << 16) |
-                           (toByte(src.g) << 8) | toByte(src.b);
-    const DWORD mask = out_.colorWriteMask;
-    uint32_t keep = 0;
-    if (!(mask & D3DCOLORWRITEENABLE_RED)) keep |= 0x00FF0000u;
-    if (!(mask & D3DCOLORWRITEENABLE_GREEN)) keep |= 0x0000FF00u;
-    if (!(mask & D3DCOLORWRITEENABLE_BLUE)) keep |= 0x000000FFu;
-    if (!(mask & D3DCOLORWRITEENABLE_ALPHA) && hasAlpha) keep |= 0xFF000000u;
-    *pixel = (*pixel & keep) | (value & ~keep);
+    *pixel = mergePixel(*pixel, color, merge_);
 }
 
 // Per-pixel lighting: the surface interpolated perspective-correctly at each covered
@@ -284,7 +216,7 @@ void Rasterizer::shadeTriangleInTile(const Triangle &t, int x0, int y0, int x1, 
         shadeLitTriangle(t, x0, y0, x1, y1, samples);
         return;
     }
-    if (fastSpans_ && !t.flat) {
+    if (!t.flat) {
         SpanJob job;
         job.count = x1 - x0 + 1;
         for (int k = 0; k < 3; ++k) {
@@ -299,8 +231,7 @@ void Rasterizer::shadeTriangleInTile(const Triangle &t, int x0, int y0, int x1, 
         job.depthMax = depth ? ds_->depthMax() : 0;
         job.depthFunc = out_.zFunc;
         job.depthWrite = out_.zWriteEnable;
-        job.alpha = rt_->desc().format == D3DFMT_A8R8G8B8;
-        job.specular = out_.specularEnable;
+        job.merge = merge_;
         for (int y = y0; y <= y1; ++y) {
             for (int k = 0; k < 3; ++k) job.e[k] = double(t.a[k] * x0 + t.b[k] * y + t.c[k]);
             job.color = reinterpret_cast<uint32_t *>(rt_->row(UINT(y))) + x0;

@@ -10,6 +10,7 @@
 
 #include "backends/backend.h"
 #include "backends/cpu/cpu_resources.h"
+#include "backends/cpu/pixel_span.h"
 #include "backends/cpu/vertex_processor.h"
 #include "util/thread_pool.h"
 
@@ -73,7 +74,7 @@ private:
     CpuSurface *rt_ = nullptr;
     CpuSurface *ds_ = nullptr;
     uint64_t *occlusion_ = nullptr;
-    bool fastSpans_ = false; // no blending and every channel written: shadeSpan() does the pixels
+    OutputMerge merge_; // blend and write mask, for shadeSpan() and shadePixel() alike
     int clipLeft_ = 0, clipTop_ = 0, clipRight_ = 0, clipBottom_ = 0; // [left, right) x [top, bottom)
     int tilesX_ = 0, tilesY_ = 0;
     const VertexRoutine *perPixel_ = nullptr;
