@@ -217,5 +217,12 @@ int main(int argc, char **argv)
             ", \"warm_cache\": " + std::to_string(firstFrame[1]) + "}\n}\n";
     std::ofstream(out) << json;
     std::printf("wrote %s\n", out.c_str());
+    std::fflush(stdout);
+    // The chart beside the results, by bench/chart.py (Debian's python3-matplotlib).
+    std::string chart = out;
+    const size_t dot = chart.rfind(".json");
+    chart = (dot == std::string::npos ? chart : chart.substr(0, dot)) + ".png";
+    const std::string draw = "/usr/bin/python3 " BENCH_SOURCE_DIR "/chart.py '" + out + "' '" + chart + "'";
+    if (std::system(draw.c_str()) != 0) std::printf("no chart: %s failed\n", draw.c_str());
     return 0;
 }
