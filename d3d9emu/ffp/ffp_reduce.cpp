@@ -1,4 +1,5 @@
 #include "ffp/ffp_key.h"
+#include "util/hash.h"
 
 #include <glm/glm.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -8,14 +9,7 @@
 
 namespace d3d9emu {
 
-size_t FfpKey::hash() const
-{
-    // FNV-1a over the key's bytes.
-    const unsigned char *p = reinterpret_cast<const unsigned char *>(this);
-    uint64_t h = 1469598103934665603ull;
-    for (size_t i = 0; i < sizeof *this; ++i) h = (h ^ p[i]) * 1099511628211ull;
-    return size_t(h);
-}
+size_t FfpKey::hash() const { return size_t(fnv1a(this, sizeof *this)); }
 
 namespace {
 

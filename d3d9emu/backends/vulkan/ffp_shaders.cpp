@@ -1,17 +1,12 @@
 #include "backends/vulkan/ffp_shaders.h"
+#include "util/hash.h"
 
 #include <cfloat>
 #include <string>
 
 namespace d3d9emu::backend::vk {
 
-size_t ShaderKeyHash::operator()(const ShaderKey &k) const
-{
-    const unsigned char *p = reinterpret_cast<const unsigned char *>(&k);
-    uint64_t h = 1469598103934665603ull; // FNV-1a
-    for (size_t i = 0; i < sizeof k; ++i) h = (h ^ p[i]) * 1099511628211ull;
-    return size_t(h);
-}
+size_t ShaderKeyHash::operator()(const ShaderKey &k) const { return size_t(fnv1a(&k, sizeof k)); }
 
 ShaderKey shaderKeyFor(const DrawCall &call, bool uber, bool perPixelLighting, bool d3d9Raster)
 {

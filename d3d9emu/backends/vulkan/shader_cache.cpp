@@ -1,4 +1,5 @@
 #include "backends/vulkan/shader_cache.h"
+#include "util/hash.h"
 #include "util/log.h"
 
 #include <glslang/Public/ResourceLimits.h>
@@ -15,17 +16,6 @@
 #include <unistd.h>
 
 namespace d3d9emu::backend::vk {
-
-namespace {
-
-uint64_t hashText(const std::string &text, uint32_t salt)
-{
-    uint64_t h = 1469598103934665603ull ^ salt; // FNV-1a
-    for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
-    return h;
-}
-
-} // namespace
 
 std::string temporaryPathFor(const std::string &path)
 {
@@ -118,7 +108,7 @@ void ShaderCache::store(const std::string &path, const std::vector<uint32_t> &sp
 
 VkShaderModule ShaderCache::module(const std::string &glsl, VkShaderStageFlagBits stage)
 {
-    const uint64_t hash = hashText(glsl, uint32_t(stage));
+    const uint64_t hash = fnv1a(glsl.data(), glsl.size(), kFnv1aOffset ^ uint32_t(stage));
     const std::lock_guard<std::mutex> guard(mutex_);
     if (auto it = modules_.find(hash); it != modules_.end()) {
         ++stats_.memoryHits;

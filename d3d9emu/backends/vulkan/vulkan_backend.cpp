@@ -1,4 +1,5 @@
 #include "backends/vulkan/vulkan_backend.h"
+#include "util/hash.h"
 #include "util/log.h"
 
 #include <algorithm>
@@ -195,13 +196,7 @@ void VulkanSurface::unlock()
 
 // --- The backend --------------------------------------------------------------------------
 
-size_t VulkanBackend::PipelineKeyHash::operator()(const PipelineKey &k) const
-{
-    const unsigned char *p = reinterpret_cast<const unsigned char *>(&k);
-    uint64_t h = 1469598103934665603ull; // FNV-1a
-    for (size_t i = 0; i < sizeof k; ++i) h = (h ^ p[i]) * 1099511628211ull;
-    return size_t(h);
-}
+size_t VulkanBackend::PipelineKeyHash::operator()(const PipelineKey &k) const { return size_t(fnv1a(&k, sizeof k)); }
 
 std::unique_ptr<Backend> VulkanBackend::create(const Config &config)
 {
