@@ -122,21 +122,26 @@ void fillUniforms(const DrawCall &call, uint32_t targetWidth, uint32_t targetHei
 
 namespace {
 
-// Per-pixel lighting: what the vertex shader hands on for the fragment shader to light.
-const char *kSurfaceOutputs = R"(layout(location = 2) out vec3 outPosition;
-layout(location = 3) out vec3 outNormal;
-layout(location = 4) out vec4 outVertexDiffuse;
-layout(location = 5) out vec4 outVertexSpecular;
-)";
+// Per-pixel lighting: what the vertex shader hands on for the fragment shader to light;
+// `direction` is "out" in the one and "in" in the other.
+std::string surfaceVaryings(const std::string &direction)
+{
+    return "layout(location = 2) " + direction + " vec3 surfacePosition;\n" +
+           "layout(location = 3) " + direction + " vec3 surfaceNormal;\n" +
+           "layout(location = 4) " + direction + " vec4 surfaceVertexDiffuse;\n" +
+           "layout(location = 5) " + direction + " vec4 surfaceVertexSpecular;\n";
+}
 
-// Lines and points by D3D9's rules: both ends (or the point) for the fragment shader.
-const char *kRasterVaryings = R"(layout(location = 0) flat out vec4 primDiffuseA;
-layout(location = 1) flat out vec4 primSpecularA;
-layout(location = 2) flat out vec4 primDiffuseB;
-layout(location = 3) flat out vec4 primSpecularB;
-layout(location = 4) flat out vec4 primScreenA;
-layout(location = 5) flat out vec4 primScreenB;
-)";
+// Lines and points by D3D9's rules: both ends (or the point), from the geometry shader
+// to the fragment shader.
+std::string rasterVaryings(const std::string &direction)
+{
+    std::string s;
+    const char *names[6] = {"primDiffuseA", "primSpecularA", "primDiffuseB", "primSpecularB", "primScreenA", "primScreenB"};
+    for (int i = 0; i < 6; ++i)
+        s += "layout(location = " + std::to_string(i) + ") flat " + direction + " vec4 " + names[i] + ";\n";
+    return s;
+}
 
 const char *kUniformBlock = R"(struct Light {
     vec4 diffuse, specular, ambient, position, direction, attenuation, cone;
@@ -155,19 +160,22 @@ vec2 snap(vec2 s) { return sign(s) * floor(abs(s) * 256.0 + 0.5) / 256.0; }
 // A D3D9 screen position (pixel centres at integers) in the clip space of a Vulkan
 // viewport covering the whole target (pixel centres at halves).
 vec4 screenToClip(vec2 s, float z, float w) { return vec4(((s + 0.5) * u.target.xy - 1.0) * w, z, w); }
-// D3D9's viewport transform, as the CPU backend computes it, so that both backends
-// snap a vertex to the same point of the grid; lines, points and vertices behind the
-// eye keep the exact (unsnapped) mapping, written so that it holds for any w.
+// D3D9's viewport transform of x and y (w > 0, rhw = 1 / w), in the CPU backend's operations.
+vec2 d3d9ViewportXY(vec4 c, float rhw) {
+    precise float sx = u.viewport.x + (1.0 + c.x * rhw) * u.viewport.z * 0.5;
+    precise float sy = u.viewport.y + (1.0 - c.y * rhw) * u.viewport.w * 0.5;
+    return vec2(sx, sy);
+}
+// Clip space for Vulkan: filled triangles snapped as the CPU backend snaps them, so that
+// both backends put a vertex on the same point of the grid; lines, points and vertices
+// behind the eye keep the exact (unsnapped) mapping, written so that it holds for any w.
 vec4 d3d9ClipToVulkan(vec4 c) {
-    vec4 v = u.viewport;
     if (u.flags.w != 0 && c.w > 0.0) {
         precise float rhw = 1.0 / c.w;
-        precise float sx = v.x + (1.0 + c.x * rhw) * v.z * 0.5;
-        precise float sy = v.y + (1.0 - c.y * rhw) * v.w * 0.5;
-        return screenToClip(snap(vec2(sx, sy)), c.z, c.w);
+        return screenToClip(snap(d3d9ViewportXY(c, rhw)), c.z, c.w);
     }
+    vec4 v = u.viewport;
     vec2 scale = v.zw * u.target.xy * 0.5;
-    // (the unsnapped mapping follows)
     vec2 offset = (2.0 * v.xy + 1.0 + v.zw) * u.target.xy * 0.5 - 1.0;
     return vec4(c.x * scale.x + c.w * offset.x, -c.y * scale.y + c.w * offset.y, c.z, c.w);
 }
@@ -176,10 +184,8 @@ vec4 d3d9ClipToVulkan(vec4 c) {
 vec4 d3d9Screen(vec4 c) {
     if (!(c.w > 0.0) || !(c.z >= 0.0) || !(c.z <= c.w)) return vec4(0.0);
     precise float rhw = 1.0 / c.w;
-    precise float sx = u.viewport.x + (1.0 + c.x * rhw) * u.viewport.z * 0.5;
-    precise float sy = u.viewport.y + (1.0 - c.y * rhw) * u.viewport.w * 0.5;
     precise float sz = u.depth.x + c.z * rhw * (u.depth.y - u.depth.x);
-    return vec4(sx, sy, sz, rhw);
+    return vec4(d3d9ViewportXY(c, rhw), sz, rhw);
 }
 )";
 
@@ -190,7 +196,7 @@ public:
     explicit Writer(bool uber) : uber_(uber) {}
 
     void line(const std::string &s) { text_ += std::string(indent_ * 4, ' ') + s + "\n"; }
-    // Opens a term; returns whether its body must be written. Close with end(opened).
+    // Opens a term; returns whether its body must be written. Close it with end().
     bool begin(bool known, const std::string &runtimeTest)
     {
         if (!uber_) return known;
@@ -198,9 +204,9 @@ public:
         ++indent_;
         return true;
     }
-    void end(bool opened)
+    void end()
     {
-        if (!uber_ || !opened) return;
+        if (!uber_) return;
         --indent_;
         line("}");
     }
@@ -232,7 +238,7 @@ void writeLight(Writer &w, const FfpKey &key, const std::string &l, LightKind ki
     w.line("float atten = 1.0;");
     if (uber) w.line("int kind = int(" + l + ".cone.y);");
     if (w.begin(kind == LightKind::Directional, "kind == 3")) w.line("L = -" + l + ".direction.xyz;");
-    w.end(true);
+    w.end();
     if (w.begin(kind != LightKind::Directional, "kind != 3")) {
         w.line("vec3 toLight = " + l + ".position.xyz - P;");
         w.line("float d2 = dot(toLight, toLight);");
@@ -248,9 +254,9 @@ void writeLight(Writer &w, const FfpKey &key, const std::string &l, LightKind ki
             w.line("atten *= rho > cosTheta ? 1.0 : (rho <= cosPhi ? 0.0 : pow((rho - cosPhi) / (cosTheta - cosPhi), " +
                    l + ".direction.w));");
         }
-        w.end(kind == LightKind::Spot || uber);
+        w.end();
     }
-    w.end(true);
+    w.end();
     w.line("ambientSum += atten * " + l + ".ambient.rgb;");
     if (key.hasNormal) { // no normal: N.L = 0, ambient only
         w.line("float ndotl = dot(N, L);");
@@ -262,7 +268,7 @@ void writeLight(Writer &w, const FfpKey &key, const std::string &l, LightKind ki
                 w.line("float p2 = dot(P, P);");
                 w.line("V = p2 > 0.0 ? -P * inversesqrt(p2) : vec3(0.0);");
             }
-            w.end(key.localViewer || uber);
+            w.end();
             w.line("vec3 H = L + V;");
             w.line("float h2 = dot(H, H);");
             // Light and viewer opposite: the half vector has no direction, so no highlight.
@@ -273,7 +279,7 @@ void writeLight(Writer &w, const FfpKey &key, const std::string &l, LightKind ki
             w.pop();
             w.line("}");
         }
-        w.end(key.specular || uber);
+        w.end();
         w.pop();
         w.line("}");
     }
@@ -295,7 +301,7 @@ void writeSurface(Writer &w, const FfpKey &key)
         w.line("if (isinf(n2)) { N /= max(abs(N.x), max(abs(N.y), abs(N.z))); n2 = dot(N, N); }");
         w.line("N *= n2 > 0.0 ? inversesqrt(n2) : 0.0;");
     }
-    w.end(key.normalize || w.uber());
+    w.end();
 }
 
 // The lights and the material at P and N, from the vertex colours `diffuse` and
@@ -346,7 +352,7 @@ std::string vertexShaderGlsl(const ShaderKey &shader)
     if (key.hasSpecular) s += "layout(location = 3) in vec4 inSpecular;\n";
     s += std::string("layout(location = 0) ") + interpolation + "out vec4 outDiffuse;\n";
     s += std::string("layout(location = 1) ") + interpolation + "out vec4 outSpecular;\n";
-    if (shader.perPixel) s += kSurfaceOutputs;
+    if (shader.perPixel) s += surfaceVaryings("out");
     if (raster) s += "layout(location = 6) out vec4 outScreen;\n";
     s += kUniformBlock;
     s += "void main() {\n";
@@ -368,33 +374,34 @@ std::string vertexShaderGlsl(const ShaderKey &shader)
         w.line("vec4 clipPosition = u.worldViewProj * position;");
         w.line("gl_Position = d3d9ClipToVulkan(clipPosition);");
         if (raster) w.line("outScreen = d3d9Screen(clipPosition);");
-        const bool lit = shader.uber || key.lighting;
         if (shader.perPixel) { // lit in the fragment shader, from the interpolated surface
             writeSurface(w, key);
-            w.line("outPosition = P;");
-            w.line("outNormal = N;");
-            w.line("outVertexDiffuse = diffuse;");
-            w.line("outVertexSpecular = specular;");
+            w.line("surfacePosition = P;");
+            w.line("surfaceNormal = N;");
+            w.line("surfaceVertexDiffuse = diffuse;");
+            w.line("surfaceVertexSpecular = specular;");
             w.line("outDiffuse = diffuse;");
             w.line("outSpecular = specular;");
-        } else if (w.begin(key.lighting, "(u.flags.z & 1) != 0")) {
-            writeSurface(w, key);
-            writeLightSum(w, key);
-            w.line("outDiffuse = litDiffuse;");
-            w.line("outSpecular = litSpecular;");
-        }
-        if (!shader.perPixel) w.end(lit);
-        if (shader.uber && !shader.perPixel) {
-            w.line("else {");
-            w.push();
-        }
-        if ((shader.uber || !key.lighting) && !shader.perPixel) {
-            w.line("outDiffuse = diffuse;");
-            w.line("outSpecular = specular;");
-        }
-        if (shader.uber && !shader.perPixel) {
-            w.pop();
-            w.line("}");
+        } else {
+            if (w.begin(key.lighting, "(u.flags.z & 1) != 0")) {
+                writeSurface(w, key);
+                writeLightSum(w, key);
+                w.line("outDiffuse = litDiffuse;");
+                w.line("outSpecular = litSpecular;");
+            }
+            w.end();
+            if (shader.uber || !key.lighting) { // unlit: the vertex's own colours
+                if (shader.uber) {
+                    w.line("else {");
+                    w.push();
+                }
+                w.line("outDiffuse = diffuse;");
+                w.line("outSpecular = specular;");
+                if (shader.uber) {
+                    w.pop();
+                    w.line("}");
+                }
+            }
         }
     }
     w.line("gl_PointSize = u.target.z;");
@@ -410,8 +417,7 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
     s += "layout(location = 0) out vec4 outColor;\n";
     Writer w(shader.uber);
     if (shader.raster != RasterRule::Vulkan) {
-        s += kRasterVaryings;
-        for (size_t at; (at = s.find(" out vec4 prim")) != std::string::npos;) s.replace(at, 5, " in ");
+        s += rasterVaryings("in");
         s += kUniformBlock;
         if (shader.raster == RasterRule::PointFill) {
             w.line("vec4 litDiffuse = primDiffuseA;");
@@ -446,12 +452,7 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
     } else if (shader.perPixel) {
         // D3D9EMU_LIGHTING=per-pixel: the vertex lighting at each pixel, on the interpolated
         // surface with the normal renormalised (interpolation shortens it).
-        std::string in = kSurfaceOutputs;
-        for (size_t at; (at = in.find(" out ")) != std::string::npos;) in.replace(at, 5, " in ");
-        for (size_t at; (at = in.find("outPosition")) != std::string::npos;) in.replace(at, 11, "surfacePosition");
-        for (size_t at; (at = in.find("outNormal")) != std::string::npos;) in.replace(at, 9, "surfaceNormal");
-        for (size_t at; (at = in.find("outVertex")) != std::string::npos;) in.replace(at, 9, "surfaceVertex");
-        s += in;
+        s += surfaceVaryings("in");
         s += kUniformBlock;
         w.line("vec3 P = surfacePosition;");
         w.line("float n2 = dot(surfaceNormal, surfaceNormal);");
@@ -469,7 +470,7 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
     w.line("outColor = litDiffuse;");
     if (w.begin(shader.addSpecular, "(u.flags.z & 16) != 0"))
         w.line("outColor = clamp(litDiffuse + vec4(litSpecular.rgb, 0.0), 0.0, 1.0);");
-    w.end(true);
+    w.end();
     if (shader.uber && !shader.perPixel && shader.raster == RasterRule::Vulkan) s += kUniformBlock;
     s += "void main() {\n" + w.text() + "}\n";
     return s;
@@ -484,7 +485,7 @@ std::string geometryShaderGlsl(const ShaderKey &shader)
     s += "layout(location = 0) in vec4 inDiffuse[];\n";
     s += "layout(location = 1) in vec4 inSpecular[];\n";
     s += "layout(location = 6) in vec4 inScreen[];\n";
-    s += kRasterVaryings;
+    s += rasterVaryings("out");
     s += kUniformBlock;
     s += R"(vec4 dA, sA, dB, sB, pA, pB;
 // A rectangle of whole pixels, lo to hi (exclusive) in framebuffer pixel coordinates.
