@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <string>
+
+#include <unistd.h>
 
 namespace {
 ULONG refcount(IUnknown *o)
@@ -201,7 +204,9 @@ TEST(Device, CapsAreHonest)
 
 TEST(Device, CaptureWritesPresentedFrames)
 {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "d3d9emu_capture_test";
+    // Named by process: the suite runs in several processes at once (once per backend).
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("d3d9emu_capture_test_" + std::to_string(getpid()));
     std::filesystem::remove_all(dir);
     {
         ScopedEnv env("D3D9EMU_CAPTURE", dir.c_str());

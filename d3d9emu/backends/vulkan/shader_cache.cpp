@@ -109,26 +109,29 @@ void ShaderCache::store(const std::string &path, const std::vector<uint32_t> &sp
 VkShaderModule ShaderCache::module(const std::string &glsl, VkShaderStageFlagBits stage)
 {
     const uint64_t hash = fnv1a(glsl.data(), glsl.size(), kFnv1aOffset ^ uint32_t(stage));
-    const std::lock_guard<std::mutex> guard(mutex_);
-    if (auto it = modules_.find(hash); it != modules_.end()) {
-        ++stats_.memoryHits;
-        return it->second;
+    {
+        const std::lock_guard<std::mutex> guard(mutex_);
+        if (auto it = modules_.find(hash); it != modules_.end()) {
+            ++stats_.memoryHits;
+            return it->second;
+        }
     }
+    // Loaded or compiled without the lock, so that a compile on the compiler thread
+    // (D3D9EMU_VK_SHADERS=async) never holds up a draw that finds its shader in memory.
     char name[32];
     std::snprintf(name, sizeof name, "%016llx.spv", (unsigned long long)hash);
     const std::string path = directory_.empty() ? "" : directory_ + "/" + name;
     std::vector<uint32_t> spirv;
-    if (!path.empty() && load(path, spirv)) {
-        ++stats_.diskHits;
-    } else {
+    const bool fromDisk = !path.empty() && load(path, spirv);
+    uint64_t compileMicros = 0;
+    if (!fromDisk) {
         const auto start = std::chrono::steady_clock::now();
         std::string log;
         if (!compileGlsl(glsl, stage, spirv, log)) {
             logError("a generated shader does not compile: %s\n%s", log.c_str(), glsl.c_str());
             return VK_NULL_HANDLE;
         }
-        ++stats_.compiles;
-        stats_.compileMicros += uint64_t(
+        compileMicros = uint64_t(
             std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - start).count());
         if (!path.empty()) store(path, spirv);
     }
@@ -137,8 +140,12 @@ VkShaderModule ShaderCache::module(const std::string &glsl, VkShaderStageFlagBit
     info.pCode = spirv.data();
     VkShaderModule module = VK_NULL_HANDLE;
     if (vkCreateShaderModule(device_, &info, nullptr, &module) != VK_SUCCESS) return VK_NULL_HANDLE;
-    modules_.emplace(hash, module);
-    return module;
+    const std::lock_guard<std::mutex> guard(mutex_);
+    if (fromDisk) ++stats_.diskHits;
+    else ++stats_.compiles, stats_.compileMicros += compileMicros;
+    const auto inserted = modules_.emplace(hash, module);
+    if (!inserted.second) vkDestroyShaderModule(device_, module, nullptr); // the other thread made it first
+    return inserted.first->second;
 }
 
 } // namespace d3d9emu::backend::vk
