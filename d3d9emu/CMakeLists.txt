@@ -11,12 +11,15 @@ add_library(d3d9emu SHARED
   api/object_tracker.cpp
   api/query9.cpp
   api/surface9.cpp
+  api/texture9.cpp
   backends/factory.cpp
   backends/cpu/clipper.cpp
   backends/cpu/cpu_backend.cpp
   backends/cpu/cpu_resources.cpp
   backends/cpu/pixel_span.cpp
   backends/cpu/rasterizer.cpp
+  backends/cpu/texture_sampler.cpp
+  backends/cpu/texture_stages.cpp
   backends/cpu/vertex_processor.cpp
   backends/vulkan/ffp_shaders.cpp
   backends/vulkan/shader_cache.cpp
@@ -26,8 +29,10 @@ add_library(d3d9emu SHARED
   backends/vulkan/vulkan_swapchain.cpp
   d3dx/d3dx_image.cpp
   d3dx/d3dx_math.cpp
+  d3dx/d3dx_texture.cpp
   ffp/ffp_reduce.cpp
   ffp/fvf.cpp
+  formats/texture_formats.cpp
   present/capture.cpp
   present/image_file.cpp
   present/window_presenter.cpp

@@ -29,7 +29,62 @@ typedef enum _D3DXIMAGE_FILEFORMAT {
     D3DXIFF_FORCE_DWORD = 0x7fffffff
 } D3DXIMAGE_FILEFORMAT;
 
+#define D3DX_FILTER_NONE 0x00000001
+#define D3DX_FILTER_POINT 0x00000002
+#define D3DX_FILTER_LINEAR 0x00000003
+#define D3DX_FILTER_TRIANGLE 0x00000004
+#define D3DX_FILTER_BOX 0x00000005
+#define D3DX_FILTER_MIRROR_U 0x00010000
+#define D3DX_FILTER_MIRROR_V 0x00020000
+#define D3DX_FILTER_MIRROR_W 0x00040000
+#define D3DX_FILTER_MIRROR 0x00070000
+#define D3DX_FILTER_DITHER 0x00080000
+#define D3DX_FILTER_DITHER_DIFFUSION 0x00100000
+#define D3DX_FILTER_SRGB_IN 0x00200000
+#define D3DX_FILTER_SRGB_OUT 0x00400000
+#define D3DX_FILTER_SRGB 0x00600000
+
+#ifndef D3DX_FROM_FILE
+#define D3DX_FROM_FILE ((UINT)-3)
+#define D3DFMT_FROM_FILE ((D3DFORMAT)-3)
+#endif
+
+typedef struct _D3DXIMAGE_INFO {
+    UINT Width;
+    UINT Height;
+    UINT Depth;
+    UINT MipLevels;
+    D3DFORMAT Format;
+    D3DRESOURCETYPE ResourceType;
+    D3DXIMAGE_FILEFORMAT ImageFileFormat;
+} D3DXIMAGE_INFO;
+
 extern "C" {
+/* Textures from image files (PNG, JPEG, BMP, TGA, DDS: whatever OpenImageIO reads). A
+   missing or unreadable file gives D3DXERR_INVALIDDATA and a line naming it on stderr. */
+HRESULT WINAPI D3DXCreateTextureFromFileA(IDirect3DDevice9 *pDevice, LPCSTR pSrcFile, IDirect3DTexture9 **ppTexture);
+HRESULT WINAPI D3DXCreateTextureFromFileW(IDirect3DDevice9 *pDevice, LPCWSTR pSrcFile, IDirect3DTexture9 **ppTexture);
+HRESULT WINAPI D3DXCreateTextureFromFileExA(IDirect3DDevice9 *pDevice, LPCSTR pSrcFile, UINT Width, UINT Height,
+                                            UINT MipLevels, DWORD Usage, D3DFORMAT Format, D3DPOOL Pool, DWORD Filter,
+                                            DWORD MipFilter, D3DCOLOR ColorKey, D3DXIMAGE_INFO *pSrcInfo,
+                                            PALETTEENTRY *pPalette, IDirect3DTexture9 **ppTexture);
+HRESULT WINAPI D3DXCreateTextureFromFileExW(IDirect3DDevice9 *pDevice, LPCWSTR pSrcFile, UINT Width, UINT Height,
+                                            UINT MipLevels, DWORD Usage, D3DFORMAT Format, D3DPOOL Pool, DWORD Filter,
+                                            DWORD MipFilter, D3DCOLOR ColorKey, D3DXIMAGE_INFO *pSrcInfo,
+                                            PALETTEENTRY *pPalette, IDirect3DTexture9 **ppTexture);
+HRESULT WINAPI D3DXCreateTextureFromFileInMemory(IDirect3DDevice9 *pDevice, const void *pSrcData, UINT SrcDataSize,
+                                                 IDirect3DTexture9 **ppTexture);
+HRESULT WINAPI D3DXCreateTextureFromFileInMemoryEx(IDirect3DDevice9 *pDevice, const void *pSrcData, UINT SrcDataSize,
+                                                   UINT Width, UINT Height, UINT MipLevels, DWORD Usage,
+                                                   D3DFORMAT Format, D3DPOOL Pool, DWORD Filter, DWORD MipFilter,
+                                                   D3DCOLOR ColorKey, D3DXIMAGE_INFO *pSrcInfo,
+                                                   PALETTEENTRY *pPalette, IDirect3DTexture9 **ppTexture);
+/* Writes a texture's top level to a file. */
+HRESULT WINAPI D3DXSaveTextureToFileA(LPCSTR pDestFile, D3DXIMAGE_FILEFORMAT DestFormat,
+                                      IDirect3DBaseTexture9 *pSrcTexture, const PALETTEENTRY *pSrcPalette);
+HRESULT WINAPI D3DXSaveTextureToFileW(LPCWSTR pDestFile, D3DXIMAGE_FILEFORMAT DestFormat,
+                                      IDirect3DBaseTexture9 *pSrcTexture, const PALETTEENTRY *pSrcPalette);
+
 /* Writes the pSrcRect part of a lockable surface (the whole surface when NULL) to a file. */
 HRESULT WINAPI D3DXSaveSurfaceToFileA(LPCSTR pDestFile, D3DXIMAGE_FILEFORMAT DestFormat,
                                       IDirect3DSurface9 *pSrcSurface, const PALETTEENTRY *pSrcPalette,
@@ -41,8 +96,14 @@ HRESULT WINAPI D3DXSaveSurfaceToFileW(LPCWSTR pDestFile, D3DXIMAGE_FILEFORMAT De
 
 #ifdef UNICODE
 #define D3DXSaveSurfaceToFile D3DXSaveSurfaceToFileW
+#define D3DXSaveTextureToFile D3DXSaveTextureToFileW
+#define D3DXCreateTextureFromFile D3DXCreateTextureFromFileW
+#define D3DXCreateTextureFromFileEx D3DXCreateTextureFromFileExW
 #else
 #define D3DXSaveSurfaceToFile D3DXSaveSurfaceToFileA
+#define D3DXSaveTextureToFile D3DXSaveTextureToFileA
+#define D3DXCreateTextureFromFile D3DXCreateTextureFromFileA
+#define D3DXCreateTextureFromFileEx D3DXCreateTextureFromFileExA
 #endif
 
 #endif /* D3D9EMU_D3DX9TEX_H */

@@ -7,11 +7,14 @@ add_executable(d3d9emu_tests
   test_buffers.cpp
   test_d3dx_math.cpp
   test_device.cpp
+  test_fog.cpp
   test_fvf.cpp
   test_lifetime.cpp
   test_lighting.cpp
+  test_output_merger.cpp
   test_rasterizer.cpp
   test_state_defaults.cpp
+  test_textures.cpp
   test_threads.cpp
   test_validation.cpp
   test_vulkan.cpp
@@ -37,12 +40,15 @@ gtest_discover_tests(d3d9emu_win32_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRON
 # loader has unloaded by exit, which no suppression can name (valgrind finds nothing of ours).
 set(vulkan_common_env "D3D9EMU_VK_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/vulkan-cache;ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1")
 set(vulkan_env "D3D9EMU_BACKEND=vulkan;${vulkan_common_env}")
-foreach(tutorial createdevice vertices matrices lights)
+# They run where the build put banana.bmp, as the Textures tutorial looks for it there.
+set(tutorials createdevice vertices matrices lights textures textures_tci)
+set(tutorial_dir ${PROJECT_BINARY_DIR}/samples/tutorials)
+foreach(tutorial ${tutorials})
   foreach(prefix "" vulkan_)
     add_test(NAME ${prefix}tutorial_${tutorial}_headless
       COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:tutorial_${tutorial}> -DCOMPARE=$<TARGET_FILE:compare_images>
               -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/tutorial_${tutorial}.png
-              -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${prefix}tutorial_${tutorial}
+              -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${prefix}tutorial_${tutorial} -DWORKDIR=${tutorial_dir}
               -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_tutorial.cmake)
   endforeach()
   set_tests_properties(vulkan_tutorial_${tutorial}_headless PROPERTIES ENVIRONMENT "${vulkan_env}")
@@ -82,14 +88,20 @@ endforeach()
 # Golden images of the samples: render, then compare with the committed PNG.
 add_executable(compare_images golden/compare_images.cpp)
 target_link_libraries(compare_images PRIVATE PkgConfig::OIIO)
-foreach(sample lights vertices matrices)
+# textures_tci is the textures sample with --tci.
+foreach(golden lights vertices matrices textures textures_tci)
+  string(REPLACE "_tci" "" sample ${golden})
+  set(args "")
+  if(golden MATCHES "_tci$")
+    set(args "--tci")
+  endif()
   foreach(prefix "" vulkan_)
-    add_test(NAME ${prefix}golden_${sample}
-      COMMAND ${CMAKE_COMMAND} -DSAMPLE=$<TARGET_FILE:${sample}> -DCOMPARE=$<TARGET_FILE:compare_images>
-              -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/${sample}.png -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${prefix}${sample}.png
+    add_test(NAME ${prefix}golden_${golden}
+      COMMAND ${CMAKE_COMMAND} -DSAMPLE=$<TARGET_FILE:${sample}> -DARGS=${args} -DCOMPARE=$<TARGET_FILE:compare_images>
+              -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/${golden}.png -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${prefix}${golden}.png
               -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.cmake)
   endforeach()
-  set_tests_properties(vulkan_golden_${sample} PROPERTIES ENVIRONMENT "${vulkan_env}")
+  set_tests_properties(vulkan_golden_${golden} PROPERTIES ENVIRONMENT "${vulkan_env}")
 endforeach()
 
 # An outside program built against the installed library with pkg-config only.
@@ -99,7 +111,7 @@ add_test(NAME installed_library_builds_outside_program
 # valgrind memcheck on the samples and one unchanged tutorial (headless, a few frames).
 add_library(hwy_timer_shim SHARED valgrind/hwy_timer_shim.cpp)
 set(memcheck ${CMAKE_CURRENT_SOURCE_DIR}/valgrind/memcheck.sh $<TARGET_FILE:hwy_timer_shim>)
-foreach(sample lights vertices matrices)
+foreach(sample lights vertices matrices textures)
   add_test(NAME memcheck_${sample}
     COMMAND ${memcheck} $<TARGET_FILE:${sample}> --frames 3 --out ${CMAKE_CURRENT_BINARY_DIR}/memcheck_${sample}.png)
 endforeach()
@@ -126,22 +138,39 @@ set_tests_properties(vulkan_async_shader_unit_tests PROPERTIES ENVIRONMENT "${vu
 set_tests_properties(vulkan_uber_shader_unit_tests PROPERTIES ENVIRONMENT "${vulkan_env};D3D9EMU_VK_SHADERS=uber")
 add_test(NAME vulkan_stress_load COMMAND d3d9emu_stress)
 set_tests_properties(vulkan_stress_load PROPERTIES ENVIRONMENT "${vulkan_env}" TIMEOUT 600)
-foreach(sample lights vertices matrices)
-  # CPU and Vulkan side by side: at most 1/255 apart on every pixel.
-  add_test(NAME backends_agree_${sample}
-    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${sample}> -DSAMPLE=1 -DCOMPARE=$<TARGET_FILE:compare_images>
-            -DMAX_DIFFERENCE=1 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/backends_${sample}
+# CPU and Vulkan side by side: at most 1/255 apart on every pixel; 2/255 where textures
+# are filtered (lavapipe weighs texels in 8-bit steps, the CPU backend in float); the
+# point-sampled tutorials as a golden image (1 pixel in 1000 beyond 2/255: a pixel centre on
+# a texel edge may land on either side, as on D3D9 hardware).
+set(agree_tests "")
+foreach(golden lights vertices matrices textures textures_tci)
+  string(REPLACE "_tci" "" sample ${golden})
+  set(args "")
+  set(difference 1)
+  if(golden MATCHES "^textures")
+    set(difference 2)
+  endif()
+  if(golden MATCHES "_tci$")
+    set(args "--tci")
+  endif()
+  add_test(NAME backends_agree_${golden}
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${sample}> -DSAMPLE=1 -DARGS=${args} -DCOMPARE=$<TARGET_FILE:compare_images>
+            -DMAX_DIFFERENCE=${difference} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/backends_${golden}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_backends.cmake)
+  list(APPEND agree_tests backends_agree_${golden})
 endforeach()
-foreach(tutorial createdevice vertices matrices lights)
+foreach(tutorial ${tutorials})
+  set(difference 1)
+  if(tutorial MATCHES "^textures")
+    set(difference "")
+  endif()
   add_test(NAME backends_agree_tutorial_${tutorial}
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:tutorial_${tutorial}> -DCOMPARE=$<TARGET_FILE:compare_images>
-            -DMAX_DIFFERENCE=1 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/backends_tutorial_${tutorial}
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_backends.cmake)
+            -DMAX_DIFFERENCE=${difference} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/backends_tutorial_${tutorial}
+            -DWORKDIR=${tutorial_dir} -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_backends.cmake)
+  list(APPEND agree_tests backends_agree_tutorial_${tutorial})
 endforeach()
-set_tests_properties(backends_agree_lights backends_agree_vertices backends_agree_matrices
-  backends_agree_tutorial_createdevice backends_agree_tutorial_vertices backends_agree_tutorial_matrices
-  backends_agree_tutorial_lights PROPERTIES ENVIRONMENT "${vulkan_common_env}")
+set_tests_properties(${agree_tests} PROPERTIES ENVIRONMENT "${vulkan_common_env}")
 add_test(NAME vulkan_shader_cache_second_run_compiles_nothing
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vulkan/shader_cache_test.sh $<TARGET_FILE:lights> ${CMAKE_CURRENT_BINARY_DIR}/shader_cache_test)
 set_tests_properties(vulkan_shader_cache_second_run_compiles_nothing PROPERTIES ENVIRONMENT "${vulkan_common_env}")

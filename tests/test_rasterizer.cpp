@@ -451,6 +451,10 @@ TEST(Rasterizer, BlendedSpansOnLanesMatchThePerPixelMerge)
                     job.merge.srcBlend = D3DBLEND(src);
                     job.merge.destBlend = D3DBLEND(dst);
                     job.merge.blendOp = D3DBLENDOP(op);
+                    // The alpha channel by other factors and operation (separate alpha blending).
+                    job.merge.srcBlendAlpha = D3DBLEND(dst);
+                    job.merge.destBlendAlpha = D3DBLEND(src);
+                    job.merge.blendOpAlpha = D3DBLENDOP(D3DBLENDOP_MAX + D3DBLENDOP_ADD - op);
                     for (double &c : job.merge.constant) c = double(next() & 0xFF) / 255.0;
                     job.merge.keep = op == D3DBLENDOP_MIN ? 0x0000FF00u : 0;
                     for (int x = 0; x < count; ++x) {

@@ -832,9 +832,9 @@ TEST(Validation, UnimplementedEntryPointsFailLoudlyNotSilently)
 {
     TestDevice dev;
     ASSERT_TRUE(dev);
-    IDirect3DTexture9 *tex = reinterpret_cast<IDirect3DTexture9 *>(1);
-    EXPECT_EQ(dev->CreateTexture(16, 16, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, &tex, nullptr), D3DERR_INVALIDCALL);
-    EXPECT_EQ(tex, nullptr);
+    IDirect3DCubeTexture9 *cube = reinterpret_cast<IDirect3DCubeTexture9 *>(1);
+    EXPECT_EQ(dev->CreateCubeTexture(16, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, &cube, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(cube, nullptr);
     IDirect3DStateBlock9 *sb = nullptr;
     EXPECT_EQ(dev->CreateStateBlock(D3DSBT_ALL, &sb), D3DERR_INVALIDCALL);
     // Unbinding is fine: fixed-function programs reset these.

@@ -191,6 +191,7 @@ void Device9::releaseBindings()
     rebind<IndexBuffer9>(state_.indices, nullptr);
     for (Surface9 *&rt : state_.renderTargets) rebind<Surface9>(rt, nullptr);
     rebind<Surface9>(state_.depthStencil, nullptr);
+    for (Texture9 *&t : state_.textures) rebind<Texture9>(t, nullptr);
 }
 
 void Device9::resetState()

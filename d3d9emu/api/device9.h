@@ -9,6 +9,7 @@
 #include "api/object_tracker.h"
 #include "api/query9.h"
 #include "api/surface9.h"
+#include "api/texture9.h"
 #include "backends/backend.h"
 #include "ffp/ffp_key.h"
 #include "present/capture.h"

@@ -49,6 +49,28 @@ IndexRange scanIndices(const uint8_t *data, bool index32, uint32_t first, uint32
     return r;
 }
 
+D3DTEXTUREFILTERTYPE filterState(DWORD value, D3DTEXTUREFILTERTYPE none)
+{
+    if (value == D3DTEXF_NONE) return none;
+    return value == D3DTEXF_POINT ? D3DTEXF_POINT : D3DTEXF_LINEAR; // anisotropic and the rest: linear
+}
+
+// A sampler's states as a backend reads them; `levels` bounds MAXMIPLEVEL.
+backend::SamplerState samplerFor(const std::array<DWORD, kSamplerStateCount> &s, DWORD lod, UINT levels)
+{
+    backend::SamplerState out;
+    out.addressU = enumState(s[D3DSAMP_ADDRESSU], D3DTADDRESS_WRAP, D3DTADDRESS_MIRRORONCE, D3DTADDRESS_WRAP);
+    out.addressV = enumState(s[D3DSAMP_ADDRESSV], D3DTADDRESS_WRAP, D3DTADDRESS_MIRRORONCE, D3DTADDRESS_WRAP);
+    out.border = s[D3DSAMP_BORDERCOLOR];
+    out.magFilter = filterState(s[D3DSAMP_MAGFILTER], D3DTEXF_POINT);
+    out.minFilter = filterState(s[D3DSAMP_MINFILTER], D3DTEXF_POINT);
+    out.mipFilter = s[D3DSAMP_MIPFILTER] == D3DTEXF_NONE ? D3DTEXF_NONE : filterState(s[D3DSAMP_MIPFILTER], D3DTEXF_NONE);
+    const float bias = floatState(s[D3DSAMP_MIPMAPLODBIAS]);
+    out.lodBias = std::isfinite(bias) ? std::clamp(bias, -16.0f, 16.0f) : 0.0f;
+    out.maxMipLevel = std::min<uint32_t>(std::max<DWORD>(s[D3DSAMP_MAXMIPLEVEL], lod), levels - 1);
+    return out;
+}
+
 } // namespace
 
 void Device9::updateFfp(const FvfLayout &layout)
@@ -91,6 +113,10 @@ HRESULT Device9::prepareDraw(D3DPRIMITIVETYPE type, UINT count, backend::DrawCal
     o.srcBlend = enumState(rs[D3DRS_SRCBLEND], D3DBLEND_ZERO, D3DBLEND_INVBLENDFACTOR, D3DBLEND_ONE);
     o.destBlend = enumState(rs[D3DRS_DESTBLEND], D3DBLEND_ZERO, D3DBLEND_INVBLENDFACTOR, D3DBLEND_ZERO);
     o.blendOp = enumState(rs[D3DRS_BLENDOP], D3DBLENDOP_ADD, D3DBLENDOP_MAX, D3DBLENDOP_ADD);
+    o.separateAlphaBlend = rs[D3DRS_SEPARATEALPHABLENDENABLE] != 0;
+    o.srcBlendAlpha = enumState(rs[D3DRS_SRCBLENDALPHA], D3DBLEND_ZERO, D3DBLEND_INVBLENDFACTOR, D3DBLEND_ONE);
+    o.destBlendAlpha = enumState(rs[D3DRS_DESTBLENDALPHA], D3DBLEND_ZERO, D3DBLEND_INVBLENDFACTOR, D3DBLEND_ZERO);
+    o.blendOpAlpha = enumState(rs[D3DRS_BLENDOPALPHA], D3DBLENDOP_ADD, D3DBLENDOP_MAX, D3DBLENDOP_ADD);
     o.blendFactor = rs[D3DRS_BLENDFACTOR];
     o.colorWriteMask = rs[D3DRS_COLORWRITEENABLE] & 0xF;
     o.cull = enumState(rs[D3DRS_CULLMODE], D3DCULL_NONE, D3DCULL_CCW, D3DCULL_NONE);
@@ -104,6 +130,39 @@ HRESULT Device9::prepareDraw(D3DPRIMITIVETYPE type, UINT count, backend::DrawCal
     if (!(size >= minSize)) size = minSize;
     if (!(size <= maxSize)) size = maxSize;
     o.pointSize = std::isfinite(size) && size > 0.0f ? size : 1.0f;
+    o.alphaTest = call.key.alphaTest != 0;
+    o.alphaFunc = enumState(rs[D3DRS_ALPHAFUNC], D3DCMP_NEVER, D3DCMP_ALWAYS, D3DCMP_ALWAYS);
+    o.alphaRef = rs[D3DRS_ALPHAREF] & 0xFF;
+    // Stencil: D24S8 is the one format here with stencil bits.
+    o.stencilEnable = rs[D3DRS_STENCILENABLE] != 0 && o.depthStencil && o.depthStencil->desc().format == D3DFMT_D24S8;
+    auto face = [&](DWORD func, DWORD fail, DWORD zfail, DWORD pass) {
+        backend::StencilFace f;
+        f.func = enumState(func, D3DCMP_NEVER, D3DCMP_ALWAYS, D3DCMP_ALWAYS);
+        f.fail = enumState(fail, D3DSTENCILOP_KEEP, D3DSTENCILOP_DECR, D3DSTENCILOP_KEEP);
+        f.depthFail = enumState(zfail, D3DSTENCILOP_KEEP, D3DSTENCILOP_DECR, D3DSTENCILOP_KEEP);
+        f.pass = enumState(pass, D3DSTENCILOP_KEEP, D3DSTENCILOP_DECR, D3DSTENCILOP_KEEP);
+        return f;
+    };
+    o.stencil = face(rs[D3DRS_STENCILFUNC], rs[D3DRS_STENCILFAIL], rs[D3DRS_STENCILZFAIL], rs[D3DRS_STENCILPASS]);
+    o.ccwStencil = rs[D3DRS_TWOSIDEDSTENCILMODE]
+                       ? face(rs[D3DRS_CCW_STENCILFUNC], rs[D3DRS_CCW_STENCILFAIL], rs[D3DRS_CCW_STENCILZFAIL],
+                              rs[D3DRS_CCW_STENCILPASS])
+                       : o.stencil;
+    o.stencilRef = uint8_t(rs[D3DRS_STENCILREF]);
+    o.stencilMask = uint8_t(rs[D3DRS_STENCILMASK]);
+    o.stencilWriteMask = uint8_t(rs[D3DRS_STENCILWRITEMASK]);
+    const float bias = floatState(rs[D3DRS_DEPTHBIAS]), slope = floatState(rs[D3DRS_SLOPESCALEDEPTHBIAS]);
+    o.depthBias = std::isfinite(bias) ? bias : 0.0f;
+    o.slopeScaleDepthBias = std::isfinite(slope) ? slope : 0.0f;
+
+    // The textures the stages sample, with every change uploaded.
+    for (unsigned i = 0; i < call.key.stageCount; ++i) {
+        if (!call.key.stages[i].sampled) continue;
+        Texture9 *t = state_.textures[i]; // a sampled stage has one (the reduction saw to it)
+        backend::Texture &texture = t->prepare();
+        call.textures[i].texture = &texture;
+        call.textures[i].sampler = samplerFor(state_.samplerStates[i], t->GetLOD(), texture.desc().levels);
+    }
     return D3D_OK;
 }
 

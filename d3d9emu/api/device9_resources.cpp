@@ -1,6 +1,9 @@
 // Device9: creating buffers and surfaces, and copying between surfaces.
 #include "api/device9.h"
+#include "formats/texture_formats.h"
+#include "util/log.h"
 
+#include <algorithm>
 #include <cstring>
 #include <new>
 
@@ -111,12 +114,63 @@ HRESULT Device9::CreateOffscreenPlainSurface(UINT width, UINT height, D3DFORMAT 
     });
 }
 
+HRESULT Device9::CreateTexture(UINT width, UINT height, UINT levels, DWORD usage, D3DFORMAT format, D3DPOOL pool,
+                               IDirect3DTexture9 **texture, HANDLE *shared)
+{
+    const auto guard = lock();
+    if (!texture) return D3DERR_INVALIDCALL;
+    *texture = nullptr;
+    if (shared || !validSize(width, height) || !isValidPool(pool)) return D3DERR_INVALIDCALL;
+    if (!textureFormatInfo(format).supported) return D3DERR_INVALIDCALL;
+    if (usage & (D3DUSAGE_RENDERTARGET | D3DUSAGE_DEPTHSTENCIL)) {
+        notImplementedOnce("IDirect3DDevice9::CreateTexture with D3DUSAGE_RENDERTARGET or DEPTHSTENCIL");
+        return D3DERR_INVALIDCALL;
+    }
+    if (usage & ~DWORD(D3DUSAGE_AUTOGENMIPMAP | D3DUSAGE_DYNAMIC | D3DUSAGE_WRITEONLY | D3DUSAGE_SOFTWAREPROCESSING))
+        return D3DERR_INVALIDCALL;
+    if ((usage & D3DUSAGE_DYNAMIC) && pool == D3DPOOL_MANAGED) return D3DERR_INVALIDCALL;
+    const unsigned full = fullMipCount(width, height);
+    if (levels > full) return D3DERR_INVALIDCALL;
+    const bool autoGen = (usage & D3DUSAGE_AUTOGENMIPMAP) != 0;
+    if (autoGen && (levels > 1 || pool == D3DPOOL_SYSTEMMEM || pool == D3DPOOL_SCRATCH)) return D3DERR_INVALIDCALL;
+    const UINT visible = autoGen ? 1 : (levels == 0 ? full : levels);
+    const UINT chain = autoGen ? full : visible;
+    uint64_t bytes = 0;
+    for (UINT l = 0; l < chain; ++l) bytes += uint64_t(std::max(1u, width >> l)) * std::max(1u, height >> l) * 4;
+    return createWithin(pool, bytes, [&] {
+        *texture = new Texture9(this, backend_->createTexture(backend::TextureDesc{width, height, chain}), width,
+                                height, visible, usage, format, pool);
+    });
+}
+
+HRESULT Device9::UpdateTexture(IDirect3DBaseTexture9 *source, IDirect3DBaseTexture9 *destination)
+{
+    const auto guard = lock();
+    auto *src = static_cast<Texture9 *>(source);
+    auto *dst = static_cast<Texture9 *>(destination);
+    if (!src || !dst || src == dst || src->device() != this || dst->device() != this) return D3DERR_INVALIDCALL;
+    if (src->pool() != D3DPOOL_SYSTEMMEM || dst->pool() != D3DPOOL_DEFAULT || src->format() != dst->format())
+        return D3DERR_INVALIDCALL;
+    // The source level as large as the destination's top level, and as many below it.
+    D3DSURFACE_DESC top;
+    dst->GetLevelDesc(0, &top);
+    for (UINT k = 0; k < src->levelCount(); ++k) {
+        D3DSURFACE_DESC d;
+        src->GetLevelDesc(k, &d);
+        if (d.Width != top.Width || d.Height != top.Height) continue;
+        if (src->levelCount() - k < dst->levelCount()) return D3DERR_INVALIDCALL;
+        for (UINT l = 0; l < dst->levelCount(); ++l) dst->replaceLevel(l, src->levelBytes(k + l));
+        return D3D_OK;
+    }
+    return D3DERR_INVALIDCALL;
+}
+
 HRESULT Device9::GetRenderTargetData(IDirect3DSurface9 *renderTarget, IDirect3DSurface9 *dst)
 {
     const auto guard = lock();
     auto *src = static_cast<Surface9 *>(renderTarget);
     auto *out = static_cast<Surface9 *>(dst);
-    if (!src || !out || src == out) return D3DERR_INVALIDCALL;
+    if (!src || !out || src == out || src->isTextureLevel() || out->isTextureLevel()) return D3DERR_INVALIDCALL;
     if (!(src->usage() & D3DUSAGE_RENDERTARGET) || out->pool() != D3DPOOL_SYSTEMMEM) return D3DERR_INVALIDCALL;
     const backend::SurfaceDesc &a = src->desc(), &b = out->desc();
     if (a.width != b.width || a.height != b.height || a.format != b.format) return D3DERR_INVALIDCALL;
@@ -132,7 +186,8 @@ HRESULT Device9::StretchRect(IDirect3DSurface9 *srcSurface, const RECT *srcRect,
     const auto guard = lock();
     auto *src = static_cast<Surface9 *>(srcSurface);
     auto *dst = static_cast<Surface9 *>(dstSurface);
-    if (!src || !dst || src == dst) return D3DERR_INVALIDCALL;
+    // Texture levels are not copied between surfaces in this build (UpdateTexture copies textures).
+    if (!src || !dst || src == dst || src->isTextureLevel() || dst->isTextureLevel()) return D3DERR_INVALIDCALL;
     if (filter != D3DTEXF_NONE && filter != D3DTEXF_POINT && filter != D3DTEXF_LINEAR) return D3DERR_INVALIDCALL;
     if (src->pool() != D3DPOOL_DEFAULT || dst->pool() != D3DPOOL_DEFAULT) return D3DERR_INVALIDCALL;
     if (!(dst->usage() & D3DUSAGE_RENDERTARGET)) return D3DERR_INVALIDCALL;
@@ -153,7 +208,7 @@ HRESULT Device9::UpdateSurface(IDirect3DSurface9 *srcSurface, const RECT *srcRec
     const auto guard = lock();
     auto *src = static_cast<Surface9 *>(srcSurface);
     auto *dst = static_cast<Surface9 *>(dstSurface);
-    if (!src || !dst || src == dst) return D3DERR_INVALIDCALL;
+    if (!src || !dst || src == dst || src->isTextureLevel() || dst->isTextureLevel()) return D3DERR_INVALIDCALL;
     if (src->pool() != D3DPOOL_SYSTEMMEM || dst->pool() != D3DPOOL_DEFAULT) return D3DERR_INVALIDCALL;
     const backend::SurfaceDesc &a = src->desc(), &b = dst->desc();
     if (a.format != b.format || a.depthStencil || b.depthStencil) return D3DERR_INVALIDCALL;
@@ -172,7 +227,7 @@ HRESULT Device9::ColorFill(IDirect3DSurface9 *surface, const RECT *rect, D3DCOLO
 {
     const auto guard = lock();
     auto *s = static_cast<Surface9 *>(surface);
-    if (!s || s->pool() != D3DPOOL_DEFAULT || s->desc().depthStencil) return D3DERR_INVALIDCALL;
+    if (!s || s->isTextureLevel() || s->pool() != D3DPOOL_DEFAULT || s->desc().depthStencil) return D3DERR_INVALIDCALL;
     if (!backend::isRenderTargetFormat(s->desc().format)) return D3DERR_INVALIDCALL;
     const backend::SurfaceDesc &d = s->desc();
     const RECT r = rect ? *rect : RECT{0, 0, LONG(d.width), LONG(d.height)};
@@ -196,7 +251,7 @@ HRESULT Device9::GetFrontBufferData(UINT swapChain, IDirect3DSurface9 *dst)
     // The front buffer is the last presented frame, which is the back buffer's content.
     if (swapChain != 0) return D3DERR_INVALIDCALL;
     auto *out = static_cast<Surface9 *>(dst);
-    if (!out || out->pool() != D3DPOOL_SYSTEMMEM || out->desc().format != D3DFMT_A8R8G8B8) return D3DERR_INVALIDCALL;
+    if (!out || out->isTextureLevel() || out->pool() != D3DPOOL_SYSTEMMEM || out->desc().format != D3DFMT_A8R8G8B8) return D3DERR_INVALIDCALL;
     const backend::SurfaceDesc &a = backBuffer_->desc(), &b = out->desc();
     if (a.width != b.width || a.height != b.height) return D3DERR_INVALIDCALL;
     backend_->wait();

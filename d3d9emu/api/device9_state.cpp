@@ -1,5 +1,6 @@
 // Device9: Set* and Get* of the device state. A rejected call changes nothing.
 #include "api/device9.h"
+#include "util/log.h"
 
 #include <cmath>
 #include <cstring>
@@ -43,6 +44,9 @@ bool affectsFfp(D3DRENDERSTATETYPE state)
     case D3DRS_LIGHTING: case D3DRS_AMBIENT: case D3DRS_COLORVERTEX: case D3DRS_LOCALVIEWER:
     case D3DRS_NORMALIZENORMALS: case D3DRS_SPECULARENABLE: case D3DRS_DIFFUSEMATERIALSOURCE:
     case D3DRS_SPECULARMATERIALSOURCE: case D3DRS_AMBIENTMATERIALSOURCE: case D3DRS_EMISSIVEMATERIALSOURCE:
+    case D3DRS_TEXTUREFACTOR: case D3DRS_ALPHATESTENABLE: case D3DRS_ALPHAFUNC:
+    case D3DRS_FOGENABLE: case D3DRS_FOGCOLOR: case D3DRS_FOGTABLEMODE: case D3DRS_FOGVERTEXMODE:
+    case D3DRS_FOGSTART: case D3DRS_FOGEND: case D3DRS_FOGDENSITY: case D3DRS_RANGEFOGENABLE:
         return true;
     default:
         return false;
@@ -224,6 +228,37 @@ HRESULT Device9::SetTextureStageState(DWORD stage, D3DTEXTURESTAGESTATETYPE type
     const auto guard = lock();
     if (stage >= kMaxTextureStages || !isValidTextureStageState(type)) return D3DERR_INVALIDCALL;
     state_.textureStageStates[stage][type] = value;
+    ffpDirty_ = true; // the stages are the key's pixel half
+    return D3D_OK;
+}
+
+HRESULT Device9::GetTexture(DWORD stage, IDirect3DBaseTexture9 **texture)
+{
+    const auto guard = lock();
+    if (!texture || (stage >= kMaxTextureStages && samplerSlot(stage) < 0)) return D3DERR_INVALIDCALL;
+    *texture = nullptr;
+    if (stage < kMaxTextureStages && state_.textures[stage]) {
+        state_.textures[stage]->AddRef();
+        *texture = state_.textures[stage];
+    }
+    return D3D_OK;
+}
+
+HRESULT Device9::SetTexture(DWORD stage, IDirect3DBaseTexture9 *texture)
+{
+    const auto guard = lock();
+    if (stage >= kMaxTextureStages && samplerSlot(stage) < 0) return D3DERR_INVALIDCALL;
+    if (stage >= kMaxTextureStages) {
+        if (!texture) return D3D_OK;
+        notImplementedOnce("IDirect3DDevice9::SetTexture on samplers 8-15 and the vertex samplers");
+        return D3DERR_INVALIDCALL;
+    }
+    // Every texture this device makes is a Texture9; one of another device is refused.
+    auto *t = static_cast<Texture9 *>(texture);
+    if (t && (t->device() != this || t->pool() == D3DPOOL_SYSTEMMEM || t->pool() == D3DPOOL_SCRATCH))
+        return D3DERR_INVALIDCALL;
+    if ((state_.textures[stage] != nullptr) != (t != nullptr)) ffpDirty_ = true;
+    rebind<Texture9>(state_.textures[stage], t);
     return D3D_OK;
 }
 

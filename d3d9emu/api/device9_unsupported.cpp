@@ -27,12 +27,6 @@ HRESULT Device9::GetSwapChain(UINT, IDirect3DSwapChain9 **swapChain)
     return notImplemented("IDirect3DDevice9::GetSwapChain");
 }
 
-HRESULT Device9::CreateTexture(UINT, UINT, UINT, DWORD, D3DFORMAT, D3DPOOL, IDirect3DTexture9 **texture, HANDLE *)
-{
-    if (texture) *texture = nullptr;
-    return notImplemented("IDirect3DDevice9::CreateTexture");
-}
-
 HRESULT Device9::CreateVolumeTexture(UINT, UINT, UINT, UINT, DWORD, D3DFORMAT, D3DPOOL,
                                      IDirect3DVolumeTexture9 **texture, HANDLE *)
 {
@@ -44,25 +38,6 @@ HRESULT Device9::CreateCubeTexture(UINT, UINT, DWORD, D3DFORMAT, D3DPOOL, IDirec
 {
     if (texture) *texture = nullptr;
     return notImplemented("IDirect3DDevice9::CreateCubeTexture");
-}
-
-HRESULT Device9::UpdateTexture(IDirect3DBaseTexture9 *, IDirect3DBaseTexture9 *)
-{
-    return notImplemented("IDirect3DDevice9::UpdateTexture");
-}
-
-HRESULT Device9::GetTexture(DWORD stage, IDirect3DBaseTexture9 **texture)
-{
-    if (!texture || (stage >= kMaxTextureStages && samplerSlot(stage) < 0)) return D3DERR_INVALIDCALL;
-    *texture = nullptr; // no texture can be bound yet
-    return D3D_OK;
-}
-
-HRESULT Device9::SetTexture(DWORD stage, IDirect3DBaseTexture9 *texture)
-{
-    if (stage >= kMaxTextureStages && samplerSlot(stage) < 0) return D3DERR_INVALIDCALL;
-    if (!texture) return D3D_OK;
-    return notImplemented("IDirect3DDevice9::SetTexture with a texture");
 }
 
 HRESULT Device9::CreateStateBlock(D3DSTATEBLOCKTYPE, IDirect3DStateBlock9 **block)

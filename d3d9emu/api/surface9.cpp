@@ -12,9 +12,21 @@ Surface9::Surface9(Device9 *device, bool ownedByDevice, std::unique_ptr<backend:
 {
 }
 
+Surface9::Surface9(Device9 *device, std::unique_ptr<backend::Surface> surface, DWORD usage, D3DPOOL pool,
+                   bool lockable, IDirect3DTexture9 *container)
+    : Resource9(device, true, IID_IDirect3DSurface9, "IDirect3DSurface9"), surface_(std::move(surface)), usage_(usage),
+      pool_(pool), lockable_(lockable), container_(container), memory_(device, 0, false)
+{
+}
+
+ULONG Surface9::AddRef() { return container_ ? container_->AddRef() : Resource9::AddRef(); }
+
+ULONG Surface9::Release() { return container_ ? container_->Release() : Resource9::Release(); }
+
 HRESULT Surface9::GetContainer(REFIID riid, void **container)
 {
     if (!container) return D3DERR_INVALIDCALL;
+    if (container_) return container_->QueryInterface(riid, container);
     // Stand-alone surfaces are contained by the device.
     return deviceInterface(device_)->QueryInterface(riid, container);
 }

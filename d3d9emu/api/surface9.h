@@ -13,6 +13,13 @@ class Surface9 final : public Resource9<IDirect3DSurface9, D3DRTYPE_SURFACE> {
 public:
     Surface9(Device9 *device, bool ownedByDevice, std::unique_ptr<backend::Surface> surface, DWORD usage,
              D3DPOOL pool, bool lockable);
+    // A texture's level: its references are the texture's, as in D3D9, and the texture
+    // deletes it. Only Lock, GetDesc and GetContainer work on it: it is no render target.
+    Surface9(Device9 *device, std::unique_ptr<backend::Surface> surface, DWORD usage, D3DPOOL pool, bool lockable,
+             IDirect3DTexture9 *container);
+
+    ULONG STDMETHODCALLTYPE AddRef() override;
+    ULONG STDMETHODCALLTYPE Release() override;
 
     HRESULT STDMETHODCALLTYPE GetContainer(REFIID riid, void **container) override;
     HRESULT STDMETHODCALLTYPE GetDesc(D3DSURFACE_DESC *desc) override;
@@ -26,6 +33,7 @@ public:
     DWORD usage() const { return usage_; }
     D3DPOOL pool() const { return pool_; }
     bool isLocked() const { return locked_; }
+    bool isTextureLevel() const { return container_ != nullptr; }
 
 private:
     std::unique_ptr<backend::Surface> surface_;
@@ -33,6 +41,7 @@ private:
     D3DPOOL pool_;
     bool lockable_;
     bool locked_ = false;
+    IDirect3DTexture9 *container_ = nullptr;
     // The device's own surfaces do not count as the application's resources for Reset.
     DeviceMemory memory_;
 };

@@ -46,6 +46,50 @@ protected:
     SurfaceDesc desc_;
 };
 
+struct TextureDesc {
+    UINT width = 0;
+    UINT height = 0;
+    UINT levels = 1;
+};
+
+// A sampled image: its levels held as A8R8G8B8 pixels, whatever the application's format
+// (the API layer decodes on upload). Level l is max(1, width >> l) x max(1, height >> l).
+class Texture {
+public:
+    virtual ~Texture() = default;
+    const TextureDesc &desc() const { return desc_; }
+    // Replaces a level's pixels (tightly packed rows). Draws recorded before keep the
+    // pixels they were recorded with.
+    virtual void update(unsigned level, const uint32_t *argb) = 0;
+
+protected:
+    explicit Texture(const TextureDesc &desc) : desc_(desc) {}
+    TextureDesc desc_;
+};
+
+// The sampler states a draw's texture is read with.
+struct SamplerState {
+    D3DTEXTUREADDRESS addressU = D3DTADDRESS_WRAP;
+    D3DTEXTUREADDRESS addressV = D3DTADDRESS_WRAP;
+    D3DCOLOR border = 0;
+    D3DTEXTUREFILTERTYPE magFilter = D3DTEXF_POINT; // NONE, POINT or LINEAR after reduction
+    D3DTEXTUREFILTERTYPE minFilter = D3DTEXF_POINT;
+    D3DTEXTUREFILTERTYPE mipFilter = D3DTEXF_NONE;
+    float lodBias = 0.0f;
+    uint32_t maxMipLevel = 0; // the most detailed level sampled
+    bool operator==(const SamplerState &o) const
+    {
+        return addressU == o.addressU && addressV == o.addressV && border == o.border && magFilter == o.magFilter &&
+               minFilter == o.minFilter && mipFilter == o.mipFilter && lodBias == o.lodBias &&
+               maxMipLevel == o.maxMipLevel;
+    }
+};
+
+struct TextureBinding {
+    Texture *texture = nullptr; // set for every stage the key samples
+    SamplerState sampler;
+};
+
 struct VertexStream {
     Buffer *buffer = nullptr;    // or...
     const uint8_t *data = nullptr; // ...caller memory (DrawPrimitiveUP), valid during draw()
@@ -57,6 +101,14 @@ struct IndexStream {
     Buffer *buffer = nullptr;
     const uint8_t *data = nullptr;
     bool index32 = false;
+};
+
+// What the stencil test does, for one facing of triangles.
+struct StencilFace {
+    D3DCMPFUNC func = D3DCMP_ALWAYS; // (ref & mask) func (stored & mask)
+    D3DSTENCILOP fail = D3DSTENCILOP_KEEP;
+    D3DSTENCILOP depthFail = D3DSTENCILOP_KEEP;
+    D3DSTENCILOP pass = D3DSTENCILOP_KEEP;
 };
 
 // The fixed-function output state of a draw: what the rasteriser and output merger need.
@@ -73,6 +125,10 @@ struct OutputState {
     D3DBLEND srcBlend = D3DBLEND_ONE;
     D3DBLEND destBlend = D3DBLEND_ZERO;
     D3DBLENDOP blendOp = D3DBLENDOP_ADD;
+    bool separateAlphaBlend = false; // D3DRS_SEPARATEALPHABLENDENABLE: alpha by these three
+    D3DBLEND srcBlendAlpha = D3DBLEND_ONE;
+    D3DBLEND destBlendAlpha = D3DBLEND_ZERO;
+    D3DBLENDOP blendOpAlpha = D3DBLENDOP_ADD;
     D3DCOLOR blendFactor = 0xFFFFFFFF;
     DWORD colorWriteMask = 0xF;
     D3DCULL cull = D3DCULL_CCW;
@@ -81,6 +137,15 @@ struct OutputState {
     bool specularEnable = false; // add the specular colour after the texture stages
     bool lastPixel = true;
     float pointSize = 1.0f;
+    bool alphaTest = false;           // D3DRS_ALPHATESTENABLE: keep pixels whose alpha passes
+    D3DCMPFUNC alphaFunc = D3DCMP_ALWAYS;
+    uint32_t alphaRef = 0;            // 0-255, compared with the alpha as a byte
+    bool stencilEnable = false;       // only with a depth-stencil format that has stencil bits
+    StencilFace stencil;              // clockwise triangles, lines and points
+    StencilFace ccwStencil;           // counter-clockwise triangles (the same without TWOSIDEDSTENCILMODE)
+    uint8_t stencilRef = 0, stencilMask = 0xFF, stencilWriteMask = 0xFF;
+    float depthBias = 0.0f;           // D3DRS_DEPTHBIAS: added to filled triangles' depth...
+    float slopeScaleDepthBias = 0.0f; // ...with this times their largest depth slope per pixel
 };
 
 struct DrawCall {
@@ -98,6 +163,7 @@ struct DrawCall {
     uint32_t minIndex = 0;    // indexed: the vertex range the indices reach, after baseVertex
     uint32_t vertexCount = 0; // (non-indexed: vertices read from startVertex)
     OutputState output;
+    TextureBinding textures[kMaxTextureStages]; // by stage, as the key's stages read them
     uint64_t *occlusionCounter = nullptr; // samples passing depth are added here when set
 };
 
@@ -136,6 +202,7 @@ public:
     virtual const char *name() const = 0;
     virtual std::unique_ptr<Buffer> createBuffer(uint32_t size) = 0;
     virtual std::unique_ptr<Surface> createSurface(const SurfaceDesc &desc) = 0;
+    virtual std::unique_ptr<Texture> createTexture(const TextureDesc &desc) = 0;
     virtual void clear(const ClearCall &call) = 0;
     virtual void draw(const DrawCall &call) = 0;
     // Copies src (or srcRect of it) to dst (or dstRect), point-sampled when sizes differ.

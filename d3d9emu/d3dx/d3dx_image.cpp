@@ -1,4 +1,5 @@
-// D3DX image files: D3DXSaveSurfaceToFile through OpenImageIO.
+// D3DX image files: D3DXSaveSurfaceToFile through OpenImageIO (textures: d3dx_texture.cpp).
+#include "d3dx/wide_path.h"
 #include "present/image_file.h"
 #include "util/log.h"
 
@@ -25,6 +26,19 @@ const char *fileTypeOf(D3DXIMAGE_FILEFORMAT format)
 
 } // namespace
 
+bool d3d9emu::narrowPath(LPCWSTR path, std::string &out)
+{
+    if (!path) return false;
+    std::mbstate_t state{};
+    const wchar_t *src = path;
+    const size_t n = std::wcsrtombs(nullptr, &src, 0, &state);
+    if (n == size_t(-1)) return false;
+    out.assign(n, '\0');
+    src = path;
+    std::wcsrtombs(out.data(), &src, n, &state);
+    return true;
+}
+
 extern "C" HRESULT WINAPI D3DXSaveSurfaceToFileA(LPCSTR path, D3DXIMAGE_FILEFORMAT format, IDirect3DSurface9 *surface,
                                                  const PALETTEENTRY *, const RECT *rect)
 {
@@ -50,13 +64,7 @@ extern "C" HRESULT WINAPI D3DXSaveSurfaceToFileA(LPCSTR path, D3DXIMAGE_FILEFORM
 extern "C" HRESULT WINAPI D3DXSaveSurfaceToFileW(LPCWSTR path, D3DXIMAGE_FILEFORMAT format, IDirect3DSurface9 *surface,
                                                  const PALETTEENTRY *palette, const RECT *rect)
 {
-    if (!path) return D3DERR_INVALIDCALL;
-    std::mbstate_t state{};
-    const wchar_t *src = path;
-    const size_t n = std::wcsrtombs(nullptr, &src, 0, &state);
-    if (n == size_t(-1)) return D3DERR_INVALIDCALL;
-    std::string narrow(n, '\0');
-    src = path;
-    std::wcsrtombs(narrow.data(), &src, n, &state);
+    std::string narrow;
+    if (!d3d9emu::narrowPath(path, narrow)) return D3DERR_INVALIDCALL;
     return D3DXSaveSurfaceToFileA(narrow.c_str(), format, surface, palette, rect);
 }

@@ -18,6 +18,23 @@ enum class ColorSource : uint8_t { Material = 0, VertexDiffuse = 1, VertexSpecul
 
 enum class LightKind : uint8_t { Point = D3DLIGHT_POINT, Spot = D3DLIGHT_SPOT, Directional = D3DLIGHT_DIRECTIONAL };
 
+// One texture stage of the pixel program, after D3D9's rules: a stage that reads TEXTURE
+// with no texture bound passes CURRENT on; arguments an operation does not read are zero.
+struct StageKey {
+    uint8_t colorOp;     // D3DTOP
+    uint8_t alphaOp;
+    uint8_t colorArg[3]; // ARG1, ARG2, ARG0 (D3DTA_* with its modifiers)
+    uint8_t alphaArg[3];
+    uint8_t resultTemp;  // D3DTSS_RESULTARG is D3DTA_TEMP (else CURRENT)
+    uint8_t sampled;     // an argument reads TEXTURE: the stage samples its texture
+    // Its texture coordinates, made by the vertex program for sampled stages:
+    uint8_t texGen;         // D3DTSS_TCI_* >> 16
+    uint8_t coordSet;       // the vertex's set (PASSTHRU)
+    uint8_t coordSize;      // floats in that set, 0 when the vertex has none
+    uint8_t transformCount; // D3DTTFF_COUNTn: through D3DTS_TEXTUREn; 0: as they are
+    uint8_t projected;      // D3DTTFF_PROJECTED: divided by the last counted coordinate
+};
+
 // Plain bytes, zero-initialised, compared and hashed bytewise.
 struct FfpKey {
     uint8_t transformed;  // XYZRHW: no transform, no lighting
@@ -34,6 +51,20 @@ struct FfpKey {
     ColorSource emissiveSource;
     uint8_t lightCount;
     LightKind lightKinds[kMaxActiveLights];
+    // Vertex fog: D3DFOGMODE of the factor computed per vertex into the specular alpha
+    // (0: none), from the camera-space depth or, with RANGEFOGENABLE, the distance.
+    uint8_t vertexFog;
+    uint8_t rangeFog;
+    // The pixel half: the texture stages before the first DISABLE, none when the
+    // cascade only passes the diffuse colour on (the vertex colour is written as it is).
+    uint8_t stageCount;
+    uint8_t alphaTest;   // the output merger's alpha test runs (on the stage result)
+    // Fog, blended in after the stages and specular: the factor is per pixel (tableFog,
+    // a D3DFOGMODE, from the depth or, with wFog, the eye distance w) or the specular alpha.
+    uint8_t fog;
+    uint8_t tableFog;
+    uint8_t wFog;
+    StageKey stages[kMaxTextureStages];
 
     FfpKey() { std::memset(this, 0, sizeof *this); }
     bool operator==(const FfpKey &o) const { return std::memcmp(this, &o, sizeof *this) == 0; }
@@ -68,7 +99,16 @@ struct FfpConstants {
     Color4 materialDiffuse, materialAmbient, materialSpecular, materialEmissive;
     float materialPower;
     Color4 globalAmbient;
+    Color4 textureFactor;                        // D3DRS_TEXTUREFACTOR
+    Color4 stageConstant[kMaxTextureStages];     // D3DTSS_CONSTANT
+    float textureMatrix[kMaxTextureStages][4][4]; // D3DTS_TEXTUREn, row vectors, by stage
+    Color4 fogColor;
+    float fogStart, fogEnd, fogDensity;
 };
+
+// D3D9's fog factor (1: no fog) of a distance or depth `d`: LINEAR (end - d) / (end - start),
+// EXP e^(-density d), EXP2 e^(-(density d)^2), clamped to [0, 1].
+float fogFactor(uint8_t mode, float d, const FfpConstants &c);
 
 // Which lights are active for a draw: the enabled ones of a defined type, lowest index
 // first, at most 8.

@@ -35,7 +35,137 @@ ColorSource resolveSource(DWORD renderState, bool colorVertex, const FvfLayout &
     return ColorSource::Material;
 }
 
+// Which of ARG1, ARG2, ARG0 an operation reads.
+unsigned argsRead(DWORD op)
+{
+    switch (op) {
+    case D3DTOP_SELECTARG1: return 1;
+    case D3DTOP_SELECTARG2: return 2;
+    case D3DTOP_MULTIPLYADD: case D3DTOP_LERP: return 7;
+    default: return 3;
+    }
+}
+
+bool readsTexture(DWORD op, const uint8_t args[3])
+{
+    const unsigned used = argsRead(op);
+    for (int i = 0; i < 3; ++i)
+        if ((used >> i & 1) && (args[i] & D3DTA_SELECTMASK) == D3DTA_TEXTURE) return true;
+    return false;
+}
+
+// D3D9 ops this build runs; the rest (BUMPENVMAP*, PREMODULATE) pass CURRENT on.
+bool knownOp(DWORD op) { return op >= D3DTOP_SELECTARG1 && op <= D3DTOP_LERP && op != D3DTOP_BUMPENVMAP &&
+                                op != D3DTOP_BUMPENVMAPLUMINANCE && op != D3DTOP_PREMODULATE; }
+
+// The stages before the first colour DISABLE, each reduced to what it reads. A stage
+// reading TEXTURE with no texture bound selects CURRENT instead (as wined3d does, after
+// what D3D9 drivers do); stages that only pass CURRENT on are dropped.
+void reduceStages(const DeviceState &state, const FvfLayout &layout, FfpKey &key, FfpConstants &c)
+{
+    const DWORD *rs = state.renderStates.data();
+    c.textureFactor = colorFromD3DColor(rs[D3DRS_TEXTUREFACTOR]);
+    unsigned n = 0;
+    bool any = false;
+    for (unsigned i = 0; i < kMaxTextureStages; ++i) {
+        const auto &ts = state.textureStageStates[i];
+        if (ts[D3DTSS_COLOROP] == D3DTOP_DISABLE || ts[D3DTSS_COLOROP] > D3DTOP_LERP) break;
+        StageKey st{};
+        DWORD colorOp = ts[D3DTSS_COLOROP], alphaOp = ts[D3DTSS_ALPHAOP];
+        if (alphaOp == D3DTOP_DISABLE || alphaOp > D3DTOP_LERP) alphaOp = D3DTOP_SELECTARG1; // alpha passes on
+        uint8_t colorArgs[3] = {uint8_t(ts[D3DTSS_COLORARG1]), uint8_t(ts[D3DTSS_COLORARG2]), uint8_t(ts[D3DTSS_COLORARG0])};
+        uint8_t alphaArgs[3] = {uint8_t(ts[D3DTSS_ALPHAARG1]), uint8_t(ts[D3DTSS_ALPHAARG2]), uint8_t(ts[D3DTSS_ALPHAARG0])};
+        if (alphaOp != ts[D3DTSS_ALPHAOP]) alphaArgs[0] = D3DTA_CURRENT;
+        const bool bound = state.textures[i] != nullptr;
+        auto settle = [&](DWORD &op, uint8_t args[3]) {
+            if (!knownOp(op) || (!bound && readsTexture(op, args))) {
+                op = D3DTOP_SELECTARG1;
+                args[0] = D3DTA_CURRENT;
+            }
+            const unsigned used = argsRead(op);
+            for (int a = 0; a < 3; ++a)
+                if (!(used >> a & 1)) args[a] = 0;
+        };
+        settle(colorOp, colorArgs);
+        settle(alphaOp, alphaArgs);
+        st.colorOp = uint8_t(colorOp);
+        st.alphaOp = uint8_t(alphaOp);
+        std::memcpy(st.colorArg, colorArgs, 3);
+        std::memcpy(st.alphaArg, alphaArgs, 3);
+        st.resultTemp = ts[D3DTSS_RESULTARG] == D3DTA_TEMP;
+        const bool passes = colorOp == D3DTOP_SELECTARG1 && colorArgs[0] == D3DTA_CURRENT &&
+                            alphaOp == D3DTOP_SELECTARG1 && alphaArgs[0] == D3DTA_CURRENT;
+        any |= !passes || st.resultTemp;
+        st.sampled = readsTexture(colorOp, colorArgs) || readsTexture(alphaOp, alphaArgs);
+        if (st.sampled) {
+            const DWORD tci = ts[D3DTSS_TEXCOORDINDEX];
+            st.texGen = uint8_t(tci >> 16 <= 4 ? tci >> 16 : 0);
+            st.coordSet = uint8_t(tci & 7);
+            st.coordSize = st.coordSet < layout.texCoordCount ? layout.texCoordSize[st.coordSet] : 0;
+            const DWORD flags = ts[D3DTSS_TEXTURETRANSFORMFLAGS];
+            const DWORD count = flags & 0xFF;
+            // XYZRHW vertices have no transform or texgen: their coordinates are used as they are.
+            if (layout.transformed) st.texGen = 0;
+            st.transformCount = uint8_t(!layout.transformed && count >= 1 && count <= 4 ? count : 0);
+            st.projected = (flags & D3DTTFF_PROJECTED) != 0;
+            std::memcpy(c.textureMatrix[i], &state.textureTransform[i]._11, sizeof c.textureMatrix[n]);
+        }
+        c.stageConstant[i] = colorFromD3DColor(ts[D3DTSS_CONSTANT]);
+        key.stages[n++] = st;
+    }
+    if (!any) {
+        std::memset(key.stages, 0, sizeof key.stages);
+        n = 0;
+    }
+    key.stageCount = uint8_t(n);
+}
+
+float floatState(DWORD bits)
+{
+    float f;
+    std::memcpy(&f, &bits, sizeof f);
+    return f;
+}
+
+// Fog as D3DRS_FOG* ask for it: per pixel when a table mode is set (from w when the
+// projection is a perspective one: its fourth column is not (0, 0, 0, 1)), else per vertex.
+void reduceFog(const DeviceState &state, const FvfLayout &layout, FfpKey &key, FfpConstants &c)
+{
+    const DWORD *rs = state.renderStates.data();
+    if (!rs[D3DRS_FOGENABLE]) return;
+    key.fog = 1;
+    c.fogColor = colorFromD3DColor(rs[D3DRS_FOGCOLOR]);
+    c.fogStart = floatState(rs[D3DRS_FOGSTART]);
+    c.fogEnd = floatState(rs[D3DRS_FOGEND]);
+    c.fogDensity = floatState(rs[D3DRS_FOGDENSITY]);
+    const DWORD table = rs[D3DRS_FOGTABLEMODE], vertex = rs[D3DRS_FOGVERTEXMODE];
+    if (table >= D3DFOG_EXP && table <= D3DFOG_LINEAR) {
+        key.tableFog = uint8_t(table);
+        const D3DMATRIX &p = state.projection;
+        key.wFog = !(p._14 == 0.0f && p._24 == 0.0f && p._34 == 0.0f && p._44 == 1.0f);
+    } else if (!layout.transformed && vertex >= D3DFOG_EXP && vertex <= D3DFOG_LINEAR) {
+        key.vertexFog = uint8_t(vertex);
+        key.rangeFog = rs[D3DRS_RANGEFOGENABLE] != 0;
+    }
+    // Neither: the factor is the vertex's specular alpha, as the application wrote it.
+}
+
 } // namespace
+
+float fogFactor(uint8_t mode, float d, const FfpConstants &c)
+{
+    float f = 1.0f;
+    if (mode == D3DFOG_LINEAR) {
+        const float range = c.fogEnd - c.fogStart;
+        f = range != 0.0f ? (c.fogEnd - d) / range : (d < c.fogEnd ? 1.0f : 0.0f);
+    } else if (mode == D3DFOG_EXP) {
+        f = std::exp(-c.fogDensity * d);
+    } else if (mode == D3DFOG_EXP2) {
+        const float x = c.fogDensity * d;
+        f = std::exp(-x * x);
+    }
+    return f > 0.0f ? (f < 1.0f ? f : 1.0f) : 0.0f; // NaN -> 0: all fog
+}
 
 unsigned activeLights(const DeviceState &state, const LightSlot *out[kMaxActiveLights])
 {
@@ -66,16 +196,9 @@ void reduceFfp(const DeviceState &state, const FvfLayout &layout, FfpKey &key, F
     const glm::mat4 worldView = view * world;
     store(worldView, c.worldView);
     store(proj * worldView, c.worldViewProj);
-
-    if (!key.lighting) return;
-
-    key.localViewer = rs[D3DRS_LOCALVIEWER] != 0;
-    key.normalize = rs[D3DRS_NORMALIZENORMALS] != 0;
-    const bool colorVertex = rs[D3DRS_COLORVERTEX] != 0;
-    key.diffuseSource = resolveSource(rs[D3DRS_DIFFUSEMATERIALSOURCE], colorVertex, layout);
-    key.ambientSource = resolveSource(rs[D3DRS_AMBIENTMATERIALSOURCE], colorVertex, layout);
-    key.specularSource = resolveSource(rs[D3DRS_SPECULARMATERIALSOURCE], colorVertex, layout);
-    key.emissiveSource = resolveSource(rs[D3DRS_EMISSIVEMATERIALSOURCE], colorVertex, layout);
+    reduceStages(state, layout, key, c);
+    reduceFog(state, layout, key, c);
+    key.alphaTest = rs[D3DRS_ALPHATESTENABLE] != 0 && rs[D3DRS_ALPHAFUNC] != D3DCMP_ALWAYS;
 
     // Normals go to camera space by the inverse transpose of world*view; in GLM's
     // column-vector terms that is transpose(inverse(m3)).
@@ -88,6 +211,24 @@ void reduceFfp(const DeviceState &state, const FvfLayout &layout, FfpKey &key, F
     // GLM's column-major memory of the column-vector matrix is the row-major memory of the
     // row-vector matrix, so it is stored as it is.
     std::memcpy(c.normalMatrix, glm::value_ptr(normal), sizeof(float) * 9);
+    key.normalize = rs[D3DRS_NORMALIZENORMALS] != 0; // lighting and texgen read it
+    if (!key.lighting) {
+        bool normals = false; // texgen from normals needs the flag; else it is not part of the key
+        for (unsigned i = 0; i < key.stageCount; ++i)
+            normals |= key.stages[i].texGen == 1 || key.stages[i].texGen >= 3;
+        if (!normals || !key.hasNormal) key.normalize = 0;
+        key.localViewer = 0;
+        for (unsigned i = 0; i < key.stageCount; ++i)
+            if (key.stages[i].texGen >= 3) key.localViewer = rs[D3DRS_LOCALVIEWER] != 0;
+        return;
+    }
+
+    key.localViewer = rs[D3DRS_LOCALVIEWER] != 0;
+    const bool colorVertex = rs[D3DRS_COLORVERTEX] != 0;
+    key.diffuseSource = resolveSource(rs[D3DRS_DIFFUSEMATERIALSOURCE], colorVertex, layout);
+    key.ambientSource = resolveSource(rs[D3DRS_AMBIENTMATERIALSOURCE], colorVertex, layout);
+    key.specularSource = resolveSource(rs[D3DRS_SPECULARMATERIALSOURCE], colorVertex, layout);
+    key.emissiveSource = resolveSource(rs[D3DRS_EMISSIVEMATERIALSOURCE], colorVertex, layout);
 
     const LightSlot *lights[kMaxActiveLights];
     const unsigned count = activeLights(state, lights);

@@ -1,8 +1,10 @@
 #include "present/image_file.h"
 #include "util/log.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <cstring>
 #include <vector>
 
 namespace d3d9emu {
@@ -29,11 +31,85 @@ bool writeImageFile(const std::string &path, const uint8_t *pixels, uint32_t wid
         return false;
     }
     OIIO::ImageSpec spec(int(width), int(height), channels, OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:UnassociatedAlpha", 1); // D3D9's alpha is straight: written as it is
     if (!file->open(path, spec) || !file->write_image(OIIO::TypeDesc::UINT8, rgba.data()) || !file->close()) {
         logError("cannot write %s: %s", path.c_str(), file->geterror().c_str());
         return false;
     }
     return true;
+}
+
+namespace {
+
+bool readFrom(std::unique_ptr<OIIO::ImageInput> in, const std::string &name, DecodedImage &out)
+{
+    if (!in) {
+        logError("cannot read %s: %s", name.c_str(), OIIO::geterror().c_str());
+        return false;
+    }
+    const OIIO::ImageSpec &spec = in->spec();
+    const int channels = spec.nchannels;
+    if (spec.width <= 0 || spec.height <= 0 || spec.width > 16384 || spec.height > 16384 || channels < 1) {
+        logError("cannot read %s: an image of %dx%d with %d channels", name.c_str(), spec.width, spec.height, channels);
+        return false;
+    }
+    std::vector<uint8_t> pixels(size_t(spec.width) * spec.height * channels);
+    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels.data())) {
+        logError("cannot read %s: %s", name.c_str(), in->geterror().c_str());
+        return false;
+    }
+    out.width = uint32_t(spec.width);
+    out.height = uint32_t(spec.height);
+    out.format = in->format_name();
+    out.gray = channels <= 2;
+    out.alpha = channels == 2 || channels >= 4;
+    out.argb.resize(size_t(out.width) * out.height);
+    for (size_t i = 0; i < out.argb.size(); ++i) {
+        const uint8_t *p = pixels.data() + i * channels;
+        const uint32_t r = p[0], g = out.gray ? p[0] : p[1], b = out.gray ? p[0] : p[2];
+        const uint32_t a = out.alpha ? p[channels - 1] : 0xFF;
+        out.argb[i] = a << 24 | r << 16 | g << 8 | b;
+    }
+    in->close();
+    return true;
+}
+
+// A file name whose extension picks the reader for an image in memory, from its first bytes.
+const char *memoryName(const uint8_t *d, size_t size)
+{
+    if (size >= 8 && std::memcmp(d, "\x89PNG", 4) == 0) return "memory.png";
+    if (size >= 3 && d[0] == 0xFF && d[1] == 0xD8) return "memory.jpg";
+    if (size >= 2 && d[0] == 'B' && d[1] == 'M') return "memory.bmp";
+    if (size >= 4 && std::memcmp(d, "DDS ", 4) == 0) return "memory.dds";
+    if (size >= 2 && d[0] == 'P' && d[1] >= '1' && d[1] <= '6') return "memory.ppm";
+    return "memory.tga"; // TGA has no signature at its start
+}
+
+} // namespace
+
+// D3D9's alpha is straight (not premultiplied): files are read without conversion.
+OIIO::ImageSpec straightAlpha()
+{
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    return config;
+}
+
+bool readImageFile(const std::string &path, DecodedImage &out)
+{
+    const OIIO::ImageSpec config = straightAlpha();
+    return readFrom(OIIO::ImageInput::open(path, &config), path, out);
+}
+
+bool readImageMemory(const void *data, size_t size, DecodedImage &out)
+{
+    const auto *bytes = static_cast<const uint8_t *>(data);
+    OIIO::Filesystem::IOMemReader reader(bytes, size);
+    const std::string name = memoryName(bytes, size);
+    OIIO::ImageSpec config = straightAlpha();
+    void *proxy = &reader; // the reader's input is this memory, not the file of that name
+    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+    return readFrom(OIIO::ImageInput::open(name, &config), "an image in memory", out);
 }
 
 } // namespace d3d9emu

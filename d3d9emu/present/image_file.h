@@ -1,10 +1,12 @@
-// Writing images to files through OpenImageIO: frame captures and D3DXSaveSurfaceToFile.
+// Images in files through OpenImageIO: frame captures and D3DXSaveSurfaceToFile write
+// them, the D3DX texture loaders read them.
 #pragma once
 
 #include <d3d9.h>
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace d3d9emu {
 
@@ -15,5 +17,19 @@ namespace d3d9emu {
 // Returns false, with the reason on stderr, on failure.
 bool writeImageFile(const std::string &path, const uint8_t *pixels, uint32_t width, uint32_t height, int pitch,
                     D3DFORMAT format, const char *fileType = nullptr);
+
+struct DecodedImage {
+    uint32_t width = 0, height = 0;
+    bool alpha = false;   // the file has an alpha channel
+    bool gray = false;    // one channel (and no colour)
+    std::vector<uint32_t> argb; // A8R8G8B8, rows top to bottom
+    std::string format;   // OpenImageIO's name for the file format ("png", "jpeg", ...)
+};
+
+// Reads the first image of a file, or of `size` bytes in memory when `data` is set (the
+// format is recognised from its first bytes). Returns false, with the reason and the
+// path on stderr, when it cannot be read.
+bool readImageFile(const std::string &path, DecodedImage &out);
+bool readImageMemory(const void *data, size_t size, DecodedImage &out);
 
 } // namespace d3d9emu

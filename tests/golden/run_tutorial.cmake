@@ -1,10 +1,11 @@
 # Runs a tutorial headless for 8 frames at 40 ms each and compares its last frame.
+# WORKDIR: the folder it runs in (where the Textures tutorial finds banana.bmp).
 file(REMOVE_RECURSE ${OUT})
 set(ENV{D3D9EMU_HEADLESS} 1)
 set(ENV{D3D9EMU_FRAMES} 8)
 set(ENV{D3D9EMU_FIXED_TIMESTEP_MS} 40)
 set(ENV{D3D9EMU_CAPTURE} ${OUT})
-execute_process(COMMAND ${PROGRAM} RESULT_VARIABLE rc TIMEOUT 60)
+execute_process(COMMAND ${PROGRAM} WORKING_DIRECTORY ${WORKDIR} RESULT_VARIABLE rc TIMEOUT 60)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "${PROGRAM} exited with ${rc}")
 endif()

@@ -140,3 +140,12 @@ private:
     std::string name_, old_;
     bool had_ = false;
 };
+
+// Whether two colours agree within `tolerance` in each of r, g and b.
+inline ::testing::AssertionResult nearColor(uint32_t actual, uint32_t expected, int tolerance = 1)
+{
+    for (int s = 0; s < 24; s += 8)
+        if (std::abs(channel(actual, s) - channel(expected, s)) > tolerance)
+            return ::testing::AssertionFailure() << std::hex << "0x" << actual << " is not 0x" << expected;
+    return ::testing::AssertionSuccess();
+}

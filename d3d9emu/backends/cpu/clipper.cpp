@@ -41,6 +41,8 @@ ClipVertex lerp(const ClipVertex &a, const ClipVertex &b, float t)
     r.w = a.w + (b.w - a.w) * t;
     for (int i = 0; i < 8; ++i) r.color[i] = a.color[i] + (b.color[i] - a.color[i]) * t;
     for (int i = 0; i < kSurfaceFloats; ++i) r.surface[i] = a.surface[i] + (b.surface[i] - a.surface[i]) * t;
+    for (unsigned s = 0; s < kMaxTextureStages; ++s)
+        for (int i = 0; i < 4; ++i) r.tex[s][i] = a.tex[s][i] + (b.tex[s][i] - a.tex[s][i]) * t;
     return r;
 }
 

@@ -1,5 +1,6 @@
 #include "backends/cpu/cpu_backend.h"
 #include "backends/cpu/pixel_span.h"
+#include "backends/cpu/texture_sampler.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,6 +30,8 @@ CpuBackend::CpuBackend(unsigned threads, bool perPixelLighting)
 std::unique_ptr<Buffer> CpuBackend::createBuffer(uint32_t size) { return std::make_unique<CpuBuffer>(size); }
 
 std::unique_ptr<Surface> CpuBackend::createSurface(const SurfaceDesc &desc) { return std::make_unique<CpuSurface>(desc); }
+
+std::unique_ptr<Texture> CpuBackend::createTexture(const TextureDesc &desc) { return std::make_unique<CpuTexture>(desc); }
 
 Statistics CpuBackend::statistics() const
 {
@@ -102,6 +105,7 @@ bool CpuBackend::toScreen(const ClipVertex &v, ScreenVertex &s) const
     s.rhw = rhw;
     std::memcpy(s.color, v.color, sizeof s.color);
     std::memcpy(s.surface, v.surface, sizeof s.surface);
+    if (texCoords_) std::memcpy(s.tex, v.tex, sizeof s.tex);
     return rasterizable(s);
 }
 
@@ -113,6 +117,7 @@ bool CpuBackend::pretransformedToScreen(const ClipVertex &v, ScreenVertex &s) co
     s.z = v.z;
     s.rhw = v.w;
     std::memcpy(s.color, v.color, sizeof s.color);
+    if (texCoords_) std::memcpy(s.tex, v.tex, sizeof s.tex);
     return rasterizable(s);
 }
 
@@ -218,7 +223,9 @@ void CpuBackend::draw(const DrawCall &call)
     base += call.stream.offset + size_t(call.minIndex) * call.stream.stride;
     // Per-pixel lighting applies to lit, Gouraud-shaded, filled draws; the vertex colours
     // are still computed, for what is drawn otherwise (flat triangles, lines, points).
-    const bool perPixel = perPixelLighting_ && call.key.lighting && !call.key.transformed && call.key.hasNormal &&
+    // (Not with texture stages, fog, the alpha or stencil test: those pixels take the vertex colours.)
+    const bool perPixel = perPixelLighting_ && call.key.stageCount == 0 && !call.key.fog && !call.output.alphaTest &&
+                          !call.output.stencilEnable && call.key.lighting && !call.key.transformed && call.key.hasNormal &&
                           call.output.shade != D3DSHADE_FLAT && call.output.fill == D3DFILL_SOLID;
     processed_.resize(call.vertexCount);
     const VertexRoutine &routine = vertices_.run(call.key, *call.constants, call.layout,
@@ -247,7 +254,11 @@ void CpuBackend::draw(const DrawCall &call)
     // 3. Clip, set up and rasterise.
     viewport_ = call.output.viewport;
     clipper_.setViewport(float(viewport_.Width), float(viewport_.Height));
-    if (!rasterizer_.begin(call.output, rt, ds, call.occlusionCounter, perPixel ? &routine : nullptr, call.constants))
+    texCoords_ = call.key.stageCount > 0;
+    // The stage path writes pixels one at a time, through the stencil test too.
+    const bool staged = call.key.stageCount > 0 || call.output.alphaTest || call.key.fog || call.output.stencilEnable;
+    if (!rasterizer_.begin(call.output, rt, ds, call.occlusionCounter, perPixel ? &routine : nullptr, call.constants,
+                           staged ? &call : nullptr))
         return;
     const uint32_t *ix = indices_.data();
     const uint32_t n = call.primitiveCount;

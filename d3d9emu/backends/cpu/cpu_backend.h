@@ -21,6 +21,7 @@ public:
     const char *name() const override { return "cpu"; }
     std::unique_ptr<Buffer> createBuffer(uint32_t size) override;
     std::unique_ptr<Surface> createSurface(const SurfaceDesc &desc) override;
+    std::unique_ptr<Texture> createTexture(const TextureDesc &desc) override;
     void clear(const ClearCall &call) override;
     void draw(const DrawCall &call) override;
     void copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect) override;
@@ -47,6 +48,7 @@ private:
     std::vector<ClipVertex> processed_;
     std::vector<uint32_t> indices_;
     D3DVIEWPORT9 viewport_{};
+    bool texCoords_ = false; // the draw's vertices carry texture coordinates to the pixels
     Statistics stats_;
 };
 

@@ -92,12 +92,14 @@ HWY_INLINE void blendLanes(DD dd, DI di, DU, const OutputMerge &m, VU old, VD c[
         default: return hn::Zero(dd);
         }
     };
-    const bool both = m.srcBlend == D3DBLEND_BOTHSRCALPHA || m.srcBlend == D3DBLEND_BOTHINVSRCALPHA;
-    const VD bothA = m.srcBlend == D3DBLEND_BOTHSRCALPHA ? s[3] : hn::Sub(one, s[3]);
     for (int ch = 0; ch < 4; ++ch) {
-        const VD fs = both ? bothA : factor(m.srcBlend, ch);
-        const VD fd = both ? hn::Sub(one, bothA) : factor(m.destBlend, ch);
-        switch (m.blendOp) {
+        // The alpha channel blends by its own factors and operation (the colour's unless separate).
+        const D3DBLEND sf = ch == 3 ? m.srcBlendAlpha : m.srcBlend, df = ch == 3 ? m.destBlendAlpha : m.destBlend;
+        const bool both = sf == D3DBLEND_BOTHSRCALPHA || sf == D3DBLEND_BOTHINVSRCALPHA;
+        const VD bothA = sf == D3DBLEND_BOTHSRCALPHA ? s[3] : hn::Sub(one, s[3]);
+        const VD fs = both ? bothA : factor(sf, ch);
+        const VD fd = both ? hn::Sub(one, bothA) : factor(df, ch);
+        switch (ch == 3 ? m.blendOpAlpha : m.blendOp) {
         case D3DBLENDOP_SUBTRACT: c[ch] = hn::Sub(hn::Mul(s[ch], fs), hn::Mul(d[ch], fd)); break;
         case D3DBLENDOP_REVSUBTRACT: c[ch] = hn::Sub(hn::Mul(d[ch], fd), hn::Mul(s[ch], fs)); break;
         case D3DBLENDOP_MIN: c[ch] = hn::IfThenElse(hn::Lt(d[ch], s[ch]), d[ch], s[ch]); break;

@@ -21,6 +21,10 @@ struct OutputMerge {
     D3DBLEND srcBlend = D3DBLEND_ONE;
     D3DBLEND destBlend = D3DBLEND_ZERO;
     D3DBLENDOP blendOp = D3DBLENDOP_ADD;
+    // The alpha channel's (D3DRS_SEPARATEALPHABLENDENABLE, else the colour's own).
+    D3DBLEND srcBlendAlpha = D3DBLEND_ONE;
+    D3DBLEND destBlendAlpha = D3DBLEND_ZERO;
+    D3DBLENDOP blendOpAlpha = D3DBLENDOP_ADD;
     double constant[4] = {1, 1, 1, 1}; // D3DRS_BLENDFACTOR, RGBA in [0, 1]
     uint32_t keep = 0;     // the bits of the old pixel the write mask keeps
 
@@ -149,18 +153,21 @@ inline uint32_t mergePixel(uint32_t old, const double color[8], const OutputMerg
     if (m.blend) {
         const Rgba dst = unpack(old, m.alpha);
         const Rgba constant = {m.constant[0], m.constant[1], m.constant[2], m.constant[3]};
-        const D3DBLEND sf = m.srcBlend, df = m.destBlend;
-        Rgba fs, fd;
-        if (sf == D3DBLEND_BOTHSRCALPHA || sf == D3DBLEND_BOTHINVSRCALPHA) {
-            const double a = sf == D3DBLEND_BOTHSRCALPHA ? src.a : 1 - src.a;
-            fs = {a, a, a, a};
-            fd = {1 - a, 1 - a, 1 - a, 1 - a};
-        } else {
-            fs = blendFactor(sf, src, dst, constant);
-            fd = blendFactor(df, src, dst, constant);
-        }
+        auto factors = [&](D3DBLEND sf, D3DBLEND df, Rgba &fs, Rgba &fd) {
+            if (sf == D3DBLEND_BOTHSRCALPHA || sf == D3DBLEND_BOTHINVSRCALPHA) {
+                const double a = sf == D3DBLEND_BOTHSRCALPHA ? src.a : 1 - src.a;
+                fs = {a, a, a, a};
+                fd = {1 - a, 1 - a, 1 - a, 1 - a};
+            } else {
+                fs = blendFactor(sf, src, dst, constant);
+                fd = blendFactor(df, src, dst, constant);
+            }
+        };
+        Rgba fs, fd, fsA, fdA;
+        factors(m.srcBlend, m.destBlend, fs, fd);
+        factors(m.srcBlendAlpha, m.destBlendAlpha, fsA, fdA);
         src = {blendOp(m.blendOp, src.r, fs.r, dst.r, fd.r), blendOp(m.blendOp, src.g, fs.g, dst.g, fd.g),
-               blendOp(m.blendOp, src.b, fs.b, dst.b, fd.b), blendOp(m.blendOp, src.a, fs.a, dst.a, fd.a)};
+               blendOp(m.blendOp, src.b, fs.b, dst.b, fd.b), blendOp(m.blendOpAlpha, src.a, fsA.a, dst.a, fdA.a)};
     }
     // X8R8G8B8 has no alpha to keep: its byte is written as 0xFF.
     const uint32_t value = ((m.alpha ? toByte(src.a) : 0xFFu) << 24) | (toByte(src.r) << 16) |

@@ -44,9 +44,11 @@ bool Rasterizer::passesCull(D3DCULL cull, int64_t doubleArea)
 }
 
 bool Rasterizer::begin(const OutputState &output, CpuSurface *renderTarget, CpuSurface *depthStencil,
-                       uint64_t *occlusion, const VertexRoutine *perPixel, const FfpConstants *constants)
+                       uint64_t *occlusion, const VertexRoutine *perPixel, const FfpConstants *constants,
+                       const DrawCall *staged)
 {
     out_ = output;
+    staged_ = staged;
     perPixel_ = perPixel;
     constants_ = constants;
     rt_ = renderTarget;
@@ -60,6 +62,9 @@ bool Rasterizer::begin(const OutputState &output, CpuSurface *renderTarget, CpuS
     merge_.srcBlend = output.srcBlend;
     merge_.destBlend = output.destBlend;
     merge_.blendOp = output.blendOp;
+    merge_.srcBlendAlpha = output.separateAlphaBlend ? output.srcBlendAlpha : output.srcBlend;
+    merge_.destBlendAlpha = output.separateAlphaBlend ? output.destBlendAlpha : output.destBlend;
+    merge_.blendOpAlpha = output.separateAlphaBlend ? output.blendOpAlpha : output.blendOp;
     const Rgba constant = unpack(output.blendFactor, true);
     merge_.constant[0] = constant.r, merge_.constant[1] = constant.g, merge_.constant[2] = constant.b,
     merge_.constant[3] = constant.a;
@@ -84,6 +89,7 @@ bool Rasterizer::begin(const OutputState &output, CpuSurface *renderTarget, CpuS
     }
     triangles_.clear();
     surfaces_.clear();
+    coords_.clear();
     lines_.clear();
     points_.clear();
     tilesX_ = int((d.width + kTileSize - 1) / kTileSize);
@@ -101,6 +107,7 @@ void Rasterizer::addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, con
     if (!passesCull(out_.cull, area)) return;
 
     const ScreenVertex *v[3] = {&v0, &v1, &v2};
+    const bool ccw = area < 0;
     if (area < 0) { // make it clockwise; v0 stays first, so flat shading keeps its colour
         std::swap(v[1], v[2]);
         std::swap(x[1], x[2]);
@@ -127,6 +134,7 @@ void Rasterizer::addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, con
     }
     t.invArea = 1.0 / double(area);
     t.flat = flat;
+    t.ccw = ccw;
     for (int k = 0; k < 3; ++k) {
         t.z[k] = v[k]->z;
         t.rhw[k] = v[k]->rhw;
@@ -134,12 +142,27 @@ void Rasterizer::addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, con
         for (int ch = 0; ch < 8; ++ch)
             t.attr[k][ch] = flat ? double(src.color[ch]) : double(src.color[ch]) * double(v[k]->rhw);
     }
+    if (out_.depthBias != 0.0f || out_.slopeScaleDepthBias != 0.0f) {
+        // D3D9's depth bias: the constant plus the scale times the larger of |dz/dx| and |dz/dy|.
+        const double zx = ((t.z[0] - t.z[2]) * double(t.a[0]) + (t.z[1] - t.z[2]) * double(t.a[1])) * t.invArea;
+        const double zy = ((t.z[0] - t.z[2]) * double(t.b[0]) + (t.z[1] - t.z[2]) * double(t.b[1])) * t.invArea;
+        const double bias = double(out_.depthBias) + double(out_.slopeScaleDepthBias) * std::max(std::fabs(zx), std::fabs(zy));
+        for (double &z : t.z) z += bias;
+    }
     if (perPixel_ && !flat) {
         Surface s;
         for (int k = 0; k < 3; ++k)
             for (int i = 0; i < kSurfaceFloats; ++i) s.s[k][i] = double(v[k]->surface[i]) * double(v[k]->rhw);
         t.surface = int32_t(surfaces_.size());
         surfaces_.push_back(s);
+    }
+    if (staged_ && staged_->key.stageCount) {
+        Coords c;
+        for (int k = 0; k < 3; ++k)
+            for (unsigned st = 0; st < kMaxTextureStages; ++st)
+                for (int i = 0; i < 4; ++i) c.t[k][st][i] = double(v[k]->tex[st][i]) * double(v[k]->rhw);
+        t.coords = int32_t(coords_.size());
+        coords_.push_back(c);
     }
     const uint32_t index = uint32_t(triangles_.size());
     triangles_.push_back(t);
@@ -151,14 +174,44 @@ void Rasterizer::addLine(const ScreenVertex &v0, const ScreenVertex &v1) { lines
 
 void Rasterizer::addPoint(const ScreenVertex &v) { points_.push_back(v); }
 
-void Rasterizer::shadePixel(int x, int y, double z, const double *color, uint64_t &samples)
+namespace {
+
+uint32_t stencilOp(D3DSTENCILOP op, uint32_t s, uint32_t ref)
 {
-    if (ds_ && out_.zEnable) {
+    switch (op) {
+    case D3DSTENCILOP_ZERO: return 0;
+    case D3DSTENCILOP_REPLACE: return ref;
+    case D3DSTENCILOP_INCRSAT: return s < 255 ? s + 1 : 255;
+    case D3DSTENCILOP_DECRSAT: return s > 0 ? s - 1 : 0;
+    case D3DSTENCILOP_INVERT: return ~s & 0xFF;
+    case D3DSTENCILOP_INCR: return (s + 1) & 0xFF;
+    case D3DSTENCILOP_DECR: return (s - 1) & 0xFF;
+    default: return s; // KEEP
+    }
+}
+
+} // namespace
+
+void Rasterizer::shadePixel(int x, int y, double z, const double *color, uint64_t &samples, bool ccw)
+{
+    if (ds_ && (out_.zEnable || out_.stencilEnable)) {
         uint32_t &stored = ds_->pixels32()[size_t(y) * ds_->desc().width + x];
         const uint32_t max = ds_->depthMax();
         const uint32_t q = quantizeDepth(z, max);
-        if (!depthPasses(out_.zFunc, q, stored & max)) return;
-        if (out_.zWriteEnable) stored = (stored & ~max) | q;
+        const bool depthOk = !out_.zEnable || depthPasses(out_.zFunc, q, stored & max);
+        if (out_.stencilEnable) {
+            // (ref & mask) func (stencil & mask); the operation for the outcome, through the write mask.
+            const StencilFace &f = ccw ? out_.ccwStencil : out_.stencil;
+            const uint32_t s = stored >> 24, mask = out_.stencilMask;
+            const bool stencilOk = depthPasses(f.func, out_.stencilRef & mask, s & mask);
+            const D3DSTENCILOP op = !stencilOk ? f.fail : (!depthOk ? f.depthFail : f.pass);
+            const uint32_t w = out_.stencilWriteMask;
+            const uint32_t next = (stencilOp(op, s, out_.stencilRef) & w) | (s & ~w & 0xFF);
+            stored = (stored & 0x00FFFFFFu) | next << 24;
+            if (!stencilOk) return;
+        }
+        if (!depthOk) return;
+        if (out_.zEnable && out_.zWriteEnable) stored = (stored & ~max) | q;
     }
     ++samples;
 
@@ -210,8 +263,150 @@ void Rasterizer::shadeLitTriangle(const Triangle &t, int x0, int y0, int x1, int
     forEachCoveredPixel(t, x0, y0, x1, y1, litPixel, flush);
 }
 
+namespace {
+
+bool alphaPasses(D3DCMPFUNC func, uint32_t alpha, uint32_t ref) { return depthPasses(func, alpha, ref); }
+
+// A stage's sampling coordinates from its four interpolated ones: divided by the last
+// counted one when projected.
+inline void projectCoords(const StageKey &st, const double c[4], double &u, double &v, int &divisor)
+{
+    divisor = st.projected && st.transformCount >= 2 ? st.transformCount - 1 : -1;
+    const double q = divisor >= 0 ? c[divisor] : 1.0;
+    const double inv = q != 0.0 ? 1.0 / q : 0.0;
+    u = c[0] * inv;
+    v = c[1] * inv;
+}
+
+} // namespace
+
+void Rasterizer::finishStaged(PixelBatch &batch, const int *x, int y, const double *z, uint64_t &samples)
+{
+    const FfpKey &key = staged_->key;
+    const FfpConstants &c = *staged_->constants;
+    if (key.stageCount) runStages(key, c, staged_->textures, batch);
+    else
+        for (int ch = 0; ch < 4; ++ch) std::copy(batch.diffuse[ch], batch.diffuse[ch] + batch.count, batch.out[ch]);
+    const double fogColor[3] = {c.fogColor.r, c.fogColor.g, c.fogColor.b};
+    for (unsigned i = 0; i < batch.count; ++i) {
+        if (out_.alphaTest && !alphaPasses(out_.alphaFunc, toByte(batch.out[3][i]), out_.alphaRef)) continue;
+        double color[8];
+        for (int ch = 0; ch < 4; ++ch) {
+            color[ch] = batch.out[ch][i];
+            color[4 + ch] = batch.specular[ch][i];
+        }
+        if (key.fog) { // after specular: added here, then the fog colour blended in
+            const double f = key.tableFog ? fogFactor(key.tableFog, batch.fogDepth[i], c) : saturate(color[7]);
+            for (int ch = 0; ch < 3; ++ch) {
+                const double lit = saturate(color[ch] + (merge_.specular ? color[4 + ch] : 0.0));
+                color[ch] = f * lit + (1.0 - f) * fogColor[ch];
+                color[4 + ch] = 0.0;
+            }
+        }
+        shadePixel(x[i], y, z[i], color, samples, batch.ccw);
+    }
+    batch.count = 0;
+}
+
+void Rasterizer::shadeStagedPixel(int x, int y, double z, double rhw, const double *color, const float tex[][4],
+                                  uint64_t &samples)
+{
+    PixelBatch batch;
+    batch.count = 1;
+    batch.fogDepth[0] = float(staged_->key.wFog ? (rhw != 0.0 ? 1.0 / rhw : 0.0) : z);
+    for (int ch = 0; ch < 4; ++ch) {
+        batch.diffuse[ch][0] = float(color[ch]);
+        batch.specular[ch][0] = float(color[4 + ch]);
+    }
+    const FfpKey &key = staged_->key;
+    for (unsigned s = 0; s < key.stageCount; ++s) {
+        const double c[4] = {tex[s][0], tex[s][1], tex[s][2], tex[s][3]};
+        double u, v;
+        int divisor;
+        projectCoords(key.stages[s], c, u, v, divisor);
+        batch.u[s][0] = float(u), batch.v[s][0] = float(v), batch.lod[s][0] = 0.0f;
+    }
+    finishStaged(batch, &x, y, &z, samples);
+}
+
+// Texture stages: colours and coordinates interpolated perspective-correctly at each
+// covered pixel, with each coordinate's exact screen-space derivatives for the level of
+// detail; gathered by row into batches for the stage cascade.
+void Rasterizer::shadeStagedTriangle(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples)
+{
+    const FfpKey &key = staged_->key;
+    const Coords *co = t.coords >= 0 ? &coords_[size_t(t.coords)] : nullptr;
+    PixelBatch batch;
+    batch.ccw = t.ccw;
+    int px[kPixelBatch];
+    double pz[kPixelBatch];
+    // Barycentric weights change by these per pixel step in x and in y.
+    const double l0x = double(t.a[0]) * t.invArea, l1x = double(t.a[1]) * t.invArea;
+    const double l0y = double(t.b[0]) * t.invArea, l1y = double(t.b[1]) * t.invArea;
+    const double rx = (t.rhw[0] - t.rhw[2]) * l0x + (t.rhw[1] - t.rhw[2]) * l1x;
+    const double ry = (t.rhw[0] - t.rhw[2]) * l0y + (t.rhw[1] - t.rhw[2]) * l1y;
+    float sizes[kMaxTextureStages][2] = {};
+    for (unsigned s = 0; s < key.stageCount; ++s)
+        if (key.stages[s].sampled) {
+            sizes[s][0] = float(staged_->textures[s].texture->desc().width);
+            sizes[s][1] = float(staged_->textures[s].texture->desc().height);
+        }
+    auto flush = [&](int y) {
+        if (batch.count) finishStaged(batch, px, y, pz, samples);
+    };
+    auto pixel = [&](int x, int y, const double e[3]) {
+        const double l0 = e[0] * t.invArea, l1 = e[1] * t.invArea, l2 = (1.0 - l0) - l1;
+        const double w = (t.rhw[0] * l0 + t.rhw[1] * l1) + t.rhw[2] * l2;
+        const double inv = w != 0.0 ? 1.0 / w : 0.0;
+        const unsigned i = batch.count++;
+        for (int ch = 0; ch < 4; ++ch) {
+            if (t.flat) {
+                batch.diffuse[ch][i] = float(t.attr[0][ch]);
+                batch.specular[ch][i] = float(t.attr[0][4 + ch]);
+            } else {
+                batch.diffuse[ch][i] = float(((t.attr[0][ch] * l0 + t.attr[1][ch] * l1) + t.attr[2][ch] * l2) * inv);
+                batch.specular[ch][i] =
+                    float(((t.attr[0][4 + ch] * l0 + t.attr[1][4 + ch] * l1) + t.attr[2][4 + ch] * l2) * inv);
+            }
+        }
+        for (unsigned s = 0; co && s < key.stageCount; ++s) {
+            if (!key.stages[s].sampled) continue;
+            double c[4], cx[4], cy[4];
+            for (int k = 0; k < 4; ++k) {
+                const double a = co->t[0][s][k], b = co->t[1][s][k], d = co->t[2][s][k];
+                c[k] = ((a * l0 + b * l1) + d * l2) * inv;
+                // d(N/W) = (dN - (N/W) dW) / W
+                cx[k] = ((a - d) * l0x + (b - d) * l1x - c[k] * rx) * inv;
+                cy[k] = ((a - d) * l0y + (b - d) * l1y - c[k] * ry) * inv;
+            }
+            double u, v;
+            int q;
+            projectCoords(key.stages[s], c, u, v, q);
+            double dux = cx[0], dvx = cx[1], duy = cy[0], dvy = cy[1];
+            if (q >= 0 && c[q] != 0.0) {
+                dux = (cx[0] - u * cx[q]) / c[q], dvx = (cx[1] - v * cx[q]) / c[q];
+                duy = (cy[0] - u * cy[q]) / c[q], dvy = (cy[1] - v * cy[q]) / c[q];
+            }
+            dux *= sizes[s][0], duy *= sizes[s][0], dvx *= sizes[s][1], dvy *= sizes[s][1];
+            const double rho2 = std::max(dux * dux + dvx * dvx, duy * duy + dvy * dvy);
+            batch.u[s][i] = float(u);
+            batch.v[s][i] = float(v);
+            batch.lod[s][i] = rho2 > 0.0 ? float(0.5 * std::log2(rho2)) : -100.0f;
+        }
+        px[i] = x;
+        pz[i] = interpolateDepth(e, t.invArea, t.z);
+        batch.fogDepth[i] = float(key.wFog ? inv : pz[i]);
+        if (batch.count == kPixelBatch) flush(y);
+    };
+    forEachCoveredPixel(t, x0, y0, x1, y1, pixel, flush);
+}
+
 void Rasterizer::shadeTriangleInTile(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples)
 {
+    if (staged_) {
+        shadeStagedTriangle(t, x0, y0, x1, y1, samples);
+        return;
+    }
     if (t.surface >= 0) {
         shadeLitTriangle(t, x0, y0, x1, y1, samples);
         return;
@@ -309,7 +504,18 @@ void Rasterizer::end()
                 for (int ch = 0; ch < 8; ++ch)
                     color[ch] = (a.color[ch] * double(a.rhw) +
                                  (b.color[ch] * double(b.rhw) - a.color[ch] * double(a.rhw)) * double(t)) * inv;
-                shadePixel(px, py, a.z + (b.z - a.z) * double(t), color, samples);
+                const double z = a.z + (b.z - a.z) * double(t);
+                if (staged_) {
+                    float tex[kMaxTextureStages][4];
+                    for (unsigned s = 0; s < kMaxTextureStages; ++s)
+                        for (int k = 0; k < 4; ++k)
+                            tex[s][k] = float((a.tex[s][k] * double(a.rhw) +
+                                               (b.tex[s][k] * double(b.rhw) - a.tex[s][k] * double(a.rhw)) * double(t)) *
+                                              inv);
+                    shadeStagedPixel(px, py, z, r, color, tex, samples);
+                } else {
+                    shadePixel(px, py, z, color, samples);
+                }
             }
             if (m == last) break;
         }
@@ -324,7 +530,10 @@ void Rasterizer::end()
         double color[8];
         std::copy(p.color, p.color + 8, color);
         for (int y = y0; y < y1; ++y)
-            for (int x = x0; x < x1; ++x) shadePixel(x, y, p.z, color, samples);
+            for (int x = x0; x < x1; ++x) {
+                if (staged_) shadeStagedPixel(x, y, p.z, p.rhw, color, p.tex, samples);
+                else shadePixel(x, y, p.z, color, samples);
+            }
     }
     points_.clear();
 

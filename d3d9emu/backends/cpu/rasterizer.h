@@ -11,6 +11,7 @@
 #include "backends/backend.h"
 #include "backends/cpu/cpu_resources.h"
 #include "backends/cpu/pixel_span.h"
+#include "backends/cpu/texture_stages.h"
 #include "backends/cpu/vertex_processor.h"
 #include "util/thread_pool.h"
 
@@ -24,6 +25,7 @@ struct ScreenVertex {
     float x, y, z, rhw;
     float color[8]; // diffuse RGBA, specular RGBA
     float surface[kSurfaceFloats]; // per-pixel lighting's inputs (see ClipVertex)
+    float tex[kMaxTextureStages][4]; // texture coordinates by stage (see ClipVertex)
 };
 
 constexpr int kSubpixelBits = 8;
@@ -36,8 +38,10 @@ public:
     // Starts a draw into these targets. Returns false if nothing can be drawn (empty clip).
     // With `perPixel`, filled triangles (not flat ones) are lit at every pixel by that
     // routine from their interpolated surfaces, instead of taking the vertex colours.
+    // With `staged`, every pixel runs that draw's texture stages and alpha test.
     bool begin(const OutputState &output, CpuSurface *renderTarget, CpuSurface *depthStencil, uint64_t *occlusion,
-               const VertexRoutine *perPixel = nullptr, const FfpConstants *constants = nullptr);
+               const VertexRoutine *perPixel = nullptr, const FfpConstants *constants = nullptr,
+               const DrawCall *staged = nullptr);
     // Queues a triangle; `flat` means every pixel takes v0's colours. Culling happens here.
     void addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, const ScreenVertex &v2, bool flat);
     void addLine(const ScreenVertex &v0, const ScreenVertex &v1);
@@ -57,17 +61,28 @@ public:
         double rhw[3];
         double attr[3][8]; // colours times rhw, for perspective correction (flat: v0's colours)
         bool flat;
+        bool ccw;             // counter-clockwise on screen: two-sided stencil's other face
         int32_t surface = -1; // per-pixel lighting: index into surfaces_
+        int32_t coords = -1;  // texture stages: index into coords_
     };
     struct Surface {
         double s[3][kSurfaceFloats]; // the vertices' surfaces times rhw
+    };
+    struct Coords {
+        double t[3][kMaxTextureStages][4]; // the vertices' texture coordinates times rhw
     };
 
 private:
     void rasterizeTile(unsigned tile);
     void shadeTriangleInTile(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples);
-    void shadePixel(int x, int y, double z, const double *color, uint64_t &samples);
+    void shadePixel(int x, int y, double z, const double *color, uint64_t &samples, bool ccw = false);
     void shadeLitTriangle(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples);
+    void shadeStagedTriangle(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples);
+    // Runs the stages over a batch of pixels of row y and writes those passing the alpha test.
+    void finishStaged(PixelBatch &batch, const int *x, int y, const double *z, uint64_t &samples);
+    // A line's or point's pixel through the stages (level of detail 0).
+    void shadeStagedPixel(int x, int y, double z, double rhw, const double *color, const float tex[][4],
+                          uint64_t &samples);
 
     ThreadPool &pool_;
     OutputState out_;
@@ -79,8 +94,10 @@ private:
     int tilesX_ = 0, tilesY_ = 0;
     const VertexRoutine *perPixel_ = nullptr;
     const FfpConstants *constants_ = nullptr;
+    const DrawCall *staged_ = nullptr;
     std::vector<Triangle> triangles_;
     std::vector<Surface> surfaces_;
+    std::vector<Coords> coords_;
     std::vector<std::vector<uint32_t>> bins_;
     std::vector<unsigned> busyTiles_;
     std::vector<uint64_t> tileSamples_;

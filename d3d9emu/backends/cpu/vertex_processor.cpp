@@ -296,6 +296,100 @@ FetchStage fetchStageFor(const FfpKey &key)
     return key.normalize ? pickFetch<true, true, true>(d, s) : pickFetch<true, true, false>(d, s);
 }
 
+// --- Texture coordinates: for each sampled stage, from the vertex or generated ------------
+
+// The stage's four coordinates before its transform: a set read from the vertex (the
+// first missing coordinate 1, the others 0, as D3D9 pads them), or camera-space values.
+void stageCoordinates(const StageKey &st, const FfpKey &key, const FfpConstants &c, const FvfLayout &layout,
+                      const VertexInput &in, uint32_t first, unsigned count, unsigned stage, ClipVertex *out)
+{
+    const float(*wv)[4] = c.worldView;
+    const float(*nm)[3] = c.normalMatrix;
+    for (unsigned i = 0; i < count; ++i) {
+        const uint8_t *v = in.base + size_t(first + i) * in.stride;
+        float t[4] = {0, 0, 0, 0};
+        if (st.texGen == 0) {
+            if (st.coordSize == 0) {
+                t[0] = t[1] = 0.0f;
+            } else {
+                const uint8_t *p = v + layout.texCoord[st.coordSet];
+                for (unsigned k = 0; k < st.coordSize; ++k) t[k] = loadFloat(p + 4 * k);
+                if (st.coordSize < 4) t[st.coordSize] = 1.0f;
+            }
+        } else {
+            const float x = loadFloat(v), y = loadFloat(v + 4), z = loadFloat(v + 8);
+            const float px = x * wv[0][0] + y * wv[1][0] + z * wv[2][0] + wv[3][0];
+            const float py = x * wv[0][1] + y * wv[1][1] + z * wv[2][1] + wv[3][1];
+            const float pz = x * wv[0][2] + y * wv[1][2] + z * wv[2][2] + wv[3][2];
+            float nx = 0, ny = 0, nz = 0;
+            if (layout.normal >= 0) {
+                const uint8_t *n = v + layout.normal;
+                const float ax = loadFloat(n), ay = loadFloat(n + 4), az = loadFloat(n + 8);
+                nx = ax * nm[0][0] + ay * nm[1][0] + az * nm[2][0];
+                ny = ax * nm[0][1] + ay * nm[1][1] + az * nm[2][1];
+                nz = ax * nm[0][2] + ay * nm[1][2] + az * nm[2][2];
+                if (key.normalize) {
+                    const float len2 = nx * nx + ny * ny + nz * nz;
+                    const float inv = len2 > 0.0f ? 1.0f / std::sqrt(len2) : 0.0f;
+                    nx *= inv, ny *= inv, nz *= inv;
+                }
+            }
+            if (st.texGen == 1) { // D3DTSS_TCI_CAMERASPACENORMAL
+                t[0] = nx, t[1] = ny, t[2] = nz, t[3] = 1.0f;
+            } else if (st.texGen == 2) { // CAMERASPACEPOSITION
+                t[0] = px, t[1] = py, t[2] = pz, t[3] = 1.0f;
+            } else {
+                // The eye's direction to the vertex: from the camera (local viewer) or along +z.
+                float ex = 0, ey = 0, ez = 1;
+                if (key.localViewer) {
+                    const float len2 = px * px + py * py + pz * pz;
+                    const float inv = len2 > 0.0f ? 1.0f / std::sqrt(len2) : 0.0f;
+                    ex = px * inv, ey = py * inv, ez = pz * inv;
+                }
+                const float d = 2.0f * (ex * nx + ey * ny + ez * nz);
+                const float rx = ex - d * nx, ry = ey - d * ny, rz = ez - d * nz; // reflected
+                if (st.texGen == 3) { // CAMERASPACEREFLECTIONVECTOR
+                    t[0] = rx, t[1] = ry, t[2] = rz, t[3] = 1.0f;
+                } else { // SPHEREMAP, as OpenGL's sphere map of the same vector (z towards the eye)
+                    const float m = 2.0f * std::sqrt(rx * rx + ry * ry + (1.0f - rz) * (1.0f - rz));
+                    const float inv = m > 0.0f ? 1.0f / m : 0.0f;
+                    t[0] = rx * inv + 0.5f, t[1] = ry * inv + 0.5f, t[2] = 0.0f, t[3] = 1.0f;
+                }
+            }
+        }
+        float *o = out[i].tex[stage];
+        if (st.transformCount) {
+            const float(*m)[4] = c.textureMatrix[stage];
+            for (int k = 0; k < 4; ++k) o[k] = t[0] * m[0][k] + t[1] * m[1][k] + t[2] * m[2][k] + t[3] * m[3][k];
+        } else {
+            std::copy(t, t + 4, o);
+        }
+    }
+}
+
+// Vertex fog: the factor from the camera-space depth (or distance) into the specular alpha.
+void fogStage(const FfpKey &key, const FfpConstants &c, const VertexInput &in, uint32_t first, unsigned count,
+              ClipVertex *out)
+{
+    const float(*wv)[4] = c.worldView;
+    for (unsigned i = 0; i < count; ++i) {
+        const uint8_t *v = in.base + size_t(first + i) * in.stride;
+        const float x = loadFloat(v), y = loadFloat(v + 4), z = loadFloat(v + 8);
+        const float px = x * wv[0][0] + y * wv[1][0] + z * wv[2][0] + wv[3][0];
+        const float py = x * wv[0][1] + y * wv[1][1] + z * wv[2][1] + wv[3][1];
+        const float pz = x * wv[0][2] + y * wv[1][2] + z * wv[2][2] + wv[3][2];
+        const float d = key.rangeFog ? std::sqrt(px * px + py * py + pz * pz) : pz;
+        out[i].color[7] = fogFactor(key.vertexFog, d, c);
+    }
+}
+
+void texCoordStage(const FfpKey &key, const FfpConstants &c, const FvfLayout &layout, const VertexInput &in,
+                   uint32_t first, unsigned count, ClipVertex *out)
+{
+    for (unsigned s = 0; s < key.stageCount; ++s)
+        if (key.stages[s].sampled) stageCoordinates(key.stages[s], key, c, layout, in, first, count, s, out);
+}
+
 } // namespace
 
 VertexRoutine buildVertexRoutine(const FfpKey &key)
@@ -345,8 +439,10 @@ const VertexRoutine &VertexProcessor::run(const FfpKey &key, const FfpConstants 
     for (uint32_t first = 0; first < input.count; first += kVertexBatch) {
         batch.count = std::min<uint32_t>(kVertexBatch, input.count - first);
         r.fetch(constants, layout, input, first, batch, out + first);
+        if (key.stageCount) texCoordStage(key, constants, layout, input, first, batch.count, out + first);
+        if (r.finish) lightBatch(r, constants, batch, out + first);
+        if (key.vertexFog) fogStage(key, constants, input, first, batch.count, out + first);
         if (!r.finish) continue;
-        lightBatch(r, constants, batch, out + first);
         if (!keepSurface) continue;
         for (unsigned i = 0; i < batch.count; ++i) {
             float *s = out[first + i].surface;

@@ -23,6 +23,7 @@ struct ClipVertex {
     float x, y, z, w;
     float color[8];
     float surface[kSurfaceFloats];
+    float tex[kMaxTextureStages][4]; // each sampled stage's coordinates, after texgen and transform
 };
 
 constexpr unsigned kVertexBatch = 64;

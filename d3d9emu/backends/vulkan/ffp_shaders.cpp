@@ -16,6 +16,19 @@ ShaderKey shaderKeyFor(const DrawCall &call, bool uber, bool perPixelLighting, b
         k.vertex.hasNormal = call.key.hasNormal;
         k.vertex.hasDiffuse = call.key.hasDiffuse;
         k.vertex.hasSpecular = call.key.hasSpecular;
+        // The texture stages stay specialised: the uber-shader branches on the lighting.
+        k.vertex.stageCount = call.key.stageCount;
+        k.vertex.alphaTest = call.key.alphaTest;
+        k.vertex.fog = call.key.fog;
+        k.vertex.tableFog = call.key.tableFog;
+        k.vertex.wFog = call.key.wFog;
+        k.vertex.vertexFog = call.key.vertexFog;
+        k.vertex.rangeFog = call.key.rangeFog;
+        std::memcpy(k.vertex.stages, call.key.stages, sizeof k.vertex.stages);
+        if (call.key.stageCount) {
+            k.vertex.normalize = call.key.normalize; // texgen reads these
+            k.vertex.localViewer = call.key.localViewer;
+        }
     } else {
         k.vertex = call.key;
     }
@@ -25,11 +38,13 @@ ShaderKey shaderKeyFor(const DrawCall &call, bool uber, bool perPixelLighting, b
     // As on the CPU backend: lit, Gouraud-shaded, filled triangles with normals.
     const bool triangles = call.primitive == D3DPT_TRIANGLELIST || call.primitive == D3DPT_TRIANGLESTRIP ||
                            call.primitive == D3DPT_TRIANGLEFAN;
-    k.perPixel = perPixelLighting && call.key.lighting && !call.key.transformed && call.key.hasNormal && !k.flat &&
+    k.perPixel = perPixelLighting && call.key.stageCount == 0 && !call.key.fog && !call.output.alphaTest &&
+                 !call.output.stencilEnable && call.key.lighting && !call.key.transformed && call.key.hasNormal && !k.flat &&
                  call.output.fill == D3DFILL_SOLID && triangles;
     if (k.perPixel && uber) { // the uber-shader branches on these; the fragment shader needs them
         k.vertex.lighting = 1;
     }
+    if (call.output.alphaTest) k.alphaFunc = uint8_t(call.output.alphaFunc);
     if (d3d9Raster) {
         if (call.primitive == D3DPT_LINELIST || call.primitive == D3DPT_LINESTRIP) k.raster = RasterRule::Lines;
         else if (triangles && call.output.fill == D3DFILL_WIREFRAME) k.raster = RasterRule::Wireframe;
@@ -118,6 +133,16 @@ void fillUniforms(const DrawCall &call, uint32_t targetWidth, uint32_t targetHei
         o.cone[0] = l.cosHalfPhi;
         o.cone[1] = float(int(key.lightKinds[i]));
     }
+    for (unsigned s = 0; s < key.stageCount; ++s) {
+        copyMatrix(c.textureMatrix[s], 4, u.textureMatrix[s]);
+        copy4(c.stageConstant[s], u.stageConstant[s]);
+    }
+    copy4(c.textureFactor, u.textureFactor);
+    u.alphaTest[0] = float(call.output.alphaRef);
+    u.fog[0] = c.fogStart;
+    u.fog[1] = c.fogEnd;
+    u.fog[2] = c.fogDensity;
+    copy4(c.fogColor, u.fogColor);
 }
 
 namespace {
@@ -152,6 +177,11 @@ layout(std140, set = 0, binding = 0) uniform Ffp {
     vec4 viewport, target, depth;
     ivec4 flags, sources;
     Light lights[8];
+    mat4 textureMatrix[8];
+    vec4 textureFactor;
+    vec4 stageConstant[8];
+    vec4 alphaTest;
+    vec4 fog, fogColor;
 } u;
 float sat(float v) { return v > 0.0 ? min(v, 1.0) : 0.0; }
 vec4 sat(vec4 v) { return vec4(sat(v.x), sat(v.y), sat(v.z), sat(v.w)); }
@@ -337,6 +367,163 @@ void writeLightSum(Writer &w, const FfpKey &key)
     else w.line(key.specular ? "vec4 litSpecular = sat(cs * specularSum);" : "vec4 litSpecular = vec4(0.0);");
 }
 
+
+// --- Texture coordinates and the texture stages ------------------------------------------
+
+const char *kComponents = "xyzw";
+
+// The vertex shader's texture coordinates of sampled stage `s` (into outTex<s>): read from
+// the vertex and padded as D3D9 pads them, or generated in camera space, then transformed.
+void writeTexCoords(Writer &w, const FfpKey &key, unsigned s)
+{
+    const StageKey &st = key.stages[s];
+    const std::string out = "outTex" + std::to_string(s);
+    w.line("{");
+    w.push();
+    if (st.texGen == 0) {
+        const std::string in = "inTex" + std::to_string(st.coordSet);
+        switch (st.coordSize) {
+        case 0: w.line("vec4 t = vec4(0.0);"); break;
+        case 1: w.line("vec4 t = vec4(" + in + ".x, 1.0, 0.0, 0.0);"); break;
+        case 2: w.line("vec4 t = vec4(" + in + ".xy, 1.0, 0.0);"); break;
+        case 3: w.line("vec4 t = vec4(" + in + ".xyz, 1.0);"); break;
+        default: w.line("vec4 t = " + in + ";"); break;
+        }
+    } else {
+        w.line("vec3 tp = (u.worldView * vec4(inPosition.xyz, 1.0)).xyz;");
+        w.line(key.hasNormal ? "vec3 tn = mat3(u.normalMatrix) * inNormal;" : "vec3 tn = vec3(0.0);");
+        if (key.normalize) w.line("{ float n2 = dot(tn, tn); tn *= n2 > 0.0 ? inversesqrt(n2) : 0.0; }");
+        if (st.texGen == 1) {
+            w.line("vec4 t = vec4(tn, 1.0);");
+        } else if (st.texGen == 2) {
+            w.line("vec4 t = vec4(tp, 1.0);");
+        } else {
+            if (key.localViewer) w.line("float e2 = dot(tp, tp); vec3 e = tp * (e2 > 0.0 ? inversesqrt(e2) : 0.0);");
+            else w.line("vec3 e = vec3(0.0, 0.0, 1.0);");
+            w.line("vec3 r = e - 2.0 * dot(e, tn) * tn;");
+            if (st.texGen == 3) {
+                w.line("vec4 t = vec4(r, 1.0);");
+            } else { // sphere map, as OpenGL's of the same vector (z towards the eye)
+                w.line("float m = 2.0 * sqrt(r.x * r.x + r.y * r.y + (1.0 - r.z) * (1.0 - r.z));");
+                w.line("float mi = m > 0.0 ? 1.0 / m : 0.0;");
+                w.line("vec4 t = vec4(r.x * mi + 0.5, r.y * mi + 0.5, 0.0, 1.0);");
+            }
+        }
+    }
+    w.line(out + (st.transformCount ? " = u.textureMatrix[" + std::to_string(s) + "] * t;" : " = t;"));
+    w.pop();
+    w.line("}");
+}
+
+// An argument of a stage as a vec4, its modifiers applied.
+std::string argument(uint8_t arg, unsigned s)
+{
+    std::string v;
+    switch (arg & D3DTA_SELECTMASK) {
+    case D3DTA_DIFFUSE: v = "diffuse"; break;
+    case D3DTA_CURRENT: v = "current"; break;
+    case D3DTA_TEXTURE: v = "texel"; break;
+    case D3DTA_TFACTOR: v = "u.textureFactor"; break;
+    case D3DTA_SPECULAR: v = "specular"; break;
+    case D3DTA_TEMP: v = "temp"; break;
+    default: v = "u.stageConstant[" + std::to_string(s) + "]"; break;
+    }
+    if (arg & D3DTA_ALPHAREPLICATE) v = "vec4(" + v + ".a)";
+    if (arg & D3DTA_COMPLEMENT) v = "(1.0 - " + v + ")";
+    return v;
+}
+
+// An operation on vec4 arguments, before saturation.
+std::string operation(uint8_t op, const std::string &a1, const std::string &a2, const std::string &a0)
+{
+    switch (op) {
+    case D3DTOP_SELECTARG1: return a1;
+    case D3DTOP_SELECTARG2: return a2;
+    case D3DTOP_MODULATE: return a1 + " * " + a2;
+    case D3DTOP_MODULATE2X: return a1 + " * " + a2 + " * 2.0";
+    case D3DTOP_MODULATE4X: return a1 + " * " + a2 + " * 4.0";
+    case D3DTOP_ADD: return a1 + " + " + a2;
+    case D3DTOP_ADDSIGNED: return a1 + " + " + a2 + " - 0.5";
+    case D3DTOP_ADDSIGNED2X: return "(" + a1 + " + " + a2 + " - 0.5) * 2.0";
+    case D3DTOP_SUBTRACT: return a1 + " - " + a2;
+    case D3DTOP_ADDSMOOTH: return a1 + " + " + a2 + " - " + a1 + " * " + a2;
+    case D3DTOP_BLENDDIFFUSEALPHA: return a1 + " * diffuse.a + " + a2 + " * (1.0 - diffuse.a)";
+    case D3DTOP_BLENDTEXTUREALPHA: return a1 + " * texel.a + " + a2 + " * (1.0 - texel.a)";
+    case D3DTOP_BLENDFACTORALPHA: return a1 + " * u.textureFactor.a + " + a2 + " * (1.0 - u.textureFactor.a)";
+    case D3DTOP_BLENDTEXTUREALPHAPM: return a1 + " + " + a2 + " * (1.0 - texel.a)";
+    case D3DTOP_BLENDCURRENTALPHA: return a1 + " * current.a + " + a2 + " * (1.0 - current.a)";
+    case D3DTOP_MODULATEALPHA_ADDCOLOR: return a1 + " + " + a1 + ".a * " + a2;
+    case D3DTOP_MODULATECOLOR_ADDALPHA: return a1 + " * " + a2 + " + " + a1 + ".a";
+    case D3DTOP_MODULATEINVALPHA_ADDCOLOR: return "(1.0 - " + a1 + ".a) * " + a2 + " + " + a1;
+    case D3DTOP_MODULATEINVCOLOR_ADDALPHA: return "(1.0 - " + a1 + ") * " + a2 + " + " + a1 + ".a";
+    case D3DTOP_DOTPRODUCT3: return "vec4(dot(" + a1 + ".rgb - 0.5, " + a2 + ".rgb - 0.5) * 4.0)";
+    case D3DTOP_MULTIPLYADD: return a0 + " + " + a1 + " * " + a2;
+    case D3DTOP_LERP: return a0 + " * " + a1 + " + (1.0 - " + a0 + ") * " + a2;
+    default: return a1;
+    }
+}
+
+// The stage cascade on the interpolated `diffuse` and `specular`, into `current`. With
+// `explicitLod` (lines and points) the textures are read at level of detail 0, as the
+// CPU backend reads them.
+void writeStages(Writer &w, const FfpKey &key, bool explicitLod)
+{
+    w.line("vec4 current = diffuse, temp = vec4(0.0), texel = vec4(0.0), result;");
+    for (unsigned s = 0; s < key.stageCount; ++s) {
+        const StageKey &st = key.stages[s];
+        const std::string n = std::to_string(s);
+        if (st.sampled) {
+            w.line("{");
+            w.push();
+            w.line("vec4 c = tex" + n + ";");
+            if (st.projected && st.transformCount >= 2)
+                w.line(std::string("float q = c.") + kComponents[st.transformCount - 1] + ";");
+            else
+                w.line("float q = 1.0;");
+            w.line("vec2 uv = c.xy * (q != 0.0 ? 1.0 / q : 0.0);");
+            w.line(explicitLod ? "texel = textureLod(sampler" + n + ", uv, 0.0);" : "texel = texture(sampler" + n + ", uv);");
+            w.pop();
+            w.line("}");
+        }
+        const std::string c1 = argument(st.colorArg[0], s), c2 = argument(st.colorArg[1], s), c0 = argument(st.colorArg[2], s);
+        w.line("result.rgb = sat(" + operation(st.colorOp, c1, c2, c0) + ").rgb;");
+        if (st.colorOp == D3DTOP_DOTPRODUCT3) { // into alpha too
+            w.line("result.a = result.r;");
+        } else {
+            uint8_t alphaOp = st.alphaOp;
+            if (alphaOp >= D3DTOP_MODULATEALPHA_ADDCOLOR && alphaOp <= D3DTOP_MODULATEINVCOLOR_ADDALPHA)
+                alphaOp = D3DTOP_SELECTARG1; // colour-only operations: as the CPU backend
+            const std::string a1 = argument(st.alphaArg[0], s), a2 = argument(st.alphaArg[1], s),
+                              a0 = argument(st.alphaArg[2], s);
+            w.line("result.a = sat(" + operation(alphaOp, a1, a2, a0) + ").a;");
+        }
+        w.line(st.resultTemp ? "temp = result;" : "current = result;");
+    }
+}
+
+// D3D9's fog factor of `d` for a D3DFOGMODE (see fogFactor() in ffp_key.h).
+std::string fogFactorGlsl(uint8_t mode, const std::string &d)
+{
+    std::string f = "1.0";
+    if (mode == D3DFOG_LINEAR)
+        f = "(u.fog.y != u.fog.x ? (u.fog.y - " + d + ") / (u.fog.y - u.fog.x) : (" + d + " < u.fog.y ? 1.0 : 0.0))";
+    else if (mode == D3DFOG_EXP)
+        f = "exp(-u.fog.z * " + d + ")";
+    else if (mode == D3DFOG_EXP2)
+        f = "exp(-(u.fog.z * " + d + ") * (u.fog.z * " + d + "))";
+    return "sat(" + f + ")";
+}
+
+// The alpha test on the output colour's alpha as a byte, against D3DRS_ALPHAREF.
+void writeAlphaTest(Writer &w, uint8_t func)
+{
+    static const char *ops[] = {"", "false", "<", "==", "<=", ">", "!=", ">=", "true"};
+    if (func == 0 || func == D3DCMP_ALWAYS) return;
+    w.line("float alphaByte = floor(sat(outColor.a) * 255.0 + 0.5);");
+    if (func == D3DCMP_NEVER) w.line("discard;");
+    else w.line(std::string("if (!(alphaByte ") + ops[func] + " u.alphaTest.x)) discard;");
+}
+
 } // namespace
 
 std::string vertexShaderGlsl(const ShaderKey &shader)
@@ -350,6 +537,15 @@ std::string vertexShaderGlsl(const ShaderKey &shader)
     if (key.hasNormal) s += "layout(location = 1) in vec3 inNormal;\n";
     if (key.hasDiffuse) s += "layout(location = 2) in vec4 inDiffuse;\n";
     if (key.hasSpecular) s += "layout(location = 3) in vec4 inSpecular;\n";
+    unsigned setsRead = 0; // the vertex's texture coordinate sets the stages read
+    for (unsigned i = 0; i < key.stageCount; ++i)
+        if (key.stages[i].sampled && key.stages[i].texGen == 0 && key.stages[i].coordSize) setsRead |= 1u << key.stages[i].coordSet;
+    for (unsigned set = 0; set < kMaxTextureStages; ++set)
+        if (setsRead >> set & 1)
+            s += "layout(location = " + std::to_string(kTexCoordLocation + set) + ") in vec4 inTex" + std::to_string(set) + ";\n";
+    for (unsigned i = 0; i < key.stageCount; ++i)
+        if (key.stages[i].sampled)
+            s += "layout(location = " + std::to_string(7 + i) + ") out vec4 outTex" + std::to_string(i) + ";\n";
     s += std::string("layout(location = 0) ") + interpolation + "out vec4 outDiffuse;\n";
     s += std::string("layout(location = 1) ") + interpolation + "out vec4 outSpecular;\n";
     if (shader.perPixel) s += surfaceVaryings("out");
@@ -404,6 +600,17 @@ std::string vertexShaderGlsl(const ShaderKey &shader)
             }
         }
     }
+    for (unsigned i = 0; i < key.stageCount; ++i)
+        if (key.stages[i].sampled) writeTexCoords(w, key, i);
+    if (key.vertexFog) { // the factor into the specular alpha, from camera-space depth or distance
+        w.line("{");
+        w.push();
+        w.line("vec3 fp = (u.worldView * vec4(inPosition.xyz, 1.0)).xyz;");
+        w.line(key.rangeFog ? "float fogDistance = length(fp);" : "float fogDistance = fp.z;");
+        w.line("outSpecular.a = " + fogFactorGlsl(key.vertexFog, "fogDistance") + ";");
+        w.pop();
+        w.line("}");
+    }
     w.line("gl_PointSize = u.target.z;");
     s += w.text();
     s += "}\n";
@@ -413,8 +620,20 @@ std::string vertexShaderGlsl(const ShaderKey &shader)
 std::string fragmentShaderGlsl(const ShaderKey &shader)
 {
     const char *interpolation = shader.flat ? "flat " : "";
+    const FfpKey &key = shader.vertex;
+    const bool raster = shader.raster != RasterRule::Vulkan;
     std::string s = "#version 450\n";
     s += "layout(location = 0) out vec4 outColor;\n";
+    for (unsigned i = 0; i < key.stageCount; ++i) {
+        if (!key.stages[i].sampled) continue;
+        const std::string n = std::to_string(i);
+        s += "layout(set = 1, binding = " + n + ") uniform sampler2D sampler" + n + ";\n";
+        if (raster) // both ends of the line (the point), from the geometry shader
+            s += "layout(location = " + std::to_string(6 + 2 * i) + ") flat in vec4 primTexA" + n + ";\n" +
+                 "layout(location = " + std::to_string(7 + 2 * i) + ") flat in vec4 primTexB" + n + ";\n";
+        else
+            s += "layout(location = " + std::to_string(7 + i) + ") in vec4 inTex" + n + ";\n";
+    }
     Writer w(shader.uber);
     if (shader.raster != RasterRule::Vulkan) {
         s += rasterVaryings("in");
@@ -423,6 +642,9 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
             w.line("vec4 litDiffuse = primDiffuseA;");
             w.line("vec4 litSpecular = primSpecularA;");
             w.line("gl_FragDepth = primScreenA.z;");
+            w.line("float fogZ = primScreenA.z, fogW = primScreenA.w != 0.0 ? 1.0 / primScreenA.w : 0.0;");
+            for (unsigned i = 0; i < key.stageCount; ++i)
+                if (key.stages[i].sampled) w.line("vec4 tex" + std::to_string(i) + " = primTexA" + std::to_string(i) + ";");
         } else {
             // The CPU backend's line rule, with its float arithmetic: the pixels from the
             // first centre at or after the start along the major axis, to the last before
@@ -447,7 +669,14 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
             w.line("float inv = r != 0.0 ? 1.0 / r : 0.0;");
             w.line("vec4 litDiffuse = (primDiffuseA * a.w + (primDiffuseB * b.w - primDiffuseA * a.w) * t) * inv;");
             w.line("vec4 litSpecular = (primSpecularA * a.w + (primSpecularB * b.w - primSpecularA * a.w) * t) * inv;");
+            for (unsigned i = 0; i < key.stageCount; ++i)
+                if (key.stages[i].sampled) {
+                    const std::string n = std::to_string(i);
+                    w.line("vec4 tex" + n + " = (primTexA" + n + " * a.w + (primTexB" + n + " * b.w - primTexA" + n +
+                           " * a.w) * t) * inv;");
+                }
             w.line("gl_FragDepth = a.z + (b.z - a.z) * t;");
+            w.line("float fogZ = gl_FragDepth, fogW = inv;");
         }
     } else if (shader.perPixel) {
         // D3D9EMU_LIGHTING=per-pixel: the vertex lighting at each pixel, on the interpolated
@@ -465,13 +694,29 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
         s += std::string("layout(location = 1) ") + interpolation + "in vec4 inSpecular;\n";
         w.line("vec4 litDiffuse = inDiffuse;");
         w.line("vec4 litSpecular = inSpecular;");
+        for (unsigned i = 0; i < key.stageCount; ++i)
+            if (key.stages[i].sampled) w.line("vec4 tex" + std::to_string(i) + " = inTex" + std::to_string(i) + ";");
+    }
+    if (key.stageCount) {
+        w.line("vec4 diffuse = litDiffuse, specular = litSpecular;");
+        writeStages(w, key, raster);
+        w.line("litDiffuse = current;");
     }
     // Specular is added after diffuse (after the texture stages, when there are some).
     w.line("outColor = litDiffuse;");
     if (w.begin(shader.addSpecular, "(u.flags.z & 16) != 0"))
         w.line("outColor = clamp(litDiffuse + vec4(litSpecular.rgb, 0.0), 0.0, 1.0);");
     w.end();
-    if (shader.uber && !shader.perPixel && shader.raster == RasterRule::Vulkan) s += kUniformBlock;
+    if (key.fog) { // after specular, D3D9's fog colour by the factor
+        if (!raster) w.line("float fogZ = gl_FragCoord.z, fogW = 1.0 / gl_FragCoord.w;");
+        w.line("float fogF = " + (key.tableFog ? fogFactorGlsl(key.tableFog, key.wFog ? "fogW" : "fogZ")
+                                               : std::string("sat(litSpecular.a)")) + ";");
+        w.line("outColor.rgb = fogF * sat(outColor).rgb + (1.0 - fogF) * u.fogColor.rgb;");
+    }
+    writeAlphaTest(w, shader.alphaFunc);
+    // The default path declares no uniforms unless something reads them.
+    const bool readsUniforms = (shader.uber && !shader.perPixel) || key.stageCount || shader.alphaFunc || key.fog;
+    if (readsUniforms && !shader.perPixel && !raster) s += kUniformBlock;
     s += "void main() {\n" + w.text() + "}\n";
     return s;
 }
@@ -486,7 +731,22 @@ std::string geometryShaderGlsl(const ShaderKey &shader)
     s += "layout(location = 1) in vec4 inSpecular[];\n";
     s += "layout(location = 6) in vec4 inScreen[];\n";
     s += rasterVaryings("out");
+    const FfpKey &key = shader.vertex;
+    // Each sampled stage's coordinates at both ends: taken in line() and point(), written in emitRect().
+    std::string take, takePoint, emit;
+    for (unsigned i = 0; i < key.stageCount; ++i) {
+        if (!key.stages[i].sampled) continue;
+        const std::string n = std::to_string(i);
+        s += "layout(location = " + std::to_string(7 + i) + ") in vec4 inTex" + n + "[];\n";
+        s += "layout(location = " + std::to_string(6 + 2 * i) + ") flat out vec4 primTexA" + n + ";\n";
+        s += "layout(location = " + std::to_string(7 + 2 * i) + ") flat out vec4 primTexB" + n + ";\n";
+        s += "vec4 tA" + n + ", tB" + n + ";\n";
+        take += " tA" + n + " = inTex" + n + "[i]; tB" + n + " = inTex" + n + "[j];";
+        takePoint += " tA" + n + " = tB" + n + " = inTex" + n + "[i];";
+        emit += " primTexA" + n + " = tA" + n + "; primTexB" + n + " = tB" + n + ";";
+    }
     s += kUniformBlock;
+    const size_t body = s.size();
     s += R"(vec4 dA, sA, dB, sB, pA, pB;
 // A rectangle of whole pixels, lo to hi (exclusive) in framebuffer pixel coordinates.
 void emitRect(vec2 lo, vec2 hi) {
@@ -534,6 +794,13 @@ bool visible() {
     else if (shader.raster == RasterRule::Wireframe) s += "    if (visible()) { line(0, 1); line(1, 2); line(2, 0); }\n";
     else s += "    if (visible()) { point(0); point(1); point(2); }\n";
     s += "}\n";
+    auto insertAfter = [&](const std::string &anchor, const std::string &text) {
+        const size_t at = s.find(anchor, body);
+        if (at != std::string::npos && !text.empty()) s.insert(at + anchor.size(), text);
+    };
+    insertAfter("primScreenA = pA; primScreenB = pB;", emit);
+    insertAfter("dB = inDiffuse[colourOf(j)]; sB = inSpecular[colourOf(j)];", take);
+    insertAfter("sA = sB = inSpecular[colourOf(i)];", takePoint);
     return s;
 }
 

@@ -18,13 +18,14 @@ enum class RasterRule : uint8_t { Vulkan = 0, Lines = 1, Wireframe = 2, PointFil
 
 // What a draw's shaders are made from: the vertex program, and the two fragment choices.
 struct ShaderKey {
-    FfpKey vertex;        // uber: only transformed and the has* fields are kept
+    FfpKey vertex;        // uber: only transformed, the has* fields and the pixel half are kept
     uint8_t flat = 0;     // D3DSHADE_FLAT: colours from the provoking vertex
     uint8_t addSpecular = 0; // D3DRS_SPECULARENABLE: specular added after diffuse
     uint8_t uber = 0;
     uint8_t perPixel = 0;    // D3D9EMU_LIGHTING=per-pixel: lit in the fragment shader
     // D3D9's rules for what Vulkan rasterises otherwise, through a geometry shader:
     RasterRule raster = RasterRule::Vulkan;
+    uint8_t alphaFunc = 0;   // D3DCMPFUNC of the alpha test, 0 without one
 
     ShaderKey() { std::memset(static_cast<void *>(this), 0, sizeof *this); }
     bool operator==(const ShaderKey &o) const { return std::memcmp(this, &o, sizeof *this) == 0; }
@@ -54,6 +55,12 @@ struct FfpUniforms {
     int32_t flags[4];   // x: position has w, y: light count, z: uber bits (kUber*), w: snap positions
     int32_t sources[4]; // uber: diffuse, ambient, specular, emissive ColorSource
     Light lights[kMaxActiveLights];
+    float textureMatrix[kMaxTextureStages][16]; // D3DTS_TEXTUREn of each stage
+    float textureFactor[4];
+    float stageConstant[kMaxTextureStages][4];
+    float alphaTest[4]; // x: D3DRS_ALPHAREF (0-255)
+    float fog[4];       // start, end, density
+    float fogColor[4];
 };
 
 enum : int32_t { kUberLighting = 1, kUberSpecular = 2, kUberLocalViewer = 4, kUberNormalize = 8, kUberAddSpecular = 16 };
@@ -66,6 +73,10 @@ std::string fragmentShaderGlsl(const ShaderKey &key);
 std::string geometryShaderGlsl(const ShaderKey &key);
 
 // Vertex attribute locations.
-enum : uint32_t { kPositionLocation = 0, kNormalLocation = 1, kDiffuseLocation = 2, kSpecularLocation = 3 };
+// Vertex attribute locations; texture coordinate set n is at kTexCoordLocation + n.
+enum : uint32_t { kPositionLocation = 0, kNormalLocation = 1, kDiffuseLocation = 2, kSpecularLocation = 3,
+                  kTexCoordLocation = 4 };
+// Each sampled stage's texture is binding n of set 1.
+constexpr uint32_t kTextureSet = 1;
 
 } // namespace d3d9emu::backend::vk

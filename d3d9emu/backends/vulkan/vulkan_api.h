@@ -30,6 +30,9 @@ namespace d3d9emu::backend::vk {
     X(vkDestroySwapchainKHR) X(vkGetSwapchainImagesKHR) X(vkAcquireNextImageKHR) X(vkQueuePresentKHR)          \
     X(vkCreateSemaphore) X(vkDestroySemaphore) X(vkCmdBlitImage)
 
+// Device extension functions: null where the driver lacks the extension.
+#define D3D9EMU_VK_EXTENSION_FUNCTIONS(X) X(vkCmdPushDescriptorSetKHR)
+
 #define D3D9EMU_VK_DEVICE_FUNCTIONS(X)                                                                           \
     X(vkDestroyDevice) X(vkGetDeviceQueue) X(vkQueueSubmit) X(vkDeviceWaitIdle) X(vkAllocateMemory)             \
     X(vkFreeMemory) X(vkMapMemory) X(vkCreateBuffer) X(vkDestroyBuffer) X(vkGetBufferMemoryRequirements)        \
@@ -46,11 +49,13 @@ namespace d3d9emu::backend::vk {
     X(vkCmdBindVertexBuffers) X(vkCmdBindIndexBuffer) X(vkCmdBindDescriptorSets) X(vkCmdSetViewport)           \
     X(vkCmdSetScissor) X(vkCmdSetBlendConstants) X(vkCmdDraw) X(vkCmdDrawIndexed) X(vkCmdClearAttachments)     \
     X(vkCmdClearColorImage) X(vkCmdClearDepthStencilImage) X(vkCmdPipelineBarrier) X(vkCmdCopyImageToBuffer)   \
-    X(vkCmdCopyBufferToImage)
+    X(vkCmdCopyBufferToImage) X(vkCreateSampler) X(vkDestroySampler) \
+    X(vkCmdSetStencilReference) X(vkCmdSetDepthBias)
 
 #define D3D9EMU_VK_DECLARE(name) extern PFN_##name name;
 D3D9EMU_VK_GLOBAL_FUNCTIONS(D3D9EMU_VK_DECLARE)
 D3D9EMU_VK_WSI_FUNCTIONS(D3D9EMU_VK_DECLARE)
+D3D9EMU_VK_EXTENSION_FUNCTIONS(D3D9EMU_VK_DECLARE)
 D3D9EMU_VK_INSTANCE_FUNCTIONS(D3D9EMU_VK_DECLARE)
 D3D9EMU_VK_DEBUG_FUNCTIONS(D3D9EMU_VK_DECLARE)
 D3D9EMU_VK_DEVICE_FUNCTIONS(D3D9EMU_VK_DECLARE)

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <new>
 
 namespace d3d9emu::backend::vk {
 
@@ -42,6 +43,16 @@ void destroyBufferLater(VulkanDevice &device, VkBuffer buffer, const Allocation 
     if (!buffer) return;
     device.releaseLater([&device, buffer, memory] {
         vkDestroyBuffer(device.device(), buffer, nullptr);
+        device.memory().free(memory);
+    });
+}
+
+void destroyImageLater(VulkanDevice &device, VkImage image, VkImageView view, const Allocation &memory)
+{
+    if (!image) return;
+    device.releaseLater([&device, image, view, memory] {
+        vkDestroyImageView(device.device(), view, nullptr);
+        vkDestroyImage(device.device(), image, nullptr);
         device.memory().free(memory);
     });
 }
@@ -166,16 +177,7 @@ VulkanSurface::~VulkanSurface()
     if (owner_.renderTarget_ == this) owner_.renderTarget_ = nullptr;
     if (owner_.depthStencil_ == this) owner_.depthStencil_ = nullptr;
     VulkanDevice &device = owner_.device();
-    if (image_) {
-        const VkImage image = image_;
-        const VkImageView view = view_;
-        const Allocation memory = imageMemory_;
-        device.releaseLater([&device, image, view, memory] {
-            vkDestroyImageView(device.device(), view, nullptr);
-            vkDestroyImage(device.device(), image, nullptr);
-            device.memory().free(memory);
-        });
-    }
+    destroyImageLater(device, image_, view_, imageMemory_);
     destroyBufferLater(device, readback_, readbackMemory_);
 }
 
@@ -192,6 +194,78 @@ uint8_t *VulkanSurface::lock(const RECT *rect, DWORD flags, INT *pitch)
 void VulkanSurface::unlock()
 {
     if (!(lockFlags_ & D3DLOCK_READONLY)) newer_ = Newer::Memory;
+}
+
+// --- Textures -----------------------------------------------------------------------------
+
+VulkanTexture::~VulkanTexture() { destroyImageLater(owner_.device(), image_, view_, memory_); }
+
+bool VulkanTexture::init()
+{
+    VulkanDevice &device = owner_.device();
+    VkDevice dev = device.device();
+    VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+    info.imageType = VK_IMAGE_TYPE_2D;
+    info.format = kColorFormat;
+    info.extent = {desc_.width, desc_.height, 1};
+    info.mipLevels = desc_.levels;
+    info.arrayLayers = 1;
+    info.samples = VK_SAMPLE_COUNT_1_BIT;
+    info.tiling = VK_IMAGE_TILING_OPTIMAL;
+    info.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    if (vkCreateImage(dev, &info, nullptr, &image_) != VK_SUCCESS) return false;
+    VkMemoryRequirements req;
+    vkGetImageMemoryRequirements(dev, image_, &req);
+    if (!device.memory().allocate(req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, memory_) &&
+        !device.memory().allocate(req, 0, memory_)) {
+        vkDestroyImage(dev, image_, nullptr);
+        image_ = VK_NULL_HANDLE;
+        return false;
+    }
+    vkBindImageMemory(dev, image_, memory_.memory, memory_.offset);
+    VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    view.image = image_;
+    view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    view.format = kColorFormat;
+    view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, desc_.levels, 0, 1};
+    vkCreateImageView(dev, &view, nullptr, &view_);
+    // GENERAL, like every image here, and opaque black until the first upload (as the CPU backend).
+    owner_.endRendering();
+    VkCommandBuffer cmd = device.commands();
+    VkImageMemoryBarrier toGeneral{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+    toGeneral.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
+    toGeneral.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    toGeneral.newLayout = VK_IMAGE_LAYOUT_GENERAL;
+    toGeneral.srcQueueFamilyIndex = toGeneral.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    toGeneral.image = image_;
+    toGeneral.subresourceRange = view.subresourceRange;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0, nullptr, 0,
+                         nullptr, 1, &toGeneral);
+    const VkClearColorValue black{{0.0f, 0.0f, 0.0f, 1.0f}};
+    vkCmdClearColorImage(cmd, image_, VK_IMAGE_LAYOUT_GENERAL, &black, 1, &view.subresourceRange);
+    owner_.barrier();
+    lastUse_ = device.recordingSerial();
+    return true;
+}
+
+void VulkanTexture::update(unsigned level, const uint32_t *argb)
+{
+    if (level >= desc_.levels) return;
+    const uint32_t w = std::max(1u, desc_.width >> level), h = std::max(1u, desc_.height >> level);
+    const VkDeviceSize bytes = VkDeviceSize(w) * h * 4;
+    owner_.endRendering();
+    const VulkanBackend::Upload staging = owner_.upload(bytes, 16);
+    std::memcpy(staging.data, argb, bytes);
+    VkCommandBuffer cmd = owner_.device().commands();
+    owner_.barrier();
+    VkBufferImageCopy region{};
+    region.bufferOffset = staging.offset;
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+    region.imageExtent = {w, h, 1};
+    vkCmdCopyBufferToImage(cmd, staging.chunk->buffer, image_, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
+    owner_.barrier();
+    lastUse_ = owner_.device().recordingSerial();
 }
 
 // --- The backend --------------------------------------------------------------------------
@@ -242,9 +316,21 @@ bool VulkanBackend::init()
     setInfo.bindingCount = 1;
     setInfo.pBindings = &binding;
     if (vkCreateDescriptorSetLayout(dev, &setInfo, nullptr, &setLayout_) != VK_SUCCESS) return false;
+    // Set 1: the stages' textures, pushed with each draw that samples.
+    VkDescriptorSetLayoutBinding textures[kMaxTextureStages];
+    for (uint32_t i = 0; i < kMaxTextureStages; ++i)
+        textures[i] = {i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    VkDescriptorSetLayoutCreateInfo textureInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    textureInfo.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+    textureInfo.bindingCount = kMaxTextureStages;
+    textureInfo.pBindings = textures;
+    if (device_->pushDescriptors() &&
+        vkCreateDescriptorSetLayout(dev, &textureInfo, nullptr, &textureLayout_) != VK_SUCCESS)
+        return false;
+    const VkDescriptorSetLayout layouts[2] = {setLayout_, textureLayout_};
     VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &setLayout_;
+    layoutInfo.setLayoutCount = textureLayout_ ? 2 : 1;
+    layoutInfo.pSetLayouts = layouts;
     return vkCreatePipelineLayout(dev, &layoutInfo, nullptr, &pipelineLayout_) == VK_SUCCESS;
 }
 
@@ -275,6 +361,8 @@ VulkanBackend::~VulkanBackend()
     for (VkDescriptorPool pool : descriptorPools_) vkDestroyDescriptorPool(dev, pool, nullptr);
     if (pipelineLayout_) vkDestroyPipelineLayout(dev, pipelineLayout_, nullptr);
     if (setLayout_) vkDestroyDescriptorSetLayout(dev, setLayout_, nullptr);
+    if (textureLayout_) vkDestroyDescriptorSetLayout(dev, textureLayout_, nullptr);
+    for (auto &entry : samplers_) vkDestroySampler(dev, entry.second, nullptr);
     shaders_.reset();
     device_.reset();
 }
@@ -351,6 +439,13 @@ std::unique_ptr<Buffer> VulkanBackend::createBuffer(uint32_t size)
 std::unique_ptr<Surface> VulkanBackend::createSurface(const SurfaceDesc &desc)
 {
     return std::make_unique<VulkanSurface>(*this, desc);
+}
+
+std::unique_ptr<Texture> VulkanBackend::createTexture(const TextureDesc &desc)
+{
+    auto texture = std::make_unique<VulkanTexture>(*this, desc);
+    if (!texture->init()) throw std::bad_alloc(); // the device answers as out of memory
+    return texture;
 }
 
 VulkanBackend::Upload VulkanBackend::upload(VkDeviceSize size, VkDeviceSize alignment)
@@ -685,6 +780,63 @@ void VulkanBackend::compileLoop()
     }
 }
 
+namespace {
+
+VkSamplerAddressMode addressMode(D3DTEXTUREADDRESS mode, bool mirrorOnce)
+{
+    switch (mode) {
+    case D3DTADDRESS_MIRROR: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+    case D3DTADDRESS_CLAMP: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    case D3DTADDRESS_BORDER: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+    case D3DTADDRESS_MIRRORONCE:
+        return mirrorOnce ? VK_SAMPLER_ADDRESS_MODE_MIRROR_CLAMP_TO_EDGE : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    default: return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    }
+}
+
+VkFilter filterOf(D3DTEXTUREFILTERTYPE f) { return f == D3DTEXF_LINEAR ? VK_FILTER_LINEAR : VK_FILTER_NEAREST; }
+
+} // namespace
+
+size_t VulkanBackend::SamplerHash::operator()(const SamplerState &s) const { return size_t(fnv1a(&s, sizeof s)); }
+
+VkSampler VulkanBackend::samplerFor(const SamplerState &s)
+{
+    auto it = samplers_.find(s);
+    if (it != samplers_.end()) return it->second;
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = filterOf(s.magFilter);
+    info.minFilter = filterOf(s.minFilter);
+    info.mipmapMode = s.mipFilter == D3DTEXF_LINEAR ? VK_SAMPLER_MIPMAP_MODE_LINEAR : VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    info.addressModeU = addressMode(s.addressU, device_->mirrorOnce());
+    info.addressModeV = addressMode(s.addressV, device_->mirrorOnce());
+    info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    info.mipLodBias = s.lodBias;
+    // MAXMIPLEVEL as the least level of detail; without mip filtering, that level only,
+    // a quarter level above deciding magnification (the CPU backend does the same).
+    info.minLod = float(s.maxMipLevel);
+    info.maxLod = s.mipFilter == D3DTEXF_NONE ? float(s.maxMipLevel) + 0.25f : VK_LOD_CLAMP_NONE;
+    VkSamplerCustomBorderColorCreateInfoEXT border{VK_STRUCTURE_TYPE_SAMPLER_CUSTOM_BORDER_COLOR_CREATE_INFO_EXT};
+    const float r = float((s.border >> 16) & 0xFF) / 255.0f, g = float((s.border >> 8) & 0xFF) / 255.0f,
+                b = float(s.border & 0xFF) / 255.0f, a = float(s.border >> 24) / 255.0f;
+    if (device_->customBorderColors()) {
+        border.customBorderColor.float32[0] = r;
+        border.customBorderColor.float32[1] = g;
+        border.customBorderColor.float32[2] = b;
+        border.customBorderColor.float32[3] = a;
+        info.borderColor = VK_BORDER_COLOR_FLOAT_CUSTOM_EXT;
+        info.pNext = &border;
+    } else { // the nearest of Vulkan's own three
+        info.borderColor = a < 0.5f ? VK_BORDER_COLOR_FLOAT_TRANSPARENT_BLACK
+                           : r + g + b < 1.5f ? VK_BORDER_COLOR_FLOAT_OPAQUE_BLACK
+                                              : VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
+    }
+    VkSampler sampler = VK_NULL_HANDLE;
+    vkCreateSampler(device_->device(), &info, nullptr, &sampler);
+    samplers_.emplace(s, sampler);
+    return sampler;
+}
+
 VkPipeline VulkanBackend::createPipeline(const PipelineKey &key, bool &cacheHit)
 {
     VkShaderModule vs = shaders_->module(vertexShaderGlsl(key.shader), VK_SHADER_STAGE_VERTEX_BIT);
@@ -706,8 +858,15 @@ VkPipeline VulkanBackend::createPipeline(const PipelineKey &key, bool &cacheHit)
 
     const FfpKey &fk = key.shader.vertex;
     VkVertexInputBindingDescription binding{0, key.stride, VK_VERTEX_INPUT_RATE_VERTEX};
-    VkVertexInputAttributeDescription attributes[4];
+    VkVertexInputAttributeDescription attributes[4 + kMaxTextureStages];
     uint32_t attributeCount = 0;
+    for (uint32_t set = 0; set < kMaxTextureStages; ++set)
+        if (key.texCoordSize[set]) {
+            static const VkFormat formats[4] = {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R32G32_SFLOAT, VK_FORMAT_R32G32B32_SFLOAT,
+                                                VK_FORMAT_R32G32B32A32_SFLOAT};
+            attributes[attributeCount++] = {kTexCoordLocation + set, 0, formats[key.texCoordSize[set] - 1],
+                                            uint32_t(key.texCoord[set])};
+        }
     attributes[attributeCount++] = {kPositionLocation, 0,
                                     key.positionFloats == 4 ? VK_FORMAT_R32G32B32A32_SFLOAT : VK_FORMAT_R32G32B32_SFLOAT, 0};
     if (fk.hasNormal) attributes[attributeCount++] = {kNormalLocation, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(key.normal)};
@@ -754,6 +913,18 @@ VkPipeline VulkanBackend::createPipeline(const PipelineKey &key, bool &cacheHit)
     depth.depthTestEnable = key.zEnable;
     depth.depthWriteEnable = key.zEnable && key.zWrite;
     depth.depthCompareOp = VkCompareOp(std::clamp<int>(key.zFunc, D3DCMP_NEVER, D3DCMP_ALWAYS) - 1);
+    // D3D9's stencil: clockwise triangles are Vulkan's front faces here (see frontFace).
+    depth.stencilTestEnable = key.stencilEnable;
+    VkStencilOpState *faces[2] = {&depth.front, &depth.back};
+    for (int f = 0; f < 2; ++f) {
+        // D3DSTENCILOP and D3DCMPFUNC count from 1, in Vulkan's order.
+        faces[f]->compareOp = VkCompareOp(std::max(1, int(key.stencil[f][0])) - 1);
+        faces[f]->failOp = VkStencilOp(std::max(1, int(key.stencil[f][1])) - 1);
+        faces[f]->depthFailOp = VkStencilOp(std::max(1, int(key.stencil[f][2])) - 1);
+        faces[f]->passOp = VkStencilOp(std::max(1, int(key.stencil[f][3])) - 1);
+        faces[f]->compareMask = key.stencilMask;
+        faces[f]->writeMask = key.stencilWriteMask;
+    }
 
     VkPipelineColorBlendAttachmentState blend{};
     blend.blendEnable = key.blendEnable;
@@ -766,14 +937,24 @@ VkPipeline VulkanBackend::createPipeline(const PipelineKey &key, bool &cacheHit)
     if (src == D3DBLEND_SRCALPHASAT) blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
     if (dst == D3DBLEND_SRCALPHASAT) blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
     blend.colorBlendOp = blend.alphaBlendOp = blendOp(D3DBLENDOP(key.blendOp));
+    if (key.separateAlpha) {
+        D3DBLEND sa = D3DBLEND(key.srcBlendAlpha), da = D3DBLEND(key.destBlendAlpha);
+        if (sa == D3DBLEND_BOTHSRCALPHA) sa = D3DBLEND_SRCALPHA, da = D3DBLEND_INVSRCALPHA;
+        else if (sa == D3DBLEND_BOTHINVSRCALPHA) sa = D3DBLEND_INVSRCALPHA, da = D3DBLEND_SRCALPHA;
+        blend.srcAlphaBlendFactor = sa == D3DBLEND_SRCALPHASAT ? VK_BLEND_FACTOR_ONE : blendFactor(sa, alpha);
+        blend.dstAlphaBlendFactor = da == D3DBLEND_SRCALPHASAT ? VK_BLEND_FACTOR_ONE : blendFactor(da, alpha);
+        blend.alphaBlendOp = blendOp(D3DBLENDOP(key.blendOpAlpha));
+    }
     // D3DCOLORWRITEENABLE_RED/GREEN/BLUE/ALPHA are bits 0..3, as VK_COLOR_COMPONENT_R/G/B/A.
     blend.colorWriteMask = key.writeMask & 0xF;
     VkPipelineColorBlendStateCreateInfo blendState{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blendState.attachmentCount = 1;
     blendState.pAttachments = &blend;
 
+    raster.depthBiasEnable = key.depthBias;
     const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
-                                            VK_DYNAMIC_STATE_BLEND_CONSTANTS};
+                                            VK_DYNAMIC_STATE_BLEND_CONSTANTS, VK_DYNAMIC_STATE_STENCIL_REFERENCE,
+                                            VK_DYNAMIC_STATE_DEPTH_BIAS};
     VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
     dynamic.dynamicStateCount = uint32_t(std::size(dynamicStates));
     dynamic.pDynamicStates = dynamicStates;
@@ -865,6 +1046,51 @@ void VulkanBackend::draw(const DrawCall &call)
     key.writeMask = uint8_t(call.output.colorWriteMask & 0xF);
     key.targetHasAlpha = target.format == D3DFMT_A8R8G8B8;
     key.depthFormat = ds ? uint32_t(ds->format_) : uint32_t(VK_FORMAT_UNDEFINED);
+    const OutputState &o = call.output;
+    if (o.separateAlphaBlend) {
+        key.separateAlpha = 1;
+        key.srcBlendAlpha = uint8_t(o.srcBlendAlpha);
+        key.destBlendAlpha = uint8_t(o.destBlendAlpha);
+        key.blendOpAlpha = uint8_t(o.blendOpAlpha);
+    }
+    if (o.stencilEnable && ds && hasStencil(ds->format_)) {
+        key.stencilEnable = 1;
+        key.stencilMask = o.stencilMask;
+        key.stencilWriteMask = o.stencilWriteMask;
+        const StencilFace faces[2] = {o.stencil, o.ccwStencil};
+        for (int f = 0; f < 2; ++f) {
+            key.stencil[f][0] = uint8_t(faces[f].func);
+            key.stencil[f][1] = uint8_t(faces[f].fail);
+            key.stencil[f][2] = uint8_t(faces[f].depthFail);
+            key.stencil[f][3] = uint8_t(faces[f].pass);
+        }
+    }
+    key.depthBias = ds && (o.depthBias != 0.0f || o.slopeScaleDepthBias != 0.0f);
+    // The vertex's texture coordinate sets that the stages read, and only those.
+    for (unsigned i = 0; i < call.key.stageCount; ++i) {
+        const StageKey &st = call.key.stages[i];
+        if (!st.sampled || st.texGen != 0 || st.coordSize == 0) continue;
+        key.texCoord[st.coordSet] = call.layout.texCoord[st.coordSet];
+        key.texCoordSize[st.coordSet] = st.coordSize;
+    }
+    // The textures the stages sample: pushed with the draw (nothing is drawn without a way to).
+    VkDescriptorImageInfo images[kMaxTextureStages];
+    VkWriteDescriptorSet writes[kMaxTextureStages];
+    uint32_t writeCount = 0;
+    for (unsigned i = 0; i < call.key.stageCount; ++i) {
+        if (!call.key.stages[i].sampled) continue;
+        if (!textureLayout_) return;
+        auto *texture = static_cast<VulkanTexture *>(call.textures[i].texture);
+        texture->lastUse_ = device_->recordingSerial();
+        images[writeCount] = {samplerFor(call.textures[i].sampler), texture->view_, VK_IMAGE_LAYOUT_GENERAL};
+        VkWriteDescriptorSet &w = writes[writeCount];
+        w = VkWriteDescriptorSet{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstBinding = i;
+        w.descriptorCount = 1;
+        w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        w.pImageInfo = &images[writeCount];
+        ++writeCount;
+    }
     VkPipeline pipeline = pipelineFor(key);
     if (!pipeline && !key.shader.uber) { // its own shaders are still being compiled
         key.shader = shaderKeyFor(call, true, perPixel, d3d9Raster);
@@ -931,10 +1157,21 @@ void VulkanBackend::draw(const DrawCall &call)
     const float constants[4] = {float((f >> 16) & 0xFF) / 255.0f, float((f >> 8) & 0xFF) / 255.0f,
                                 float(f & 0xFF) / 255.0f, float(f >> 24) / 255.0f};
     vkCmdSetBlendConstants(cmd, constants);
+    vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, call.output.stencilRef);
+    if (key.depthBias) {
+        // D3D9's bias is in depth units; Vulkan's constant is in steps of the format's
+        // resolution (2^-bits of a fixed-point depth buffer).
+        const double steps = ds->format_ == VK_FORMAT_D16_UNORM ? 65536.0 : 16777216.0;
+        vkCmdSetDepthBias(cmd, float(call.output.depthBias * steps), 0.0f, call.output.slopeScaleDepthBias);
+    } else {
+        vkCmdSetDepthBias(cmd, 0.0f, 0.0f, 0.0f);
+    }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     const uint32_t dynamicOffset = uint32_t(uniforms.offset);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, 0, 1, &uniforms.chunk->uniforms, 1,
                             &dynamicOffset);
+    if (writeCount)
+        vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, kTextureSet, writeCount, writes);
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &vertexOffset);
     if (call.occlusionCounter) vkCmdBeginQuery(cmd, occlusion_, 0, 0);
     if (call.indexed) {

@@ -76,6 +76,24 @@ private:
     DWORD lockFlags_ = 0;
 };
 
+// A sampled image with its levels; update() copies a level through the upload ring in
+// the batch being recorded, so earlier draws keep the pixels they were recorded with.
+class VulkanTexture final : public Texture {
+public:
+    VulkanTexture(VulkanBackend &owner, const TextureDesc &desc) : Texture(desc), owner_(owner) {}
+    ~VulkanTexture() override;
+    bool init();
+    void update(unsigned level, const uint32_t *argb) override;
+
+private:
+    friend class VulkanBackend;
+    VulkanBackend &owner_;
+    VkImage image_ = VK_NULL_HANDLE;
+    VkImageView view_ = VK_NULL_HANDLE;
+    Allocation memory_;
+    uint64_t lastUse_ = 0;
+};
+
 class VulkanBackend final : public Backend {
 public:
     // Null with one line on stderr when there is no usable Vulkan device.
@@ -85,6 +103,7 @@ public:
     const char *name() const override { return "vulkan"; }
     std::unique_ptr<Buffer> createBuffer(uint32_t size) override;
     std::unique_ptr<Surface> createSurface(const SurfaceDesc &desc) override;
+    std::unique_ptr<Texture> createTexture(const TextureDesc &desc) override;
     void clear(const ClearCall &call) override;
     void draw(const DrawCall &call) override;
     void copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect) override;
@@ -100,6 +119,7 @@ public:
 
 private:
     friend class VulkanSurface;
+    friend class VulkanTexture;
 
     struct UploadChunk {
         VkBuffer buffer = VK_NULL_HANDLE;
@@ -120,12 +140,20 @@ private:
         uint8_t positionFloats, topology, cull, fill, zEnable, zWrite, zFunc, blendEnable, srcBlend, destBlend,
             blendOp, writeMask, targetHasAlpha;
         uint32_t depthFormat;
+        int16_t texCoord[kMaxTextureStages];     // the sets the stages read: byte offset...
+        uint8_t texCoordSize[kMaxTextureStages]; // ...and floats (0: not read)
+        uint8_t separateAlpha, srcBlendAlpha, destBlendAlpha, blendOpAlpha;
+        uint8_t stencilEnable, stencilMask, stencilWriteMask, depthBias;
+        uint8_t stencil[2][4]; // clockwise, counter-clockwise: func, fail, depth fail, pass
 
         PipelineKey() { std::memset(static_cast<void *>(this), 0, sizeof *this); }
         bool operator==(const PipelineKey &o) const { return std::memcmp(this, &o, sizeof *this) == 0; }
     };
     struct PipelineKeyHash {
         size_t operator()(const PipelineKey &k) const;
+    };
+    struct SamplerHash {
+        size_t operator()(const SamplerState &s) const;
     };
 
     VulkanBackend(const Config &config, std::unique_ptr<VulkanDevice> device);
@@ -140,6 +168,7 @@ private:
     // it cannot be made.
     VkPipeline pipelineFor(const PipelineKey &key);
     VkPipeline createPipeline(const PipelineKey &key, bool &cacheHit);
+    VkSampler samplerFor(const SamplerState &state);
     void compileLoop();
     void loadPipelineCache();
     void savePipelineCache();
@@ -151,6 +180,8 @@ private:
     VkPipelineCache pipelineCache_ = VK_NULL_HANDLE;
     VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
     VkPipelineLayout pipelineLayout_ = VK_NULL_HANDLE;
+    VkDescriptorSetLayout textureLayout_ = VK_NULL_HANDLE; // set 1, pushed (null without push descriptors)
+    std::unordered_map<SamplerState, VkSampler, SamplerHash> samplers_;
     std::vector<VkDescriptorPool> descriptorPools_;
     uint32_t setsLeft_ = 0;
     std::vector<std::unique_ptr<UploadChunk>> chunks_;

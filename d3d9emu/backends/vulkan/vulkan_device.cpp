@@ -274,6 +274,38 @@ std::unique_ptr<VulkanDevice> VulkanDevice::create(const DeviceOptions &options,
             d->bresenhamLines_ = true;
         }
     }
+    // Textures: push descriptors bind them, D3DTADDRESS_MIRRORONCE is Vulkan 1.2's
+    // mirror-clamp-to-edge, D3DSAMP_BORDERCOLOR a custom border colour.
+    VkPhysicalDeviceVulkan12Features features12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+    VkPhysicalDeviceCustomBorderColorFeaturesEXT border{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_CUSTOM_BORDER_COLOR_FEATURES_EXT};
+    {
+        VkPhysicalDeviceVulkan12Features query12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+        VkPhysicalDeviceFeatures2 features2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+        features2.pNext = &query12;
+        vkGetPhysicalDeviceFeatures2(d->physical_, &features2);
+        features12.samplerMirrorClampToEdge = query12.samplerMirrorClampToEdge;
+        features12.pNext = features13.pNext;
+        features13.pNext = &features12;
+    }
+    if (hasDeviceExtension(d->physical_, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME)) {
+        deviceExtensions.push_back(VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
+        d->pushDescriptors_ = true;
+    }
+    if (hasDeviceExtension(d->physical_, VK_EXT_CUSTOM_BORDER_COLOR_EXTENSION_NAME)) {
+        VkPhysicalDeviceCustomBorderColorFeaturesEXT query{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_CUSTOM_BORDER_COLOR_FEATURES_EXT};
+        VkPhysicalDeviceFeatures2 features2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+        features2.pNext = &query;
+        vkGetPhysicalDeviceFeatures2(d->physical_, &features2);
+        if (query.customBorderColors && query.customBorderColorWithoutFormat) {
+            border.customBorderColors = VK_TRUE;
+            border.customBorderColorWithoutFormat = VK_TRUE;
+            border.pNext = features12.pNext;
+            features12.pNext = &border;
+            deviceExtensions.push_back(VK_EXT_CUSTOM_BORDER_COLOR_EXTENSION_NAME);
+            d->customBorderColors_ = true;
+        }
+    }
+    d->mirrorOnce_ = features12.samplerMirrorClampToEdge;
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
     queueInfo.queueFamilyIndex = family;

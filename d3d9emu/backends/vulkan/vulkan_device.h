@@ -74,6 +74,11 @@ public:
     const VkPhysicalDeviceProperties &properties() const { return properties_; }
     bool bresenhamLines() const { return bresenhamLines_; }
     bool geometryShaders() const { return geometryShaders_; }
+    // VK_KHR_push_descriptor: how draws bind their textures (none without it).
+    bool pushDescriptors() const { return pushDescriptors_; }
+    // VK_EXT_custom_border_color: D3DSAMP_BORDERCOLOR as it is (else the nearest of Vulkan's three).
+    bool customBorderColors() const { return customBorderColors_; }
+    bool mirrorOnce() const { return mirrorOnce_; } // samplerMirrorClampToEdge
     MemoryAllocator &memory() { return memory_; }
     bool formatSupports(VkFormat format, VkFormatFeatureFlags features) const;
 
@@ -115,6 +120,9 @@ private:
     VkCommandPool pool_ = VK_NULL_HANDLE;
     bool bresenhamLines_ = false;
     bool geometryShaders_ = false;
+    bool pushDescriptors_ = false;
+    bool customBorderColors_ = false;
+    bool mirrorOnce_ = false;
     MemoryAllocator memory_;
 
     Batch recording_;

@@ -1,0 +1,222 @@
+#include "api/texture9.h"
+#include "api/device9.h"
+#include "formats/texture_formats.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace d3d9emu::api {
+
+namespace {
+
+// A texture level as a surface: its lock is the level's lock.
+class LevelSurface final : public backend::Surface {
+public:
+    LevelSurface(Texture9 &texture, UINT level, const backend::SurfaceDesc &desc)
+        : backend::Surface(desc), texture_(texture), level_(level) {}
+    uint8_t *lock(const RECT *rect, DWORD flags, INT *pitch) override
+    {
+        return texture_.lockLevel(level_, rect, flags, pitch);
+    }
+    void unlock() override { texture_.unlockLevel(level_); }
+
+private:
+    Texture9 &texture_;
+    UINT level_;
+};
+
+uint64_t chainBytes(D3DFORMAT format, UINT width, UINT height, UINT levels)
+{
+    uint64_t bytes = 0;
+    for (UINT l = 0; l < levels; ++l) bytes += d3d9emu::levelBytes(format, std::max(1u, width >> l), std::max(1u, height >> l));
+    return bytes;
+}
+
+} // namespace
+
+Texture9::Texture9(Device9 *device, std::unique_ptr<backend::Texture> texture, UINT width, UINT height, UINT levels,
+                   DWORD usage, D3DFORMAT format, D3DPOOL pool)
+    : Resource9(device, false, IID_IDirect3DTexture9, "IDirect3DTexture9"), texture_(std::move(texture)),
+      usage_(usage), format_(format), pool_(pool), regenerate_((usage & D3DUSAGE_AUTOGENMIPMAP) != 0),
+      memory_(device, chainBytes(format, width, height, levels), pool == D3DPOOL_DEFAULT)
+{
+    for (UINT l = 0; l < levels; ++l) {
+        Level level;
+        level.width = std::max(1u, width >> l);
+        level.height = std::max(1u, height >> l);
+        level.pitch = levelPitch(format, level.width);
+        level.bytes.assign(size_t(d3d9emu::levelBytes(format, level.width, level.height)), 0);
+        levels_.push_back(std::move(level));
+    }
+}
+
+Texture9::~Texture9()
+{
+    for (Level &l : levels_) delete l.surface;
+}
+
+HRESULT Texture9::QueryInterface(REFIID riid, void **object)
+{
+    if (object && IsEqualGUID(riid, IID_IDirect3DBaseTexture9)) {
+        AddRef();
+        *object = static_cast<IDirect3DBaseTexture9 *>(this);
+        return S_OK;
+    }
+    return Resource9::QueryInterface(riid, object);
+}
+
+DWORD Texture9::SetLOD(DWORD lod)
+{
+    const DWORD old = lod_;
+    if (pool_ == D3DPOOL_MANAGED) lod_ = std::min<DWORD>(lod, DWORD(levels_.size()) - 1); // managed only, as D3D9
+    return pool_ == D3DPOOL_MANAGED ? old : 0;
+}
+
+DWORD Texture9::GetLOD() { return lod_; }
+
+DWORD Texture9::GetLevelCount() { return DWORD(levels_.size()); }
+
+HRESULT Texture9::SetAutoGenFilterType(D3DTEXTUREFILTERTYPE filter)
+{
+    if (filter == D3DTEXF_NONE || filter > D3DTEXF_ANISOTROPIC) return D3DERR_INVALIDCALL;
+    autoGenFilter_ = filter; // sublevels are box-filtered whichever filter is named
+    if (usage_ & D3DUSAGE_AUTOGENMIPMAP) regenerate_ = true;
+    return D3D_OK;
+}
+
+D3DTEXTUREFILTERTYPE Texture9::GetAutoGenFilterType() { return autoGenFilter_; }
+
+void Texture9::GenerateMipSubLevels()
+{
+    if (usage_ & D3DUSAGE_AUTOGENMIPMAP) regenerate_ = true;
+}
+
+HRESULT Texture9::GetLevelDesc(UINT level, D3DSURFACE_DESC *desc)
+{
+    if (!desc || level >= levels_.size()) return D3DERR_INVALIDCALL;
+    desc->Format = format_;
+    desc->Type = D3DRTYPE_SURFACE;
+    desc->Usage = usage_;
+    desc->Pool = pool_;
+    desc->MultiSampleType = D3DMULTISAMPLE_NONE;
+    desc->MultiSampleQuality = 0;
+    desc->Width = levels_[level].width;
+    desc->Height = levels_[level].height;
+    return D3D_OK;
+}
+
+HRESULT Texture9::GetSurfaceLevel(UINT level, IDirect3DSurface9 **surface)
+{
+    const auto guard = lockDevice(device_);
+    if (!surface) return D3DERR_INVALIDCALL;
+    *surface = nullptr;
+    if (level >= levels_.size()) return D3DERR_INVALIDCALL;
+    Level &l = levels_[level];
+    if (!l.surface) {
+        const backend::SurfaceDesc desc{l.width, l.height, format_, false};
+        const bool lockable = pool_ != D3DPOOL_DEFAULT || (usage_ & D3DUSAGE_DYNAMIC);
+        l.surface = new Surface9(device_, std::make_unique<LevelSurface>(*this, level, desc), usage_, pool_, lockable,
+                                 this);
+    }
+    l.surface->AddRef();
+    *surface = l.surface;
+    return D3D_OK;
+}
+
+bool Texture9::validRect(const Level &l, const RECT *rect) const
+{
+    if (!rect) return true;
+    if (rect->left < 0 || rect->top < 0 || rect->left >= rect->right || rect->top >= rect->bottom ||
+        UINT(rect->right) > l.width || UINT(rect->bottom) > l.height)
+        return false;
+    if (textureFormatInfo(format_).compressed) // whole blocks only (a level's edge may end a block)
+        return rect->left % 4 == 0 && rect->top % 4 == 0 && (rect->right % 4 == 0 || UINT(rect->right) == l.width) &&
+               (rect->bottom % 4 == 0 || UINT(rect->bottom) == l.height);
+    return true;
+}
+
+uint8_t *Texture9::lockLevel(UINT level, const RECT *rect, DWORD flags, INT *pitch)
+{
+    if (level >= levels_.size()) return nullptr;
+    Level &l = levels_[level];
+    if (l.locked || !validRect(l, rect)) return nullptr;
+    if (pool_ == D3DPOOL_DEFAULT && !(usage_ & D3DUSAGE_DYNAMIC)) return nullptr; // D3D9: not lockable
+    l.locked = true;
+    if (!(flags & D3DLOCK_READONLY)) {
+        l.dirty = true;
+        if (level == 0 && (usage_ & D3DUSAGE_AUTOGENMIPMAP)) regenerate_ = true;
+    }
+    *pitch = INT(l.pitch);
+    if (!rect) return l.bytes.data();
+    const TextureFormatInfo f = textureFormatInfo(format_);
+    const size_t x = f.compressed ? size_t(rect->left / 4) * f.bytes : size_t(rect->left) * f.bytes;
+    const size_t y = f.compressed ? size_t(rect->top / 4) : size_t(rect->top);
+    return l.bytes.data() + y * l.pitch + x;
+}
+
+void Texture9::unlockLevel(UINT level)
+{
+    if (level < levels_.size()) levels_[level].locked = false;
+}
+
+HRESULT Texture9::LockRect(UINT level, D3DLOCKED_RECT *locked, const RECT *rect, DWORD flags)
+{
+    const auto guard = lockDevice(device_);
+    if (!locked) return D3DERR_INVALIDCALL;
+    locked->pBits = nullptr;
+    locked->Pitch = 0;
+    INT pitch = 0;
+    uint8_t *bits = lockLevel(level, rect, flags, &pitch);
+    if (!bits) return D3DERR_INVALIDCALL;
+    locked->pBits = bits;
+    locked->Pitch = pitch;
+    return D3D_OK;
+}
+
+HRESULT Texture9::UnlockRect(UINT level)
+{
+    const auto guard = lockDevice(device_);
+    if (level >= levels_.size() || !levels_[level].locked) return D3DERR_INVALIDCALL;
+    levels_[level].locked = false;
+    return D3D_OK;
+}
+
+HRESULT Texture9::AddDirtyRect(const RECT *rect)
+{
+    if (rect && !validRect(levels_[0], rect)) return D3DERR_INVALIDCALL;
+    levels_[0].dirty = true;
+    return D3D_OK;
+}
+
+void Texture9::replaceLevel(UINT level, const std::vector<uint8_t> &bytes)
+{
+    levels_[level].bytes = bytes;
+    levels_[level].dirty = true;
+    if (level == 0 && (usage_ & D3DUSAGE_AUTOGENMIPMAP)) regenerate_ = true;
+}
+
+backend::Texture &Texture9::prepare()
+{
+    const UINT chain = texture_->desc().levels;
+    for (UINT i = 0; i < levels_.size(); ++i) {
+        Level &l = levels_[i];
+        if (!l.dirty && !(i == 0 && regenerate_)) continue;
+        std::vector<uint32_t> argb(size_t(l.width) * l.height);
+        decodeToArgb(format_, l.bytes.data(), l.pitch, l.width, l.height, argb.data());
+        texture_->update(i, argb.data());
+        l.dirty = false;
+        if (i == 0 && regenerate_) { // the sublevels only the backend holds
+            UINT w = l.width, h = l.height;
+            for (UINT s = 1; s < chain; ++s) {
+                argb = halveArgb(argb, w, h);
+                w = std::max(1u, w / 2);
+                h = std::max(1u, h / 2);
+                texture_->update(s, argb.data());
+            }
+            regenerate_ = false;
+        }
+    }
+    return *texture_;
+}
+
+} // namespace d3d9emu::api
