@@ -198,8 +198,21 @@ TEST(Device, CapsAreHonest)
     EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_DEPTHSTENCIL, D3DRTYPE_SURFACE,
                                          D3DFMT_D24S8),
               D3D_OK);
-    EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, D3DRTYPE_TEXTURE, D3DFMT_DXT1),
-              D3DERR_NOTAVAILABLE); // not until textures render
+    EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, D3DRTYPE_TEXTURE, D3DFMT_DXT1), D3D_OK);
+    EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_RENDERTARGET, D3DRTYPE_TEXTURE,
+                                         D3DFMT_A8R8G8B8),
+              D3DERR_NOTAVAILABLE); // render-target textures are not made yet
+    EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, D3DRTYPE_CUBETEXTURE, D3DFMT_A8R8G8B8),
+              D3DERR_NOTAVAILABLE);
+    // The caps say what renders: texture stages, filters, fog, the alpha and stencil tests.
+    EXPECT_TRUE(caps.TextureOpCaps & D3DTEXOPCAPS_LERP);
+    EXPECT_FALSE(caps.TextureOpCaps & D3DTEXOPCAPS_BUMPENVMAP);
+    EXPECT_TRUE(caps.TextureFilterCaps & D3DPTFILTERCAPS_MIPFLINEAR);
+    EXPECT_FALSE(caps.TextureFilterCaps & D3DPTFILTERCAPS_MINFANISOTROPIC);
+    EXPECT_EQ(caps.MaxAnisotropy, 1u);
+    EXPECT_TRUE(caps.RasterCaps & D3DPRASTERCAPS_FOGTABLE);
+    EXPECT_TRUE(caps.StencilCaps & D3DSTENCILCAPS_TWOSIDED);
+    EXPECT_TRUE(caps.AlphaCmpCaps & D3DPCMPCAPS_GREATEREQUAL);
 }
 
 TEST(Device, CaptureWritesPresentedFrames)

@@ -729,3 +729,37 @@ TEST(D3DXTextures, CompressesToDxtWhenAsked)
     }
     std::remove(path.c_str());
 }
+
+// DDS files through OpenImageIO's reader: a 4x4 DXT1 image of one colour.
+TEST(D3DXTextures, ReadsDdsFiles)
+{
+    TestDevice dev(4, 4);
+    ASSERT_TRUE(dev);
+    std::vector<uint8_t> dds(128 + 8, 0);
+    auto put32 = [&](size_t at, uint32_t v) { std::memcpy(&dds[at], &v, 4); };
+    std::memcpy(&dds[0], "DDS ", 4);
+    put32(4, 124);                                 // header size
+    put32(8, 0x1 | 0x2 | 0x4 | 0x1000 | 0x80000); // caps, height, width, pixel format, linear size
+    put32(12, 4);                                  // height
+    put32(16, 4);                                  // width
+    put32(20, 8);                                  // one block
+    put32(76, 32);                                 // pixel format size
+    put32(80, 0x4);                                // DDPF_FOURCC
+    std::memcpy(&dds[84], "DXT1", 4);
+    put32(108, 0x1000);                            // DDSCAPS_TEXTURE
+    const uint8_t block[8] = {0x00, 0xf8, 0x00, 0xf8, 0, 0, 0, 0}; // c0 = c1 = red
+    std::memcpy(&dds[128], block, 8);
+    IDirect3DTexture9 *t = nullptr;
+    D3DXIMAGE_INFO info;
+    ASSERT_EQ(D3DXCreateTextureFromFileInMemoryEx(dev.device, dds.data(), UINT(dds.size()), D3DX_DEFAULT_NONPOW2,
+                                                  D3DX_DEFAULT_NONPOW2, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED,
+                                                  D3DX_FILTER_NONE, D3DX_DEFAULT, 0, &info, nullptr, &t),
+              D3D_OK);
+    EXPECT_EQ(info.ImageFileFormat, D3DXIFF_DDS);
+    EXPECT_EQ(info.Width, 4u);
+    D3DLOCKED_RECT r;
+    ASSERT_EQ(t->LockRect(0, &r, nullptr, D3DLOCK_READONLY), D3D_OK);
+    EXPECT_TRUE(nearColor(static_cast<uint32_t *>(r.pBits)[5], 0xffff0000, 0));
+    t->UnlockRect(0);
+    t->Release();
+}

@@ -14,12 +14,21 @@
 //  - LOCALVIEWER FALSE views along (0, 0, -1); specular needs N.L > 0 and N.H > 0 and a
 //    half vector (|L + V|^2 >= 1e-6: a light exactly opposite the viewer gives none);
 //    all-zero attenuation gives FLT_MAX;
-//  - a triangle of zero area on screen is not drawn in any fill mode.
+//  - a triangle of zero area on screen is not drawn in any fill mode;
+//  - the pixel pipeline: the level of detail is log2 of the larger screen-space
+//    derivative length of the texel coordinates, exact at the pixel centre; it is
+//    clamped to [MAXMIPLEVEL, levels - 1] (without mip filtering to MAXMIPLEVEL plus a
+//    quarter, which decides magnification, as a Vulkan sampler would); point mip
+//    filtering takes level ceil(lod + 0.5) - 1; every stage result is clamped to [0, 1];
+//    MODULATEALPHA_ADDCOLOR and its three siblings, being colour operations, select ARG1
+//    as alpha operations; a stage reading TEXTURE with no texture passes CURRENT on;
+//    texture coordinates are padded (u, 1, 0, 0), (u, v, 1, 0), (u, v, w, 1).
 #include "reference/reference.h"
 
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstring>
 
 namespace conformance {
 
@@ -74,10 +83,32 @@ Rgba unpack(uint32_t c)
 
 double clamp01(double v) { return v > 0 ? (v < 1 ? v : 1) : 0; } // NaN -> 0
 
-// A vertex after the vertex pipeline: clip-space position and its two colours.
+double bitsToFloat(uint32_t b)
+{
+    float f;
+    std::memcpy(&f, &b, 4);
+    return f;
+}
+
+constexpr int kStages = 8;
+
+double fogFactor(const Scene &s, uint32_t mode, double d)
+{
+    const double start = bitsToFloat(s.state("FOGSTART", 0)), end = bitsToFloat(s.state("FOGEND", 0x3F800000));
+    const double density = bitsToFloat(s.state("FOGDENSITY", 0x3F800000));
+    double f = 1;
+    if (mode == 3) f = end != start ? (end - d) / (end - start) : (d < end ? 1 : 0);
+    else if (mode == 1) f = std::exp(-density * d);
+    else if (mode == 2) f = std::exp(-(density * d) * (density * d));
+    return clamp01(f);
+}
+
+// A vertex after the vertex pipeline: clip-space position, its two colours (the vertex
+// fog factor in the specular alpha) and each stage's texture coordinates.
 struct Lit {
     double clip[4];
     double color[8]; // diffuse rgba, specular rgba
+    double tex[kStages][4];
 };
 
 struct Pipeline {
@@ -108,6 +139,68 @@ struct Pipeline {
 
     Lit run(const Vertex &v) const
     {
+        Lit out = light(v);
+        for (int st = 0; st < kStages; ++st) coordinates(v, st, out.tex[st]);
+        const uint32_t vertexFog = s.state("FOGVERTEXMODE", 0), tableFog = s.state("FOGTABLEMODE", 0);
+        if (!s.transformed && s.state("FOGENABLE", 0) && tableFog == 0 && vertexFog >= 1 && vertexFog <= 3) {
+            const double p[4] = {v.position[0], v.position[1], v.position[2], 1.0};
+            double c[4];
+            transform(p, wv, c);
+            const double d = s.state("RANGEFOGENABLE", 0) ? std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) : c[2];
+            out.color[7] = fogFactor(s, vertexFog, d);
+        }
+        return out;
+    }
+
+    V3 cameraPosition(const Vertex &v) const
+    {
+        const double p[4] = {v.position[0], v.position[1], v.position[2], 1.0};
+        double c[4];
+        transform(p, wv, c);
+        return {c[0], c[1], c[2]};
+    }
+
+    // The vertex's normal in camera space (normalised with NORMALIZENORMALS).
+    V3 cameraNormal(const Vertex &v) const
+    {
+        const V3 n{v.normal[0] * nm[0] + v.normal[1] * nm[3] + v.normal[2] * nm[6],
+                   v.normal[0] * nm[1] + v.normal[1] * nm[4] + v.normal[2] * nm[7],
+                   v.normal[0] * nm[2] + v.normal[1] * nm[5] + v.normal[2] * nm[8]};
+        return s.state("NORMALIZENORMALS", 0) ? normalized(n) : n;
+    }
+
+    // A stage's coordinates: the vertex's set 0, padded as D3D9 pads it, or generated in
+    // camera space; then through D3DTS_TEXTURE0 (stage 0's matrix) when TEXTURETRANSFORMFLAGS counts.
+    void coordinates(const Vertex &v, int stage, double out[4]) const
+    {
+        const uint32_t tci = s.stageState(size_t(stage), "TEXCOORDINDEX", uint32_t(stage));
+        const uint32_t gen = s.transformed ? 0 : tci >> 16;
+        double t[4] = {0, 0, 0, 0};
+        if (gen == 0) {
+            if ((tci & 0xFFFF) == 0 && s.texCoords > 0) {
+                for (int i = 0; i < s.texCoords; ++i) t[i] = v.tex[i];
+                if (s.texCoords < 4) t[s.texCoords] = 1;
+            }
+        } else {
+            const V3 cam = cameraPosition(v);
+            const V3 n = s.hasNormal ? cameraNormal(v) : V3{};
+            const V3 e = s.state("LOCALVIEWER", 1) ? normalized(cam) : V3{0, 0, 1};
+            const V3 r = e - n * (2 * dot(e, n));
+            if (gen == 1) t[0] = n.x, t[1] = n.y, t[2] = n.z, t[3] = 1;
+            else if (gen == 2) t[0] = cam.x, t[1] = cam.y, t[2] = cam.z, t[3] = 1;
+            else if (gen == 3) t[0] = r.x, t[1] = r.y, t[2] = r.z, t[3] = 1;
+            else {
+                const double m = 2 * std::sqrt(r.x * r.x + r.y * r.y + (1 - r.z) * (1 - r.z));
+                t[0] = m > 0 ? r.x / m + 0.5 : 0.5, t[1] = m > 0 ? r.y / m + 0.5 : 0.5, t[2] = 0, t[3] = 1;
+            }
+        }
+        const uint32_t count = s.stageState(size_t(stage), "TEXTURETRANSFORMFLAGS", 0) & 0xFF;
+        if (!s.transformed && count >= 1 && count <= 4) transform(t, s.textureMatrix, out);
+        else std::copy(t, t + 4, out);
+    }
+
+    Lit light(const Vertex &v) const
+    {
         Lit out{};
         const Rgba vd = s.hasDiffuse ? unpack(v.diffuse) : Rgba{1, 1, 1, 1};
         const Rgba vs = s.hasSpecular ? unpack(v.specular) : Rgba{0, 0, 0, 0};
@@ -124,13 +217,8 @@ struct Pipeline {
             std::copy(c, c + 8, out.color);
             return out;
         }
-        double cam4[4];
-        transform(p, wv, cam4);
-        const V3 cam{cam4[0], cam4[1], cam4[2]};
-        V3 n{v.normal[0] * nm[0] + v.normal[1] * nm[3] + v.normal[2] * nm[6],
-             v.normal[0] * nm[1] + v.normal[1] * nm[4] + v.normal[2] * nm[7],
-             v.normal[0] * nm[2] + v.normal[1] * nm[5] + v.normal[2] * nm[8]};
-        if (s.state("NORMALIZENORMALS", 0)) n = normalized(n);
+        const V3 cam = cameraPosition(v);
+        const V3 n = cameraNormal(v);
         const bool specularOn = s.state("SPECULARENABLE", 0) != 0;
         const bool localViewer = s.state("LOCALVIEWER", 1) != 0;
         double ambient[3] = {0, 0, 0}, diffuse[3] = {0, 0, 0}, specular[4] = {0, 0, 0, 0};
@@ -205,7 +293,179 @@ struct Screen {
     int64_t x, y; // in 1/256 pixel
     double fx, fy, z, rhw;
     double color[8];
+    double tex[kStages][4];
 };
+
+// What the pixel pipeline takes at one pixel.
+struct Fragment {
+    double z = 0, w = 1;   // depth, and the eye distance 1/rhw (table fog)
+    double color[8] = {0}; // interpolated diffuse and specular
+    double u[kStages] = {0}, v[kStages] = {0}, lod[kStages] = {0};
+    bool ccw = false;      // of a counter-clockwise triangle
+};
+
+// --- Textures: D3D9's texel addressing and filters ----------------------------------------
+
+int64_t addressTexel(uint32_t mode, int64_t i, int64_t n)
+{
+    switch (mode) {
+    case 2: { const int64_t m = ((i % (2 * n)) + 2 * n) % (2 * n); return m < n ? m : 2 * n - 1 - m; } // MIRROR
+    case 3: return std::clamp<int64_t>(i, 0, n - 1);                                                // CLAMP
+    case 4: return i < 0 || i >= n ? -1 : i;                                                         // BORDER
+    case 5: return std::clamp<int64_t>(i < 0 ? -i - 1 : i, 0, n - 1);                                // MIRRORONCE
+    default: return ((i % n) + n) % n;                                                               // WRAP
+    }
+}
+
+Rgba texelAt(const Scene &s, const Texture &t, int level, int64_t x, int64_t y)
+{
+    const int64_t w = std::max(1, t.width >> level), h = std::max(1, t.height >> level);
+    const int64_t ax = addressTexel(s.samplerState(size_t(t.stage), "ADDRESSU", 1), x, w);
+    const int64_t ay = addressTexel(s.samplerState(size_t(t.stage), "ADDRESSV", 1), y, h);
+    if (ax < 0 || ay < 0) return unpack(s.samplerState(size_t(t.stage), "BORDERCOLOR", 0));
+    return unpack(t.levels[size_t(level)][size_t(ay * w + ax)]);
+}
+
+int64_t floorIndex(double x) { return std::isfinite(x) ? int64_t(std::floor(std::clamp(x, -1e9, 1e9))) : 0; }
+
+Rgba filterLevel(const Scene &s, const Texture &t, int level, bool linear, double u, double v)
+{
+    const double x = u * std::max(1, t.width >> level), y = v * std::max(1, t.height >> level);
+    if (!linear) return texelAt(s, t, level, floorIndex(x), floorIndex(y));
+    const double fx = x - 0.5, fy = y - 0.5;
+    const int64_t x0 = floorIndex(fx), y0 = floorIndex(fy);
+    const double ax = std::isfinite(fx) ? fx - std::floor(fx) : 0, ay = std::isfinite(fy) ? fy - std::floor(fy) : 0;
+    const Rgba a = texelAt(s, t, level, x0, y0), b = texelAt(s, t, level, x0 + 1, y0);
+    const Rgba c = texelAt(s, t, level, x0, y0 + 1), d = texelAt(s, t, level, x0 + 1, y0 + 1);
+    auto mix = [&](double p, double q, double r, double z) { return (p * (1 - ax) + q * ax) * (1 - ay) + (r * (1 - ax) + z * ax) * ay; };
+    return {mix(a.r, b.r, c.r, d.r), mix(a.g, b.g, c.g, d.g), mix(a.b, b.b, c.b, d.b), mix(a.a, b.a, c.a, d.a)};
+}
+
+Rgba sample(const Scene &s, const Texture &t, double u, double v, double lod)
+{
+    const size_t st = size_t(t.stage);
+    const int last = int(t.levels.size()) - 1;
+    const uint32_t mip = s.samplerState(st, "MIPFILTER", 0);
+    const double base = std::min<double>(s.samplerState(st, "MAXMIPLEVEL", 0), last);
+    const bool mips = mip != 0 && last > 0;
+    double l = lod + bitsToFloat(s.samplerState(st, "MIPMAPLODBIAS", 0));
+    if (std::isnan(l)) l = 0;
+    l = std::clamp(l, base, mips ? double(last) : base + 0.25);
+    const uint32_t filter = s.samplerState(st, l <= 0 ? "MAGFILTER" : "MINFILTER", 1);
+    const bool linear = filter >= 2; // LINEAR and ANISOTROPIC (and the rest) filter linearly
+    if (!mips) return filterLevel(s, t, int(base), linear, u, v);
+    if (mip == 1) return filterLevel(s, t, std::min(last, int(std::max(0.0, std::ceil(l + 0.5) - 1))), linear, u, v);
+    const int d = std::min(last, int(std::floor(l)));
+    const double f = l - d;
+    Rgba a = filterLevel(s, t, d, linear, u, v);
+    if (d < last && f > 0) {
+        const Rgba b = filterLevel(s, t, d + 1, linear, u, v);
+        a = {a.r + (b.r - a.r) * f, a.g + (b.g - a.g) * f, a.b + (b.b - a.b) * f, a.a + (b.a - a.a) * f};
+    }
+    return a;
+}
+
+// --- The texture stages ---------------------------------------------------------------------
+
+struct Color4d {
+    double c[4] = {0, 0, 0, 0};
+};
+
+// One stage's operation on the four channels (the caller keeps the ones it needs).
+Color4d operate(uint32_t op, const Color4d &a1, const Color4d &a2, const Color4d &a0, double blendAlpha)
+{
+    Color4d r;
+    for (int ch = 0; ch < 4; ++ch) {
+        const double x = a1.c[ch], y = a2.c[ch], z = a0.c[ch];
+        double v;
+        switch (op) {
+        case 3: v = y; break;                                    // SELECTARG2
+        case 4: v = x * y; break;                                // MODULATE
+        case 5: v = 2 * x * y; break;                            // MODULATE2X
+        case 6: v = 4 * x * y; break;                            // MODULATE4X
+        case 7: v = x + y; break;                                // ADD
+        case 8: v = x + y - 0.5; break;                          // ADDSIGNED
+        case 9: v = 2 * (x + y - 0.5); break;                    // ADDSIGNED2X
+        case 10: v = x - y; break;                               // SUBTRACT
+        case 11: v = x + y - x * y; break;                       // ADDSMOOTH
+        case 12: case 13: case 14: case 16: v = x * blendAlpha + y * (1 - blendAlpha); break; // BLEND*ALPHA
+        case 15: v = x + y * (1 - blendAlpha); break;            // BLENDTEXTUREALPHAPM
+        case 18: v = x + a1.c[3] * y; break;                     // MODULATEALPHA_ADDCOLOR
+        case 19: v = x * y + a1.c[3]; break;                     // MODULATECOLOR_ADDALPHA
+        case 20: v = (1 - a1.c[3]) * y + x; break;               // MODULATEINVALPHA_ADDCOLOR
+        case 21: v = (1 - x) * y + a1.c[3]; break;               // MODULATEINVCOLOR_ADDALPHA
+        case 24: v = 4 * ((a1.c[0] - 0.5) * (a2.c[0] - 0.5) + (a1.c[1] - 0.5) * (a2.c[1] - 0.5) +
+                          (a1.c[2] - 0.5) * (a2.c[2] - 0.5));
+            break;                                               // DOTPRODUCT3
+        case 25: v = z + x * y; break;                           // MULTIPLYADD
+        case 26: v = z * x + (1 - z) * y; break;                 // LERP
+        default: v = x; break;                                   // SELECTARG1
+        }
+        r.c[ch] = clamp01(v);
+    }
+    return r;
+}
+
+Color4d toColor(const Rgba &c) { return {{c.r, c.g, c.b, c.a}}; }
+
+// The cascade, from the interpolated colours to the colour before specular and fog.
+Color4d runStages(const Scene &s, const Fragment &f)
+{
+    const Color4d diffuse{{f.color[0], f.color[1], f.color[2], f.color[3]}};
+    const Color4d specular{{f.color[4], f.color[5], f.color[6], f.color[7]}};
+    const Color4d factor = toColor(unpack(s.state("TEXTUREFACTOR", 0xFFFFFFFF)));
+    Color4d current = diffuse, temp;
+    for (int st = 0; st < kStages; ++st) {
+        const Texture *texture = nullptr;
+        for (const Texture &t : s.textures)
+            if (t.stage == st) texture = &t;
+        uint32_t colorOp = s.stageState(size_t(st), "COLOROP", st == 0 ? 4 : 1);
+        uint32_t alphaOp = s.stageState(size_t(st), "ALPHAOP", st == 0 ? 2 : 1);
+        if (colorOp == 1 || colorOp > 26) break; // DISABLE ends the cascade
+        uint32_t ca[3] = {s.stageState(size_t(st), "COLORARG1", 2), s.stageState(size_t(st), "COLORARG2", 1),
+                          s.stageState(size_t(st), "COLORARG0", 1)};
+        uint32_t aa[3] = {s.stageState(size_t(st), "ALPHAARG1", 2), s.stageState(size_t(st), "ALPHAARG2", 1),
+                          s.stageState(size_t(st), "ALPHAARG0", 1)};
+        if (alphaOp == 1 || alphaOp > 26) alphaOp = 2, aa[0] = 1; // alpha passes CURRENT on
+        auto reads = [](uint32_t op, const uint32_t *args, uint32_t what) {
+            const bool one = op != 3, two = op != 2, zero = op == 25 || op == 26;
+            return (one && (args[0] & 15) == what) || (two && (args[1] & 15) == what) || (zero && (args[2] & 15) == what);
+        };
+        for (uint32_t *op : {&colorOp, &alphaOp}) {
+            uint32_t *args = op == &colorOp ? ca : aa;
+            if ((*op >= 22 && *op <= 23) || *op == 17 || (!texture && reads(*op, args, 2))) *op = 2, args[0] = 1;
+        }
+        Color4d texel;
+        if (texture) texel = toColor(sample(s, *texture, f.u[st], f.v[st], f.lod[st]));
+        const Color4d constant = toColor(unpack(s.stageState(size_t(st), "CONSTANT", 0)));
+        auto argument = [&](uint32_t a) {
+            Color4d v;
+            switch (a & 15) {
+            case 0: v = diffuse; break;
+            case 1: v = current; break;
+            case 2: v = texel; break;
+            case 3: v = factor; break;
+            case 4: v = specular; break;
+            case 5: v = temp; break;
+            default: v = constant; break;
+            }
+            if (a & 0x20) v = Color4d{{v.c[3], v.c[3], v.c[3], v.c[3]}}; // ALPHAREPLICATE
+            if (a & 0x10)                                                 // COMPLEMENT
+                for (double &x : v.c) x = 1 - x;
+            return v;
+        };
+        auto alphaFor = [&](uint32_t op) {
+            return op == 12 ? diffuse.c[3] : op == 13 || op == 15 ? texel.c[3] : op == 14 ? factor.c[3] : current.c[3];
+        };
+        const Color4d colour = operate(colorOp, argument(ca[0]), argument(ca[1]), argument(ca[2]), alphaFor(colorOp));
+        if (alphaOp >= 18 && alphaOp <= 21) alphaOp = 2; // colour-only operations select ARG1
+        const Color4d alpha = operate(alphaOp, argument(aa[0]), argument(aa[1]), argument(aa[2]), alphaFor(alphaOp));
+        const Color4d result{{colour.c[0], colour.c[1], colour.c[2], colorOp == 24 ? colour.c[0] : alpha.c[3]}};
+        if (s.stageState(size_t(st), "RESULTARG", 1) == 5) temp = result;
+        else current = result;
+    }
+    return current;
+}
 
 // The colour written to an X8R8G8B8 target: diffuse plus specular when enabled, saturated,
 // rounded to 8 bits.
@@ -216,39 +476,107 @@ uint32_t pixelOf(const double color[8], bool specular)
            byte(color[1] + (specular ? color[5] : 0)) << 8 | byte(color[2] + (specular ? color[6] : 0));
 }
 
+bool compare(uint32_t func, uint32_t a, uint32_t b)
+{
+    switch (func) {
+    case 1: return false;
+    case 2: return a < b;
+    case 3: return a == b;
+    case 4: return a <= b;
+    case 5: return a > b;
+    case 6: return a != b;
+    case 7: return a >= b;
+    default: return true;
+    }
+}
+
+uint32_t stencilOperation(uint32_t op, uint32_t v, uint32_t ref)
+{
+    switch (op) {
+    case 2: return 0;
+    case 3: return ref & 0xFF;
+    case 4: return std::min(v + 1, 255u);
+    case 5: return v ? v - 1 : 0;
+    case 6: return ~v & 0xFF;
+    case 7: return (v + 1) & 0xFF;
+    case 8: return (v + 255) & 0xFF;
+    default: return v;
+    }
+}
+
 struct Target {
     const Scene &s;
     Image &image;
-    std::vector<uint32_t> depth; // D24
-    Target(const Scene &scene, Image &img) : s(scene), image(img), depth(size_t(img.width) * img.height, 0xFFFFFF) {}
-
-    bool depthPasses(uint32_t z, uint32_t stored) const
+    std::vector<uint32_t> depth;  // D24
+    std::vector<uint8_t> stencil; // cleared to 0
+    Target(const Scene &scene, Image &img)
+        : s(scene), image(img), depth(size_t(img.width) * img.height, 0xFFFFFF), stencil(depth.size(), 0)
     {
-        switch (s.state("ZFUNC", 4)) {
-        case 1: return false;
-        case 2: return z < stored;
-        case 3: return z == stored;
-        case 4: return z <= stored;
-        case 5: return z > stored;
-        case 6: return z != stored;
-        case 7: return z >= stored;
-        default: return true;
-        }
     }
 
-    void write(int x, int y, double z, const double color[8])
+    // The pixel pipeline after rasterisation: the stages, specular, fog, the alpha test,
+    // the stencil and depth tests, then the write.
+    void write(int x, int y, const Fragment &f)
     {
         if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;
         const size_t i = size_t(y) * image.width + x;
-        if (s.state("ZENABLE", 1)) {
-            const uint32_t q = uint32_t(std::floor(clamp01(z) * 16777215.0 + 0.5));
-            if (!depthPasses(q, depth[i])) return;
-            if (s.state("ZWRITEENABLE", 1)) depth[i] = q;
+        const Color4d c = runStages(s, f);
+        double rgb[3];
+        const bool specular = s.state("SPECULARENABLE", 0) != 0;
+        for (int ch = 0; ch < 3; ++ch) rgb[ch] = clamp01(c.c[ch] + (specular ? f.color[4 + ch] : 0));
+        if (s.state("FOGENABLE", 0)) {
+            const uint32_t table = s.state("FOGTABLEMODE", 0);
+            double factor = clamp01(f.color[7]);
+            if (table >= 1 && table <= 3) {
+                const double *p = s.projection;
+                const bool wFog = !(p[3] == 0 && p[7] == 0 && p[11] == 0 && p[15] == 1);
+                factor = fogFactor(s, table, wFog ? f.w : f.z);
+            }
+            const Rgba fog = unpack(s.state("FOGCOLOR", 0));
+            const double fc[3] = {fog.r, fog.g, fog.b};
+            for (int ch = 0; ch < 3; ++ch) rgb[ch] = factor * rgb[ch] + (1 - factor) * fc[ch];
         }
-        image.pixels[i] = pixelOf(color, s.state("SPECULARENABLE", 0) != 0);
+        auto byte = [](double v) { return uint32_t(std::floor(clamp01(v) * 255.0 + 0.5)); };
+        if (s.state("ALPHATESTENABLE", 0) && !compare(s.state("ALPHAFUNC", 8), byte(c.c[3]), s.state("ALPHAREF", 0) & 0xFF))
+            return;
+        const uint32_t q = uint32_t(std::floor(clamp01(f.z) * 16777215.0 + 0.5));
+        const bool depthOk = !s.state("ZENABLE", 1) || compare(s.state("ZFUNC", 4), q, depth[i]);
+        if (s.state("STENCILENABLE", 0)) {
+            const bool ccw = f.ccw && s.state("TWOSIDEDSTENCILMODE", 0);
+            const std::string pre = ccw ? "CCW_STENCIL" : "STENCIL";
+            const uint32_t ref = s.state("STENCILREF", 0) & 0xFF, mask = s.state("STENCILMASK", 0xFF) & 0xFF;
+            const uint32_t writeMask = s.state("STENCILWRITEMASK", 0xFF) & 0xFF;
+            const bool ok = compare(s.state(pre + "FUNC", 8), ref & mask, stencil[i] & mask);
+            const uint32_t op = s.state(pre + (!ok ? "FAIL" : !depthOk ? "ZFAIL" : "PASS"), 1);
+            stencil[i] = uint8_t((stencilOperation(op, stencil[i], ref) & writeMask) | (stencil[i] & ~writeMask));
+            if (!ok) return;
+        }
+        if (!depthOk) return;
+        if (s.state("ZENABLE", 1) && s.state("ZWRITEENABLE", 1)) depth[i] = q;
+        image.pixels[i] = 0xFF000000u | byte(rgb[0]) << 16 | byte(rgb[1]) << 8 | byte(rgb[2]);
         image.covered[i] = 1;
     }
 };
+
+// A texture's size at level 0, for the level of detail; 0 without one.
+void stageSize(const Scene &s, int stage, double &w, double &h)
+{
+    w = h = 0;
+    for (const Texture &t : s.textures)
+        if (t.stage == stage) w = t.width, h = t.height;
+}
+
+// A stage's sampling coordinates from its four: divided by the last counted one when
+// PROJECTED (COUNT2 and up).
+void project(const Scene &s, int stage, const double c[4], double &u, double &v, int &q)
+{
+    const uint32_t flags = s.stageState(size_t(stage), "TEXTURETRANSFORMFLAGS", 0);
+    const uint32_t count = flags & 0xFF;
+    q = !s.transformed && (flags & 256) && count >= 2 && count <= 4 ? int(count) - 1 : -1;
+    const double d = q >= 0 ? c[q] : 1;
+    u = d != 0 ? c[0] / d : 0;
+    v = d != 0 ? c[1] / d : 0;
+}
 
 bool toScreen(const Scene &s, const Lit &v, Screen &out)
 {
@@ -267,6 +595,7 @@ bool toScreen(const Scene &s, const Lit &v, Screen &out)
     out.x = std::llround(out.fx * 256.0);
     out.y = std::llround(out.fy * 256.0);
     std::copy(v.color, v.color + 8, out.color);
+    std::memcpy(out.tex, v.tex, sizeof out.tex);
     return true;
 }
 
@@ -285,6 +614,8 @@ std::vector<Lit> clipNearFar(std::vector<Lit> poly)
                 Lit m;
                 for (int k = 0; k < 4; ++k) m.clip[k] = a.clip[k] + (b.clip[k] - a.clip[k]) * t;
                 for (int k = 0; k < 8; ++k) m.color[k] = a.color[k] + (b.color[k] - a.color[k]) * t;
+                for (int st = 0; st < kStages; ++st)
+                    for (int k = 0; k < 4; ++k) m.tex[st][k] = a.tex[st][k] + (b.tex[st][k] - a.tex[st][k]) * t;
                 out.push_back(m);
             }
         }
@@ -306,8 +637,21 @@ void fillTriangle(Target &t, const Screen &a, const Screen &b, const Screen &c)
     const int64_t area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
     if (area == 0) return;
     const Screen *v[3] = {&a, &b, &c};
+    const bool ccw = area < 0; // (y down) counter-clockwise on screen
     if (area < 0) std::swap(v[1], v[2]); // interior on the positive side of every edge
     const int64_t twice = std::llabs(area);
+    // How each barycentric weight changes per pixel in x and in y.
+    double dl[3][2];
+    for (int k = 0; k < 3; ++k) {
+        const Screen &p = *v[(k + 1) % 3], &q = *v[(k + 2) % 3];
+        dl[k][0] = 256.0 * double(-(q.y - p.y)) / double(twice);
+        dl[k][1] = 256.0 * double(q.x - p.x) / double(twice);
+    }
+    // DEPTHBIAS plus SLOPESCALEDEPTHBIAS times the larger depth slope.
+    double zx = 0, zy = 0;
+    for (int k = 0; k < 3; ++k) zx += dl[k][0] * v[k]->z, zy += dl[k][1] * v[k]->z;
+    const double bias = bitsToFloat(t.s.state("DEPTHBIAS", 0)) +
+                        bitsToFloat(t.s.state("SLOPESCALEDEPTHBIAS", 0)) * std::max(std::fabs(zx), std::fabs(zy));
     const int64_t minX = std::min({a.x, b.x, c.x}) / 256 - 1, maxX = std::max({a.x, b.x, c.x}) / 256 + 1;
     const int64_t minY = std::min({a.y, b.y, c.y}) / 256 - 1, maxY = std::max({a.y, b.y, c.y}) / 256 + 1;
     for (int64_t py = std::max<int64_t>(minY, 0); py <= std::min<int64_t>(maxY, t.image.height - 1); ++py)
@@ -323,16 +667,47 @@ void fillTriangle(Target &t, const Screen &a, const Screen &b, const Screen &c)
                 inside = e[k] > 0 || (e[k] == 0 && topOrLeft);
             }
             if (!inside) continue;
-            double l[3], w = 0, color[8] = {0};
+            Fragment f;
+            double l[3], w = 0;
             for (int k = 0; k < 3; ++k) l[k] = double(e[k]) / double(twice);
             for (int k = 0; k < 3; ++k) w += l[k] * v[k]->rhw;
-            const double z = l[0] * v[0]->z + l[1] * v[1]->z + l[2] * v[2]->z;
+            f.z = l[0] * v[0]->z + l[1] * v[1]->z + l[2] * v[2]->z + bias;
+            f.w = w != 0 ? 1 / w : 0;
+            f.ccw = ccw;
             for (int ch = 0; ch < 8; ++ch) {
                 double sum = 0;
                 for (int k = 0; k < 3; ++k) sum += l[k] * v[k]->rhw * v[k]->color[ch];
-                color[ch] = w != 0 ? sum / w : 0;
+                f.color[ch] = w != 0 ? sum / w : 0;
             }
-            t.write(int(px), int(py), z, color);
+            // Texture coordinates, and their exact derivatives along x and y at the centre.
+            for (int st = 0; st < kStages; ++st) {
+                double width, height;
+                stageSize(t.s, st, width, height);
+                if (width == 0) continue;
+                double c[4], cx[4], cy[4], wx = 0, wy = 0;
+                for (int k = 0; k < 3; ++k) wx += dl[k][0] * v[k]->rhw, wy += dl[k][1] * v[k]->rhw;
+                for (int comp = 0; comp < 4; ++comp) {
+                    double n = 0, nx = 0, ny = 0;
+                    for (int k = 0; k < 3; ++k) {
+                        const double a = v[k]->rhw * v[k]->tex[st][comp];
+                        n += l[k] * a, nx += dl[k][0] * a, ny += dl[k][1] * a;
+                    }
+                    c[comp] = w != 0 ? n / w : 0;
+                    cx[comp] = w != 0 ? (nx - c[comp] * wx) / w : 0;
+                    cy[comp] = w != 0 ? (ny - c[comp] * wy) / w : 0;
+                }
+                int q;
+                project(t.s, st, c, f.u[st], f.v[st], q);
+                double ux = cx[0], vx = cx[1], uy = cy[0], vy = cy[1];
+                if (q >= 0 && c[q] != 0) {
+                    ux = (cx[0] - f.u[st] * cx[q]) / c[q], vx = (cx[1] - f.v[st] * cx[q]) / c[q];
+                    uy = (cy[0] - f.u[st] * cy[q]) / c[q], vy = (cy[1] - f.v[st] * cy[q]) / c[q];
+                }
+                const double rho2 = std::max(ux * ux * width * width + vx * vx * height * height,
+                                             uy * uy * width * width + vy * vy * height * height);
+                f.lod[st] = rho2 > 0 ? 0.5 * std::log2(rho2) : -100;
+            }
+            t.write(int(px), int(py), f);
         }
 }
 
@@ -354,18 +729,35 @@ void drawLine(Target &t, const Screen &a, const Screen &b, bool lastPixel)
         const double minor = xMajor ? a.fy + dy * s : a.fx + dx * s;
         const int px = int(xMajor ? m : std::floor(minor + 0.5)), py = int(xMajor ? std::floor(minor + 0.5) : m);
         const double r = a.rhw + (b.rhw - a.rhw) * s;
-        double color[8];
+        Fragment f;
         for (int ch = 0; ch < 8; ++ch)
-            color[ch] = r != 0 ? (a.color[ch] * a.rhw + (b.color[ch] * b.rhw - a.color[ch] * a.rhw) * s) / r : 0;
-        t.write(px, py, a.z + (b.z - a.z) * s, color);
+            f.color[ch] = r != 0 ? (a.color[ch] * a.rhw + (b.color[ch] * b.rhw - a.color[ch] * a.rhw) * s) / r : 0;
+        for (int st = 0; st < kStages; ++st) {
+            double c[4];
+            for (int k = 0; k < 4; ++k)
+                c[k] = r != 0 ? (a.tex[st][k] * a.rhw + (b.tex[st][k] * b.rhw - a.tex[st][k] * a.rhw) * s) / r : 0;
+            int q;
+            project(t.s, st, c, f.u[st], f.v[st], q); // level of detail 0 on lines
+        }
+        f.z = a.z + (b.z - a.z) * s;
+        f.w = r != 0 ? 1 / r : 0;
+        t.write(px, py, f);
         if (m == last) break;
     }
 }
 
 void drawPoint(Target &t, const Screen &p)
 {
+    Fragment f;
+    std::copy(p.color, p.color + 8, f.color);
+    for (int st = 0; st < kStages; ++st) {
+        int q;
+        project(t.s, st, p.tex[st], f.u[st], f.v[st], q);
+    }
+    f.z = p.z;
+    f.w = p.rhw != 0 ? 1 / p.rhw : 0;
     for (int y = int(std::ceil(p.fy - 0.5)); y < int(std::ceil(p.fy + 0.5)); ++y)
-        for (int x = int(std::ceil(p.fx - 0.5)); x < int(std::ceil(p.fx + 0.5)); ++x) t.write(x, y, p.z, p.color);
+        for (int x = int(std::ceil(p.fx - 0.5)); x < int(std::ceil(p.fx + 0.5)); ++x) t.write(x, y, f);
 }
 
 void drawTriangle(Target &t, const Scene &s, Lit a, Lit b, Lit c)

@@ -31,6 +31,47 @@ const std::map<std::string, D3DRENDERSTATETYPE> kStates = {
     {"ZFUNC", D3DRS_ZFUNC},
     {"ZWRITEENABLE", D3DRS_ZWRITEENABLE},
     {"LASTPIXEL", D3DRS_LASTPIXEL},
+    {"TEXTUREFACTOR", D3DRS_TEXTUREFACTOR},
+    {"ALPHATESTENABLE", D3DRS_ALPHATESTENABLE},
+    {"ALPHAREF", D3DRS_ALPHAREF},
+    {"ALPHAFUNC", D3DRS_ALPHAFUNC},
+    {"FOGENABLE", D3DRS_FOGENABLE},
+    {"FOGCOLOR", D3DRS_FOGCOLOR},
+    {"FOGTABLEMODE", D3DRS_FOGTABLEMODE},
+    {"FOGVERTEXMODE", D3DRS_FOGVERTEXMODE},
+    {"FOGSTART", D3DRS_FOGSTART},
+    {"FOGEND", D3DRS_FOGEND},
+    {"FOGDENSITY", D3DRS_FOGDENSITY},
+    {"RANGEFOGENABLE", D3DRS_RANGEFOGENABLE},
+    {"STENCILENABLE", D3DRS_STENCILENABLE},
+    {"STENCILFAIL", D3DRS_STENCILFAIL},
+    {"STENCILZFAIL", D3DRS_STENCILZFAIL},
+    {"STENCILPASS", D3DRS_STENCILPASS},
+    {"STENCILFUNC", D3DRS_STENCILFUNC},
+    {"STENCILREF", D3DRS_STENCILREF},
+    {"STENCILMASK", D3DRS_STENCILMASK},
+    {"STENCILWRITEMASK", D3DRS_STENCILWRITEMASK},
+    {"TWOSIDEDSTENCILMODE", D3DRS_TWOSIDEDSTENCILMODE},
+    {"CCW_STENCILFAIL", D3DRS_CCW_STENCILFAIL},
+    {"CCW_STENCILZFAIL", D3DRS_CCW_STENCILZFAIL},
+    {"CCW_STENCILPASS", D3DRS_CCW_STENCILPASS},
+    {"CCW_STENCILFUNC", D3DRS_CCW_STENCILFUNC},
+    {"DEPTHBIAS", D3DRS_DEPTHBIAS},
+    {"SLOPESCALEDEPTHBIAS", D3DRS_SLOPESCALEDEPTHBIAS},
+};
+
+const std::map<std::string, D3DTEXTURESTAGESTATETYPE> kStageStates = {
+    {"COLOROP", D3DTSS_COLOROP}, {"COLORARG1", D3DTSS_COLORARG1}, {"COLORARG2", D3DTSS_COLORARG2},
+    {"ALPHAOP", D3DTSS_ALPHAOP}, {"ALPHAARG1", D3DTSS_ALPHAARG1}, {"ALPHAARG2", D3DTSS_ALPHAARG2},
+    {"COLORARG0", D3DTSS_COLORARG0}, {"ALPHAARG0", D3DTSS_ALPHAARG0}, {"RESULTARG", D3DTSS_RESULTARG},
+    {"TEXCOORDINDEX", D3DTSS_TEXCOORDINDEX}, {"TEXTURETRANSFORMFLAGS", D3DTSS_TEXTURETRANSFORMFLAGS},
+    {"CONSTANT", D3DTSS_CONSTANT},
+};
+
+const std::map<std::string, D3DSAMPLERSTATETYPE> kSamplerStates = {
+    {"ADDRESSU", D3DSAMP_ADDRESSU}, {"ADDRESSV", D3DSAMP_ADDRESSV}, {"BORDERCOLOR", D3DSAMP_BORDERCOLOR},
+    {"MAGFILTER", D3DSAMP_MAGFILTER}, {"MINFILTER", D3DSAMP_MINFILTER}, {"MIPFILTER", D3DSAMP_MIPFILTER},
+    {"MIPMAPLODBIAS", D3DSAMP_MIPMAPLODBIAS}, {"MAXMIPLEVEL", D3DSAMP_MAXMIPLEVEL},
 };
 
 D3DCOLORVALUE colorValue(const Rgba &c) { return {float(c.r), float(c.g), float(c.b), float(c.a)}; }
@@ -67,6 +108,7 @@ struct D3D9Renderer::Impl {
     IDirect3DVertexBuffer9 *vb = nullptr;
     IDirect3DIndexBuffer9 *ib = nullptr;
     IDirect3DSurface9 *readback = nullptr;
+    std::vector<IDirect3DTexture9 *> textures;
     DWORD fvf = 0;
     UINT stride = 0, primitiveCount = 0;
     D3DPRIMITIVETYPE primitive = D3DPT_TRIANGLELIST;
@@ -74,6 +116,7 @@ struct D3D9Renderer::Impl {
 
     ~Impl()
     {
+        for (IDirect3DTexture9 *&t : textures) release(t);
         release(vb);
         release(ib);
         release(readback);
@@ -113,6 +156,12 @@ D3D9Renderer::D3D9Renderer(const std::string &method, const Scene &scene) : impl
     if (scene.hasNormal && !scene.transformed) m.fvf |= D3DFVF_NORMAL;
     if (scene.hasDiffuse) m.fvf |= D3DFVF_DIFFUSE;
     if (scene.hasSpecular) m.fvf |= D3DFVF_SPECULAR;
+    if (scene.texCoords > 0) {
+        m.fvf |= D3DFVF_TEX1;
+        if (scene.texCoords == 1) m.fvf |= D3DFVF_TEXCOORDSIZE1(0);
+        else if (scene.texCoords == 3) m.fvf |= D3DFVF_TEXCOORDSIZE3(0);
+        else if (scene.texCoords == 4) m.fvf |= D3DFVF_TEXCOORDSIZE4(0);
+    }
     std::vector<uint8_t> bytes;
     for (const Vertex &v : scene.vertices) {
         auto put = [&](const void *p, size_t n) {
@@ -126,6 +175,24 @@ D3D9Renderer::D3D9Renderer(const std::string &method, const Scene &scene) : impl
         }
         if (scene.hasDiffuse) put(&v.diffuse, 4);
         if (scene.hasSpecular) put(&v.specular, 4);
+        const float t[4] = {float(v.tex[0]), float(v.tex[1]), float(v.tex[2]), float(v.tex[3])};
+        put(t, size_t(scene.texCoords) * 4);
+    }
+    for (const Texture &t : scene.textures) {
+        IDirect3DTexture9 *texture = nullptr;
+        if (FAILED(m.device->CreateTexture(UINT(t.width), UINT(t.height), UINT(t.levels.size()), 0, D3DFMT_A8R8G8B8,
+                                           D3DPOOL_MANAGED, &texture, nullptr)))
+            throw std::runtime_error("cannot make a texture of " + scene.name);
+        m.textures.push_back(texture);
+        for (size_t l = 0; l < t.levels.size(); ++l) {
+            D3DLOCKED_RECT r;
+            if (FAILED(texture->LockRect(UINT(l), &r, nullptr, 0))) throw std::runtime_error("cannot lock a texture");
+            const int w = std::max(1, t.width >> l), h = std::max(1, t.height >> l);
+            if (t.levels[l].size() != size_t(w) * h) throw std::runtime_error(scene.name + ": a texture level's size");
+            for (int y = 0; y < h; ++y)
+                std::memcpy(static_cast<uint8_t *>(r.pBits) + size_t(y) * r.Pitch, &t.levels[l][size_t(y) * w], size_t(w) * 4);
+            texture->UnlockRect(UINT(l));
+        }
     }
     m.stride = UINT(bytes.size() / std::max<size_t>(scene.vertices.size(), 1));
     void *p = nullptr;
@@ -161,6 +228,21 @@ void D3D9Renderer::draw(size_t frame, uint32_t clearColor)
         if (it == kStates.end()) throw std::runtime_error(s.name + ": unknown render state " + name);
         d->SetRenderState(it->second, value);
     }
+    for (size_t st = 0; st < s.stages.size(); ++st)
+        for (const auto &[name, value] : s.stages[st]) {
+            auto it = kStageStates.find(name);
+            if (it == kStageStates.end()) throw std::runtime_error(s.name + ": unknown texture stage state " + name);
+            d->SetTextureStageState(DWORD(st), it->second, value);
+        }
+    for (size_t st = 0; st < s.samplers.size(); ++st)
+        for (const auto &[name, value] : s.samplers[st]) {
+            auto it = kSamplerStates.find(name);
+            if (it == kSamplerStates.end()) throw std::runtime_error(s.name + ": unknown sampler state " + name);
+            d->SetSamplerState(DWORD(st), it->second, value);
+        }
+    for (size_t i = 0; i < s.textures.size(); ++i) d->SetTexture(DWORD(s.textures[i].stage), m.textures[i]);
+    const D3DMATRIX textureMatrix = matrixOf(s.textureMatrix);
+    d->SetTransform(D3DTS_TEXTURE0, &textureMatrix);
     const D3DMATRIX world = matrixOf(s.world), view = matrixOf(s.view), projection = matrixOf(s.projection);
     d->SetTransform(D3DTS_WORLD, &world);
     d->SetTransform(D3DTS_VIEW, &view);
@@ -186,7 +268,7 @@ void D3D9Renderer::draw(size_t frame, uint32_t clearColor)
         d->SetLight(l.index, &x);
         d->LightEnable(l.index, l.enabled);
     }
-    d->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, clearColor, 1.0f, 0);
+    d->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL, clearColor, 1.0f, 0);
     d->BeginScene();
     d->SetFVF(m.fvf);
     d->SetStreamSource(0, m.vb, 0, m.stride);
@@ -265,6 +347,18 @@ bool D3D9Renderer::laterDrawsUnaffected()
     d->SetRenderState(D3DRS_SHADEMODE, D3DSHADE_GOURAUD);
     d->SetRenderState(D3DRS_ZFUNC, D3DCMP_ALWAYS);
     d->SetRenderState(D3DRS_SPECULARENABLE, FALSE);
+    d->SetRenderState(D3DRS_FOGENABLE, FALSE);
+    d->SetRenderState(D3DRS_ALPHATESTENABLE, FALSE);
+    d->SetRenderState(D3DRS_STENCILENABLE, FALSE);
+    d->SetRenderState(D3DRS_DEPTHBIAS, 0);
+    d->SetRenderState(D3DRS_SLOPESCALEDEPTHBIAS, 0);
+    for (DWORD st = 0; st < 8; ++st) d->SetTexture(st, nullptr);
+    d->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+    d->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_DIFFUSE);
+    d->SetTextureStageState(0, D3DTSS_ALPHAOP, D3DTOP_SELECTARG1);
+    d->SetTextureStageState(0, D3DTSS_ALPHAARG1, D3DTA_DIFFUSE);
+    d->SetTextureStageState(0, D3DTSS_RESULTARG, D3DTA_CURRENT);
+    d->SetTextureStageState(1, D3DTSS_COLOROP, D3DTOP_DISABLE);
     struct {
         float x, y, z, rhw;
         DWORD c;

@@ -92,6 +92,7 @@ Scene loadScene(const std::string &path)
         s.hasNormal = f.value("normal", false);
         s.hasDiffuse = f.value("diffuse", false);
         s.hasSpecular = f.value("specular", false);
+        s.texCoords = f.value("tex", 0);
         s.primitive = j.value("primitive", "trianglelist");
         for (const json &v : j.at("vertices")) {
             Vertex x;
@@ -101,6 +102,8 @@ Scene loadScene(const std::string &path)
                 for (int i = 0; i < 3; ++i) x.normal[i] = number(v["n"].at(i));
             x.diffuse = v.value("d", 0xFFFFFFFFu);
             x.specular = v.value("s", 0u);
+            if (v.contains("t"))
+                for (size_t i = 0; i < v["t"].size() && i < 4; ++i) x.tex[i] = number(v["t"][i]);
             s.vertices.push_back(x);
         }
         if (j.contains("indices")) s.indices = j["indices"].get<std::vector<uint32_t>>();
@@ -124,6 +127,26 @@ Scene loadScene(const std::string &path)
             s.idealRadius = j["ideal_cylinder"].at("radius").get<double>();
             s.idealHalfHeight = j["ideal_cylinder"].at("half_height").get<double>();
         }
+        if (j.contains("textures"))
+            for (const json &t : j["textures"]) {
+                Texture x;
+                x.stage = t.value("stage", 0);
+                x.width = t.at("size").at(0).get<int>();
+                x.height = t.at("size").at(1).get<int>();
+                for (const json &level : t.at("levels")) x.levels.push_back(level.get<std::vector<uint32_t>>());
+                s.textures.push_back(x);
+            }
+        auto stateList = [&](const char *key, std::vector<std::map<std::string, uint32_t>> &out) {
+            if (!j.contains(key)) return;
+            for (const json &stage : j[key]) {
+                std::map<std::string, uint32_t> m;
+                for (auto &[name, value] : stage.items()) m[name] = value.get<uint32_t>();
+                out.push_back(m);
+            }
+        };
+        stateList("stages", s.stages);
+        stateList("samplers", s.samplers);
+        if (j.contains("texture_matrix")) matrix(j["texture_matrix"], s.textureMatrix);
         s.tolerance = j.value("tolerance", 1.0);
         s.exactCoverage = j.value("exact_coverage", true);
     } catch (const std::exception &e) {

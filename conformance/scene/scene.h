@@ -34,6 +34,14 @@ struct Vertex {
     double position[4] = {0, 0, 0, 1}; // x y z (and rhw for pre-transformed vertices)
     double normal[3] = {0, 0, 0};
     uint32_t diffuse = 0xFFFFFFFFu, specular = 0; // D3DCOLOR
+    double tex[4] = {0, 0, 0, 0}; // texture coordinate set 0
+};
+
+// An A8R8G8B8 texture bound to a stage: its levels, largest first, rows top to bottom.
+struct Texture {
+    int stage = 0;
+    int width = 0, height = 0;
+    std::vector<std::vector<uint32_t>> levels;
 };
 
 // One frame: what changes between the frames of a multi-frame scene.
@@ -49,6 +57,7 @@ struct Scene {
     uint32_t clearColor = 0xFF000000u;
     bool transformed = false; // D3DFVF_XYZRHW
     bool hasNormal = true, hasDiffuse = false, hasSpecular = false;
+    int texCoords = 0; // floats in texture coordinate set 0, 0 when the vertices have none
     std::string primitive = "trianglelist"; // trianglelist, trianglestrip, trianglefan, linelist, pointlist
     std::vector<Vertex> vertices;
     std::vector<uint32_t> indices; // empty: not indexed
@@ -57,6 +66,10 @@ struct Scene {
     std::vector<Frame> frames; // empty: one frame with `lights`
     Material material;
     std::map<std::string, uint32_t> renderStates; // by D3DRS_ name without the prefix
+    std::vector<Texture> textures;
+    std::vector<std::map<std::string, uint32_t>> stages;   // per stage, by D3DTSS_ name without the prefix
+    std::vector<std::map<std::string, uint32_t>> samplers; // per stage, by D3DSAMP_ name without the prefix
+    double textureMatrix[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; // D3DTS_TEXTURE0
     // The ideal surface a tessellated mesh approximates (an open cylinder about the object's
     // y axis), lit exactly at every pixel; radius 0 when the scene has none.
     double idealRadius = 0, idealHalfHeight = 0;
@@ -67,6 +80,18 @@ struct Scene {
     {
         auto it = renderStates.find(name);
         return it == renderStates.end() ? fallback : it->second;
+    }
+    uint32_t stageState(size_t stage, const std::string &name, uint32_t fallback) const
+    {
+        if (stage >= stages.size()) return fallback;
+        auto it = stages[stage].find(name);
+        return it == stages[stage].end() ? fallback : it->second;
+    }
+    uint32_t samplerState(size_t stage, const std::string &name, uint32_t fallback) const
+    {
+        if (stage >= samplers.size()) return fallback;
+        auto it = samplers[stage].find(name);
+        return it == samplers[stage].end() ? fallback : it->second;
     }
     size_t frameCount() const { return frames.empty() ? 1 : frames.size(); }
     const std::vector<Light> &lightsOf(size_t frame) const { return frames.empty() ? lights : frames[frame].lights; }

@@ -402,13 +402,210 @@ def series():
     return out
 
 
+# --- The pixel pipeline: textures, stages, samplers, texgen, fog, alpha and stencil tests ---
+TOP = dict(selectarg1=2, selectarg2=3, modulate=4, modulate2x=5, modulate4x=6, add=7, addsigned=8,
+           addsigned2x=9, subtract=10, addsmooth=11, blenddiffusealpha=12, blendtexturealpha=13,
+           blendfactoralpha=14, blendtexturealphapm=15, blendcurrentalpha=16, modulatealpha_addcolor=18,
+           modulatecolor_addalpha=19, modulateinvalpha_addcolor=20, modulateinvcolor_addalpha=21,
+           dotproduct3=24, multiplyadd=25, lerp=26)
+TA_DIFFUSE, TA_CURRENT, TA_TEXTURE, TA_TFACTOR, TA_SPECULAR, TA_TEMP, TA_CONSTANT = 0, 1, 2, 3, 4, 5, 6
+TA_COMPLEMENT, TA_ALPHAREPLICATE = 0x10, 0x20
+ADDRESS = dict(wrap=1, mirror=2, clamp=3, border=4, mirroronce=5)
+TEXF_NONE, TEXF_POINT, TEXF_LINEAR = 0, 1, 2
+STENCILOP = dict(keep=1, zero=2, replace=3, incrsat=4, decrsat=5, invert=6, incr=7, decr=8)
+
+
+def f32(x):
+    """A float render state as its DWORD bits."""
+    import struct
+    return struct.unpack("<I", struct.pack("<f", x))[0]
+
+
+def texture(size=8, levels=4, stage=0):
+    """A texture whose texels all differ (and whose levels differ), alpha varying too."""
+    out = []
+    for l in range(levels):
+        n = max(1, size >> l)
+        lv = []
+        for y in range(n):
+            for x in range(n):
+                r = (37 * x + 91 * y + 60 * l) % 256
+                g = (255 - 29 * x + 53 * y + 90 * l) % 256
+                b = (17 * x * y + 40 + 70 * l) % 256
+                a = (64 + 23 * x + 41 * y + 50 * l) % 256
+                lv.append(a << 24 | r << 16 | g << 8 | b)
+        out.append(lv)
+    return {"stage": stage, "size": [size, size], "levels": out}
+
+
+def tex_quad(x0=8, y0=8, x1=40, y1=40, u0=0.0, v0=0.0, u1=1.0, v1=1.0, z=0.5, colors=None, specular=0x00000000):
+    """A pre-transformed quad over pixels [x0, x1) x [y0, y1) (two triangles, clockwise)."""
+    c = colors or [0xFFFF8040, 0xFF40FF80, 0xFF8040FF, 0xFFFFFFFF]
+    corners = [(x0, y0, u0, v0), (x1, y0, u1, v0), (x0, y1, u0, v1), (x1, y1, u1, v1)]
+    vs = [{"p": [x - 0.5, y - 0.5, z, 1.0], "d": c[i], "s": specular, "t": [u, v]} for i, (x, y, u, v) in enumerate(corners)]
+    return [vs[0], vs[1], vs[2], vs[2], vs[1], vs[3]]
+
+
+TEX_FVF = {"xyzrhw": True, "diffuse": True, "specular": True, "tex": 2}
+
+
+def tex_scene(name, stages=None, samplers=None, states=None, textures=None, vertices=None, **kw):
+    return scene(name, category="pixel", vertices=vertices or tex_quad(), fvf=kw.pop("fvf", TEX_FVF),
+                 states=states or {}, textures=[texture()] if textures is None else textures,
+                 stages=stages or [{}], samplers=samplers or [{}], **kw)
+
+
+def pixel_pipeline():
+    out = []
+    # Every stage operation: ARG1 the texture, ARG2 the diffuse colour, ARG0 the texture factor.
+    for name, op in TOP.items():
+        st = {"COLOROP": op, "COLORARG1": TA_TEXTURE, "COLORARG2": TA_DIFFUSE, "COLORARG0": TA_TFACTOR,
+              "ALPHAOP": op, "ALPHAARG1": TA_TEXTURE, "ALPHAARG2": TA_DIFFUSE, "ALPHAARG0": TA_TFACTOR}
+        # The alpha reaches the colour through a second stage (X8R8G8B8 keeps no alpha).
+        st2 = {"COLOROP": TOP["modulate"], "COLORARG1": TA_CURRENT | TA_ALPHAREPLICATE, "COLORARG2": TA_CURRENT}
+        out.append(tex_scene(f"stage_op_{name}", stages=[st, st2], states={"TEXTUREFACTOR": 0x9060A0C0}))
+    # Arguments and modifiers.
+    sel = lambda a: {"COLOROP": TOP["selectarg1"], "COLORARG1": a}
+    out.append(tex_scene("stage_arg_complement", stages=[sel(TA_TEXTURE | TA_COMPLEMENT)]))
+    out.append(tex_scene("stage_arg_alphareplicate", stages=[sel(TA_TEXTURE | TA_ALPHAREPLICATE)]))
+    out.append(tex_scene("stage_arg_specular", stages=[{"COLOROP": TOP["add"], "COLORARG1": TA_TEXTURE,
+                                                        "COLORARG2": TA_SPECULAR}], specular_quad=True,
+                         vertices=tex_quad(specular=0x00403020)))
+    out.append(tex_scene("stage_arg_constant", stages=[{"COLOROP": TOP["modulate"], "COLORARG1": TA_TEXTURE,
+                                                        "COLORARG2": TA_CONSTANT, "CONSTANT": 0xFF80C040}]))
+    out.append(tex_scene("stage_temp_resultarg", stages=[
+        {"COLOROP": TOP["selectarg1"], "COLORARG1": TA_TEXTURE, "RESULTARG": TA_TEMP},
+        {"COLOROP": TOP["selectarg1"], "COLORARG1": TA_DIFFUSE},
+        {"COLOROP": TOP["lerp"], "COLORARG0": TA_TFACTOR, "COLORARG1": TA_CURRENT, "COLORARG2": TA_TEMP}],
+        states={"TEXTUREFACTOR": 0xFF406080}))
+    out.append(tex_scene("stage_no_texture_passes_current", textures=[],
+                         stages=[{"COLOROP": TOP["modulate"], "COLORARG1": TA_TEXTURE, "COLORARG2": TA_DIFFUSE}]))
+    out.append(tex_scene("stage_disable_ends_cascade",
+                         stages=[{"COLOROP": 1}, {"COLOROP": TOP["selectarg1"], "COLORARG1": TA_TFACTOR}]))
+    out.append(tex_scene("stage_specular_added_after", states={"SPECULARENABLE": 1},
+                         vertices=tex_quad(specular=0x00304050)))
+    # Samplers: magnified (4 pixels a texel) with coordinates from -1 to 2, every address mode.
+    for aname, mode in ADDRESS.items():
+        for fname, filt in (("point", TEXF_POINT), ("linear", TEXF_LINEAR)):
+            out.append(tex_scene(f"sampler_{fname}_{aname}", vertices=tex_quad(0, 0, 48, 48, -1.0, -1.0, 2.0, 2.0),
+                                 stages=[sel(TA_TEXTURE)],
+                                 samplers=[{"ADDRESSU": mode, "ADDRESSV": mode, "BORDERCOLOR": 0xFF2080FF,
+                                            "MAGFILTER": filt, "MINFILTER": filt}], tolerance=2))
+    # Mip levels on screen-aligned quads: 8x8 texels on 4x4 pixels (level of detail 1).
+    for mname, mip in (("none", TEXF_NONE), ("point", TEXF_POINT), ("linear", TEXF_LINEAR)):
+        for bias in (-0.4, 0.0, 0.7):
+            out.append(tex_scene(f"sampler_mip_{mname}_bias{bias:+.1f}", vertices=tex_quad(8, 8, 12, 12),
+                                 stages=[sel(TA_TEXTURE)],
+                                 samplers=[{"MIPFILTER": mip, "MIPMAPLODBIAS": f32(bias), "MINFILTER": TEXF_POINT}],
+                                 tolerance=2))
+    out.append(tex_scene("sampler_maxmiplevel", vertices=tex_quad(8, 8, 40, 40), stages=[sel(TA_TEXTURE)],
+                         samplers=[{"MIPFILTER": TEXF_POINT, "MAXMIPLEVEL": 2}]))
+    # A floor receding from the eye: minification growing with distance, trilinear.
+    floor_v = []
+    for (x, z, u, v) in [(-2, 0.5, 0, 0), (2, 0.5, 8, 0), (-2, 12, 0, 16), (2, 12, 8, 16)]:
+        floor_v.append({"p": [x, -1.0, z], "t": [u, v], "d": 0xFFFFFFFF})
+    fl = [floor_v[2], floor_v[3], floor_v[0], floor_v[0], floor_v[3], floor_v[1]]
+    persp = perspective(math.pi / 3, 1.0, 0.25, 50.0)
+    out.append(scene("sampler_trilinear_perspective_floor", category="pixel", vertices=fl,
+                     fvf={"diffuse": True, "tex": 2}, projection=persp, view=identity(),
+                     states={"LIGHTING": 0, "CULLMODE": CULL_NONE}, textures=[texture()], stages=[sel(TA_TEXTURE)],
+                     samplers=[{"MINFILTER": TEXF_LINEAR, "MAGFILTER": TEXF_LINEAR, "MIPFILTER": TEXF_LINEAR}],
+                     tolerance=40,
+                     note="lavapipe takes one level of detail per 2x2 quad and approximates it (the CPU backend "
+                          "matches the reference exactly here); on this texture of all-different texels a level "
+                          "of detail off by half a level moves a channel by up to 34/255"))
+    # Texture coordinates generated in camera space, through a texture transform into [0, 1].
+    sv, si = sphere(16, 32)
+    to_unit = [0.4, 0, 0, 0, 0, -0.4, 0, 0, 0, 0, 1, 0, 0.5, 0.5, 0, 1]
+    for gname, gen in (("cameraspacenormal", 1), ("cameraspaceposition", 2), ("cameraspacereflectionvector", 3),
+                       ("spheremap", 4)):
+        flags = 0 if gen == 4 else 2
+        matrix = identity() if gen == 4 else (mul([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, -5.83, 1], to_unit)
+                                             if gen == 2 else to_unit)
+        for lv in (0, 1) if gen == 3 else (1,):
+            out.append(scene(f"texgen_{gname}" + ("" if gen != 3 else f"_localviewer{lv}"), category="pixel",
+                             vertices=sv, indices=si, fvf={"normal": True},
+                             states={"LIGHTING": 0, "LOCALVIEWER": lv, "NORMALIZENORMALS": 1},
+                             textures=[texture()],
+                             stages=[{"COLOROP": TOP["selectarg1"], "COLORARG1": TA_TEXTURE,
+                                      "TEXCOORDINDEX": gen << 16, "TEXTURETRANSFORMFLAGS": flags}],
+                             samplers=[{"MINFILTER": TEXF_LINEAR, "MAGFILTER": TEXF_LINEAR}],
+                             texture_matrix=matrix, tolerance=3))
+    # The Textures tutorial's projection: camera-space position through the projection into [0, 1], divided by w.
+    proj_tex = mul(PROJ, [0.5, 0, 0, 0, 0, -0.5, 0, 0, 0, 0, 1, 0, 0.5, 0.5, 0, 1])
+    out.append(scene("texgen_projected_count4", category="pixel", vertices=sv, indices=si, fvf={"normal": True},
+                     states={"LIGHTING": 0}, textures=[texture()],
+                     stages=[{"COLOROP": TOP["selectarg1"], "COLORARG1": TA_TEXTURE, "TEXCOORDINDEX": 2 << 16,
+                              "TEXTURETRANSFORMFLAGS": 4 | 256}],
+                     samplers=[{"MINFILTER": TEXF_LINEAR, "MAGFILTER": TEXF_LINEAR}], texture_matrix=proj_tex,
+                     tolerance=3))
+    scroll = identity()
+    scroll[8], scroll[9] = 0.25, 0.5  # 2D coordinates (u, v, 1, 0): the third row translates
+    out.append(tex_scene("texture_transform_count2_scroll", stages=[dict(sel(TA_TEXTURE), TEXTURETRANSFORMFLAGS=2)],
+                         fvf={"diffuse": True, "tex": 2}, projection=identity(), view=identity(),
+                         vertices=[{"p": p, "t": t, "d": 0xFFFFFFFF} for p, t in
+                                   [([-0.5, 0.5, 0.5], [0, 0]), ([0.5, 0.5, 0.5], [1, 0]), ([-0.5, -0.5, 0.5], [0, 1]),
+                                    ([-0.5, -0.5, 0.5], [0, 1]), ([0.5, 0.5, 0.5], [1, 0]), ([0.5, -0.5, 0.5], [1, 1])]],
+                         states={"LIGHTING": 0, "CULLMODE": CULL_NONE}, texture_matrix=scroll))
+    # Fog: per vertex (depth, range), per pixel (from w under a perspective projection, from z
+    # under an affine one), and from the specular alpha.
+    fog = {"FOGENABLE": 1, "FOGCOLOR": 0xFF8090A0, "FOGSTART": f32(3.0), "FOGEND": f32(9.0), "FOGDENSITY": f32(0.2)}
+    for fname, mode in (("exp", 1), ("exp2", 2), ("linear", 3)):
+        for rng in (0, 1):
+            out.append(scene(f"fog_vertex_{fname}" + ("_range" if rng else ""), category="pixel", vertices=sv,
+                             indices=si, fvf={"normal": True}, lights=[light(DIRECTIONAL)],
+                             states=dict(fog, FOGVERTEXMODE=mode, RANGEFOGENABLE=rng)))
+        out.append(scene(f"fog_table_{fname}_w", category="pixel", vertices=sv, indices=si, fvf={"normal": True},
+                         lights=[light(DIRECTIONAL)], states=dict(fog, FOGTABLEMODE=mode)))
+    ortho = [0.4, 0, 0, 0, 0, 0.4, 0, 0, 0, 0, 0.1, 0, 0, 0, 0.1, 1]
+    out.append(scene("fog_table_linear_z", category="pixel", vertices=sv, indices=si, fvf={"normal": True},
+                     lights=[light(DIRECTIONAL)], projection=ortho,
+                     states=dict(fog, FOGTABLEMODE=3, FOGSTART=f32(0.3), FOGEND=f32(0.7))))
+    out.append(tex_scene("fog_from_specular_alpha", textures=[], vertices=tex_quad(specular=0x60000000),
+                         states=dict(fog, SPECULARENABLE=1), stages=[{}]))
+    # The alpha test on the texture's alpha (which steps by 23 and 41 per texel: none equals 128).
+    for fname, func in CMP.items():
+        out.append(tex_scene(f"alpha_test_{fname}", stages=[{"ALPHAOP": TOP["selectarg1"], "ALPHAARG1": TA_TEXTURE}],
+                             states={"ALPHATESTENABLE": 1, "ALPHAREF": 128, "ALPHAFUNC": func}, exact_coverage=True))
+    # The stencil test: two overlapping quads in one draw; the first writes, the second tests.
+    two = tex_quad(8, 8, 32, 32) + tex_quad(20, 20, 44, 44)
+    for fname, func in CMP.items():
+        out.append(tex_scene(f"stencil_func_{fname}", textures=[], vertices=two, stages=[{}],
+                             states={"STENCILENABLE": 1, "STENCILFUNC": func, "STENCILREF": 1,
+                                     "STENCILPASS": STENCILOP["incr"], "ZENABLE": 0}))
+    for oname, op in STENCILOP.items():
+        # Pass writes with `op`, then EQUAL against the value the operation should have left.
+        out.append(tex_scene(f"stencil_op_{oname}", textures=[], vertices=two, stages=[{}],
+                             states={"STENCILENABLE": 1, "STENCILFUNC": CMP["lessequal"], "STENCILREF": 1,
+                                     "STENCILPASS": op, "STENCILFAIL": STENCILOP["invert"], "STENCILMASK": 0xFE,
+                                     "STENCILWRITEMASK": 0x7F, "ZENABLE": 0}))
+    ccw = tex_quad(8, 8, 32, 32)
+    back = tex_quad(20, 20, 44, 44)
+    back = [back[0], back[2], back[1], back[3], back[5], back[4]]  # counter-clockwise
+    out.append(tex_scene("stencil_two_sided", textures=[], vertices=ccw + back + tex_quad(14, 14, 38, 38), stages=[{}],
+                         states={"STENCILENABLE": 1, "TWOSIDEDSTENCILMODE": 1, "STENCILFUNC": CMP["equal"],
+                                 "STENCILPASS": STENCILOP["incr"], "CCW_STENCILFUNC": CMP["always"],
+                                 "CCW_STENCILPASS": STENCILOP["replace"], "STENCILREF": 0, "ZENABLE": 0,
+                                 "CULLMODE": CULL_NONE}))
+    # Depth bias: a second coplanar quad drawn over the first only when pulled forward.
+    out.append(tex_scene("depth_bias_constant", textures=[], stages=[{}],
+                         vertices=tex_quad(8, 8, 40, 40, z=0.5) + tex_quad(16, 16, 48, 48, z=0.5, colors=[0xFF00FF00] * 4),
+                         states={"ZFUNC": CMP["less"], "DEPTHBIAS": f32(-0.0005)}))
+    slope = tex_quad(8, 8, 40, 40, z=0.5)
+    for i, v in enumerate(slope):
+        v["p"][2] = 0.3 + 0.01 * v["p"][0]
+    out.append(tex_scene("depth_bias_slope", textures=[], stages=[{}], vertices=slope,
+                         states={"SLOPESCALEDEPTHBIAS": f32(2.0), "DEPTHBIAS": f32(0.001)}))
+    return out
+
+
 def main():
     outdir = sys.argv[1]
     os.makedirs(outdir, exist_ok=True)
     for old in os.listdir(outdir):  # scenes renamed or removed since the last run
         if old.endswith(".json"):
             os.remove(os.path.join(outdir, old))
-    scenes = ffp_cross() + one_at_a_time() + raster() + stability() + series()
+    scenes = ffp_cross() + one_at_a_time() + raster() + stability() + series() + pixel_pipeline()
     names = set()
     for s in scenes:
         assert s["name"] not in names, s["name"]

@@ -1,4 +1,5 @@
 #include "api/direct3d9.h"
+#include "formats/texture_formats.h"
 #include "api/device9.h"
 #include "backends/backend.h"
 #include "util/log.h"
@@ -103,7 +104,11 @@ HRESULT Direct3D9::CheckDeviceFormat(UINT adapter, D3DDEVTYPE type, D3DFORMAT ad
     if (resourceType == D3DRTYPE_VERTEXBUFFER) return format == D3DFMT_VERTEXDATA ? D3D_OK : D3DERR_NOTAVAILABLE;
     if (resourceType == D3DRTYPE_INDEXBUFFER)
         return format == D3DFMT_INDEX16 || format == D3DFMT_INDEX32 ? D3D_OK : D3DERR_NOTAVAILABLE;
-    return D3DERR_NOTAVAILABLE; // textures arrive with the pixel pipeline
+    if (resourceType == D3DRTYPE_TEXTURE) // 2D textures in every format CreateTexture takes
+        return textureFormatInfo(format).supported && !(usage & ~DWORD(D3DUSAGE_AUTOGENMIPMAP | D3DUSAGE_DYNAMIC))
+                   ? D3D_OK
+                   : D3DERR_NOTAVAILABLE;
+    return D3DERR_NOTAVAILABLE; // cube and volume textures are not made yet
 }
 
 HRESULT Direct3D9::CheckDeviceMultiSampleType(UINT adapter, D3DDEVTYPE type, D3DFORMAT, BOOL,
@@ -170,8 +175,13 @@ void fillCaps(D3DCAPS9 &c, D3DDEVTYPE type)
                 D3DDEVCAPS_DRAWPRIMITIVES2 | D3DDEVCAPS_DRAWPRIMITIVES2EX | D3DDEVCAPS_HWTRANSFORMANDLIGHT |
                 D3DDEVCAPS_HWRASTERIZATION | D3DDEVCAPS_PUREDEVICE;
     c.PrimitiveMiscCaps = D3DPMISCCAPS_MASKZ | D3DPMISCCAPS_CULLNONE | D3DPMISCCAPS_CULLCW | D3DPMISCCAPS_CULLCCW |
-                          D3DPMISCCAPS_COLORWRITEENABLE | D3DPMISCCAPS_BLENDOP;
-    c.RasterCaps = D3DPRASTERCAPS_ZTEST | D3DPRASTERCAPS_SCISSORTEST | D3DPRASTERCAPS_COLORPERSPECTIVE;
+                          D3DPMISCCAPS_COLORWRITEENABLE | D3DPMISCCAPS_BLENDOP | D3DPMISCCAPS_TSSARGTEMP |
+                          D3DPMISCCAPS_PERSTAGECONSTANT | D3DPMISCCAPS_SEPARATEALPHABLEND |
+                          D3DPMISCCAPS_FOGANDSPECULARALPHA;
+    c.RasterCaps = D3DPRASTERCAPS_ZTEST | D3DPRASTERCAPS_SCISSORTEST | D3DPRASTERCAPS_COLORPERSPECTIVE |
+                   D3DPRASTERCAPS_FOGVERTEX | D3DPRASTERCAPS_FOGTABLE | D3DPRASTERCAPS_FOGRANGE |
+                   D3DPRASTERCAPS_WFOG | D3DPRASTERCAPS_ZFOG | D3DPRASTERCAPS_MIPMAPLODBIAS |
+                   D3DPRASTERCAPS_DEPTHBIAS | D3DPRASTERCAPS_SLOPESCALEDEPTHBIAS;
     const DWORD cmp = D3DPCMPCAPS_NEVER | D3DPCMPCAPS_LESS | D3DPCMPCAPS_EQUAL | D3DPCMPCAPS_LESSEQUAL |
                       D3DPCMPCAPS_GREATER | D3DPCMPCAPS_NOTEQUAL | D3DPCMPCAPS_GREATEREQUAL | D3DPCMPCAPS_ALWAYS;
     c.ZCmpCaps = cmp;
@@ -182,7 +192,21 @@ void fillCaps(D3DCAPS9 &c, D3DDEVTYPE type)
                         D3DPBLENDCAPS_BLENDFACTOR;
     c.SrcBlendCaps = blend;
     c.DestBlendCaps = blend;
-    c.AlphaCmpCaps = 0; // alpha test arrives with the pixel pipeline
+    c.AlphaCmpCaps = cmp;
+    c.StencilCaps = D3DSTENCILCAPS_KEEP | D3DSTENCILCAPS_ZERO | D3DSTENCILCAPS_REPLACE | D3DSTENCILCAPS_INCRSAT |
+                    D3DSTENCILCAPS_DECRSAT | D3DSTENCILCAPS_INVERT | D3DSTENCILCAPS_INCR | D3DSTENCILCAPS_DECR |
+                    D3DSTENCILCAPS_TWOSIDED;
+    // 2D textures of any size (no cube or volume maps yet); anisotropic filters filter
+    // linearly, so they are not claimed (MaxAnisotropy 1).
+    c.TextureCaps = D3DPTEXTURECAPS_PERSPECTIVE | D3DPTEXTURECAPS_ALPHA | D3DPTEXTURECAPS_PROJECTED |
+                    D3DPTEXTURECAPS_MIPMAP;
+    c.TextureFilterCaps = D3DPTFILTERCAPS_MINFPOINT | D3DPTFILTERCAPS_MINFLINEAR | D3DPTFILTERCAPS_MIPFPOINT |
+                          D3DPTFILTERCAPS_MIPFLINEAR | D3DPTFILTERCAPS_MAGFPOINT | D3DPTFILTERCAPS_MAGFLINEAR;
+    c.TextureAddressCaps = D3DPTADDRESSCAPS_WRAP | D3DPTADDRESSCAPS_MIRROR | D3DPTADDRESSCAPS_CLAMP |
+                           D3DPTADDRESSCAPS_BORDER | D3DPTADDRESSCAPS_INDEPENDENTUV | D3DPTADDRESSCAPS_MIRRORONCE;
+    // Every operation but the bump-mapping ones and PREMODULATE.
+    c.TextureOpCaps = 0x03FFFFFF & ~(D3DTEXOPCAPS_PREMODULATE | D3DTEXOPCAPS_BUMPENVMAP |
+                                     D3DTEXOPCAPS_BUMPENVMAPLUMINANCE);
     c.ShadeCaps = D3DPSHADECAPS_COLORGOURAUDRGB | D3DPSHADECAPS_SPECULARGOURAUDRGB | D3DPSHADECAPS_ALPHAGOURAUDBLEND;
     c.LineCaps = D3DLINECAPS_ZTEST | D3DLINECAPS_BLEND;
     c.MaxTextureWidth = c.MaxTextureHeight = 4096;
@@ -199,7 +223,8 @@ void fillCaps(D3DCAPS9 &c, D3DDEVTYPE type)
     c.MaxTextureBlendStages = 8;
     c.MaxSimultaneousTextures = 8;
     c.VertexProcessingCaps = D3DVTXPCAPS_MATERIALSOURCE7 | D3DVTXPCAPS_DIRECTIONALLIGHTS |
-                             D3DVTXPCAPS_POSITIONALLIGHTS | D3DVTXPCAPS_LOCALVIEWER;
+                             D3DVTXPCAPS_POSITIONALLIGHTS | D3DVTXPCAPS_LOCALVIEWER | D3DVTXPCAPS_TEXGEN |
+                             D3DVTXPCAPS_TEXGEN_SPHEREMAP;
     c.MaxActiveLights = kMaxActiveLights;
     c.MaxUserClipPlanes = 0;
     c.MaxVertexBlendMatrices = 0;

@@ -4,7 +4,9 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <cstdio>
 #include <cstring>
+#include <unistd.h>
 #include <vector>
 
 namespace d3d9emu {
@@ -41,21 +43,24 @@ bool writeImageFile(const std::string &path, const uint8_t *pixels, uint32_t wid
 
 namespace {
 
-bool readFrom(std::unique_ptr<OIIO::ImageInput> in, const std::string &name, DecodedImage &out)
+// Reads an opened image; `report`: say why on stderr when it cannot be read.
+bool readFrom(std::unique_ptr<OIIO::ImageInput> in, const std::string &name, DecodedImage &out, bool report = true)
 {
     if (!in) {
-        logError("cannot read %s: %s", name.c_str(), OIIO::geterror().c_str());
+        const std::string why = OIIO::geterror();
+        if (report) logError("cannot read %s: %s", name.c_str(), why.c_str());
         return false;
     }
     const OIIO::ImageSpec &spec = in->spec();
     const int channels = spec.nchannels;
     if (spec.width <= 0 || spec.height <= 0 || spec.width > 16384 || spec.height > 16384 || channels < 1) {
-        logError("cannot read %s: an image of %dx%d with %d channels", name.c_str(), spec.width, spec.height, channels);
+        if (report) logError("cannot read %s: an image of %dx%d with %d channels", name.c_str(), spec.width, spec.height, channels);
         return false;
     }
     std::vector<uint8_t> pixels(size_t(spec.width) * spec.height * channels);
     if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels.data())) {
-        logError("cannot read %s: %s", name.c_str(), in->geterror().c_str());
+        const std::string why = in->geterror();
+        if (report) logError("cannot read %s: %s", name.c_str(), why.c_str());
         return false;
     }
     out.width = uint32_t(spec.width);
@@ -104,12 +109,36 @@ bool readImageFile(const std::string &path, DecodedImage &out)
 bool readImageMemory(const void *data, size_t size, DecodedImage &out)
 {
     const auto *bytes = static_cast<const uint8_t *>(data);
-    OIIO::Filesystem::IOMemReader reader(bytes, size);
     const std::string name = memoryName(bytes, size);
     OIIO::ImageSpec config = straightAlpha();
-    void *proxy = &reader; // the reader's input is this memory, not the file of that name
-    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    return readFrom(OIIO::ImageInput::open(name, &config), "an image in memory", out);
+    {
+        OIIO::Filesystem::IOMemReader reader(bytes, size);
+        void *proxy = &reader; // the reader's input is this memory, not the file of that name
+        config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+        auto in = OIIO::ImageInput::create(name, false, &config);
+        OIIO::ImageSpec spec;
+        DecodedImage image;
+        if (in && in->supports("ioproxy") && in->open(name, spec, config) && readFrom(std::move(in), "", image, false)) {
+            out = std::move(image);
+            return true;
+        }
+    }
+    // Readers that cannot read from memory (OpenImageIO 2.4's DDS reader) read a copy in a file.
+    char path[] = "/tmp/d3d9emu_image_XXXXXX";
+    const int fd = mkstemp(path);
+    if (fd < 0) {
+        logError("cannot read an image in memory: no temporary file");
+        return false;
+    }
+    const bool written = write(fd, data, size) == ssize_t(size);
+    close(fd);
+    const std::string file = std::string(path) + name.substr(name.rfind('.'));
+    bool ok = written && std::rename(path, file.c_str()) == 0;
+    const OIIO::ImageSpec plain = straightAlpha();
+    ok = ok && readFrom(OIIO::ImageInput::open(file, &plain), "an image in memory", out);
+    std::remove(path);
+    std::remove(file.c_str());
+    return ok;
 }
 
 } // namespace d3d9emu
