@@ -206,7 +206,8 @@ TEST(Device, CapsAreHonest)
               D3DERR_NOTAVAILABLE);
     // The caps say what renders: texture stages, filters, fog, the alpha and stencil tests.
     EXPECT_TRUE(caps.TextureOpCaps & D3DTEXOPCAPS_LERP);
-    EXPECT_FALSE(caps.TextureOpCaps & D3DTEXOPCAPS_BUMPENVMAP);
+    EXPECT_TRUE(caps.TextureOpCaps & D3DTEXOPCAPS_BUMPENVMAPLUMINANCE);
+    EXPECT_FALSE(caps.TextureOpCaps & D3DTEXOPCAPS_PREMODULATE);
     EXPECT_TRUE(caps.TextureFilterCaps & D3DPTFILTERCAPS_MIPFLINEAR);
     EXPECT_FALSE(caps.TextureFilterCaps & D3DPTFILTERCAPS_MINFANISOTROPIC);
     EXPECT_EQ(caps.MaxAnisotropy, 1u);

@@ -2,6 +2,7 @@
 // formats, samplers, the texture stage cascade, texture coordinates and the alpha test.
 // Every picture test draws pre-transformed quads whose pixels map onto texels one to one
 // (D3D9's texel centres at half-texel offsets, pixel centres at integers).
+#include "formats/texture_formats.h"
 #include "support/test_device.h"
 
 #include <cmath>
@@ -762,4 +763,74 @@ TEST(D3DXTextures, ReadsDdsFiles)
     EXPECT_TRUE(nearColor(static_cast<uint32_t *>(r.pBits)[5], 0xffff0000, 0));
     t->UnlockRect(0);
     t->Release();
+}
+
+// BUMPENVMAP: stage 0's (du, dv) through its BUMPENVMAT moves stage 1's coordinates;
+// BUMPENVMAPLUMINANCE also scales stage 1's texel by L * LSCALE + LOFFSET.
+TEST(Textures, BumpMappingMovesTheNextStagesCoordinates)
+{
+    TestDevice dev(4, 1);
+    ASSERT_TRUE(dev);
+    auto bits = [](float f) {
+        DWORD d;
+        std::memcpy(&d, &f, 4);
+        return d;
+    };
+    IDirect3DTexture9 *bump = nullptr;
+    ASSERT_EQ(dev->CreateTexture(1, 1, 1, 0, D3DFMT_X8L8V8U8, D3DPOOL_MANAGED, &bump, nullptr), D3D_OK);
+    D3DLOCKED_RECT r;
+    ASSERT_EQ(bump->LockRect(0, &r, nullptr, 0), D3D_OK);
+    const uint8_t texel[4] = {64, 0, 128, 0}; // du = 64/127, dv = 0, luminance 128
+    std::memcpy(r.pBits, texel, 4);
+    bump->UnlockRect(0);
+    IDirect3DTexture9 *env = makeTexture(dev.device, 4, 1, {0xffff0000, 0xff00ff00, 0xff0000ff, 0xffffffff});
+    dev->SetTexture(0, bump);
+    dev->SetTexture(1, env);
+    dev->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_BUMPENVMAP);
+    dev->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TEXTURE);
+    dev->SetTextureStageState(0, D3DTSS_BUMPENVMAT00, bits(1.0f));
+    dev->SetTextureStageState(1, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+    dev->SetTextureStageState(1, D3DTSS_COLORARG1, D3DTA_TEXTURE);
+    dev->SetTextureStageState(1, D3DTSS_TEXCOORDINDEX, 0);
+    dev->SetSamplerState(1, D3DSAMP_ADDRESSU, D3DTADDRESS_CLAMP);
+    drawQuad(dev.device, 0, 0, 4, 1); // u = 0.125 + 0.504: two texels on
+    std::vector<uint32_t> p = dev.readBack();
+    EXPECT_TRUE(nearColor(p[0], 0xff0000ff, 0));
+    EXPECT_TRUE(nearColor(p[1], 0xffffffff, 0));
+    // A negative matrix moves the other way: half a texel's width back, clamped at the edge.
+    dev->SetTextureStageState(0, D3DTSS_BUMPENVMAT00, bits(-0.5f));
+    drawQuad(dev.device, 0, 0, 4, 1);
+    p = dev.readBack();
+    EXPECT_TRUE(nearColor(p[0], 0xffff0000, 0));
+    EXPECT_TRUE(nearColor(p[2], 0xff00ff00, 0));
+    // With luminance: the next stage's texel times 128/255 * 1 + 0.
+    dev->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_BUMPENVMAPLUMINANCE);
+    dev->SetTextureStageState(0, D3DTSS_BUMPENVMAT00, 0);
+    dev->SetTextureStageState(0, D3DTSS_BUMPENVLSCALE, bits(1.0f));
+    dev->SetTextureStageState(0, D3DTSS_BUMPENVLOFFSET, bits(0.0f));
+    drawQuad(dev.device, 0, 0, 4, 1);
+    EXPECT_TRUE(nearColor(dev.readBack()[3], 0xff808080, 1));
+    // No texture on the bump stage: it passes CURRENT on, and stage 1 is not moved.
+    dev->SetTexture(0, nullptr);
+    drawQuad(dev.device, 0, 0, 4, 1);
+    EXPECT_TRUE(nearColor(dev.readBack()[0], 0xffff0000, 0));
+    bump->Release();
+    env->Release();
+}
+
+// The signed bump-map formats are held biased around 128, as signedFromBiased() reads them.
+TEST(Textures, BumpFormatsDecodeBiased)
+{
+    uint32_t out = 0;
+    const uint8_t v8u8[2] = {0x40, 0xC0}; // du = 64, dv = -64
+    d3d9emu::decodeToArgb(D3DFMT_V8U8, v8u8, 2, 1, 1, &out);
+    EXPECT_EQ(out, 0xffc040ffu);
+    EXPECT_NEAR(d3d9emu::signedFromBiased(((out >> 16) & 0xff) / 255.0f), 64 / 127.0f, 1e-6);
+    const uint16_t l6v5u5 = uint16_t(63 << 10 | 0x10 << 5 | 0x0F); // du = 15/15, dv = -16/15 (-1), l = 63
+    d3d9emu::decodeToArgb(D3DFMT_L6V5U5, reinterpret_cast<const uint8_t *>(&l6v5u5), 2, 1, 1, &out);
+    EXPECT_EQ(out, 0xffff01ffu);
+    EXPECT_EQ(d3d9emu::signedFromBiased(1 / 255.0f), -1.0f);
+    const uint8_t x8l8v8u8[4] = {0x80, 0x7F, 0x33, 0xAA}; // du = -128 (-1), dv = 127, l = 0x33
+    d3d9emu::decodeToArgb(D3DFMT_X8L8V8U8, x8l8v8u8, 4, 1, 1, &out);
+    EXPECT_EQ(out, 0xff01ff33u);
 }

@@ -21,7 +21,9 @@
 //    quarter, which decides magnification, as a Vulkan sampler would); point mip
 //    filtering takes level ceil(lod + 0.5) - 1; every stage result is clamped to [0, 1];
 //    MODULATEALPHA_ADDCOLOR and its three siblings, being colour operations, select ARG1
-//    as alpha operations; a stage reading TEXTURE with no texture passes CURRENT on;
+//    as alpha operations; a stage reading TEXTURE with no texture passes CURRENT on, as does
+//    a bump-mapping stage (whose colour is CURRENT's); the stage after a bump-mapping one
+//    keeps its level of detail;
 //    texture coordinates are padded (u, 1, 0, 0), (u, v, 1, 0), (u, v, w, 1).
 #include "reference/reference.h"
 
@@ -323,7 +325,12 @@ Rgba texelAt(const Scene &s, const Texture &t, int level, int64_t x, int64_t y)
     const int64_t ax = addressTexel(s.samplerState(size_t(t.stage), "ADDRESSU", 1), x, w);
     const int64_t ay = addressTexel(s.samplerState(size_t(t.stage), "ADDRESSV", 1), y, h);
     if (ax < 0 || ay < 0) return unpack(s.samplerState(size_t(t.stage), "BORDERCOLOR", 0));
-    return unpack(t.levels[size_t(level)][size_t(ay * w + ax)]);
+    const uint32_t v = t.levels[size_t(level)][size_t(ay * w + ax)];
+    if (t.format == "V8U8" || t.format == "X8L8V8U8") { // signed du, dv (-128 reads as -1) and luminance
+        auto snorm = [](uint32_t byte) { return std::max(-1.0, double(int8_t(uint8_t(byte))) / 127.0); };
+        return {snorm(v & 0xFF), snorm((v >> 8) & 0xFF), t.format == "V8U8" ? 1.0 : ((v >> 16) & 0xFF) / 255.0, 1.0};
+    }
+    return unpack(v);
 }
 
 int64_t floorIndex(double x) { return std::isfinite(x) ? int64_t(std::floor(std::clamp(x, -1e9, 1e9))) : 0; }
@@ -409,8 +416,10 @@ Color4d operate(uint32_t op, const Color4d &a1, const Color4d &a2, const Color4d
 Color4d toColor(const Rgba &c) { return {{c.r, c.g, c.b, c.a}}; }
 
 // The cascade, from the interpolated colours to the colour before specular and fog.
-Color4d runStages(const Scene &s, const Fragment &f)
+Color4d runStages(const Scene &s, Fragment f)
 {
+    double luminance = 1; // of a BUMPENVMAPLUMINANCE stage, for the next stage's texel
+    bool scaleNext = false;
     const Color4d diffuse{{f.color[0], f.color[1], f.color[2], f.color[3]}};
     const Color4d specular{{f.color[4], f.color[5], f.color[6], f.color[7]}};
     const Color4d factor = toColor(unpack(s.state("TEXTUREFACTOR", 0xFFFFFFFF)));
@@ -433,10 +442,27 @@ Color4d runStages(const Scene &s, const Fragment &f)
         };
         for (uint32_t *op : {&colorOp, &alphaOp}) {
             uint32_t *args = op == &colorOp ? ca : aa;
-            if ((*op >= 22 && *op <= 23) || *op == 17 || (!texture && reads(*op, args, 2))) *op = 2, args[0] = 1;
+            const bool bump = *op == 22 || *op == 23, alpha = op == &alphaOp;
+            if (*op == 17 || (bump && (alpha || !texture)) || (!texture && reads(*op, args, 2))) *op = 2, args[0] = 1;
         }
         Color4d texel;
         if (texture) texel = toColor(sample(s, *texture, f.u[st], f.v[st], f.lod[st]));
+        if (scaleNext)
+            for (int ch = 0; ch < 3; ++ch) texel.c[ch] *= luminance;
+        scaleNext = false;
+        if (colorOp == 22 || colorOp == 23) {
+            // Bump mapping: (du, dv) through BUMPENVMAT moves the next stage's coordinates
+            // (not its level of detail); the colour passes CURRENT on.
+            auto m = [&](const char *name) { return bitsToFloat(s.stageState(size_t(st), name, 0)); };
+            if (st + 1 < kStages) {
+                f.u[st + 1] += texel.c[0] * m("BUMPENVMAT00") + texel.c[1] * m("BUMPENVMAT10");
+                f.v[st + 1] += texel.c[0] * m("BUMPENVMAT01") + texel.c[1] * m("BUMPENVMAT11");
+            }
+            if (colorOp == 23) {
+                luminance = clamp01(texel.c[2] * m("BUMPENVLSCALE") + m("BUMPENVLOFFSET"));
+                scaleNext = true;
+            }
+        }
         const Color4d constant = toColor(unpack(s.stageState(size_t(st), "CONSTANT", 0)));
         auto argument = [&](uint32_t a) {
             Color4d v;
@@ -460,7 +486,9 @@ Color4d runStages(const Scene &s, const Fragment &f)
         const Color4d colour = operate(colorOp, argument(ca[0]), argument(ca[1]), argument(ca[2]), alphaFor(colorOp));
         if (alphaOp >= 18 && alphaOp <= 21) alphaOp = 2; // colour-only operations select ARG1
         const Color4d alpha = operate(alphaOp, argument(aa[0]), argument(aa[1]), argument(aa[2]), alphaFor(alphaOp));
-        const Color4d result{{colour.c[0], colour.c[1], colour.c[2], colorOp == 24 ? colour.c[0] : alpha.c[3]}};
+        Color4d result{{colour.c[0], colour.c[1], colour.c[2], colorOp == 24 ? colour.c[0] : alpha.c[3]}};
+        if (colorOp == 22 || colorOp == 23)
+            for (int ch = 0; ch < 3; ++ch) result.c[ch] = current.c[ch];
         if (s.stageState(size_t(st), "RESULTARG", 1) == 5) temp = result;
         else current = result;
     }

@@ -65,7 +65,9 @@ const std::map<std::string, D3DTEXTURESTAGESTATETYPE> kStageStates = {
     {"ALPHAOP", D3DTSS_ALPHAOP}, {"ALPHAARG1", D3DTSS_ALPHAARG1}, {"ALPHAARG2", D3DTSS_ALPHAARG2},
     {"COLORARG0", D3DTSS_COLORARG0}, {"ALPHAARG0", D3DTSS_ALPHAARG0}, {"RESULTARG", D3DTSS_RESULTARG},
     {"TEXCOORDINDEX", D3DTSS_TEXCOORDINDEX}, {"TEXTURETRANSFORMFLAGS", D3DTSS_TEXTURETRANSFORMFLAGS},
-    {"CONSTANT", D3DTSS_CONSTANT},
+    {"CONSTANT", D3DTSS_CONSTANT}, {"BUMPENVMAT00", D3DTSS_BUMPENVMAT00}, {"BUMPENVMAT01", D3DTSS_BUMPENVMAT01},
+    {"BUMPENVMAT10", D3DTSS_BUMPENVMAT10}, {"BUMPENVMAT11", D3DTSS_BUMPENVMAT11},
+    {"BUMPENVLSCALE", D3DTSS_BUMPENVLSCALE}, {"BUMPENVLOFFSET", D3DTSS_BUMPENVLOFFSET},
 };
 
 const std::map<std::string, D3DSAMPLERSTATETYPE> kSamplerStates = {
@@ -180,7 +182,9 @@ D3D9Renderer::D3D9Renderer(const std::string &method, const Scene &scene) : impl
     }
     for (const Texture &t : scene.textures) {
         IDirect3DTexture9 *texture = nullptr;
-        if (FAILED(m.device->CreateTexture(UINT(t.width), UINT(t.height), UINT(t.levels.size()), 0, D3DFMT_A8R8G8B8,
+        const D3DFORMAT format = t.format == "V8U8" ? D3DFMT_V8U8 : t.format == "X8L8V8U8" ? D3DFMT_X8L8V8U8 : D3DFMT_A8R8G8B8;
+        const size_t texelBytes = format == D3DFMT_V8U8 ? 2 : 4;
+        if (FAILED(m.device->CreateTexture(UINT(t.width), UINT(t.height), UINT(t.levels.size()), 0, format,
                                            D3DPOOL_MANAGED, &texture, nullptr)))
             throw std::runtime_error("cannot make a texture of " + scene.name);
         m.textures.push_back(texture);
@@ -190,7 +194,9 @@ D3D9Renderer::D3D9Renderer(const std::string &method, const Scene &scene) : impl
             const int w = std::max(1, t.width >> l), h = std::max(1, t.height >> l);
             if (t.levels[l].size() != size_t(w) * h) throw std::runtime_error(scene.name + ": a texture level's size");
             for (int y = 0; y < h; ++y)
-                std::memcpy(static_cast<uint8_t *>(r.pBits) + size_t(y) * r.Pitch, &t.levels[l][size_t(y) * w], size_t(w) * 4);
+                for (int x = 0; x < w; ++x) // the word's low bytes (little-endian, as D3D9 lays texels out)
+                    std::memcpy(static_cast<uint8_t *>(r.pBits) + size_t(y) * r.Pitch + size_t(x) * texelBytes,
+                                &t.levels[l][size_t(y) * w + x], texelBytes);
             texture->UnlockRect(UINT(l));
         }
     }

@@ -131,6 +131,7 @@ Scene loadScene(const std::string &path)
             for (const json &t : j["textures"]) {
                 Texture x;
                 x.stage = t.value("stage", 0);
+                x.format = t.value("format", "A8R8G8B8");
                 x.width = t.at("size").at(0).get<int>();
                 x.height = t.at("size").at(1).get<int>();
                 for (const json &level : t.at("levels")) x.levels.push_back(level.get<std::vector<uint32_t>>());

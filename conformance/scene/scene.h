@@ -37,9 +37,11 @@ struct Vertex {
     double tex[4] = {0, 0, 0, 0}; // texture coordinate set 0
 };
 
-// An A8R8G8B8 texture bound to a stage: its levels, largest first, rows top to bottom.
+// A texture bound to a stage: its levels, largest first, rows top to bottom, one word a
+// texel in `format` (A8R8G8B8, or the bump formats V8U8 and X8L8V8U8 in their low bytes).
 struct Texture {
     int stage = 0;
+    std::string format = "A8R8G8B8";
     int width = 0, height = 0;
     std::vector<std::vector<uint32_t>> levels;
 };

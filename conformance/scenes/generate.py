@@ -587,6 +587,26 @@ def pixel_pipeline():
                                  "STENCILPASS": STENCILOP["incr"], "CCW_STENCILFUNC": CMP["always"],
                                  "CCW_STENCILPASS": STENCILOP["replace"], "STENCILREF": 0, "ZENABLE": 0,
                                  "CULLMODE": CULL_NONE}))
+    # Bump mapping: stage 0's signed (du, dv) through BUMPENVMAT move stage 1's coordinates.
+    def bump_map(fmt):
+        lv = []
+        for y in range(8):
+            for x in range(8):
+                du = int(100 * math.sin(x * 0.8)) & 0xFF
+                dv = int(90 * math.cos(y * 0.7 + x * 0.3)) & 0xFF
+                lum = (40 + 25 * x + 10 * y) & 0xFF
+                lv.append(du | dv << 8 | (lum << 16 if fmt == "X8L8V8U8" else 0))
+        return {"stage": 0, "format": fmt, "size": [8, 8], "levels": [lv]}
+    env = texture(stage=1, levels=1)
+    for op, fmt in ((22, "V8U8"), (23, "X8L8V8U8")):
+        out.append(tex_scene("stage_op_bumpenvmap" + ("luminance" if op == 23 else ""),
+                             textures=[bump_map(fmt), env],
+                             stages=[{"COLOROP": op, "COLORARG1": TA_TEXTURE, "BUMPENVMAT00": f32(0.2),
+                                      "BUMPENVMAT01": f32(0.05), "BUMPENVMAT10": f32(-0.05), "BUMPENVMAT11": f32(0.15),
+                                      "BUMPENVLSCALE": f32(1.5), "BUMPENVLOFFSET": f32(0.1)},
+                                     {"COLOROP": TOP["modulate"], "COLORARG1": TA_TEXTURE, "COLORARG2": TA_CURRENT,
+                                      "TEXCOORDINDEX": 0}],
+                             samplers=[{}, {"MAGFILTER": TEXF_LINEAR, "MINFILTER": TEXF_LINEAR}], tolerance=2))
     # Depth bias: a second coplanar quad drawn over the first only when pulled forward.
     out.append(tex_scene("depth_bias_constant", textures=[], stages=[{}],
                          vertices=tex_quad(8, 8, 40, 40, z=0.5) + tex_quad(16, 16, 48, 48, z=0.5, colors=[0xFF00FF00] * 4),

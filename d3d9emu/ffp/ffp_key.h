@@ -104,6 +104,9 @@ struct FfpConstants {
     float textureMatrix[kMaxTextureStages][4][4]; // D3DTS_TEXTUREn, row vectors, by stage
     Color4 fogColor;
     float fogStart, fogEnd, fogDensity;
+    // BUMPENVMAP stages: D3DTSS_BUMPENVMAT00, 01, 10, 11; BUMPENVLSCALE and LOFFSET.
+    float bumpMatrix[kMaxTextureStages][4];
+    float bumpLuminance[kMaxTextureStages][2];
 };
 
 // D3D9's fog factor (1: no fog) of a distance or depth `d`: LINEAR (end - d) / (end - start),

@@ -35,10 +35,20 @@ ColorSource resolveSource(DWORD renderState, bool colorVertex, const FvfLayout &
     return ColorSource::Material;
 }
 
-// Which of ARG1, ARG2, ARG0 an operation reads.
+float floatState(DWORD bits)
+{
+    float f;
+    std::memcpy(&f, &bits, sizeof f);
+    return f;
+}
+
+bool isBump(DWORD op) { return op == D3DTOP_BUMPENVMAP || op == D3DTOP_BUMPENVMAPLUMINANCE; }
+
+// Which of ARG1, ARG2, ARG0 an operation reads (the bump-mapping ones read their texture only).
 unsigned argsRead(DWORD op)
 {
     switch (op) {
+    case D3DTOP_BUMPENVMAP: case D3DTOP_BUMPENVMAPLUMINANCE: return 0;
     case D3DTOP_SELECTARG1: return 1;
     case D3DTOP_SELECTARG2: return 2;
     case D3DTOP_MULTIPLYADD: case D3DTOP_LERP: return 7;
@@ -54,9 +64,8 @@ bool readsTexture(DWORD op, const uint8_t args[3])
     return false;
 }
 
-// D3D9 ops this build runs; the rest (BUMPENVMAP*, PREMODULATE) pass CURRENT on.
-bool knownOp(DWORD op) { return op >= D3DTOP_SELECTARG1 && op <= D3DTOP_LERP && op != D3DTOP_BUMPENVMAP &&
-                                op != D3DTOP_BUMPENVMAPLUMINANCE && op != D3DTOP_PREMODULATE; }
+// D3D9 ops this build runs; the rest (PREMODULATE) pass CURRENT on.
+bool knownOp(DWORD op) { return op >= D3DTOP_SELECTARG1 && op <= D3DTOP_LERP && op != D3DTOP_PREMODULATE; }
 
 // The stages before the first colour DISABLE, each reduced to what it reads. A stage
 // reading TEXTURE with no texture bound selects CURRENT instead (as wined3d does, after
@@ -77,8 +86,10 @@ void reduceStages(const DeviceState &state, const FvfLayout &layout, FfpKey &key
         uint8_t alphaArgs[3] = {uint8_t(ts[D3DTSS_ALPHAARG1]), uint8_t(ts[D3DTSS_ALPHAARG2]), uint8_t(ts[D3DTSS_ALPHAARG0])};
         if (alphaOp != ts[D3DTSS_ALPHAOP]) alphaArgs[0] = D3DTA_CURRENT;
         const bool bound = state.textures[i] != nullptr;
-        auto settle = [&](DWORD &op, uint8_t args[3]) {
-            if (!knownOp(op) || (!bound && readsTexture(op, args))) {
+        auto settle = [&](DWORD &op, uint8_t args[3], bool alpha) {
+            // Bump mapping is a colour operation on a stage with a texture.
+            const bool badBump = isBump(op) && (alpha || !bound);
+            if (!knownOp(op) || badBump || (!bound && readsTexture(op, args))) {
                 op = D3DTOP_SELECTARG1;
                 args[0] = D3DTA_CURRENT;
             }
@@ -86,8 +97,8 @@ void reduceStages(const DeviceState &state, const FvfLayout &layout, FfpKey &key
             for (int a = 0; a < 3; ++a)
                 if (!(used >> a & 1)) args[a] = 0;
         };
-        settle(colorOp, colorArgs);
-        settle(alphaOp, alphaArgs);
+        settle(colorOp, colorArgs, false);
+        settle(alphaOp, alphaArgs, true);
         st.colorOp = uint8_t(colorOp);
         st.alphaOp = uint8_t(alphaOp);
         std::memcpy(st.colorArg, colorArgs, 3);
@@ -96,7 +107,14 @@ void reduceStages(const DeviceState &state, const FvfLayout &layout, FfpKey &key
         const bool passes = colorOp == D3DTOP_SELECTARG1 && colorArgs[0] == D3DTA_CURRENT &&
                             alphaOp == D3DTOP_SELECTARG1 && alphaArgs[0] == D3DTA_CURRENT;
         any |= !passes || st.resultTemp;
-        st.sampled = readsTexture(colorOp, colorArgs) || readsTexture(alphaOp, alphaArgs);
+        st.sampled = readsTexture(colorOp, colorArgs) || readsTexture(alphaOp, alphaArgs) || isBump(colorOp);
+        if (isBump(colorOp)) { // the matrix (and luminance) that move the next stage's coordinates
+            const DWORD m[4] = {ts[D3DTSS_BUMPENVMAT00], ts[D3DTSS_BUMPENVMAT01], ts[D3DTSS_BUMPENVMAT10],
+                                ts[D3DTSS_BUMPENVMAT11]};
+            for (int k = 0; k < 4; ++k) c.bumpMatrix[i][k] = floatState(m[k]);
+            c.bumpLuminance[i][0] = floatState(ts[D3DTSS_BUMPENVLSCALE]);
+            c.bumpLuminance[i][1] = floatState(ts[D3DTSS_BUMPENVLOFFSET]);
+        }
         if (st.sampled) {
             const DWORD tci = ts[D3DTSS_TEXCOORDINDEX];
             st.texGen = uint8_t(tci >> 16 <= 4 ? tci >> 16 : 0);
@@ -120,12 +138,6 @@ void reduceStages(const DeviceState &state, const FvfLayout &layout, FfpKey &key
     key.stageCount = uint8_t(n);
 }
 
-float floatState(DWORD bits)
-{
-    float f;
-    std::memcpy(&f, &bits, sizeof f);
-    return f;
-}
 
 // Fog as D3DRS_FOG* ask for it: per pixel when a table mode is set (from w when the
 // projection is a perspective one: its fourth column is not (0, 0, 0, 1)), else per vertex.

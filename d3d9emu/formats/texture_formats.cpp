@@ -17,6 +17,9 @@ TextureFormatInfo textureFormatInfo(D3DFORMAT format)
     case D3DFMT_L8: return {true, false, 1, false};
     case D3DFMT_A8: return {true, false, 1, true};
     case D3DFMT_A8L8: return {true, false, 2, true};
+    case D3DFMT_V8U8: return {true, false, 2, false};
+    case D3DFMT_L6V5U5: return {true, false, 2, false};
+    case D3DFMT_X8L8V8U8: return {true, false, 4, false};
     case D3DFMT_DXT1: return {true, true, 8, true};
     case D3DFMT_DXT2: case D3DFMT_DXT3: case D3DFMT_DXT4: case D3DFMT_DXT5: return {true, true, 16, true};
     default: return {};
@@ -56,6 +59,14 @@ inline uint32_t expand(uint32_t v, int bits)
 }
 
 inline uint32_t argb(uint32_t a, uint32_t r, uint32_t g, uint32_t b) { return a << 24 | r << 16 | g << 8 | b; }
+
+// A signed component s of range `max` (127 for 8 bits, 15 for 5) as a biased byte:
+// 128 + 127 x s / max, the most negative value clamped to -1.
+inline uint32_t biased(int s, int max)
+{
+    const int v = s * 127 / max;
+    return uint32_t(128 + (v < -127 ? -127 : v));
+}
 
 inline uint16_t load16(const uint8_t *p)
 {
@@ -161,6 +172,16 @@ void decodeToArgb(D3DFORMAT format, const uint8_t *src, uint32_t pitch, uint32_t
             case D3DFMT_L8: v = argb(0xFF, row[x], row[x], row[x]); break;
             case D3DFMT_A8: v = argb(row[x], 0, 0, 0); break;
             case D3DFMT_A8L8: v = argb(row[2 * x + 1], row[2 * x], row[2 * x], row[2 * x]); break;
+            case D3DFMT_V8U8: v = argb(0xFF, biased(int8_t(row[2 * x]), 127), biased(int8_t(row[2 * x + 1]), 127), 0xFF); break;
+            case D3DFMT_X8L8V8U8:
+                v = argb(0xFF, biased(int8_t(row[4 * x]), 127), biased(int8_t(row[4 * x + 1]), 127), row[4 * x + 2]);
+                break;
+            case D3DFMT_L6V5U5: {
+                const uint16_t c = load16(row + 2 * x);
+                auto s5 = [](uint32_t bits) { return int(bits & 0x10 ? int(bits) - 32 : int(bits)); };
+                v = argb(0xFF, biased(s5(c & 0x1F), 15), biased(s5((c >> 5) & 0x1F), 15), expand(c >> 10, 6));
+                break;
+            }
             default: break;
             }
             o[x] = v;

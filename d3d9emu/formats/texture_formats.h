@@ -28,7 +28,9 @@ unsigned fullMipCount(uint32_t width, uint32_t height);
 
 // Decodes a width x height level in `format` to A8R8G8B8 pixels (out: width*height).
 // As D3D9 samples them: X formats read opaque, L8 as (L, L, L, 1), A8 as (0, 0, 0, A),
-// A8L8 as (L, L, L, A).
+// A8L8 as (L, L, L, A). The signed bump-map formats (V8U8, L6V5U5, X8L8V8U8) are held
+// biased: red du and green dv as 128 + 127 x (-1..1) (see signedFromBiased), blue the
+// luminance, alpha opaque.
 void decodeToArgb(D3DFORMAT format, const uint8_t *src, uint32_t pitch, uint32_t width, uint32_t height,
                   uint32_t *out);
 
@@ -40,5 +42,12 @@ std::vector<uint32_t> halveArgb(const std::vector<uint32_t> &src, uint32_t width
 // block's colour bounding box (what D3DX loaders need, not an optimising compressor).
 void encodeFromArgb(D3DFORMAT format, const uint32_t *argb, uint32_t width, uint32_t height, uint8_t *dst,
                     uint32_t pitch);
+
+// A bump map's du or dv from its biased channel in [0, 1] (the byte / 255).
+inline float signedFromBiased(float channel)
+{
+    const float v = (channel * 255.0f - 128.0f) / 127.0f;
+    return v > -1.0f ? v : -1.0f;
+}
 
 } // namespace d3d9emu

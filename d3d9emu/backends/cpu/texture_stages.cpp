@@ -1,4 +1,5 @@
 #include "backends/cpu/texture_stages.h"
+#include "formats/texture_formats.h"
 
 #include <algorithm>
 
@@ -124,11 +125,33 @@ void runStages(const FfpKey &key, const FfpConstants &c, const TextureBinding *t
     const float factor[4] = {c.textureFactor.r, c.textureFactor.g, c.textureFactor.b, c.textureFactor.a};
     for (int ch = 0; ch < 4; ++ch) std::fill(r.constant[0][ch], r.constant[0][ch] + n, factor[ch]);
     float result[4][kPixelBatch];
+    float luminance[kPixelBatch];
+    bool scaleByLuminance = false; // the previous stage was BUMPENVMAPLUMINANCE
     for (unsigned s = 0; s < key.stageCount; ++s) {
         const StageKey &st = key.stages[s];
         if (st.sampled)
             sampleTexture(static_cast<const CpuTexture &>(*textures[s].texture), textures[s].sampler, b.u[s], b.v[s],
                           b.lod[s], n, r.texture);
+        if (scaleByLuminance)
+            for (int ch = 0; ch < 3; ++ch)
+                for (unsigned i = 0; i < n; ++i) r.texture[ch][i] *= luminance[i];
+        scaleByLuminance = false;
+        if (st.colorOp == D3DTOP_BUMPENVMAP || st.colorOp == D3DTOP_BUMPENVMAPLUMINANCE) {
+            // The texel's (du, dv) through the stage's matrix moves the next stage's coordinates
+            // (its level of detail stays the unmoved one's); the colour passes CURRENT on.
+            const float *m = c.bumpMatrix[s];
+            if (s + 1 < key.stageCount && key.stages[s + 1].sampled)
+                for (unsigned i = 0; i < n; ++i) {
+                    const float du = signedFromBiased(r.texture[0][i]), dv = signedFromBiased(r.texture[1][i]);
+                    b.u[s + 1][i] += du * m[0] + dv * m[2];
+                    b.v[s + 1][i] += du * m[1] + dv * m[3];
+                }
+            if (st.colorOp == D3DTOP_BUMPENVMAPLUMINANCE) {
+                for (unsigned i = 0; i < n; ++i)
+                    luminance[i] = sat(r.texture[2][i] * c.bumpLuminance[s][0] + c.bumpLuminance[s][1]);
+                scaleByLuminance = true;
+            }
+        }
         const Color4 &k = c.stageConstant[s];
         const float constant[4] = {k.r, k.g, k.b, k.a};
         for (int ch = 0; ch < 4; ++ch) std::fill(r.constant[1][ch], r.constant[1][ch] + n, constant[ch]);
@@ -136,6 +159,8 @@ void runStages(const FfpKey &key, const FfpConstants &c, const TextureBinding *t
         const float *a[3][4];
         for (int i = 0; i < 3; ++i) argument(st.colorArg[i], n, b, r, i, a[i]);
         if (st.colorOp == D3DTOP_DOTPRODUCT3) dot3(n, a[0], a[1], result);
+        else if (st.colorOp == D3DTOP_BUMPENVMAP || st.colorOp == D3DTOP_BUMPENVMAPLUMINANCE)
+            for (int ch = 0; ch < 3; ++ch) std::copy(r.current[ch], r.current[ch] + n, result[ch]);
         else operate(st.colorOp, 0, 3, n, a[0], a[1], a[2], blendAlpha(st.colorOp, b, r), result);
         if (st.colorOp != D3DTOP_DOTPRODUCT3) { // DOTPRODUCT3 fills alpha too, as D3D9 does
             for (int i = 0; i < 3; ++i) argument(st.alphaArg[i], n, b, r, i, a[i]);

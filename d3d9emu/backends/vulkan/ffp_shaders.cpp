@@ -136,6 +136,9 @@ void fillUniforms(const DrawCall &call, uint32_t targetWidth, uint32_t targetHei
     for (unsigned s = 0; s < key.stageCount; ++s) {
         copyMatrix(c.textureMatrix[s], 4, u.textureMatrix[s]);
         copy4(c.stageConstant[s], u.stageConstant[s]);
+        std::memcpy(u.bumpMatrix[s], c.bumpMatrix[s], sizeof u.bumpMatrix[s]);
+        u.bumpLuminance[s][0] = c.bumpLuminance[s][0];
+        u.bumpLuminance[s][1] = c.bumpLuminance[s][1];
     }
     copy4(c.textureFactor, u.textureFactor);
     u.alphaTest[0] = float(call.output.alphaRef);
@@ -182,6 +185,7 @@ layout(std140, set = 0, binding = 0) uniform Ffp {
     vec4 stageConstant[8];
     vec4 alphaTest;
     vec4 fog, fogColor;
+    vec4 bumpMatrix[8], bumpLuminance[8];
 } u;
 float sat(float v) { return v > 0.0 ? min(v, 1.0) : 0.0; }
 vec4 sat(vec4 v) { return vec4(sat(v.x), sat(v.y), sat(v.z), sat(v.w)); }
@@ -469,9 +473,14 @@ std::string operation(uint8_t op, const std::string &a1, const std::string &a2, 
 void writeStages(Writer &w, const FfpKey &key, bool explicitLod)
 {
     w.line("vec4 current = diffuse, temp = vec4(0.0), texel = vec4(0.0), result;");
+    // A bump-mapping stage's move of the next stage's coordinates, and its luminance.
+    w.line("vec2 bump = vec2(0.0);");
+    w.line("float luminance = 1.0;");
     for (unsigned s = 0; s < key.stageCount; ++s) {
         const StageKey &st = key.stages[s];
         const std::string n = std::to_string(s);
+        const bool bumped = s > 0 && (key.stages[s - 1].colorOp == D3DTOP_BUMPENVMAP ||
+                                      key.stages[s - 1].colorOp == D3DTOP_BUMPENVMAPLUMINANCE);
         if (st.sampled) {
             w.line("{");
             w.push();
@@ -481,12 +490,35 @@ void writeStages(Writer &w, const FfpKey &key, bool explicitLod)
             else
                 w.line("float q = 1.0;");
             w.line("vec2 uv = c.xy * (q != 0.0 ? 1.0 / q : 0.0);");
-            w.line(explicitLod ? "texel = textureLod(sampler" + n + ", uv, 0.0);" : "texel = texture(sampler" + n + ", uv);");
+            if (explicitLod)
+                w.line("texel = textureLod(sampler" + n + ", uv" + (bumped ? " + bump" : "") + ", 0.0);");
+            else if (bumped) // the level of detail of the coordinates before the move, as the CPU backend
+                w.line("texel = textureGrad(sampler" + n + ", uv + bump, dFdx(uv), dFdy(uv));");
+            else
+                w.line("texel = texture(sampler" + n + ", uv);");
             w.pop();
             w.line("}");
         }
+        if (bumped && key.stages[s - 1].colorOp == D3DTOP_BUMPENVMAPLUMINANCE) w.line("texel.rgb *= luminance;");
+        if (st.colorOp == D3DTOP_BUMPENVMAP || st.colorOp == D3DTOP_BUMPENVMAPLUMINANCE) {
+            // (du, dv) held biased in red and green (see signedFromBiased), through BUMPENVMAT.
+            w.line("{");
+            w.push();
+            w.line("vec2 d = max((texel.rg * 255.0 - 128.0) / 127.0, vec2(-1.0));");
+            w.line("vec4 m = u.bumpMatrix[" + n + "];");
+            w.line("bump = vec2(d.x * m.x + d.y * m.z, d.x * m.y + d.y * m.w);");
+            if (st.colorOp == D3DTOP_BUMPENVMAPLUMINANCE)
+                w.line("luminance = sat(texel.b * u.bumpLuminance[" + n + "].x + u.bumpLuminance[" + n + "].y);");
+            w.pop();
+            w.line("}");
+        } else {
+            w.line("bump = vec2(0.0);");
+        }
         const std::string c1 = argument(st.colorArg[0], s), c2 = argument(st.colorArg[1], s), c0 = argument(st.colorArg[2], s);
-        w.line("result.rgb = sat(" + operation(st.colorOp, c1, c2, c0) + ").rgb;");
+        if (st.colorOp == D3DTOP_BUMPENVMAP || st.colorOp == D3DTOP_BUMPENVMAPLUMINANCE)
+            w.line("result.rgb = current.rgb;");
+        else
+            w.line("result.rgb = sat(" + operation(st.colorOp, c1, c2, c0) + ").rgb;");
         if (st.colorOp == D3DTOP_DOTPRODUCT3) { // into alpha too
             w.line("result.a = result.r;");
         } else {

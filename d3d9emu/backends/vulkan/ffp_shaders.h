@@ -61,6 +61,8 @@ struct FfpUniforms {
     float alphaTest[4]; // x: D3DRS_ALPHAREF (0-255)
     float fog[4];       // start, end, density
     float fogColor[4];
+    float bumpMatrix[kMaxTextureStages][4];    // BUMPENVMAT00, 01, 10, 11 of each stage
+    float bumpLuminance[kMaxTextureStages][4]; // BUMPENVLSCALE, BUMPENVLOFFSET
 };
 
 enum : int32_t { kUberLighting = 1, kUberSpecular = 2, kUberLocalViewer = 4, kUberNormalize = 8, kUberAddSpecular = 16 };
