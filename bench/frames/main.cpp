@@ -102,13 +102,19 @@ int main(int argc, char **argv)
 {
     int rounds = 5, frames = 20;
     std::string out = "bench/results.json", filter, images;
-    for (int i = 1; i + 1 < argc; i += 2) {
+    for (int i = 1; i < argc; i += 2) {
         const std::string a = argv[i];
+        const bool known = a == "--rounds" || a == "--frames" || a == "--out" || a == "--filter" || a == "--images";
+        if (!known || i + 1 >= argc) { // anything else is a mistake, not a run that overwrites the results
+            std::fprintf(stderr, "usage: bench_frames [--rounds N] [--frames N] [--out results.json] [--filter TEXT] "
+                                 "[--images DIR]\n");
+            return 2;
+        }
         if (a == "--rounds") rounds = std::atoi(argv[i + 1]);
         else if (a == "--frames") frames = std::atoi(argv[i + 1]);
         else if (a == "--out") out = argv[i + 1];
         else if (a == "--filter") filter = argv[i + 1];
-        else if (a == "--images") images = argv[i + 1];
+        else images = argv[i + 1];
     }
     setenv("D3D9EMU_HEADLESS", "1", 1);
     const std::vector<Scene> scenes = {lightsScene(640, 480), lightsScene(1920, 1080), manyLightsScene(), fillScene(),

@@ -26,9 +26,11 @@ float Clipper::distance(unsigned plane, const ClipVertex &v) const
 
 unsigned Clipper::outcode(const ClipVertex &v) const
 {
+    // distance() plane by plane, written out (this runs for every vertex of every draw).
+    const float d[kPlaneCount] = {v.z, v.w - v.z, v.x + kx_ * v.w, kx_ * v.w - v.x, v.y + ky_ * v.w, ky_ * v.w - v.y};
     unsigned code = 0;
     for (unsigned p = 0; p < kPlaneCount; ++p)
-        if (!(distance(p, v) >= 0.0f)) code |= 1u << p;
+        if (!(d[p] >= 0.0f)) code |= 1u << p;
     return code;
 }
 

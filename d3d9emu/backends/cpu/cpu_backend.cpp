@@ -104,7 +104,7 @@ bool CpuBackend::toScreen(const ClipVertex &v, ScreenVertex &s) const
     s.z = viewport_.MinZ + v.z * rhw * (viewport_.MaxZ - viewport_.MinZ);
     s.rhw = rhw;
     std::memcpy(s.color, v.color, sizeof s.color);
-    std::memcpy(s.surface, v.surface, sizeof s.surface);
+    if (surfaces_) std::memcpy(s.surface, v.surface, sizeof s.surface);
     if (texCoords_) std::memcpy(s.tex, v.tex, sizeof s.tex);
     return rasterizable(s);
 }
@@ -154,28 +154,66 @@ void CpuBackend::emitPolygon(const DrawCall &call, const ScreenVertex *screen, u
     }
 }
 
+// Outcode bits above the clipper's planes: the vertex has no usable position.
+constexpr uint8_t kNotFinite = 0x80;  // not finite (clip space), or not rasterizable (pre-transformed)
+constexpr uint8_t kNoScreen = 0x40;   // inside every plane, yet no screen position (1/w overflows)
+
+void CpuBackend::projectVertices(const DrawCall &call)
+{
+    const uint32_t n = uint32_t(processed_.size());
+    outcodes_.resize(n);
+    screen_.resize(n);
+    auto project = [&](uint32_t begin, uint32_t end) {
+        for (uint32_t i = begin; i < end; ++i) {
+            const ClipVertex &v = processed_[i];
+            if (call.key.transformed) {
+                outcodes_[i] = pretransformedToScreen(v, screen_[i]) ? 0 : kNotFinite;
+                continue;
+            }
+            if (!finitePosition(v)) {
+                outcodes_[i] = kNotFinite;
+                continue;
+            }
+            uint8_t code = uint8_t(clipper_.outcode(v));
+            if (code == 0 && !toScreen(v, screen_[i])) code = kNoScreen;
+            outcodes_[i] = code;
+        }
+    };
+    const unsigned threads = pool_.threadCount();
+    if (threads <= 1 || n < 8192) {
+        project(0, n);
+        return;
+    }
+    const unsigned jobs = threads * 4;
+    const uint32_t per = (n + jobs - 1) / jobs;
+    pool_.forEach(jobs, [&](unsigned j) { project(std::min(n, j * per), std::min(n, (j + 1) * per)); });
+}
+
 void CpuBackend::triangle(const DrawCall &call, uint32_t i0, uint32_t i1, uint32_t i2)
 {
     ++stats_.primitives;
     const bool flat = call.output.shade == D3DSHADE_FLAT;
+    const uint8_t c0 = outcodes_[i0], c1 = outcodes_[i1], c2 = outcodes_[i2];
+    if ((c0 | c1 | c2) & kNotFinite) return;
+    if ((c0 | c1 | c2) == 0) { // on screen as projected: the rasteriser takes v0's colours when flat
+        if (call.output.fill == D3DFILL_SOLID) {
+            rasterizer_.addTriangle(screen_[i0], screen_[i1], screen_[i2], flat);
+        } else { // outline or corners: lines and points take the first vertex's colours when flat
+            ScreenVertex s[3] = {screen_[i0], screen_[i1], screen_[i2]};
+            if (flat)
+                for (int k = 1; k < 3; ++k) std::memcpy(s[k].color, s[0].color, sizeof s[0].color);
+            emitPolygon(call, s, 3, flat);
+        }
+        return;
+    }
+    if (c0 & c1 & c2 & 0x3F) return; // all outside one plane
+    // Clipping: the first vertex's colours for every piece when flat.
     ClipVertex v[3] = {processed_[i0], processed_[i1], processed_[i2]};
-    if (flat) { // the first vertex's colours for the whole triangle, clipped pieces included
+    if (flat) {
         std::memcpy(v[1].color, v[0].color, sizeof v[0].color);
         std::memcpy(v[2].color, v[0].color, sizeof v[0].color);
     }
-    if (call.key.transformed) {
-        ScreenVertex s[3];
-        for (int k = 0; k < 3; ++k)
-            if (!pretransformedToScreen(v[k], s[k])) return;
-        emitPolygon(call, s, 3, flat);
-        return;
-    }
-    for (int k = 0; k < 3; ++k)
-        if (!finitePosition(v[k])) return;
-    const unsigned c0 = clipper_.outcode(v[0]), c1 = clipper_.outcode(v[1]), c2 = clipper_.outcode(v[2]);
-    if (c0 & c1 & c2) return; // all outside one plane
-    if ((c0 | c1 | c2) == 0) {
-        emitClipped(call, v, 3, flat);
+    if (((c0 | c1 | c2) & 0x3F) == 0) { // inside, but a 1/w overflowed: nothing to draw, as before
         return;
     }
     ClipVertex polygon[kMaxClippedVertices];
@@ -230,7 +268,7 @@ void CpuBackend::draw(const DrawCall &call)
     processed_.resize(call.vertexCount);
     const VertexRoutine &routine = vertices_.run(call.key, *call.constants, call.layout,
                                                  VertexInput{base, call.stream.stride, call.vertexCount},
-                                                 processed_.data(), perPixel);
+                                                 processed_.data(), perPixel, &pool_);
     stats_.vertices += call.vertexCount;
 
     // 2. Primitive assembly in local vertex numbers (0 = minIndex).
@@ -255,6 +293,10 @@ void CpuBackend::draw(const DrawCall &call)
     viewport_ = call.output.viewport;
     clipper_.setViewport(float(viewport_.Width), float(viewport_.Height));
     texCoords_ = call.key.stageCount > 0;
+    surfaces_ = perPixel;
+    const bool triangles = call.primitive == D3DPT_TRIANGLELIST || call.primitive == D3DPT_TRIANGLESTRIP ||
+                           call.primitive == D3DPT_TRIANGLEFAN;
+    if (triangles) projectVertices(call);
     // The stage path writes pixels one at a time, through the stencil test too.
     const bool staged = call.key.stageCount > 0 || call.output.alphaTest || call.key.fog || call.output.stencilEnable;
     if (!rasterizer_.begin(call.output, rt, ds, call.occlusionCounter, perPixel ? &routine : nullptr, call.constants,

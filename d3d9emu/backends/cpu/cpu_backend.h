@@ -31,6 +31,8 @@ public:
 private:
     bool toScreen(const ClipVertex &v, ScreenVertex &out) const;
     bool pretransformedToScreen(const ClipVertex &v, ScreenVertex &out) const;
+    // Outcodes and screen vertices of processed_ (see screen_).
+    void projectVertices(const DrawCall &call);
     void triangle(const DrawCall &call, uint32_t i0, uint32_t i1, uint32_t i2);
     void line(const DrawCall &call, uint32_t i0, uint32_t i1);
     void point(const DrawCall &call, uint32_t i0);
@@ -46,9 +48,14 @@ private:
     Clipper clipper_;
     Rasterizer rasterizer_;
     std::vector<ClipVertex> processed_;
+    // Per processed vertex, worked out once per draw: its outcode (kNotFinite when its
+    // position is not finite), and its screen vertex when it needs no clipping.
+    std::vector<uint8_t> outcodes_;
+    std::vector<ScreenVertex> screen_;
     std::vector<uint32_t> indices_;
     D3DVIEWPORT9 viewport_{};
     bool texCoords_ = false; // the draw's vertices carry texture coordinates to the pixels
+    bool surfaces_ = false;  // ... and per-pixel lighting's surfaces
     Statistics stats_;
 };
 

@@ -431,13 +431,15 @@ void lightBatch(const VertexRoutine &r, const FfpConstants &constants, VertexBat
     r.finish(constants, batch, out);
 }
 
-const VertexRoutine &VertexProcessor::run(const FfpKey &key, const FfpConstants &constants, const FvfLayout &layout,
-                                          const VertexInput &input, ClipVertex *out, bool keepSurface)
+namespace {
+
+// Vertices [begin, end) through the routine, in batches.
+void runRange(const VertexRoutine &r, const FfpKey &key, const FfpConstants &constants, const FvfLayout &layout,
+              const VertexInput &input, ClipVertex *out, bool keepSurface, uint32_t begin, uint32_t end)
 {
-    const VertexRoutine &r = routineFor(key);
     VertexBatch batch;
-    for (uint32_t first = 0; first < input.count; first += kVertexBatch) {
-        batch.count = std::min<uint32_t>(kVertexBatch, input.count - first);
+    for (uint32_t first = begin; first < end; first += kVertexBatch) {
+        batch.count = std::min<uint32_t>(kVertexBatch, end - first);
         r.fetch(constants, layout, input, first, batch, out + first);
         if (key.stageCount) texCoordStage(key, constants, layout, input, first, batch.count, out + first);
         if (r.finish) lightBatch(r, constants, batch, out + first);
@@ -453,6 +455,32 @@ const VertexRoutine &VertexProcessor::run(const FfpKey &key, const FfpConstants 
             std::copy(in, in + kSurfaceFloats, s);
         }
     }
+}
+
+// Below this many vertices a draw is not worth waking the workers for.
+constexpr uint32_t kParallelVertices = 4096;
+
+} // namespace
+
+const VertexRoutine &VertexProcessor::run(const FfpKey &key, const FfpConstants &constants, const FvfLayout &layout,
+                                          const VertexInput &input, ClipVertex *out, bool keepSurface,
+                                          ThreadPool *pool)
+{
+    const VertexRoutine &r = routineFor(key);
+    const unsigned threads = pool ? pool->threadCount() : 1;
+    if (threads <= 1 || input.count < kParallelVertices) {
+        runRange(r, key, constants, layout, input, out, keepSurface, 0, input.count);
+        return r;
+    }
+    // Whole batches per job: a few jobs per thread, so that a slow one evens out.
+    const unsigned jobs = threads * 4;
+    const uint32_t batches = (input.count + kVertexBatch - 1) / kVertexBatch;
+    const uint32_t perJob = (batches + jobs - 1) / jobs * kVertexBatch;
+    pool->forEach(jobs, [&](unsigned j) {
+        const uint32_t begin = std::min(input.count, uint32_t(j) * perJob);
+        const uint32_t end = std::min(input.count, begin + perJob);
+        if (begin < end) runRange(r, key, constants, layout, input, out, keepSurface, begin, end);
+    });
     return r;
 }
 

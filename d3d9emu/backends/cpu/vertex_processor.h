@@ -7,6 +7,8 @@
 
 #include "ffp/ffp_key.h"
 
+#include "util/thread_pool.h"
+
 #include <cstdint>
 #include <unordered_map>
 
@@ -68,9 +70,12 @@ void lightBatch(const VertexRoutine &routine, const FfpConstants &constants, Ver
 class VertexProcessor {
 public:
     // keepSurface: also store each lit vertex's lighting inputs, for per-pixel lighting.
+    // With a pool, large draws are split into runs of batches over its threads (each
+    // vertex is computed alone, so the bits do not depend on the split).
     // Returns the key's routine, which per-pixel lighting runs again at the pixels.
     const VertexRoutine &run(const FfpKey &key, const FfpConstants &constants, const FvfLayout &layout,
-                             const VertexInput &input, ClipVertex *out, bool keepSurface = false);
+                             const VertexInput &input, ClipVertex *out, bool keepSurface = false,
+                             ThreadPool *pool = nullptr);
 
     uint64_t keysSeen() const { return routines_.size(); }
     uint64_t cacheHits() const { return hits_; }

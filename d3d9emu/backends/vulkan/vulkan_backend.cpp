@@ -952,12 +952,15 @@ VkPipeline VulkanBackend::createPipeline(const PipelineKey &key, bool &cacheHit)
     blendState.pAttachments = &blend;
 
     raster.depthBiasEnable = key.depthBias;
-    const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
-                                            VK_DYNAMIC_STATE_BLEND_CONSTANTS, VK_DYNAMIC_STATE_STENCIL_REFERENCE,
-                                            VK_DYNAMIC_STATE_DEPTH_BIAS};
+    // The stencil reference and depth bias are dynamic only in the pipelines that use them:
+    // setting them with every draw costs lavapipe a rasterizer state each time.
+    std::vector<VkDynamicState> dynamicStates = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
+                                                 VK_DYNAMIC_STATE_BLEND_CONSTANTS};
+    if (key.stencilEnable) dynamicStates.push_back(VK_DYNAMIC_STATE_STENCIL_REFERENCE);
+    if (key.depthBias) dynamicStates.push_back(VK_DYNAMIC_STATE_DEPTH_BIAS);
     VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dynamic.dynamicStateCount = uint32_t(std::size(dynamicStates));
-    dynamic.pDynamicStates = dynamicStates;
+    dynamic.dynamicStateCount = uint32_t(dynamicStates.size());
+    dynamic.pDynamicStates = dynamicStates.data();
 
     const VkFormat colorFormat = kColorFormat;
     VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
@@ -1157,14 +1160,12 @@ void VulkanBackend::draw(const DrawCall &call)
     const float constants[4] = {float((f >> 16) & 0xFF) / 255.0f, float((f >> 8) & 0xFF) / 255.0f,
                                 float(f & 0xFF) / 255.0f, float(f >> 24) / 255.0f};
     vkCmdSetBlendConstants(cmd, constants);
-    vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, call.output.stencilRef);
+    if (key.stencilEnable) vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, call.output.stencilRef);
     if (key.depthBias) {
         // D3D9's bias is in depth units; Vulkan's constant is in steps of the format's
         // resolution (2^-bits of a fixed-point depth buffer).
         const double steps = ds->format_ == VK_FORMAT_D16_UNORM ? 65536.0 : 16777216.0;
         vkCmdSetDepthBias(cmd, float(call.output.depthBias * steps), 0.0f, call.output.slopeScaleDepthBias);
-    } else {
-        vkCmdSetDepthBias(cmd, 0.0f, 0.0f, 0.0f);
     }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     const uint32_t dynamicOffset = uint32_t(uniforms.offset);
