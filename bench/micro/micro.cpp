@@ -150,6 +150,7 @@ void TriangleSetup(benchmark::State &bm)
         tris.insert(tris.end(), {{x, y, 0.5f, 1, 0xff808080u}, {x + 1.5f, y, 0.5f, 1, 0xff808080u},
                                  {x, y + 1.5f, 0.5f, 1, 0xff808080u}});
     }
+    t.draw(tris, false); // first: the backend's vertex arrays grow to the draw's size (page faults)
     for (auto _ : bm) t.draw(tris, false);
     bm.SetItemsProcessed(int64_t(bm.iterations()) * int64_t(tris.size() / 3));
 }
