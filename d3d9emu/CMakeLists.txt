@@ -20,6 +20,7 @@ add_library(d3d9emu SHARED
   backends/cpu/rasterizer.cpp
   backends/cpu/texture_sampler.cpp
   backends/cpu/texture_stages.cpp
+  backends/cpu/vertex_lanes.cpp
   backends/cpu/vertex_processor.cpp
   backends/vulkan/ffp_shaders.cpp
   backends/vulkan/shader_cache.cpp
@@ -67,6 +68,9 @@ set_source_files_properties(backends/vulkan/vulkan_backend.cpp backends/vulkan/v
 # check refers to type information the library does not have).
 set_source_files_properties(backends/vulkan/shader_cache.cpp
   PROPERTIES COMPILE_OPTIONS "-Wno-missing-field-initializers;-fno-rtti")
+# The lanes give the scalar code's bits only without fused multiply-adds.
+set_source_files_properties(backends/cpu/vertex_lanes.cpp backends/cpu/vertex_processor.cpp
+  PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_target_properties(d3d9emu PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # The Win32 layer the SDK tutorials need (<windows.h>), on SDL2: an optional library.

@@ -5,6 +5,7 @@
 #include "ffp/ffp_key.h"
 
 #include <gtest/gtest.h>
+#include <hwy/targets.h>
 
 #include <cfloat>
 #include <cmath>
@@ -409,4 +410,48 @@ TEST(VertexRoutines, EachKeyGetsARoutineOnceAndOnlyTheStagesItNeeds)
     FfpKey spec = lit;
     spec.specular = 1;
     EXPECT_NE(backend::cpu::buildVertexRoutine(spec).lights[0], r.lights[0]);
+}
+
+// The lit fetch runs on SIMD lanes for whole groups and in scalar code for the rest of a
+// batch; each instruction set has its own group size, so across them every vertex is
+// computed both ways somewhere. All must give the same bits, and the vertex whose
+// normal's square overflows (which the lanes leave to the scalar code) too.
+TEST_F(Lighting, FetchOnLanesGivesTheScalarBits)
+{
+    light(0, D3DLIGHT_DIRECTIONAL).Direction = {0.3f, -0.8f, 0.5f};
+    state.lights[0].light.Diffuse = {1, 0.5f, 0.25f, 1};
+    material(0.9f, 0.8f, 0.7f);
+    state.renderStates[D3DRS_NORMALIZENORMALS] = TRUE;
+    state.world[0]._41 = 0.25f;
+    state.view._43 = 3.0f;
+    FvfLayout layout;
+    ASSERT_TRUE(parseFvf(fvf, layout));
+    const uint32_t count = 1003; // batches of 64, the last one 43: groups of 4, 8 and 16 leave different tails
+    std::vector<Vertex> vertices(count);
+    for (uint32_t i = 0; i < count; ++i) {
+        const float t = float(i) * 0.37f;
+        vertices[i] = {std::sin(t) * 3, std::cos(t * 1.3f), t * 0.01f, std::cos(t), std::sin(t * 0.7f), 0.5f, 0, 0};
+    }
+    vertices[200].nx = 3e30f; // its square overflows
+    FfpKey key;
+    FfpConstants constants;
+    reduceFfp(state, layout, key, constants);
+    std::vector<std::vector<float>> results;
+    for (int64_t target : hwy::SupportedAndGeneratedTargets()) {
+        hwy::SetSupportedTargetsForTest(target);
+        VertexProcessor p;
+        std::vector<ClipVertex> out(count);
+        p.run(key, constants, layout, VertexInput{reinterpret_cast<const uint8_t *>(vertices.data()), sizeof(Vertex), count},
+              out.data());
+        std::vector<float> flat;
+        for (const ClipVertex &v : out) {
+            flat.insert(flat.end(), {v.x, v.y, v.z, v.w});
+            flat.insert(flat.end(), v.color, v.color + 8);
+        }
+        results.push_back(flat);
+    }
+    hwy::SetSupportedTargetsForTest(0);
+    for (size_t k = 1; k < results.size(); ++k)
+        EXPECT_EQ(std::memcmp(results[k].data(), results[0].data(), results[0].size() * sizeof(float)), 0) << k;
+    EXPECT_GE(results.size(), 1u);
 }

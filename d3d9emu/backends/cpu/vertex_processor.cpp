@@ -1,4 +1,5 @@
 #include "backends/cpu/vertex_processor.h"
+#include "backends/cpu/vertex_lanes.h"
 
 #include <algorithm>
 #include <cfloat>
@@ -48,8 +49,12 @@ void fetchTransformed3D(const FfpConstants &c, const FvfLayout &layout, const Ve
     const float(*wv)[4] = c.worldView;
     const float(*nm)[3] = c.normalMatrix;
     const bool hasW = layout.positionFloats == 4;
+    // Lit XYZ vertices: positions and normals of whole groups on SIMD lanes, the same bits.
+    const unsigned onLanes = Lit && !hasW ? fetchLitLanes(c, layout, in, first, b, out, HasNormal, Normalize) : 0;
     for (unsigned i = 0; i < b.count; ++i) {
         const uint8_t *v = in.base + size_t(first + i) * in.stride;
+        if (i < onLanes) goto colours;
+        {
         const float x = loadFloat(v), y = loadFloat(v + 4), z = loadFloat(v + 8);
         const float w = hasW ? loadFloat(v + 12) : 1.0f;
         ClipVertex &o = out[i];
@@ -89,6 +94,8 @@ void fetchTransformed3D(const FfpConstants &c, const FvfLayout &layout, const Ve
                 b.nz[i] = tz;
             }
         }
+        }
+    colours:
         // Colours: the vertex's own, or D3D9's defaults (opaque white diffuse, zero specular).
         float dr = 1, dg = 1, db = 1, da = 1, sr = 0, sg = 0, sb = 0, sa = 0;
         if (HasDiffuse) unpackColor(loadU32(v + layout.diffuse), dr, dg, db, da);
@@ -97,6 +104,7 @@ void fetchTransformed3D(const FfpConstants &c, const FvfLayout &layout, const Ve
             b.diffuse[0][i] = dr; b.diffuse[1][i] = dg; b.diffuse[2][i] = db; b.diffuse[3][i] = da;
             b.specular[0][i] = sr; b.specular[1][i] = sg; b.specular[2][i] = sb; b.specular[3][i] = sa;
         } else {
+            ClipVertex &o = out[i];
             o.color[0] = dr; o.color[1] = dg; o.color[2] = db; o.color[3] = da;
             o.color[4] = sr; o.color[5] = sg; o.color[6] = sb; o.color[7] = sa;
         }

@@ -1,0 +1,18 @@
+// The lit vertex fetch on SIMD lanes: positions to clip and camera space and normals to
+// camera space for whole groups of vertices, with Highway's instruction set chosen at run
+// time. The arithmetic is the scalar fetch's, operation for operation (no fused
+// multiply-adds: this file is built with -ffp-contract=off), so the bits are the same.
+#pragma once
+
+#include "backends/cpu/vertex_processor.h"
+
+namespace d3d9emu::backend::cpu {
+
+// Fetches vertices [0, n) of the batch (n a multiple of the lane count, at most
+// batch.count) and returns n; stops early at a group whose normal's square overflows
+// (the scalar fetch scales those first). Positions must be XYZ (no W), the stride a
+// multiple of 4.
+unsigned fetchLitLanes(const FfpConstants &c, const FvfLayout &layout, const VertexInput &in, uint32_t first,
+                       VertexBatch &b, ClipVertex *out, bool hasNormal, bool normalize);
+
+} // namespace d3d9emu::backend::cpu
