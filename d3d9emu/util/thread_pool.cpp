@@ -64,4 +64,22 @@ void ThreadPool::forEach(unsigned count, const std::function<void(unsigned)> &jo
     job_ = nullptr;
 }
 
+void ThreadPool::forRanges(uint32_t count, uint32_t minimum, uint32_t granule,
+                           const std::function<void(uint32_t, uint32_t)> &job)
+{
+    if (threadCount() <= 1 || count < minimum) {
+        job(0, count);
+        return;
+    }
+    // A few ranges a thread, so that a slow one evens out.
+    const unsigned jobs = threadCount() * 4;
+    const uint32_t granules = (count + granule - 1) / granule;
+    const uint32_t per = (granules + jobs - 1) / jobs * granule;
+    forEach(jobs, [&](unsigned j) {
+        const uint32_t begin = std::min(count, uint32_t(j) * per);
+        const uint32_t end = std::min(count, begin + per);
+        if (begin < end) job(begin, end);
+    });
+}
+
 } // namespace d3d9emu

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <condition_variable>
+#include <cstdint>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -21,6 +22,11 @@ public:
 
     // Calls job(i) for every i in [0, count), spread over the workers; returns when all are done.
     void forEach(unsigned count, const std::function<void(unsigned)> &job);
+
+    // Calls job(begin, end) over [0, count) cut into a few ranges a thread (each a multiple
+    // of `granule` long but the last); below `minimum` items, the calling thread does all.
+    void forRanges(uint32_t count, uint32_t minimum, uint32_t granule,
+                   const std::function<void(uint32_t, uint32_t)> &job);
 
 private:
     void workerLoop();

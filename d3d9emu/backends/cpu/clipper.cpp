@@ -12,25 +12,11 @@ void Clipper::setViewport(float width, float height)
     ky_ = 1.0f + 2.0f * kGuardBandPixels / std::max(height, 1.0f);
 }
 
-float Clipper::distance(unsigned plane, const ClipVertex &v) const
-{
-    switch (plane) {
-    case 0: return v.z;              // near
-    case 1: return v.w - v.z;        // far
-    case 2: return v.x + kx_ * v.w;  // left
-    case 3: return kx_ * v.w - v.x;  // right
-    case 4: return v.y + ky_ * v.w;  // bottom
-    default: return ky_ * v.w - v.y; // top
-    }
-}
-
 unsigned Clipper::outcode(const ClipVertex &v) const
 {
-    // distance() plane by plane, written out (this runs for every vertex of every draw).
-    const float d[kPlaneCount] = {v.z, v.w - v.z, v.x + kx_ * v.w, kx_ * v.w - v.x, v.y + ky_ * v.w, ky_ * v.w - v.y};
     unsigned code = 0;
     for (unsigned p = 0; p < kPlaneCount; ++p)
-        if (!(d[p] >= 0.0f)) code |= 1u << p;
+        if (!(distance(p, v) >= 0.0f)) code |= 1u << p;
     return code;
 }
 

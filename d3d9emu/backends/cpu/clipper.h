@@ -27,7 +27,19 @@ public:
     bool clipLine(ClipVertex &a, ClipVertex &b) const;
 
 private:
-    float distance(unsigned plane, const ClipVertex &v) const;
+    // Signed distance to plane k (near, far, left, right, bottom, top); >= 0 inside.
+    // Inline: outcode() runs it for every vertex of every draw.
+    float distance(unsigned plane, const ClipVertex &v) const
+    {
+        switch (plane) {
+        case 0: return v.z;
+        case 1: return v.w - v.z;
+        case 2: return v.x + kx_ * v.w;
+        case 3: return kx_ * v.w - v.x;
+        case 4: return v.y + ky_ * v.w;
+        default: return ky_ * v.w - v.y;
+        }
+    }
 
     float kx_ = 1.0f, ky_ = 1.0f;
 };

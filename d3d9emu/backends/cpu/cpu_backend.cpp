@@ -154,39 +154,31 @@ void CpuBackend::emitPolygon(const DrawCall &call, const ScreenVertex *screen, u
     }
 }
 
-// Outcode bits above the clipper's planes: the vertex has no usable position.
-constexpr uint8_t kNotFinite = 0x80;  // not finite (clip space), or not rasterizable (pre-transformed)
-constexpr uint8_t kNoScreen = 0x40;   // inside every plane, yet no screen position (1/w overflows)
+// An outcode bit above the clipper's planes: the vertex has no position to draw with
+// (not finite, not rasterizable, or 1/w overflows). Every primitive with one is dropped.
+constexpr uint8_t kNotFinite = 0x80;
+constexpr uint8_t kPlaneBits = 0x3F;
 
 void CpuBackend::projectVertices(const DrawCall &call)
 {
     const uint32_t n = uint32_t(processed_.size());
     outcodes_.resize(n);
     screen_.resize(n);
-    auto project = [&](uint32_t begin, uint32_t end) {
+    pool_.forRanges(n, 8192, 1, [&](uint32_t begin, uint32_t end) {
         for (uint32_t i = begin; i < end; ++i) {
             const ClipVertex &v = processed_[i];
             if (call.key.transformed) {
                 outcodes_[i] = pretransformedToScreen(v, screen_[i]) ? 0 : kNotFinite;
-                continue;
-            }
-            if (!finitePosition(v)) {
+            } else if (!finitePosition(v)) {
                 outcodes_[i] = kNotFinite;
-                continue;
+            } else {
+                const uint8_t code = uint8_t(clipper_.outcode(v));
+                // A vertex inside every plane stays in any clipped polygon, so one whose
+                // projection fails ends its triangle.
+                outcodes_[i] = code == 0 && !toScreen(v, screen_[i]) ? kNotFinite : code;
             }
-            uint8_t code = uint8_t(clipper_.outcode(v));
-            if (code == 0 && !toScreen(v, screen_[i])) code = kNoScreen;
-            outcodes_[i] = code;
         }
-    };
-    const unsigned threads = pool_.threadCount();
-    if (threads <= 1 || n < 8192) {
-        project(0, n);
-        return;
-    }
-    const unsigned jobs = threads * 4;
-    const uint32_t per = (n + jobs - 1) / jobs;
-    pool_.forEach(jobs, [&](unsigned j) { project(std::min(n, j * per), std::min(n, (j + 1) * per)); });
+    });
 }
 
 void CpuBackend::triangle(const DrawCall &call, uint32_t i0, uint32_t i1, uint32_t i2)
@@ -206,15 +198,12 @@ void CpuBackend::triangle(const DrawCall &call, uint32_t i0, uint32_t i1, uint32
         }
         return;
     }
-    if (c0 & c1 & c2 & 0x3F) return; // all outside one plane
+    if (c0 & c1 & c2 & kPlaneBits) return; // all outside one plane
     // Clipping: the first vertex's colours for every piece when flat.
     ClipVertex v[3] = {processed_[i0], processed_[i1], processed_[i2]};
     if (flat) {
         std::memcpy(v[1].color, v[0].color, sizeof v[0].color);
         std::memcpy(v[2].color, v[0].color, sizeof v[0].color);
-    }
-    if (((c0 | c1 | c2) & 0x3F) == 0) { // inside, but a 1/w overflowed: nothing to draw, as before
-        return;
     }
     ClipVertex polygon[kMaxClippedVertices];
     const unsigned n = clipper_.clipTriangle(v[0], v[1], v[2], polygon);

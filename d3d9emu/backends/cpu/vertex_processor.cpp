@@ -51,10 +51,8 @@ void fetchTransformed3D(const FfpConstants &c, const FvfLayout &layout, const Ve
     const bool hasW = layout.positionFloats == 4;
     // Lit XYZ vertices: positions and normals of whole groups on SIMD lanes, the same bits.
     const unsigned onLanes = Lit && !hasW ? fetchLitLanes(c, layout, in, first, b, out, HasNormal, Normalize) : 0;
-    for (unsigned i = 0; i < b.count; ++i) {
+    for (unsigned i = onLanes; i < b.count; ++i) {
         const uint8_t *v = in.base + size_t(first + i) * in.stride;
-        if (i < onLanes) goto colours;
-        {
         const float x = loadFloat(v), y = loadFloat(v + 4), z = loadFloat(v + 8);
         const float w = hasW ? loadFloat(v + 12) : 1.0f;
         ClipVertex &o = out[i];
@@ -94,8 +92,9 @@ void fetchTransformed3D(const FfpConstants &c, const FvfLayout &layout, const Ve
                 b.nz[i] = tz;
             }
         }
-        }
-    colours:
+    }
+    for (unsigned i = 0; i < b.count; ++i) {
+        const uint8_t *v = in.base + size_t(first + i) * in.stride;
         // Colours: the vertex's own, or D3D9's defaults (opaque white diffuse, zero specular).
         float dr = 1, dg = 1, db = 1, da = 1, sr = 0, sg = 0, sb = 0, sa = 0;
         if (HasDiffuse) unpackColor(loadU32(v + layout.diffuse), dr, dg, db, da);
@@ -306,12 +305,21 @@ FetchStage fetchStageFor(const FfpKey &key)
 
 // --- Texture coordinates: for each sampled stage, from the vertex or generated ------------
 
+// The camera-space position of an XYZ vertex (its w is 1), as texgen and vertex fog read it.
+inline void cameraPosition(const FfpConstants &c, const uint8_t *v, float &px, float &py, float &pz)
+{
+    const float(*wv)[4] = c.worldView;
+    const float x = loadFloat(v), y = loadFloat(v + 4), z = loadFloat(v + 8);
+    px = x * wv[0][0] + y * wv[1][0] + z * wv[2][0] + wv[3][0];
+    py = x * wv[0][1] + y * wv[1][1] + z * wv[2][1] + wv[3][1];
+    pz = x * wv[0][2] + y * wv[1][2] + z * wv[2][2] + wv[3][2];
+}
+
 // The stage's four coordinates before its transform: a set read from the vertex (the
 // first missing coordinate 1, the others 0, as D3D9 pads them), or camera-space values.
 void stageCoordinates(const StageKey &st, const FfpKey &key, const FfpConstants &c, const FvfLayout &layout,
                       const VertexInput &in, uint32_t first, unsigned count, unsigned stage, ClipVertex *out)
 {
-    const float(*wv)[4] = c.worldView;
     const float(*nm)[3] = c.normalMatrix;
     for (unsigned i = 0; i < count; ++i) {
         const uint8_t *v = in.base + size_t(first + i) * in.stride;
@@ -325,10 +333,8 @@ void stageCoordinates(const StageKey &st, const FfpKey &key, const FfpConstants 
                 if (st.coordSize < 4) t[st.coordSize] = 1.0f;
             }
         } else {
-            const float x = loadFloat(v), y = loadFloat(v + 4), z = loadFloat(v + 8);
-            const float px = x * wv[0][0] + y * wv[1][0] + z * wv[2][0] + wv[3][0];
-            const float py = x * wv[0][1] + y * wv[1][1] + z * wv[2][1] + wv[3][1];
-            const float pz = x * wv[0][2] + y * wv[1][2] + z * wv[2][2] + wv[3][2];
+            float px, py, pz;
+            cameraPosition(c, v, px, py, pz);
             float nx = 0, ny = 0, nz = 0;
             if (layout.normal >= 0) {
                 const uint8_t *n = v + layout.normal;
@@ -379,13 +385,9 @@ void stageCoordinates(const StageKey &st, const FfpKey &key, const FfpConstants 
 void fogStage(const FfpKey &key, const FfpConstants &c, const VertexInput &in, uint32_t first, unsigned count,
               ClipVertex *out)
 {
-    const float(*wv)[4] = c.worldView;
     for (unsigned i = 0; i < count; ++i) {
-        const uint8_t *v = in.base + size_t(first + i) * in.stride;
-        const float x = loadFloat(v), y = loadFloat(v + 4), z = loadFloat(v + 8);
-        const float px = x * wv[0][0] + y * wv[1][0] + z * wv[2][0] + wv[3][0];
-        const float py = x * wv[0][1] + y * wv[1][1] + z * wv[2][1] + wv[3][1];
-        const float pz = x * wv[0][2] + y * wv[1][2] + z * wv[2][2] + wv[3][2];
+        float px, py, pz;
+        cameraPosition(c, in.base + size_t(first + i) * in.stride, px, py, pz);
         const float d = key.rangeFog ? std::sqrt(px * px + py * py + pz * pz) : pz;
         out[i].color[7] = fogFactor(key.vertexFog, d, c);
     }
@@ -475,20 +477,11 @@ const VertexRoutine &VertexProcessor::run(const FfpKey &key, const FfpConstants 
                                           ThreadPool *pool)
 {
     const VertexRoutine &r = routineFor(key);
-    const unsigned threads = pool ? pool->threadCount() : 1;
-    if (threads <= 1 || input.count < kParallelVertices) {
-        runRange(r, key, constants, layout, input, out, keepSurface, 0, input.count);
-        return r;
-    }
-    // Whole batches per job: a few jobs per thread, so that a slow one evens out.
-    const unsigned jobs = threads * 4;
-    const uint32_t batches = (input.count + kVertexBatch - 1) / kVertexBatch;
-    const uint32_t perJob = (batches + jobs - 1) / jobs * kVertexBatch;
-    pool->forEach(jobs, [&](unsigned j) {
-        const uint32_t begin = std::min(input.count, uint32_t(j) * perJob);
-        const uint32_t end = std::min(input.count, begin + perJob);
-        if (begin < end) runRange(r, key, constants, layout, input, out, keepSurface, begin, end);
-    });
+    auto range = [&](uint32_t begin, uint32_t end) {
+        runRange(r, key, constants, layout, input, out, keepSurface, begin, end);
+    };
+    if (pool) pool->forRanges(input.count, kParallelVertices, kVertexBatch, range); // whole batches per range
+    else range(0, input.count);
     return r;
 }
 

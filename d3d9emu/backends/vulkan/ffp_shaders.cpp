@@ -778,7 +778,6 @@ std::string geometryShaderGlsl(const ShaderKey &shader)
         emit += " primTexA" + n + " = tA" + n + "; primTexB" + n + " = tB" + n + ";";
     }
     s += kUniformBlock;
-    const size_t body = s.size();
     s += R"(vec4 dA, sA, dB, sB, pA, pB;
 // A rectangle of whole pixels, lo to hi (exclusive) in framebuffer pixel coordinates.
 void emitRect(vec2 lo, vec2 hi) {
@@ -786,7 +785,7 @@ void emitRect(vec2 lo, vec2 hi) {
         vec2 corner = vec2((i & 1) != 0 ? hi.x : lo.x, (i & 2) != 0 ? hi.y : lo.y);
         gl_Position = vec4(corner * u.target.xy - 1.0, 0.5, 1.0);
         primDiffuseA = dA; primSpecularA = sA; primDiffuseB = dB; primSpecularB = sB;
-        primScreenA = pA; primScreenB = pB;
+        primScreenA = pA; primScreenB = pB;)" + emit + R"(
         EmitVertex();
     }
     EndPrimitive();
@@ -799,13 +798,13 @@ bool drawable(vec4 p) { return p.w != 0.0 && !any(isnan(p)) && !any(isinf(p)); }
     pA = inScreen[i]; pB = inScreen[j];
     if (!drawable(pA) || !drawable(pB)) return;
     dA = inDiffuse[colourOf(i)]; sA = inSpecular[colourOf(i)];
-    dB = inDiffuse[colourOf(j)]; sB = inSpecular[colourOf(j)];
+    dB = inDiffuse[colourOf(j)]; sB = inSpecular[colourOf(j)];)" + take + R"(
     emitRect(floor(min(pA.xy, pB.xy)) - 1.0, floor(max(pA.xy, pB.xy)) + 2.0);
 }
 void point(int i) {
     pA = pB = inScreen[i];
     if (!drawable(pA)) return;
-    dA = dB = inDiffuse[colourOf(i)]; sA = sB = inSpecular[colourOf(i)];
+    dA = dB = inDiffuse[colourOf(i)]; sA = sB = inSpecular[colourOf(i)];)" + takePoint + R"(
     float halfSize = u.target.z * 0.5;
     emitRect(ceil(pA.xy - halfSize), ceil(pA.xy + halfSize));
 }
@@ -826,13 +825,6 @@ bool visible() {
     else if (shader.raster == RasterRule::Wireframe) s += "    if (visible()) { line(0, 1); line(1, 2); line(2, 0); }\n";
     else s += "    if (visible()) { point(0); point(1); point(2); }\n";
     s += "}\n";
-    auto insertAfter = [&](const std::string &anchor, const std::string &text) {
-        const size_t at = s.find(anchor, body);
-        if (at != std::string::npos && !text.empty()) s.insert(at + anchor.size(), text);
-    };
-    insertAfter("primScreenA = pA; primScreenB = pB;", emit);
-    insertAfter("dB = inDiffuse[colourOf(j)]; sB = inSpecular[colourOf(j)];", take);
-    insertAfter("sA = sB = inSpecular[colourOf(i)];", takePoint);
     return s;
 }
 
