@@ -69,14 +69,14 @@ bool knownOp(DWORD op) { return op >= D3DTOP_SELECTARG1 && op <= D3DTOP_LERP && 
 
 // The stages before the first colour DISABLE, each reduced to what it reads. A stage
 // reading TEXTURE with no texture bound selects CURRENT instead (as wined3d does, after
-// what D3D9 drivers do); stages that only pass CURRENT on are dropped.
+// what D3D9 drivers do). When every stage only passes CURRENT on, the key has none.
 void reduceStages(const DeviceState &state, const FvfLayout &layout, FfpKey &key, FfpConstants &c)
 {
     const DWORD *rs = state.renderStates.data();
     c.textureFactor = colorFromD3DColor(rs[D3DRS_TEXTUREFACTOR]);
-    unsigned n = 0;
+    unsigned i = 0; // the stage, and at the end their number
     bool any = false;
-    for (unsigned i = 0; i < kMaxTextureStages; ++i) {
+    for (; i < kMaxTextureStages; ++i) {
         const auto &ts = state.textureStageStates[i];
         if (ts[D3DTSS_COLOROP] == D3DTOP_DISABLE || ts[D3DTSS_COLOROP] > D3DTOP_LERP) break;
         StageKey st{};
@@ -126,16 +126,16 @@ void reduceStages(const DeviceState &state, const FvfLayout &layout, FfpKey &key
             if (layout.transformed) st.texGen = 0;
             st.transformCount = uint8_t(!layout.transformed && count >= 1 && count <= 4 ? count : 0);
             st.projected = (flags & D3DTTFF_PROJECTED) != 0;
-            std::memcpy(c.textureMatrix[i], &state.textureTransform[i]._11, sizeof c.textureMatrix[n]);
+            std::memcpy(c.textureMatrix[i], &state.textureTransform[i]._11, sizeof c.textureMatrix[i]);
         }
         c.stageConstant[i] = colorFromD3DColor(ts[D3DTSS_CONSTANT]);
-        key.stages[n++] = st;
+        key.stages[i] = st;
     }
     if (!any) {
         std::memset(key.stages, 0, sizeof key.stages);
-        n = 0;
+        i = 0;
     }
-    key.stageCount = uint8_t(n);
+    key.stageCount = uint8_t(i);
 }
 
 
