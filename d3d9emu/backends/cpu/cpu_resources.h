@@ -3,6 +3,8 @@
 
 #include "backends/backend.h"
 
+#include <cstdlib>
+#include <memory>
 #include <vector>
 
 namespace d3d9emu::backend::cpu {
@@ -29,13 +31,16 @@ public:
     void unlock() override {}
 
     uint32_t pitch() const { return pitch_; }
-    uint8_t *row(UINT y) { return bytes_.data() + size_t(y) * pitch_; }
-    uint32_t *pixels32() { return reinterpret_cast<uint32_t *>(bytes_.data()); }
+    uint8_t *row(UINT y) { return bytes_.get() + size_t(y) * pitch_; }
+    uint32_t *pixels32() { return reinterpret_cast<uint32_t *>(bytes_.get()); }
     // Largest depth value of the format: 0xFFFF for D16, 0xFFFFFF for D24.
     uint32_t depthMax() const { return depthMax_; }
 
 private:
-    std::vector<uint8_t> bytes_;
+    struct Free {
+        void operator()(uint8_t *p) const { std::free(p); }
+    };
+    std::unique_ptr<uint8_t[], Free> bytes_;
     uint32_t pitch_ = 0;
     uint32_t depthMax_ = 0;
 };
