@@ -70,6 +70,7 @@ set_source_files_properties(backends/vulkan/shader_cache.cpp
   PROPERTIES COMPILE_OPTIONS "-Wno-missing-field-initializers;-fno-rtti")
 # The lanes give the scalar code's bits only without fused multiply-adds.
 set_source_files_properties(backends/cpu/vertex_lanes.cpp backends/cpu/vertex_processor.cpp
+  backends/cpu/pixel_span.cpp backends/cpu/rasterizer.cpp
   PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_target_properties(d3d9emu PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 

@@ -417,59 +417,86 @@ TEST(Rasterizer, FastAndGeneralPixelPathsAgree)
     EXPECT_EQ(fast, general);
 }
 
-TEST(Rasterizer, BlendedSpansOnLanesMatchThePerPixelMerge)
+TEST(Rasterizer, BlendedRunsAreOneResultOnEveryInstructionSet)
 {
-    // Every blend factor pair and operation, with write masks, through shadeSpan() on each
-    // instruction set: each pixel must be what mergePixel() makes of interpolate()'s colour.
+    // Every blend factor pair and operation, with write masks and depth tests, through
+    // shadeSpan() on each instruction set: the same bits on all of them, each pixel within
+    // one step of a byte of what mergePixel() makes of the colour in double precision, and
+    // the depth test and written depth exactly the scalar path's.
     using namespace d3d9emu::backend::cpu;
     uint32_t seed = 12345;
     auto next = [&] { return seed = seed * 1664525u + 1013904223u; };
-    auto unit = [&] { return double(next() >> 8) / double(1 << 24) * 1.2 - 0.1; }; // a little outside [0, 1]
+    auto unit = [&] { return float(next() >> 8) / float(1 << 24) * 1.2f - 0.1f; }; // a little outside [0, 1]
     const int count = 37; // whole lane groups and a remainder
     const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
     int checked = 0;
-    for (int64_t target : targets) {
-        hwy::SetSupportedTargetsForTest(target);
-        for (int src = D3DBLEND_ZERO; src <= D3DBLEND_INVBLENDFACTOR; ++src)
-            for (int dst = D3DBLEND_ZERO; dst <= D3DBLEND_INVBLENDFACTOR; dst += 3)
-                for (int op = D3DBLENDOP_ADD; op <= D3DBLENDOP_MAX; ++op) {
-                    SpanJob job{};
-                    std::vector<uint32_t> pixels(count), expected(count);
-                    for (uint32_t &p : pixels) p = next();
-                    job.color = pixels.data();
-                    job.count = count;
-                    job.e[0] = 1000, job.e[1] = 2000, job.e[2] = 3000; // inside, varying along the span
-                    job.step[0] = 7, job.step[1] = -11, job.step[2] = 4;
-                    job.invArea = 1.0 / 6000.0;
-                    for (int k = 0; k < 3; ++k) {
-                        job.rhw[k] = 0.5 + 0.25 * k;
-                        for (int ch = 0; ch < 8; ++ch) job.attr[k][ch] = unit() * job.rhw[k];
-                    }
-                    job.merge.alpha = (src + op) % 2 == 0;
-                    job.merge.specular = (dst + op) % 2 == 0;
-                    job.merge.blend = true;
-                    job.merge.srcBlend = D3DBLEND(src);
-                    job.merge.destBlend = D3DBLEND(dst);
-                    job.merge.blendOp = D3DBLENDOP(op);
-                    // The alpha channel by other factors and operation (separate alpha blending).
-                    job.merge.srcBlendAlpha = D3DBLEND(dst);
-                    job.merge.destBlendAlpha = D3DBLEND(src);
-                    job.merge.blendOpAlpha = D3DBLENDOP(D3DBLENDOP_MAX + D3DBLENDOP_ADD - op);
-                    for (double &c : job.merge.constant) c = double(next() & 0xFF) / 255.0;
-                    job.merge.keep = op == D3DBLENDOP_MIN ? 0x0000FF00u : 0;
-                    for (int x = 0; x < count; ++x) {
-                        const double e[3] = {job.e[0] + job.step[0] * x, job.e[1] + job.step[1] * x,
-                                             job.e[2] + job.step[2] * x};
-                        double z, color[8];
-                        interpolate(e, job.invArea, job.z, job.rhw, job.attr, z, color);
-                        expected[x] = mergePixel(pixels[x], color, job.merge);
-                    }
+    for (int src = D3DBLEND_ZERO; src <= D3DBLEND_INVBLENDFACTOR; ++src)
+        for (int dst = D3DBLEND_ZERO; dst <= D3DBLEND_INVBLENDFACTOR; dst += 3)
+            for (int op = D3DBLENDOP_ADD; op <= D3DBLENDOP_MAX; ++op) {
+                SpanJob job{};
+                std::vector<uint32_t> pixels(count), depth(count);
+                for (uint32_t &p : pixels) p = next();
+                for (uint32_t &d : depth) d = next();
+                job.count = count;
+                job.e[0] = 1000, job.e[1] = 2000; // inside, varying along the run
+                job.step[0] = 7, job.step[1] = -11;
+                job.invArea = 1.0 / 6000.0;
+                job.z[0] = 0.2, job.z[1] = 0.9, job.z[2] = 0.5;
+                job.depthMax = 0xFFFFFF;
+                job.depthFunc = D3DCMPFUNC(D3DCMP_NEVER + (src + dst + op) % 8);
+                job.depthWrite = op % 2 == 0;
+                job.perspective = src % 2 == 0;
+                job.w = 0.75f, job.wStep = 0.01f;
+                for (int ch = 0; ch < 8; ++ch) {
+                    job.colorBase[ch] = unit() * (job.perspective ? job.w : 1.0f);
+                    job.colorStep[ch] = (unit() - 0.5f) * 0.02f;
+                }
+                job.merge.alpha = (src + op) % 2 == 0;
+                job.merge.specular = (dst + op) % 2 == 0;
+                job.merge.blend = true;
+                job.merge.srcBlend = D3DBLEND(src);
+                job.merge.destBlend = D3DBLEND(dst);
+                job.merge.blendOp = D3DBLENDOP(op);
+                // The alpha channel by other factors and operation (separate alpha blending).
+                job.merge.srcBlendAlpha = D3DBLEND(dst);
+                job.merge.destBlendAlpha = D3DBLEND(src);
+                job.merge.blendOpAlpha = D3DBLENDOP(D3DBLENDOP_MAX + D3DBLENDOP_ADD - op);
+                for (double &c : job.merge.constant) c = double(next() & 0xFF) / 255.0;
+                job.merge.keep = op == D3DBLENDOP_MIN ? 0x0000FF00u : 0;
+
+                // The double-precision merge and the scalar depth path.
+                std::vector<uint32_t> expected = pixels, expectedDepth = depth;
+                for (int x = 0; x < count; ++x) {
+                    const double e[3] = {job.e[0] + job.step[0] * x, job.e[1] + job.step[1] * x, 0};
+                    const uint32_t q = quantizeDepth(interpolateDepth(e, job.invArea, job.z), job.depthMax);
+                    if (!depthPasses(job.depthFunc, q, depth[x] & job.depthMax)) continue;
+                    if (job.depthWrite) expectedDepth[x] = (depth[x] & ~job.depthMax) | q;
+                    const double w = job.perspective ? double(job.w) + double(job.wStep) * x : 1.0;
+                    double color[8];
+                    for (int ch = 0; ch < 8; ++ch) color[ch] = (job.colorBase[ch] + double(job.colorStep[ch]) * x) / w;
+                    expected[x] = mergePixel(pixels[x], color, job.merge);
+                }
+                std::vector<uint32_t> first;
+                for (int64_t target : targets) {
+                    hwy::SetSupportedTargetsForTest(target);
+                    std::vector<uint32_t> out = pixels, outDepth = depth;
+                    job.color = out.data();
+                    job.depth = outDepth.data();
                     shadeSpan(job);
-                    ASSERT_EQ(pixels, expected) << hwy::TargetName(target) << " src " << src << " dst " << dst
-                                                << " op " << op;
+                    const std::string where = std::string(hwy::TargetName(target)) + " src " + std::to_string(src) +
+                                              " dst " + std::to_string(dst) + " op " + std::to_string(op);
+                    ASSERT_EQ(outDepth, expectedDepth) << where;
+                    if (first.empty()) first = out;
+                    ASSERT_EQ(out, first) << where;
+                    for (int x = 0; x < count; ++x)
+                        for (int shift = 0; shift < 32; shift += 8) {
+                            const int got = int(out[size_t(x)] >> shift & 0xFF);
+                            const int want = int(expected[size_t(x)] >> shift & 0xFF);
+                            ASSERT_LE(std::abs(got - want), 1) << where << " pixel " << x << " shift " << shift;
+                        }
                     ++checked;
                 }
-    }
+            }
     hwy::SetSupportedTargetsForTest(0);
-    std::printf("checked %d blended spans\n", checked);
+    std::printf("checked %d blended runs on %zu instruction sets\n", checked, targets.size());
 }

@@ -10,70 +10,79 @@ HWY_BEFORE_NAMESPACE();
 namespace d3d9emu::backend::cpu::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// Lane-wise saturate to [0, 1] with NaN as 0, then *255 rounded: the scalar toByte().
-template <class D, class V>
-HWY_INLINE V byteLanes(D d, V v)
-{
-    const V zero = hn::Zero(d), one = hn::Set(d, 1.0);
-    v = hn::IfThenElseZero(hn::Gt(v, zero), v); // NaN and negatives to 0
-    v = hn::IfThenElse(hn::Lt(v, one), v, one);
-    return hn::Floor(hn::Add(hn::Mul(v, hn::Set(d, 255.0)), hn::Set(d, 0.5)));
-}
-
-// The depth comparison on lanes, in double precision like everything else here.
-template <class D, class V = hn::Vec<D>>
-HWY_INLINE hn::Mask<D> depthLanes(D dd, D3DCMPFUNC func, V incoming, V stored)
-{
-    switch (func) {
-    case D3DCMP_NEVER: return hn::FirstN(dd, 0);
-    case D3DCMP_LESS: return hn::Lt(incoming, stored);
-    case D3DCMP_EQUAL: return hn::Eq(incoming, stored);
-    case D3DCMP_LESSEQUAL: return hn::Le(incoming, stored);
-    case D3DCMP_GREATER: return hn::Gt(incoming, stored);
-    case D3DCMP_NOTEQUAL: return hn::Ne(incoming, stored);
-    case D3DCMP_GREATEREQUAL: return hn::Ge(incoming, stored);
-    default: return hn::Eq(incoming, incoming);
-    }
-}
-
-// A mask of double lanes as the mask of the 32-bit lanes of the same pixels.
-template <class DU, class DD>
-HWY_INLINE hn::Mask<DU> narrowMask(DU du, DD dd, hn::Mask<DD> m)
-{
-    const hn::RebindToUnsigned<DD> du64;
-    return hn::MaskFromVec(hn::TruncateTo(du, hn::BitCast(du64, hn::VecFromMask(dd, m))));
-}
-
 // Lane-wise saturate to [0, 1] with NaN as 0: the scalar saturate().
 template <class D, class V>
 HWY_INLINE V saturateLanes(D d, V v)
 {
-    v = hn::IfThenElseZero(hn::Gt(v, hn::Zero(d)), v);
-    return hn::IfThenElse(hn::Lt(v, hn::Set(d, 1.0)), v, hn::Set(d, 1.0));
+    const V one = hn::Set(d, 1.0f);
+    v = hn::IfThenElseZero(hn::Gt(v, hn::Zero(d)), v); // NaN and negatives to 0
+    return hn::IfThenElse(hn::Lt(v, one), v, one);
 }
 
-// mergePixel()'s blend on lanes, with its arithmetic in its order: `c` (RGBA, specular
-// added) becomes the blended colour over the pixels `old`.
-template <class DD, class DI, class DU, class VU, class VD = hn::Vec<DD>>
-HWY_INLINE void blendLanes(DD dd, DI di, DU, const OutputMerge &m, VU old, VD c[4])
+// Saturated, times 255, rounded: the scalar toByte() in single precision, as an integer lane.
+template <class DF, class DI = hn::RebindToSigned<DF>>
+HWY_INLINE hn::Vec<DI> byteLanes(DF df, hn::Vec<DF> v)
 {
-    const VD one = hn::Set(dd, 1.0), k255 = hn::Set(dd, 255.0);
-    VD s[4], d[4], k[4];
-    for (int ch = 0; ch < 4; ++ch) {
-        s[ch] = saturateLanes(dd, c[ch]);
-        k[ch] = hn::Set(dd, m.constant[ch]);
+    return hn::ConvertTo(DI(), hn::Floor(hn::Add(hn::Mul(saturateLanes(df, v), hn::Set(df, 255.0f)), hn::Set(df, 0.5f))));
+}
+
+// The depth comparison on integer lanes (depths below 2^24: signed compares are exact).
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE hn::Mask<D> depthLanes(D d, D3DCMPFUNC func, V incoming, V stored)
+{
+    switch (func) {
+    case D3DCMP_NEVER: return hn::FirstN(d, 0);
+    case D3DCMP_LESS: return hn::Lt(incoming, stored);
+    case D3DCMP_EQUAL: return hn::Eq(incoming, stored);
+    case D3DCMP_LESSEQUAL: return hn::Not(hn::Gt(incoming, stored));
+    case D3DCMP_GREATER: return hn::Gt(incoming, stored);
+    case D3DCMP_NOTEQUAL: return hn::Not(hn::Eq(incoming, stored));
+    case D3DCMP_GREATEREQUAL: return hn::Not(hn::Lt(incoming, stored));
+    default: return hn::Eq(incoming, incoming);
     }
+}
+
+// quantizeDepth(interpolateDepth()) for the half of the lanes from pixel `first`, in
+// double precision, operation for operation.
+template <class DD, class VD = hn::Vec<DD>>
+HWY_INLINE hn::Vec<hn::Rebind<int32_t, DD>> depthHalf(DD dd, const SpanJob &job, int first)
+{
+    const VD i = hn::Add(hn::Iota(dd, 0.0), hn::Set(dd, double(first)));
+    const VD one = hn::Set(dd, 1.0), invArea = hn::Set(dd, job.invArea);
+    // Edge values are exact integers in a double: e + i * step is exact, as the scalar path's.
+    const VD l0 = hn::Mul(hn::Add(hn::Set(dd, job.e[0]), hn::Mul(i, hn::Set(dd, job.step[0]))), invArea);
+    const VD l1 = hn::Mul(hn::Add(hn::Set(dd, job.e[1]), hn::Mul(i, hn::Set(dd, job.step[1]))), invArea);
+    const VD l2 = hn::Sub(hn::Sub(one, l0), l1);
+    VD z = hn::Add(hn::Add(hn::Mul(hn::Set(dd, job.z[0]), l0), hn::Mul(hn::Set(dd, job.z[1]), l1)),
+                   hn::Mul(hn::Set(dd, job.z[2]), l2));
+    z = hn::IfThenElseZero(hn::Gt(z, hn::Zero(dd)), z);
+    z = hn::IfThenElse(hn::Lt(z, one), z, one);
+    const VD q = hn::Floor(hn::Add(hn::Mul(z, hn::Set(dd, double(job.depthMax))), hn::Set(dd, 0.5)));
+    return hn::DemoteTo(hn::Rebind<int32_t, DD>(), q);
+}
+
+// mergePixel()'s blend on lanes: `c` (RGBA, saturated, specular added) becomes the
+// blended colour over the pixels `old`.
+template <class DF, class VU, class VF = hn::Vec<DF>>
+HWY_INLINE void blendLanes(DF df, const OutputMerge &m, VU old, VF c[4])
+{
+    const hn::RebindToSigned<DF> di;
+    const hn::RebindToUnsigned<DF> du;
+    const VF one = hn::Set(df, 1.0f), toUnit = hn::Set(df, 1.0f / 255.0f);
+    VF d[4], k[4];
+    for (int ch = 0; ch < 4; ++ch) k[ch] = hn::Set(df, float(m.constant[ch]));
     auto byteOf = [&](int shift) {
-        const VU b = hn::And(hn::ShiftRightSame(old, shift), hn::Set(DU(), 0xFFu));
-        return hn::Div(hn::PromoteTo(dd, hn::BitCast(di, b)), k255);
+        const VU b = hn::And(hn::ShiftRightSame(old, shift), hn::Set(du, 0xFFu));
+        return hn::Mul(hn::ConvertTo(df, hn::BitCast(di, b)), toUnit);
     };
     d[0] = byteOf(16);
     d[1] = byteOf(8);
     d[2] = byteOf(0);
     d[3] = m.alpha ? byteOf(24) : one;
-    auto factor = [&](D3DBLEND f, int ch) -> VD {
+    const VF *s = c;
+    auto factor = [&](D3DBLEND f, int ch) -> VF {
         switch (f) {
-        case D3DBLEND_ZERO: return hn::Zero(dd);
+        case D3DBLEND_ZERO: return hn::Zero(df);
         case D3DBLEND_ONE: return one;
         case D3DBLEND_SRCCOLOR: return s[ch];
         case D3DBLEND_INVSRCCOLOR: return hn::Sub(one, s[ch]);
@@ -84,124 +93,123 @@ HWY_INLINE void blendLanes(DD dd, DI di, DU, const OutputMerge &m, VU old, VD c[
         case D3DBLEND_DESTCOLOR: return d[ch];
         case D3DBLEND_INVDESTCOLOR: return hn::Sub(one, d[ch]);
         case D3DBLEND_SRCALPHASAT: {
-            const VD inv = hn::Sub(one, d[3]); // std::min(a, b): b only when b < a
+            const VF inv = hn::Sub(one, d[3]); // std::min(a, b): b only when b < a
             return ch == 3 ? one : hn::IfThenElse(hn::Lt(inv, s[3]), inv, s[3]);
         }
         case D3DBLEND_BLENDFACTOR: return k[ch];
         case D3DBLEND_INVBLENDFACTOR: return hn::Sub(one, k[ch]);
-        default: return hn::Zero(dd);
+        default: return hn::Zero(df);
         }
     };
+    VF out[4];
     for (int ch = 0; ch < 4; ++ch) {
         // The alpha channel blends by its own factors and operation (the colour's unless separate).
-        const D3DBLEND sf = ch == 3 ? m.srcBlendAlpha : m.srcBlend, df = ch == 3 ? m.destBlendAlpha : m.destBlend;
+        const D3DBLEND sf = ch == 3 ? m.srcBlendAlpha : m.srcBlend, df2 = ch == 3 ? m.destBlendAlpha : m.destBlend;
         const bool both = sf == D3DBLEND_BOTHSRCALPHA || sf == D3DBLEND_BOTHINVSRCALPHA;
-        const VD bothA = sf == D3DBLEND_BOTHSRCALPHA ? s[3] : hn::Sub(one, s[3]);
-        const VD fs = both ? bothA : factor(sf, ch);
-        const VD fd = both ? hn::Sub(one, bothA) : factor(df, ch);
+        const VF bothA = sf == D3DBLEND_BOTHSRCALPHA ? s[3] : hn::Sub(one, s[3]);
+        const VF fs = both ? bothA : factor(sf, ch);
+        const VF fd = both ? hn::Sub(one, bothA) : factor(df2, ch);
         switch (ch == 3 ? m.blendOpAlpha : m.blendOp) {
-        case D3DBLENDOP_SUBTRACT: c[ch] = hn::Sub(hn::Mul(s[ch], fs), hn::Mul(d[ch], fd)); break;
-        case D3DBLENDOP_REVSUBTRACT: c[ch] = hn::Sub(hn::Mul(d[ch], fd), hn::Mul(s[ch], fs)); break;
-        case D3DBLENDOP_MIN: c[ch] = hn::IfThenElse(hn::Lt(d[ch], s[ch]), d[ch], s[ch]); break;
-        case D3DBLENDOP_MAX: c[ch] = hn::IfThenElse(hn::Lt(s[ch], d[ch]), d[ch], s[ch]); break;
-        default: c[ch] = hn::Add(hn::Mul(s[ch], fs), hn::Mul(d[ch], fd)); break;
+        case D3DBLENDOP_SUBTRACT: out[ch] = hn::Sub(hn::Mul(s[ch], fs), hn::Mul(d[ch], fd)); break;
+        case D3DBLENDOP_REVSUBTRACT: out[ch] = hn::Sub(hn::Mul(d[ch], fd), hn::Mul(s[ch], fs)); break;
+        case D3DBLENDOP_MIN: out[ch] = hn::IfThenElse(hn::Lt(d[ch], s[ch]), d[ch], s[ch]); break;
+        case D3DBLENDOP_MAX: out[ch] = hn::IfThenElse(hn::Lt(s[ch], d[ch]), d[ch], s[ch]); break;
+        default: out[ch] = hn::Add(hn::Mul(s[ch], fs), hn::Mul(d[ch], fd)); break;
         }
     }
+    for (int ch = 0; ch < 4; ++ch) c[ch] = out[ch];
 }
 
+// The pixels from `x` on: `covered` of them (at most a vector's worth) are real.
 // Merge: blending or a write mask (the pixels already there are read); without, the
 // lanes only write, and the loop carries none of the merge's code.
+// Masked: only the covered lanes are read (the run's last pixels, where a whole vector
+// could reach past the target's memory).
+template <bool Merge, bool Masked, class DF, class M = hn::Mask<DF>>
+HWY_INLINE uint64_t shadeLanes(DF df, const SpanJob &job, int x, M covered, uint32_t *color, uint32_t *depth)
+{
+    const hn::RebindToSigned<DF> di;
+    const hn::RebindToUnsigned<DF> du;
+    using VF = hn::Vec<DF>;
+    const OutputMerge &m = job.merge;
+    M pass = covered;
+    auto load = [&](const uint32_t *p) {
+        if constexpr (Masked) return hn::MaskedLoad(hn::RebindMask(du, covered), du, p);
+        else return hn::LoadU(du, p);
+    };
+    hn::Vec<decltype(di)> q = hn::Zero(di);
+    if (depth) {
+#if HWY_TARGET == HWY_SCALAR
+        q = depthHalf(hn::Rebind<double, DF>(), job, x); // one lane
+#else
+        const hn::Repartition<double, DF> dd; // half the lanes
+        q = hn::Combine(di, depthHalf(dd, job, x + int(hn::Lanes(dd))), depthHalf(dd, job, x));
+#endif
+        const auto stored = hn::BitCast(di, hn::And(load(depth), hn::Set(du, job.depthMax))); // no stencil
+        pass = hn::And(pass, hn::RebindMask(df, depthLanes(di, job.depthFunc, q, stored)));
+        if (hn::AllFalse(df, pass)) return 0;
+    }
+    const auto store = hn::RebindMask(du, pass);
+    if (depth && job.depthWrite) {
+        const auto old = load(depth);
+        hn::BlendedStore(hn::Or(hn::And(old, hn::Set(du, ~job.depthMax)), hn::BitCast(du, q)), store, du, depth);
+    }
+    const VF i = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(x)));
+    VF inv = hn::Set(df, 1.0f);
+    if (job.perspective) {
+        const VF w = hn::Add(hn::Set(df, job.w), hn::Mul(i, hn::Set(df, job.wStep)));
+        inv = hn::IfThenElseZero(hn::Ne(w, hn::Zero(df)), hn::Div(hn::Set(df, 1.0f), w));
+    }
+    auto channel = [&](int ch) {
+        return hn::Mul(hn::Add(hn::Set(df, job.colorBase[ch]), hn::Mul(i, hn::Set(df, job.colorStep[ch]))), inv);
+    };
+    VF c[4];
+    for (int ch = 0; ch < 4; ++ch) c[ch] = channel(ch);
+    if (m.specular)
+        for (int ch = 0; ch < 3; ++ch) c[ch] = hn::Add(c[ch], channel(4 + ch));
+    const auto old = Merge ? load(color) : hn::Zero(du);
+    if (Merge && m.blend) {
+        for (VF &v : c) v = saturateLanes(df, v);
+        blendLanes(df, m, old, c);
+    }
+    auto byte = [&](const VF &v) { return hn::BitCast(du, byteLanes(df, v)); };
+    const auto a = m.alpha ? byte(c[3]) : hn::Set(du, 0xFFu);
+    auto pixel = hn::Or(hn::Or(hn::ShiftLeft<24>(a), hn::ShiftLeft<16>(byte(c[0]))),
+                        hn::Or(hn::ShiftLeft<8>(byte(c[1])), byte(c[2])));
+    if (Merge && m.keep) {
+        const auto keep = hn::Set(du, m.keep);
+        pixel = hn::Or(hn::And(old, keep), hn::AndNot(keep, pixel));
+    }
+    hn::BlendedStore(pixel, store, du, color);
+    return hn::CountTrue(df, pass);
+}
+
 template <bool Merge>
 uint64_t shadeSpanLanes(const SpanJob &job)
 {
-    const hn::ScalableTag<double> dd;
-    const hn::Rebind<int32_t, decltype(dd)> di;
-    const hn::Rebind<uint32_t, decltype(dd)> du;
-    using VD = hn::Vec<decltype(dd)>;
-    const int lanes = int(hn::Lanes(dd));
+    const hn::ScalableTag<float> df;
+    const int lanes = int(hn::Lanes(df));
     uint64_t samples = 0;
     int x = 0;
-
-    const VD iota = hn::Iota(dd, 0.0);
-    VD e[3], step[3], bias[3];
-    for (int k = 0; k < 3; ++k) {
-        step[k] = hn::Set(dd, job.step[k] * lanes);
-        e[k] = hn::Add(hn::Set(dd, job.e[k]), hn::Mul(iota, hn::Set(dd, job.step[k])));
-        bias[k] = hn::Set(dd, job.bias[k]);
-    }
-    const OutputMerge &m = job.merge;
-    const VD zero = hn::Zero(dd), one = hn::Set(dd, 1.0), invArea = hn::Set(dd, job.invArea);
-    const VD depthMax = hn::Set(dd, double(job.depthMax));
-
-    for (; x + lanes <= job.count; x += lanes) {
-        auto covered = hn::Ge(hn::Add(e[0], bias[0]), zero);
-        covered = hn::And(covered, hn::Ge(hn::Add(e[1], bias[1]), zero));
-        covered = hn::And(covered, hn::Ge(hn::Add(e[2], bias[2]), zero));
-        if (!hn::AllFalse(dd, covered)) {
-            const VD l0 = hn::Mul(e[0], invArea);
-            const VD l1 = hn::Mul(e[1], invArea);
-            const VD l2 = hn::Sub(hn::Sub(one, l0), l1);
-            auto weigh = [&](const double *v, size_t stride) {
-                return hn::Add(hn::Add(hn::Mul(hn::Set(dd, v[0]), l0), hn::Mul(hn::Set(dd, v[stride]), l1)),
-                               hn::Mul(hn::Set(dd, v[2 * stride]), l2));
-            };
-            auto pass = covered;
-            VD q = zero;
-            if (job.depth) {
-                VD z = weigh(job.z, 1);
-                z = hn::IfThenElseZero(hn::Gt(z, zero), z);
-                z = hn::IfThenElse(hn::Lt(z, one), z, one);
-                q = hn::Floor(hn::Add(hn::Mul(z, depthMax), hn::Set(dd, 0.5)));
-                const auto stored = hn::BitCast(
-                    di, hn::And(hn::LoadU(du, job.depth + x), hn::Set(du, job.depthMax))); // without stencil
-                pass = hn::And(pass, depthLanes(dd, job.depthFunc, q, hn::PromoteTo(dd, stored)));
-            }
-            if (!hn::AllFalse(dd, pass)) {
-                samples += hn::CountTrue(dd, pass);
-                const auto store = narrowMask(du, dd, pass);
-                if (job.depth && job.depthWrite) {
-                    const auto old = hn::LoadU(du, job.depth + x);
-                    const auto keep = hn::Set(du, ~job.depthMax);
-                    const auto value = hn::BitCast(du, hn::DemoteTo(di, q));
-                    hn::BlendedStore(hn::Or(hn::And(old, keep), value), store, du, job.depth + x);
-                }
-                const VD r = weigh(job.rhw, 1);
-                const VD inv = hn::IfThenElseZero(hn::Ne(r, zero), hn::Div(one, r));
-                VD c[4];
-                for (int ch = 0; ch < 4; ++ch) c[ch] = hn::Mul(weigh(&job.attr[0][ch], 8), inv);
-                if (m.specular)
-                    for (int ch = 0; ch < 3; ++ch) c[ch] = hn::Add(c[ch], hn::Mul(weigh(&job.attr[0][4 + ch], 8), inv));
-                const auto old = Merge ? hn::LoadU(du, job.color + x) : hn::Zero(du);
-                if (Merge && m.blend) blendLanes(dd, di, du, m, old, c);
-                auto channel = [&](const VD &v) { return hn::BitCast(du, hn::DemoteTo(di, byteLanes(dd, v))); };
-                const auto a = m.alpha ? channel(c[3]) : hn::Set(du, 0xFFu);
-                auto pixel = hn::Or(hn::Or(hn::ShiftLeft<24>(a), hn::ShiftLeft<16>(channel(c[0]))),
-                                    hn::Or(hn::ShiftLeft<8>(channel(c[1])), channel(c[2])));
-                if (Merge && m.keep) {
-                    const auto keep = hn::Set(du, m.keep);
-                    pixel = hn::Or(hn::And(old, keep), hn::AndNot(keep, pixel));
-                }
-                hn::BlendedStore(pixel, store, du, job.color + x);
-            }
-        }
-        for (int k = 0; k < 3; ++k) e[k] = hn::Add(e[k], step[k]);
-    }
-
-    // The remaining pixels, one at a time, with the same arithmetic.
-    double ex[3];
-    for (int k = 0; k < 3; ++k) ex[k] = job.e[k] + job.step[k] * x;
-    for (; x < job.count; ++x, ex[0] += job.step[0], ex[1] += job.step[1], ex[2] += job.step[2]) {
-        if (ex[0] + job.bias[0] < 0 || ex[1] + job.bias[1] < 0 || ex[2] + job.bias[2] < 0) continue;
-        double z, color[8];
-        interpolate(ex, job.invArea, job.z, job.rhw, job.attr, z, color);
-        if (job.depth) {
-            const uint32_t q = quantizeDepth(z, job.depthMax);
-            if (!depthPasses(job.depthFunc, q, job.depth[x] & job.depthMax)) continue;
-            if (job.depthWrite) job.depth[x] = (job.depth[x] & ~job.depthMax) | q;
-        }
-        ++samples;
-        job.color[x] = mergePixel(job.color[x], color, job.merge);
-    }
+    for (; x + lanes <= job.count; x += lanes)
+        samples += shadeLanes<Merge, false>(df, job, x, hn::FirstN(df, size_t(lanes)), job.color + x,
+                                            job.depth ? job.depth + x : nullptr);
+    if (x == job.count) return samples;
+    const auto rest = hn::FirstN(df, size_t(job.count - x));
+#if HWY_TARGET <= HWY_AVX2
+    // Masked loads and stores that touch only the covered lanes' memory.
+    samples += shadeLanes<Merge, true>(df, job, x, rest, job.color + x, job.depth ? job.depth + x : nullptr);
+#else
+    // Here a masked load reads the whole vector: the last pixels go through copies.
+    constexpr size_t kMaxLanes = HWY_MAX_BYTES / sizeof(float);
+    HWY_ALIGN uint32_t color[kMaxLanes] = {}, depth[kMaxLanes] = {};
+    const int n = job.count - x;
+    for (int i = 0; i < n; ++i) color[i] = job.color[x + i];
+    for (int i = 0; job.depth && i < n; ++i) depth[i] = job.depth[x + i];
+    samples += shadeLanes<Merge, false>(df, job, x, rest, color, job.depth ? depth : nullptr);
+    for (int i = 0; i < n; ++i) job.color[x + i] = color[i];
+    for (int i = 0; job.depth && i < n; ++i) job.depth[x + i] = depth[i];
+#endif
     return samples;
 }
 

@@ -1,7 +1,11 @@
-// The pixel work of one row of one triangle for the common case (no blending, all
-// colour channels written, Gouraud shading), with SIMD lanes chosen at run time through
-// Highway. The arithmetic is the scalar path's, operation for operation in double
-// precision without fused multiply-adds, so every instruction set gives the same bits.
+// The pixel work of one run of covered pixels of one triangle's row for the common case
+// (Gouraud or flat colours, depth test without stencil, any blend and write mask), on
+// SIMD lanes chosen at run time through Highway. Depth is the scalar path's arithmetic,
+// operation for operation in double precision, so a pixel's depth is the same bits
+// whichever path draws it (multi-pass rendering with D3DCMP_EQUAL relies on that).
+// Colours and blending are single precision on twice the lanes: the result is within a
+// step of a byte of the double-precision merge, and the same bits on every instruction
+// set (no fused multiply-adds, this file's compile options).
 #pragma once
 
 #include <d3d9.h>
@@ -33,22 +37,25 @@ struct OutputMerge {
 };
 
 struct SpanJob {
-    uint32_t *color;      // the target row, at the span's first pixel
+    uint32_t *color;      // the target row, at the run's first pixel
     uint32_t *depth;      // the depth row at the first pixel, or null: no depth test
-    int count;            // pixels in the span
-    double e[3];          // edge values at the first pixel (exact integers)
-    double step[3];       // their change per pixel
-    double bias[3];       // 0 for top-left edges, -1 otherwise
+    int count;            // covered pixels in the run
+    double e[2];          // edge values 0 and 1 at the first pixel (exact integers)
+    double step[2];       // their change per pixel
     double invArea;
-    double z[3], rhw[3];
-    double attr[3][8];    // colours times rhw
+    double z[3];          // the vertices' depths: interpolateDepth()
+    // Colours (RGBA, specular RGBA) along the run: numerator + i * step at the run's i-th
+    // pixel, divided by w + i * wStep when `perspective`.
+    float colorBase[8], colorStep[8];
+    float w, wStep;
+    bool perspective;
     uint32_t depthMax;    // 0xFFFF or 0xFFFFFF
     D3DCMPFUNC depthFunc;
     bool depthWrite;
     OutputMerge merge;
 };
 
-// Shades the span; returns the number of pixels that passed the depth test.
+// Shades the run; returns the number of pixels that passed the depth test.
 uint64_t shadeSpan(const SpanJob &job);
 
 // --- The per-pixel arithmetic both paths share -------------------------------------------

@@ -14,20 +14,41 @@ inline int32_t toFixed(float v) { return int32_t(std::lround(v * float(1 << kSub
 inline int32_t ceilPixel(int64_t f) { return int32_t((f + (1 << kSubpixelBits) - 1) >> kSubpixelBits); }
 inline int32_t floorPixel(int64_t f) { return int32_t(f >> kSubpixelBits); }
 
+// Narrows [x0, x1] to the pixels of row y inside the triangle: where every edge value
+// plus its bias (0 on top and left edges) is >= 0. Exact integer arithmetic, so the run
+// is the pixels a per-pixel test would pick; false if none.
+inline bool coveredRun(const Rasterizer::Triangle &t, int y, int &x0, int &x1)
+{
+    const int64_t from = x0;
+    for (int k = 0; k < 3; ++k) {
+        // E(from + d) = e + a * d
+        const int64_t e = t.a[k] * from + t.b[k] * y + t.c[k] + t.bias[k], a = t.a[k];
+        if (a == 0) {
+            if (e < 0) return false;
+        } else if (a > 0) {
+            if (e < 0) x0 = int(std::max<int64_t>(x0, from + (-e + a - 1) / a)); // d >= ceil(-e / a)
+        } else {
+            if (e < 0) return false; // decreasing from a negative value
+            x1 = int(std::min<int64_t>(x1, from + e / -a)); // d <= floor(e / -a)
+        }
+    }
+    return x0 <= x1;
+}
+
 // Calls pixel(x, y, e) for each pixel of [x0, x1] x [y0, y1] inside the triangle, with the
-// pixel's edge values (an edge value of 0 counts on top and left edges only), and
-// endRow(y) after each row. Always inlined: as a call, the blended fill path ran 20%
-// slower (bench_micro FillBlended, 26.6 -> 32.4 ms).
+// pixel's edge values, and endRow(y) after each row. Always inlined: as a call, the
+// blended fill path ran 20% slower (bench_micro FillBlended, 26.6 -> 32.4 ms).
 template <class Pixel, class EndRow>
 [[gnu::always_inline]] inline void forEachCoveredPixel(const Rasterizer::Triangle &t, int x0, int y0, int x1,
                                                        int y1, Pixel pixel, EndRow endRow)
 {
     for (int y = y0; y <= y1; ++y) {
-        double e[3];
-        for (int k = 0; k < 3; ++k) e[k] = double(t.a[k] * x0 + t.b[k] * y + t.c[k]);
-        for (int x = x0; x <= x1; ++x, e[0] += double(t.a[0]), e[1] += double(t.a[1]), e[2] += double(t.a[2])) {
-            if (e[0] + double(t.bias[0]) < 0 || e[1] + double(t.bias[1]) < 0 || e[2] + double(t.bias[2]) < 0) continue;
-            pixel(x, y, e);
+        int from = x0, to = x1;
+        if (coveredRun(t, y, from, to)) {
+            double e[3];
+            for (int k = 0; k < 3; ++k) e[k] = double(t.a[k] * from + t.b[k] * y + t.c[k]);
+            for (int x = from; x <= to; ++x, e[0] += double(t.a[0]), e[1] += double(t.a[1]), e[2] += double(t.a[2]))
+                pixel(x, y, e);
         }
         endRow(y);
     }
@@ -411,41 +432,41 @@ void Rasterizer::shadeTriangleInTile(const Triangle &t, int x0, int y0, int x1, 
         shadeLitTriangle(t, x0, y0, x1, y1, samples);
         return;
     }
-    if (!t.flat) {
-        SpanJob job;
-        job.count = x1 - x0 + 1;
-        for (int k = 0; k < 3; ++k) {
-            job.step[k] = double(t.a[k]);
-            job.bias[k] = double(t.bias[k]);
-        }
-        job.invArea = t.invArea;
-        std::copy(t.z, t.z + 3, job.z);
-        std::copy(t.rhw, t.rhw + 3, job.rhw);
-        std::copy(&t.attr[0][0], &t.attr[0][0] + 24, &job.attr[0][0]);
-        const bool depth = ds_ && out_.zEnable;
-        job.depthMax = depth ? ds_->depthMax() : 0;
-        job.depthFunc = out_.zFunc;
-        job.depthWrite = out_.zWriteEnable;
-        job.merge = merge_;
-        for (int y = y0; y <= y1; ++y) {
-            for (int k = 0; k < 3; ++k) job.e[k] = double(t.a[k] * x0 + t.b[k] * y + t.c[k]);
-            job.color = reinterpret_cast<uint32_t *>(rt_->row(UINT(y))) + x0;
-            job.depth = depth ? ds_->pixels32() + size_t(y) * ds_->desc().width + x0 : nullptr;
-            samples += shadeSpan(job);
-        }
-        return;
+    SpanJob job{};
+    for (int k = 0; k < 2; ++k) job.step[k] = double(t.a[k]);
+    job.invArea = t.invArea;
+    std::copy(t.z, t.z + 3, job.z);
+    const bool depth = ds_ && out_.zEnable;
+    job.depthMax = depth ? ds_->depthMax() : 0;
+    job.depthFunc = out_.zFunc;
+    job.depthWrite = out_.zWriteEnable;
+    job.merge = merge_;
+    // Colours along a row: the numerators (colour times 1/w) and 1/w are linear in screen
+    // space. A flat triangle's colours, and the colours of one whose vertices share w
+    // (pre-transformed or orthographic), are linear themselves: no division per pixel.
+    job.perspective = !t.flat && !(t.rhw[0] == t.rhw[1] && t.rhw[1] == t.rhw[2]);
+    const double unit = t.flat || job.perspective ? 1.0 : (t.rhw[0] != 0.0 ? 1.0 / t.rhw[0] : 0.0);
+    const double l0x = double(t.a[0]) * t.invArea, l1x = double(t.a[1]) * t.invArea;
+    const int channels = merge_.specular ? 7 : 4; // specular alpha only feeds fog (the staged path)
+    for (int ch = 0; ch < channels; ++ch) {
+        const double a0 = t.attr[0][ch], a1 = t.attr[1][ch], a2 = t.attr[2][ch];
+        job.colorStep[ch] = t.flat ? 0.0f : float(((a0 - a2) * l0x + (a1 - a2) * l1x) * unit);
+        if (t.flat) job.colorBase[ch] = float(a0);
     }
-    double color[8];
-    if (t.flat) std::copy(t.attr[0], t.attr[0] + 8, color);
-    forEachCoveredPixel(
-        t, x0, y0, x1, y1,
-        [&](int x, int y, const double e[3]) {
-            double z;
-            if (t.flat) z = interpolateDepth(e, t.invArea, t.z); // colours stay v0's
-            else interpolate(e, t.invArea, t.z, t.rhw, t.attr, z, color);
-            shadePixel(x, y, z, color, samples);
-        },
-        [](int) {});
+    job.wStep = float((t.rhw[0] - t.rhw[2]) * l0x + (t.rhw[1] - t.rhw[2]) * l1x);
+    for (int y = y0; y <= y1; ++y) {
+        int from = x0, to = x1;
+        if (!coveredRun(t, y, from, to)) continue;
+        job.count = to - from + 1;
+        for (int k = 0; k < 2; ++k) job.e[k] = double(t.a[k] * from + t.b[k] * y + t.c[k]);
+        const double l0 = job.e[0] * t.invArea, l1 = job.e[1] * t.invArea, l2 = (1.0 - l0) - l1;
+        for (int ch = 0; !t.flat && ch < channels; ++ch)
+            job.colorBase[ch] = float(((t.attr[0][ch] * l0 + t.attr[1][ch] * l1) + t.attr[2][ch] * l2) * unit);
+        job.w = float((t.rhw[0] * l0 + t.rhw[1] * l1) + t.rhw[2] * l2);
+        job.color = reinterpret_cast<uint32_t *>(rt_->row(UINT(y))) + from;
+        job.depth = depth ? ds_->pixels32() + size_t(y) * ds_->desc().width + from : nullptr;
+        samples += shadeSpan(job);
+    }
 }
 
 void Rasterizer::rasterizeTile(unsigned tile)
