@@ -116,6 +116,9 @@ bool Rasterizer::begin(const OutputState &output, CpuSurface *renderTarget, CpuS
     tilesX_ = int((d.width + kTileSize - 1) / kTileSize);
     tilesY_ = int((d.height + kTileSize - 1) / kTileSize);
     bins_.resize(size_t(tilesX_) * tilesY_);
+    tileSamples_.resize(bins_.size());
+    busyTiles_.clear();
+    boundsArea_ = 0;
     return clipLeft_ < clipRight_ && clipTop_ < clipBottom_;
 }
 
@@ -188,7 +191,12 @@ void Rasterizer::addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, con
     const uint32_t index = uint32_t(triangles_.size());
     triangles_.push_back(t);
     for (int ty = t.minY / kTileSize; ty <= t.maxY / kTileSize; ++ty)
-        for (int tx = t.minX / kTileSize; tx <= t.maxX / kTileSize; ++tx) bins_[size_t(ty) * tilesX_ + tx].push_back(index);
+        for (int tx = t.minX / kTileSize; tx <= t.maxX / kTileSize; ++tx) {
+            std::vector<uint32_t> &bin = bins_[size_t(ty) * tilesX_ + tx];
+            if (bin.empty()) busyTiles_.push_back(unsigned(ty * tilesX_ + tx));
+            bin.push_back(index);
+        }
+    boundsArea_ += uint64_t(t.maxX - t.minX + 1) * uint64_t(t.maxY - t.minY + 1);
 }
 
 void Rasterizer::addLine(const ScreenVertex &v0, const ScreenVertex &v1) { lines_.push_back({v0, v1}); }
@@ -488,12 +496,13 @@ void Rasterizer::end()
 {
     uint64_t samples = 0;
     if (!triangles_.empty()) {
+        // A small draw is over before the workers would have woken up: the draw-call scene's
+        // 10,000 quads of 80 pixels spent a third of their time in futex calls.
+        if (boundsArea_ < kPixelsForWorkers)
+            for (unsigned tile : busyTiles_) rasterizeTile(tile);
+        else pool_.forEach(unsigned(busyTiles_.size()), [this](unsigned i) { rasterizeTile(busyTiles_[i]); });
+        for (unsigned tile : busyTiles_) samples += tileSamples_[tile];
         busyTiles_.clear();
-        for (unsigned i = 0; i < bins_.size(); ++i)
-            if (!bins_[i].empty()) busyTiles_.push_back(i);
-        tileSamples_.assign(bins_.size(), 0);
-        pool_.forEach(unsigned(busyTiles_.size()), [this](unsigned i) { rasterizeTile(busyTiles_[i]); });
-        for (uint64_t s : tileSamples_) samples += s;
         triangles_.clear();
     }
 

@@ -99,7 +99,9 @@ private:
     std::vector<Surface> surfaces_;
     std::vector<Coords> coords_;
     std::vector<std::vector<uint32_t>> bins_;
-    std::vector<unsigned> busyTiles_;
+    std::vector<unsigned> busyTiles_; // tiles with triangles, in the order each got its first
+    uint64_t boundsArea_ = 0;         // the triangles' bounding boxes' pixels, summed
+    static constexpr uint64_t kPixelsForWorkers = 8192;
     std::vector<uint64_t> tileSamples_;
     struct Line { ScreenVertex v0, v1; };
     std::vector<Line> lines_;
