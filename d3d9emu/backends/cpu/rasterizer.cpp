@@ -8,7 +8,13 @@ namespace d3d9emu::backend::cpu {
 
 namespace {
 
-inline int32_t toFixed(float v) { return int32_t(std::lround(v * float(1 << kSubpixelBits))); }
+// Rounded to the nearest sub-pixel step, halves away from zero: std::lround's result
+// without its library call (a float plus 0.5 is exact in double, so truncating rounds).
+inline int32_t toFixed(float v)
+{
+    const double f = double(v * float(1 << kSubpixelBits));
+    return int32_t(f >= 0.0 ? f + 0.5 : f - 0.5);
+}
 
 // Floor division by 2^kSubpixelBits of a fixed-point value, rounding up or down.
 inline int32_t ceilPixel(int64_t f) { return int32_t((f + (1 << kSubpixelBits) - 1) >> kSubpixelBits); }
