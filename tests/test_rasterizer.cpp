@@ -376,7 +376,57 @@ std::vector<uint32_t> renderLitCylinder(const char *threads, bool blendOneZero =
     return dev.readBack();
 }
 
+// Thousands of overlapping, blended triangles (many cross the near plane and are clipped,
+// some are culled), without a depth test: the picture depends on their order.
+std::vector<uint32_t> renderTriangleCloud(const char *threads)
+{
+    ScopedEnv env("D3D9EMU_THREADS", threads);
+    TestDevice dev(160, 120);
+    if (!dev) return {};
+    struct V {
+        float x, y, z;
+        D3DCOLOR color;
+    };
+    std::vector<V> v;
+    uint32_t seed = 7;
+    auto unit = [&] { return float((seed = seed * 1664525u + 1013904223u) >> 8) / float(1 << 24); };
+    for (int i = 0; i < 3 * 6000; ++i)
+        v.push_back({unit() * 6 - 3, unit() * 4.5f - 2.25f, unit() * 6 - 1, 0x60000000u | (seed & 0xFFFFFFu)});
+    D3DXMATRIX view, proj;
+    D3DXVECTOR3 eye(0, 0, -3), at(0, 0, 0), up(0, 1, 0);
+    D3DXMatrixLookAtLH(&view, &eye, &at, &up);
+    D3DXMatrixPerspectiveFovLH(&proj, D3DX_PI / 2, 4.0f / 3, 0.5f, 100);
+    dev->SetTransform(D3DTS_VIEW, &view);
+    dev->SetTransform(D3DTS_PROJECTION, &proj);
+    dev->SetRenderState(D3DRS_LIGHTING, FALSE);
+    dev->SetRenderState(D3DRS_ZENABLE, FALSE);
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_CCW);
+    dev->SetRenderState(D3DRS_ALPHABLENDENABLE, TRUE);
+    dev->SetRenderState(D3DRS_SRCBLEND, D3DBLEND_SRCALPHA);
+    dev->SetRenderState(D3DRS_DESTBLEND, D3DBLEND_INVSRCALPHA);
+    dev->SetFVF(D3DFVF_XYZ | D3DFVF_DIFFUSE);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 1.0f, 0);
+    dev->BeginScene();
+    dev->DrawPrimitiveUP(D3DPT_TRIANGLELIST, UINT(v.size() / 3), v.data(), sizeof(V));
+    dev->EndScene();
+    return dev.readBack();
+}
+
 } // namespace
+
+TEST(Rasterizer, SameBitsWhenThreadsSetUpTrianglesTogether)
+{
+    // 6000 triangles: enough that every thread sets up a share of them.
+    const std::vector<uint32_t> one = renderTriangleCloud("1");
+    const std::vector<uint32_t> two = renderTriangleCloud("2");
+    const std::vector<uint32_t> five = renderTriangleCloud("5");
+    ASSERT_FALSE(one.empty());
+    EXPECT_EQ(one, two);
+    EXPECT_EQ(one, five);
+    int lit = 0;
+    for (uint32_t p : one) lit += (p & 0xFFFFFF) != 0;
+    EXPECT_GT(lit, int(one.size()) * 3 / 4); // the triangles cover most of the target
+}
 
 TEST(Rasterizer, SameBitsForOneOrManyThreads)
 {

@@ -126,20 +126,22 @@ bool CpuBackend::pretransformedToScreen(const ClipVertex &v, ScreenVertex &s) co
     return rasterizable(s);
 }
 
-void CpuBackend::emitClipped(const DrawCall &call, const ClipVertex *polygon, unsigned count, bool flat)
+void CpuBackend::emitClipped(const DrawCall &call, const ClipVertex *polygon, unsigned count, bool flat,
+                             unsigned part)
 {
     ScreenVertex screen[kMaxClippedVertices];
     for (unsigned i = 0; i < count; ++i)
         if (!toScreen(polygon[i], screen[i])) return;
-    emitPolygon(call, screen, count, flat);
+    emitPolygon(call, screen, count, flat, part);
 }
 
-void CpuBackend::emitPolygon(const DrawCall &call, const ScreenVertex *screen, unsigned count, bool flat)
+void CpuBackend::emitPolygon(const DrawCall &call, const ScreenVertex *screen, unsigned count, bool flat,
+                             unsigned part)
 {
     const D3DFILLMODE fill = call.output.fill;
     for (unsigned i = 1; i + 1 < count; ++i) {
         if (fill == D3DFILL_SOLID) {
-            rasterizer_.addTriangle(screen[0], screen[i], screen[i + 1], flat);
+            rasterizer_.addTriangle(screen[0], screen[i], screen[i + 1], flat, part);
             continue;
         }
         // Wireframe and point modes draw the visible (not culled) triangle's outline or corners.
@@ -186,15 +188,14 @@ void CpuBackend::projectVertices(const DrawCall &call)
     });
 }
 
-void CpuBackend::triangle(const DrawCall &call, uint32_t i0, uint32_t i1, uint32_t i2)
+void CpuBackend::triangle(const DrawCall &call, uint32_t i0, uint32_t i1, uint32_t i2, unsigned part)
 {
-    ++stats_.primitives;
     const bool flat = call.output.shade == D3DSHADE_FLAT;
     const uint8_t c0 = outcodes_[i0], c1 = outcodes_[i1], c2 = outcodes_[i2];
     if ((c0 | c1 | c2) & kNotFinite) return;
     if ((c0 | c1 | c2) == 0) { // on screen as projected: the rasteriser takes v0's colours when flat
         if (call.output.fill == D3DFILL_SOLID) {
-            rasterizer_.addTriangle(screen_[i0], screen_[i1], screen_[i2], flat);
+            rasterizer_.addTriangle(screen_[i0], screen_[i1], screen_[i2], flat, part);
         } else { // outline or corners: lines and points take the first vertex's colours when flat
             ScreenVertex s[3] = {screen_[i0], screen_[i1], screen_[i2]};
             if (flat)
@@ -212,12 +213,27 @@ void CpuBackend::triangle(const DrawCall &call, uint32_t i0, uint32_t i1, uint32
     }
     ClipVertex polygon[kMaxClippedVertices];
     const unsigned n = clipper_.clipTriangle(v[0], v[1], v[2], polygon);
-    if (n >= 3) emitClipped(call, polygon, n, flat);
+    if (n >= 3) emitClipped(call, polygon, n, flat, part);
+}
+
+void CpuBackend::triangleOf(const DrawCall &call, const uint32_t *ix, uint32_t i, unsigned part)
+{
+    switch (call.primitive) {
+    case D3DPT_TRIANGLELIST: triangle(call, ix[3 * i], ix[3 * i + 1], ix[3 * i + 2], part); break;
+    case D3DPT_TRIANGLESTRIP:
+        // Odd triangles swap their first two vertices to keep the strip's winding; the
+        // first vertex of each triangle (the flat-shading one) is strip vertex i.
+        if (i & 1) triangle(call, ix[i], ix[i + 2], ix[i + 1], part);
+        else triangle(call, ix[i], ix[i + 1], ix[i + 2], part);
+        break;
+    default: // D3DPT_TRIANGLEFAN: from vertex i+1, the one that flat-shades fan triangle i; same winding
+        triangle(call, ix[i + 1], ix[i + 2], ix[0], part);
+        break;
+    }
 }
 
 void CpuBackend::line(const DrawCall &call, uint32_t i0, uint32_t i1)
 {
-    ++stats_.primitives;
     ClipVertex a = processed_[i0], b = processed_[i1];
     if (call.output.shade == D3DSHADE_FLAT) std::memcpy(b.color, a.color, sizeof a.color);
     if (call.key.transformed) {
@@ -232,7 +248,6 @@ void CpuBackend::line(const DrawCall &call, uint32_t i0, uint32_t i1)
 
 void CpuBackend::point(const DrawCall &call, uint32_t i0)
 {
-    ++stats_.primitives;
     const ClipVertex &v = processed_[i0];
     ScreenVertex s;
     if (call.key.transformed) {
@@ -298,6 +313,19 @@ void CpuBackend::draw(const DrawCall &call)
         return;
     const uint32_t *ix = indices_.data();
     const uint32_t n = call.primitiveCount;
+    stats_.primitives += n;
+    // Large filled triangle draws are set up by every thread, each a run of the triangles
+    // into a part of its own (the rasteriser draws the parts in order: the same picture).
+    if (triangles && call.output.fill == D3DFILL_SOLID && n >= kTrianglesForWorkers && pool_.threadCount() > 1) {
+        const unsigned parts = pool_.threadCount();
+        rasterizer_.setParts(parts);
+        pool_.forEach(parts, [&](unsigned part) {
+            const uint32_t first = uint32_t(uint64_t(n) * part / parts), last = uint32_t(uint64_t(n) * (part + 1) / parts);
+            for (uint32_t i = first; i < last; ++i) triangleOf(call, ix, i, part);
+        });
+        rasterizer_.end();
+        return;
+    }
     switch (call.primitive) {
     case D3DPT_POINTLIST:
         for (uint32_t i = 0; i < n; ++i) point(call, ix[i]);
@@ -309,19 +337,9 @@ void CpuBackend::draw(const DrawCall &call)
         for (uint32_t i = 0; i < n; ++i) line(call, ix[i], ix[i + 1]);
         break;
     case D3DPT_TRIANGLELIST:
-        for (uint32_t i = 0; i < n; ++i) triangle(call, ix[3 * i], ix[3 * i + 1], ix[3 * i + 2]);
-        break;
     case D3DPT_TRIANGLESTRIP:
-        // Odd triangles swap their first two vertices to keep the strip's winding; the
-        // first vertex of each triangle (the flat-shading one) is strip vertex i.
-        for (uint32_t i = 0; i < n; ++i) {
-            if (i & 1) triangle(call, ix[i], ix[i + 2], ix[i + 1]);
-            else triangle(call, ix[i], ix[i + 1], ix[i + 2]);
-        }
-        break;
     case D3DPT_TRIANGLEFAN:
-        // Written from vertex i+1, the one that flat-shades fan triangle i; same winding.
-        for (uint32_t i = 0; i < n; ++i) triangle(call, ix[i + 1], ix[i + 2], ix[0]);
+        for (uint32_t i = 0; i < n; ++i) triangleOf(call, ix, i, 0);
         break;
     default:
         break;

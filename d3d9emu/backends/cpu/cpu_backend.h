@@ -33,15 +33,19 @@ private:
     bool pretransformedToScreen(const ClipVertex &v, ScreenVertex &out) const;
     // Outcodes and screen vertices of processed_ (see screen_).
     void projectVertices(const DrawCall &call);
-    void triangle(const DrawCall &call, uint32_t i0, uint32_t i1, uint32_t i2);
+    // Triangle i of the draw's triangle list, strip or fan (ix: its vertex numbers), set
+    // up into rasteriser part `part`. Threads may set up different parts at once.
+    void triangleOf(const DrawCall &call, const uint32_t *ix, uint32_t i, unsigned part);
+    void triangle(const DrawCall &call, uint32_t i0, uint32_t i1, uint32_t i2, unsigned part);
     void line(const DrawCall &call, uint32_t i0, uint32_t i1);
     void point(const DrawCall &call, uint32_t i0);
     // Projects a clipped polygon and hands it on to emitPolygon.
-    void emitClipped(const DrawCall &call, const ClipVertex *polygon, unsigned count, bool flat);
+    void emitClipped(const DrawCall &call, const ClipVertex *polygon, unsigned count, bool flat, unsigned part = 0);
     // A convex screen-space polygon as a fan of triangles, or, in wireframe and point
     // fill, the outline or corners of the triangles that survive culling.
-    void emitPolygon(const DrawCall &call, const ScreenVertex *screen, unsigned count, bool flat);
+    void emitPolygon(const DrawCall &call, const ScreenVertex *screen, unsigned count, bool flat, unsigned part = 0);
 
+    static constexpr uint32_t kTrianglesForWorkers = 2048;
     const bool perPixelLighting_;
     ThreadPool pool_;
     VertexProcessor vertices_;

@@ -114,22 +114,40 @@ bool Rasterizer::begin(const OutputState &output, CpuSurface *renderTarget, CpuS
         clipRight_ = std::min(clipRight_, int(ds_->desc().width));
         clipBottom_ = std::min(clipBottom_, int(ds_->desc().height));
     }
-    triangles_.clear();
-    surfaces_.clear();
-    coords_.clear();
     lines_.clear();
     points_.clear();
     tilesX_ = int((d.width + kTileSize - 1) / kTileSize);
     tilesY_ = int((d.height + kTileSize - 1) / kTileSize);
-    bins_.resize(size_t(tilesX_) * tilesY_);
-    tileSamples_.resize(bins_.size());
-    busyTiles_.clear();
-    boundsArea_ = 0;
+    const size_t tiles = size_t(tilesX_) * tilesY_;
+    tileSamples_.resize(tiles);
+    tileListed_.resize(tiles);
+    if (parts_.empty()) parts_.resize(1);
+    for (Part &p : parts_) {
+        p.triangles.clear();
+        p.surfaces.clear();
+        p.coords.clear();
+        p.busyTiles.clear();
+        p.boundsArea = 0;
+        p.bins.resize(tiles);
+    }
+    partCount_ = 1;
     return clipLeft_ < clipRight_ && clipTop_ < clipBottom_;
 }
 
-void Rasterizer::addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, const ScreenVertex &v2, bool flat)
+void Rasterizer::setParts(unsigned count)
 {
+    if (parts_.size() < count) {
+        const size_t first = parts_.size();
+        parts_.resize(count);
+        for (size_t i = first; i < count; ++i) parts_[i].bins.resize(tileSamples_.size());
+    }
+    partCount_ = std::max(1u, count);
+}
+
+void Rasterizer::addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, const ScreenVertex &v2, bool flat,
+                             unsigned partIndex)
+{
+    Part &part = parts_[partIndex];
     int64_t x[3] = {toFixed(v0.x), toFixed(v1.x), toFixed(v2.x)};
     int64_t y[3] = {toFixed(v0.y), toFixed(v1.y), toFixed(v2.y)};
     // Twice the signed area; positive for clockwise on screen (y grows downwards).
@@ -183,26 +201,26 @@ void Rasterizer::addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, con
         Surface s;
         for (int k = 0; k < 3; ++k)
             for (int i = 0; i < kSurfaceFloats; ++i) s.s[k][i] = double(v[k]->surface[i]) * double(v[k]->rhw);
-        t.surface = int32_t(surfaces_.size());
-        surfaces_.push_back(s);
+        t.surface = int32_t(part.surfaces.size());
+        part.surfaces.push_back(s);
     }
     if (staged_ && staged_->key.stageCount) {
         Coords c;
         for (int k = 0; k < 3; ++k)
             for (unsigned st = 0; st < kMaxTextureStages; ++st)
                 for (int i = 0; i < 4; ++i) c.t[k][st][i] = double(v[k]->tex[st][i]) * double(v[k]->rhw);
-        t.coords = int32_t(coords_.size());
-        coords_.push_back(c);
+        t.coords = int32_t(part.coords.size());
+        part.coords.push_back(c);
     }
-    const uint32_t index = uint32_t(triangles_.size());
-    triangles_.push_back(t);
+    const uint32_t index = uint32_t(part.triangles.size());
+    part.triangles.push_back(t);
     for (int ty = t.minY / kTileSize; ty <= t.maxY / kTileSize; ++ty)
         for (int tx = t.minX / kTileSize; tx <= t.maxX / kTileSize; ++tx) {
-            std::vector<uint32_t> &bin = bins_[size_t(ty) * tilesX_ + tx];
-            if (bin.empty()) busyTiles_.push_back(unsigned(ty * tilesX_ + tx));
+            std::vector<uint32_t> &bin = part.bins[size_t(ty) * tilesX_ + tx];
+            if (bin.empty()) part.busyTiles.push_back(unsigned(ty * tilesX_ + tx));
             bin.push_back(index);
         }
-    boundsArea_ += uint64_t(t.maxX - t.minX + 1) * uint64_t(t.maxY - t.minY + 1);
+    part.boundsArea += uint64_t(t.maxX - t.minX + 1) * uint64_t(t.maxY - t.minY + 1);
 }
 
 void Rasterizer::addLine(const ScreenVertex &v0, const ScreenVertex &v1) { lines_.push_back({v0, v1}); }
@@ -257,9 +275,9 @@ void Rasterizer::shadePixel(int x, int y, double z, const double *color, uint64_
 // Per-pixel lighting: the surface interpolated perspective-correctly at each covered
 // pixel (the normal renormalised, as interpolation shortens it), gathered into batches,
 // lit by the draw's vertex routine, then written as any pixel is.
-void Rasterizer::shadeLitTriangle(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples)
+void Rasterizer::shadeLitTriangle(const Surface &surface, const Triangle &t, int x0, int y0, int x1, int y1,
+                                  uint64_t &samples)
 {
-    const Surface &surface = surfaces_[size_t(t.surface)];
     VertexBatch batch;
     ClipVertex lit[kVertexBatch];
     int px[kVertexBatch];
@@ -367,10 +385,10 @@ void Rasterizer::shadeStagedPixel(int x, int y, double z, double rhw, const doub
 // Texture stages: colours and coordinates interpolated perspective-correctly at each
 // covered pixel, with each coordinate's exact screen-space derivatives for the level of
 // detail; gathered by row into batches for the stage cascade.
-void Rasterizer::shadeStagedTriangle(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples)
+void Rasterizer::shadeStagedTriangle(const Coords *co, const Triangle &t, int x0, int y0, int x1, int y1,
+                                     uint64_t &samples)
 {
     const FfpKey &key = staged_->key;
-    const Coords *co = t.coords >= 0 ? &coords_[size_t(t.coords)] : nullptr;
     PixelBatch batch;
     batch.ccw = t.ccw;
     int px[kPixelBatch];
@@ -436,14 +454,15 @@ void Rasterizer::shadeStagedTriangle(const Triangle &t, int x0, int y0, int x1, 
     forEachCoveredPixel(t, x0, y0, x1, y1, pixel, flush);
 }
 
-void Rasterizer::shadeTriangleInTile(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples)
+void Rasterizer::shadeTriangleInTile(const Part &part, const Triangle &t, int x0, int y0, int x1, int y1,
+                                     uint64_t &samples)
 {
     if (staged_) {
-        shadeStagedTriangle(t, x0, y0, x1, y1, samples);
+        shadeStagedTriangle(t.coords >= 0 ? &part.coords[size_t(t.coords)] : nullptr, t, x0, y0, x1, y1, samples);
         return;
     }
     if (t.surface >= 0) {
-        shadeLitTriangle(t, x0, y0, x1, y1, samples);
+        shadeLitTriangle(part.surfaces[size_t(t.surface)], t, x0, y0, x1, y1, samples);
         return;
     }
     SpanJob job{};
@@ -488,28 +507,50 @@ void Rasterizer::rasterizeTile(unsigned tile)
     const int tx = int(tile) % tilesX_, ty = int(tile) / tilesX_;
     const int tileX0 = tx * kTileSize, tileY0 = ty * kTileSize;
     uint64_t samples = 0;
-    for (uint32_t index : bins_[tile]) {
-        const Triangle &t = triangles_[index];
-        const int x0 = std::max(t.minX, tileX0), x1 = std::min(t.maxX, tileX0 + kTileSize - 1);
-        const int y0 = std::max(t.minY, tileY0), y1 = std::min(t.maxY, tileY0 + kTileSize - 1);
-        shadeTriangleInTile(t, x0, y0, x1, y1, samples);
+    for (unsigned p = 0; p < partCount_; ++p) {
+        Part &part = parts_[p];
+        for (uint32_t index : part.bins[tile]) {
+            const Triangle &t = part.triangles[index];
+            const int x0 = std::max(t.minX, tileX0), x1 = std::min(t.maxX, tileX0 + kTileSize - 1);
+            const int y0 = std::max(t.minY, tileY0), y1 = std::min(t.maxY, tileY0 + kTileSize - 1);
+            shadeTriangleInTile(part, t, x0, y0, x1, y1, samples);
+        }
+        part.bins[tile].clear();
     }
     tileSamples_[tile] = samples;
-    bins_[tile].clear();
 }
 
 void Rasterizer::end()
 {
     uint64_t samples = 0;
-    if (!triangles_.empty()) {
+    busyTiles_.clear();
+    uint64_t boundsArea = 0;
+    for (unsigned p = 0; p < partCount_; ++p) {
+        Part &part = parts_[p];
+        for (unsigned tile : part.busyTiles)
+            if (!tileListed_[tile]) {
+                tileListed_[tile] = 1;
+                busyTiles_.push_back(tile);
+            }
+        boundsArea += part.boundsArea;
+        part.busyTiles.clear();
+        part.boundsArea = 0;
+    }
+    if (!busyTiles_.empty()) {
         // A small draw is over before the workers would have woken up: the draw-call scene's
         // 10,000 quads of 80 pixels spent a third of their time in futex calls.
-        if (boundsArea_ < kPixelsForWorkers)
+        if (boundsArea < kPixelsForWorkers)
             for (unsigned tile : busyTiles_) rasterizeTile(tile);
         else pool_.forEach(unsigned(busyTiles_.size()), [this](unsigned i) { rasterizeTile(busyTiles_[i]); });
-        for (unsigned tile : busyTiles_) samples += tileSamples_[tile];
-        busyTiles_.clear();
-        triangles_.clear();
+        for (unsigned tile : busyTiles_) {
+            samples += tileSamples_[tile];
+            tileListed_[tile] = 0;
+        }
+    }
+    for (unsigned p = 0; p < partCount_; ++p) {
+        parts_[p].triangles.clear();
+        parts_[p].surfaces.clear();
+        parts_[p].coords.clear();
     }
 
     // Lines: one pixel per column (x-major) or row (y-major) whose centre the segment

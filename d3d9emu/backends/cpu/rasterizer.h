@@ -42,8 +42,13 @@ public:
     bool begin(const OutputState &output, CpuSurface *renderTarget, CpuSurface *depthStencil, uint64_t *occlusion,
                const VertexRoutine *perPixel = nullptr, const FfpConstants *constants = nullptr,
                const DrawCall *staged = nullptr);
+    // Triangles may be set up by several threads at once, each into a part of its own:
+    // the draw's triangles cut in submission order, part 0 first. A tile draws part 0's
+    // triangles, then part 1's, ..., so the picture is the same bits as from one part.
+    void setParts(unsigned count);
     // Queues a triangle; `flat` means every pixel takes v0's colours. Culling happens here.
-    void addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, const ScreenVertex &v2, bool flat);
+    void addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, const ScreenVertex &v2, bool flat,
+                     unsigned part = 0);
     void addLine(const ScreenVertex &v0, const ScreenVertex &v1);
     void addPoint(const ScreenVertex &v);
     // Draws everything queued since begin().
@@ -62,8 +67,8 @@ public:
         double attr[3][8]; // colours times rhw, for perspective correction (flat: v0's colours)
         bool flat;
         bool ccw;             // counter-clockwise on screen: two-sided stencil's other face
-        int32_t surface = -1; // per-pixel lighting: index into surfaces_
-        int32_t coords = -1;  // texture stages: index into coords_
+        int32_t surface = -1; // per-pixel lighting: index into its part's surfaces
+        int32_t coords = -1;  // texture stages: index into its part's coords
     };
     struct Surface {
         double s[3][kSurfaceFloats]; // the vertices' surfaces times rhw
@@ -73,11 +78,22 @@ public:
     };
 
 private:
+    struct Part {
+        std::vector<Triangle> triangles;
+        std::vector<Surface> surfaces;
+        std::vector<Coords> coords;
+        std::vector<std::vector<uint32_t>> bins; // per tile: indices into triangles
+        std::vector<unsigned> busyTiles;         // tiles with triangles, in the order each got its first
+        uint64_t boundsArea = 0;                 // the triangles' bounding boxes' pixels, summed
+    };
+
     void rasterizeTile(unsigned tile);
-    void shadeTriangleInTile(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples);
+    void shadeTriangleInTile(const Part &part, const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples);
     void shadePixel(int x, int y, double z, const double *color, uint64_t &samples, bool ccw = false);
-    void shadeLitTriangle(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples);
-    void shadeStagedTriangle(const Triangle &t, int x0, int y0, int x1, int y1, uint64_t &samples);
+    void shadeLitTriangle(const Surface &surface, const Triangle &t, int x0, int y0, int x1, int y1,
+                          uint64_t &samples);
+    void shadeStagedTriangle(const Coords *coords, const Triangle &t, int x0, int y0, int x1, int y1,
+                             uint64_t &samples);
     // Runs the stages over a batch of pixels of row y and writes those passing the alpha test.
     void finishStaged(PixelBatch &batch, const int *x, int y, const double *z, uint64_t &samples);
     // A line's or point's pixel through the stages (level of detail 0).
@@ -95,12 +111,10 @@ private:
     const VertexRoutine *perPixel_ = nullptr;
     const FfpConstants *constants_ = nullptr;
     const DrawCall *staged_ = nullptr;
-    std::vector<Triangle> triangles_;
-    std::vector<Surface> surfaces_;
-    std::vector<Coords> coords_;
-    std::vector<std::vector<uint32_t>> bins_;
-    std::vector<unsigned> busyTiles_; // tiles with triangles, in the order each got its first
-    uint64_t boundsArea_ = 0;         // the triangles' bounding boxes' pixels, summed
+    std::vector<Part> parts_;
+    unsigned partCount_ = 1;
+    std::vector<unsigned> busyTiles_; // every part's, each tile once
+    std::vector<uint8_t> tileListed_;
     static constexpr uint64_t kPixelsForWorkers = 8192;
     std::vector<uint64_t> tileSamples_;
     struct Line { ScreenVertex v0, v1; };
