@@ -412,17 +412,23 @@ std::vector<uint32_t> renderTriangleCloud(const char *threads)
     return dev.readBack();
 }
 
+// The picture `render` draws with one thread, checked to be the same with several.
+template <class Render>
+std::vector<uint32_t> sameOnAnyThreadCount(Render render, const char *more, const char *many)
+{
+    const std::vector<uint32_t> one = render("1");
+    EXPECT_FALSE(one.empty());
+    EXPECT_EQ(one, render(more)) << more << " threads";
+    EXPECT_EQ(one, render(many)) << many << " threads";
+    return one;
+}
+
 } // namespace
 
 TEST(Rasterizer, SameBitsWhenThreadsSetUpTrianglesTogether)
 {
     // 6000 triangles: enough that every thread sets up a share of them.
-    const std::vector<uint32_t> one = renderTriangleCloud("1");
-    const std::vector<uint32_t> two = renderTriangleCloud("2");
-    const std::vector<uint32_t> five = renderTriangleCloud("5");
-    ASSERT_FALSE(one.empty());
-    EXPECT_EQ(one, two);
-    EXPECT_EQ(one, five);
+    const std::vector<uint32_t> one = sameOnAnyThreadCount(renderTriangleCloud, "2", "5");
     int lit = 0;
     for (uint32_t p : one) lit += (p & 0xFFFFFF) != 0;
     EXPECT_GT(lit, int(one.size()) * 3 / 4); // the triangles cover most of the target
@@ -430,12 +436,7 @@ TEST(Rasterizer, SameBitsWhenThreadsSetUpTrianglesTogether)
 
 TEST(Rasterizer, SameBitsForOneOrManyThreads)
 {
-    const std::vector<uint32_t> one = renderLitCylinder("1");
-    const std::vector<uint32_t> four = renderLitCylinder("4");
-    const std::vector<uint32_t> seven = renderLitCylinder("7");
-    ASSERT_FALSE(one.empty());
-    EXPECT_EQ(one, four);
-    EXPECT_EQ(one, seven);
+    const std::vector<uint32_t> one = sameOnAnyThreadCount([](const char *t) { return renderLitCylinder(t); }, "4", "7");
     int yellow = 0;
     for (uint32_t p : one) yellow += red(p) > 0x20 && blue(p) < 0x40;
     EXPECT_GT(yellow, 2000); // the cylinder is there
