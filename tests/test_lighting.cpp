@@ -416,27 +416,30 @@ TEST(VertexRoutines, EachKeyGetsARoutineOnceAndOnlyTheStagesItNeeds)
 // batch; each instruction set has its own group size, so across them every vertex is
 // computed both ways somewhere. All must give the same bits, and the vertex whose
 // normal's square overflows (which the lanes leave to the scalar code) too.
-TEST_F(Lighting, FetchOnLanesGivesTheScalarBits)
+namespace {
+
+// A mesh of 1003 vertices (batches of 64, the last one 43: groups of 4, 8 and 16 leave
+// different tails) along a spiral through `z`, each one's normal leaning `nz`.
+std::vector<Vertex> spiralMesh(float z, float nz)
 {
-    light(0, D3DLIGHT_DIRECTIONAL).Direction = {0.3f, -0.8f, 0.5f};
-    state.lights[0].light.Diffuse = {1, 0.5f, 0.25f, 1};
-    material(0.9f, 0.8f, 0.7f);
-    state.renderStates[D3DRS_NORMALIZENORMALS] = TRUE;
-    state.world[0]._41 = 0.25f;
-    state.view._43 = 3.0f;
-    FvfLayout layout;
-    ASSERT_TRUE(parseFvf(fvf, layout));
-    const uint32_t count = 1003; // batches of 64, the last one 43: groups of 4, 8 and 16 leave different tails
-    std::vector<Vertex> vertices(count);
-    for (uint32_t i = 0; i < count; ++i) {
+    std::vector<Vertex> vertices(1003);
+    for (uint32_t i = 0; i < vertices.size(); ++i) {
         const float t = float(i) * 0.37f;
-        vertices[i] = {std::sin(t) * 3, std::cos(t * 1.3f), t * 0.01f, std::cos(t), std::sin(t * 0.7f), 0.5f, 0, 0};
+        vertices[i] = {std::sin(t) * 3, std::cos(t * 1.3f), t * 0.01f + z, std::cos(t), std::sin(t * 0.7f), nz, 0, 0};
     }
-    vertices[200].nx = 3e30f; // its square overflows
+    return vertices;
+}
+
+// The vertices through the routine of `state` on every instruction set Highway built
+// (SCALAR among them): per target, each vertex's clip position and colours.
+std::vector<std::vector<float>> processOnEveryTarget(const DeviceState &state, const FvfLayout &layout,
+                                                     const std::vector<Vertex> &vertices)
+{
     FfpKey key;
     FfpConstants constants;
     reduceFfp(state, layout, key, constants);
     std::vector<std::vector<float>> results;
+    const uint32_t count = uint32_t(vertices.size());
     for (int64_t target : hwy::SupportedAndGeneratedTargets()) {
         hwy::SetSupportedTargetsForTest(target);
         VertexProcessor p;
@@ -451,7 +454,72 @@ TEST_F(Lighting, FetchOnLanesGivesTheScalarBits)
         results.push_back(flat);
     }
     hwy::SetSupportedTargetsForTest(0);
+    return results;
+}
+
+void expectSameOnEveryTarget(const std::vector<std::vector<float>> &results)
+{
+    ASSERT_GE(results.size(), 2u);
     for (size_t k = 1; k < results.size(); ++k)
-        EXPECT_EQ(std::memcmp(results[k].data(), results[0].data(), results[0].size() * sizeof(float)), 0) << k;
-    EXPECT_GE(results.size(), 1u);
+        EXPECT_EQ(std::memcmp(results[k].data(), results[0].data(), results[0].size() * sizeof(float)), 0)
+            << "target " << k;
+}
+
+} // namespace
+
+TEST_F(Lighting, LightStagesOnLanesGiveTheScalarBits)
+{
+    // Every light type with specular, local and orthogonal viewer, a spot cone crossing the
+    // mesh, a point light whose range cuts it, and a vertex at a light's position: the
+    // light stages on each instruction set's lanes (SCALAR: the scalar stages) agree bit
+    // for bit.
+    D3DLIGHT9 &point = light(0, D3DLIGHT_POINT);
+    point.Position = {0.5f, 0.5f, 1.0f};
+    point.Diffuse = {1, 0.5f, 0.25f, 1};
+    point.Specular = {0.5f, 1, 1, 1};
+    point.Attenuation1 = 0.3f;
+    point.Attenuation2 = 0.1f;
+    point.Range = 2.5f;
+    D3DLIGHT9 &spot = light(1, D3DLIGHT_SPOT);
+    spot.Position = {-1, 2, -1};
+    spot.Direction = {0.3f, -1, 0.4f};
+    spot.Diffuse = spot.Specular = spot.Ambient = {0.7f, 0.6f, 0.5f, 1};
+    spot.Theta = 0.3f;
+    spot.Phi = 0.9f;
+    spot.Falloff = 1.7f;
+    D3DLIGHT9 &sun = light(2, D3DLIGHT_DIRECTIONAL);
+    sun.Direction = {0.2f, -0.7f, 0.6f};
+    sun.Diffuse = sun.Specular = {0.4f, 0.4f, 0.9f, 1};
+    material(0.9f, 0.8f, 0.7f);
+    state.material.Specular = {1, 1, 1, 1};
+    state.material.Power = 12.5f;
+    state.renderStates[D3DRS_SPECULARENABLE] = TRUE;
+    state.view._43 = 3.0f;
+    FvfLayout layout;
+    ASSERT_TRUE(parseFvf(fvf, layout));
+    std::vector<Vertex> vertices = spiralMesh(-2, -0.5f);
+    vertices[300] = {0.5f, 0.5f, -2.0f, 0, 0, -1, 0, 0}; // at the point light (camera space z = 1)
+    for (DWORD local : {TRUE, FALSE}) {
+        state.renderStates[D3DRS_LOCALVIEWER] = local;
+        const std::vector<std::vector<float>> results = processOnEveryTarget(state, layout, vertices);
+        expectSameOnEveryTarget(results);
+        int specular = 0;
+        for (size_t i = 8; i < results[0].size(); i += 12) specular += results[0][i] > 0.05f;
+        EXPECT_GT(specular, 50) << "local viewer " << local; // the highlights are there
+    }
+}
+
+TEST_F(Lighting, FetchOnLanesGivesTheScalarBits)
+{
+    light(0, D3DLIGHT_DIRECTIONAL).Direction = {0.3f, -0.8f, 0.5f};
+    state.lights[0].light.Diffuse = {1, 0.5f, 0.25f, 1};
+    material(0.9f, 0.8f, 0.7f);
+    state.renderStates[D3DRS_NORMALIZENORMALS] = TRUE;
+    state.world[0]._41 = 0.25f;
+    state.view._43 = 3.0f;
+    FvfLayout layout;
+    ASSERT_TRUE(parseFvf(fvf, layout));
+    std::vector<Vertex> vertices = spiralMesh(0, 0.5f);
+    vertices[200].nx = 3e30f; // its square overflows
+    expectSameOnEveryTarget(processOnEveryTarget(state, layout, vertices));
 }

@@ -6,6 +6,8 @@
 #include "backends/cpu/vertex_lanes.h"
 
 #include <cfloat>
+#include <cmath>
+#include <type_traits>
 
 HWY_BEFORE_NAMESPACE();
 namespace d3d9emu::backend::cpu::HWY_NAMESPACE {
@@ -71,12 +73,141 @@ unsigned FetchLitLanes(const FfpConstants &c, const FvfLayout &layout, const Ver
     return i;
 }
 
+// The scalar lighting stage's std::pow, on the lanes of `active` (others 0): the same
+// function of the same floats, so the same bits.
+template <class D, class V = hn::Vec<D>>
+HWY_INLINE V powLanes(D d, hn::Mask<D> active, V x, V e)
+{
+    HWY_ALIGN float xs[HWY_MAX_BYTES / sizeof(float)], es[HWY_MAX_BYTES / sizeof(float)];
+    HWY_ALIGN int32_t on[HWY_MAX_BYTES / sizeof(float)];
+    const hn::RebindToSigned<D> di;
+    hn::Store(x, d, xs);
+    hn::Store(e, d, es);
+    hn::Store(hn::VecFromMask(di, hn::RebindMask(di, active)), di, on);
+    for (size_t i = 0; i < hn::Lanes(d); ++i) xs[i] = on[i] ? std::pow(xs[i], es[i]) : 0.0f;
+    return hn::Load(d, xs);
+}
+
+template <LightKind Kind, bool HasNormal, bool Specular, bool LocalViewer>
+unsigned lightOnLanes(const LightConstants &l, float power, VertexBatch &b)
+{
+    const hn::ScalableTag<float> df;
+    using V = hn::Vec<decltype(df)>;
+    const unsigned lanes = unsigned(hn::Lanes(df));
+    const V zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+    auto dot = [](V ax, V ay, V az, V bx, V by, V bz) {
+        return hn::Add(hn::Add(hn::Mul(ax, bx), hn::Mul(ay, by)), hn::Mul(az, bz));
+    };
+    // sum += v * c on the active lanes.
+    auto accumulate = [&](float *sum, hn::Mask<decltype(df)> active, V v, float c) {
+        const V s = hn::LoadU(df, sum);
+        hn::StoreU(hn::IfThenElse(active, hn::Add(s, hn::Mul(v, hn::Set(df, c))), s), df, sum);
+    };
+    unsigned i = 0;
+    for (; i + lanes <= b.count; i += lanes) {
+        V lx, ly, lz, atten = one;
+        if (Kind == LightKind::Directional) {
+            lx = hn::Set(df, -l.direction[0]);
+            ly = hn::Set(df, -l.direction[1]);
+            lz = hn::Set(df, -l.direction[2]);
+        } else {
+            const V dx = hn::Sub(hn::Set(df, l.position[0]), hn::LoadU(df, b.px + i));
+            const V dy = hn::Sub(hn::Set(df, l.position[1]), hn::LoadU(df, b.py + i));
+            const V dz = hn::Sub(hn::Set(df, l.position[2]), hn::LoadU(df, b.pz + i));
+            const V d2 = dot(dx, dy, dz, dx, dy, dz);
+            const V d = hn::Sqrt(d2);
+            const V inv = hn::IfThenElseZero(hn::Gt(d, zero), hn::Div(one, d));
+            lx = hn::Mul(dx, inv);
+            ly = hn::Mul(dy, inv);
+            lz = hn::Mul(dz, inv);
+            const V q = hn::Add(hn::Add(hn::Set(df, l.attenuation[0]), hn::Mul(hn::Set(df, l.attenuation[1]), d)),
+                                hn::Mul(hn::Set(df, l.attenuation[2]), d2));
+            atten = hn::Div(one, q);
+            const V big = hn::Set(df, FLT_MAX);
+            atten = hn::IfThenElse(hn::Lt(big, atten), big, atten); // std::min(atten, FLT_MAX)
+            atten = hn::IfThenElseZero(hn::Le(d, hn::Set(df, l.range)), atten);
+            if (Kind == LightKind::Spot) {
+                const V rho = hn::Neg(dot(lx, ly, lz, hn::Set(df, l.direction[0]), hn::Set(df, l.direction[1]),
+                                          hn::Set(df, l.direction[2])));
+                const auto inner = hn::Gt(rho, hn::Set(df, l.cosHalfTheta));
+                const auto outer = hn::Le(rho, hn::Set(df, l.cosHalfPhi));
+                const auto cone = hn::AndNot(outer, hn::Not(inner)); // neither: between the cones
+                const V t = hn::Div(hn::Sub(rho, hn::Set(df, l.cosHalfPhi)), hn::Set(df, l.cosHalfTheta - l.cosHalfPhi));
+                V spot = hn::IfThenElseZero(inner, one);
+                if (!hn::AllFalse(df, cone)) spot = hn::IfThenElse(cone, powLanes(df, cone, t, hn::Set(df, l.falloff)), spot);
+                atten = hn::Mul(atten, spot);
+            }
+        }
+        const auto all = hn::Eq(zero, zero);
+        accumulate(b.ambientSum[0] + i, all, atten, l.ambient.r);
+        accumulate(b.ambientSum[1] + i, all, atten, l.ambient.g);
+        accumulate(b.ambientSum[2] + i, all, atten, l.ambient.b);
+        if (!HasNormal) continue; // no normal: lit as if N.L = 0, so ambient only
+        const V nx = hn::LoadU(df, b.nx + i), ny = hn::LoadU(df, b.ny + i), nz = hn::LoadU(df, b.nz + i);
+        const V ndotl = dot(nx, ny, nz, lx, ly, lz);
+        const auto lit = hn::Gt(ndotl, zero);
+        if (hn::AllFalse(df, lit)) continue;
+        const V d = hn::Mul(ndotl, atten);
+        accumulate(b.diffuseSum[0] + i, lit, d, l.diffuse.r);
+        accumulate(b.diffuseSum[1] + i, lit, d, l.diffuse.g);
+        accumulate(b.diffuseSum[2] + i, lit, d, l.diffuse.b);
+        if (Specular) {
+            V vx = zero, vy = zero, vz = hn::Set(df, -1.0f); // orthogonal viewer: towards -z in camera space
+            if (LocalViewer) {
+                const V px = hn::LoadU(df, b.px + i), py = hn::LoadU(df, b.py + i), pz = hn::LoadU(df, b.pz + i);
+                const V len2 = dot(px, py, pz, px, py, pz);
+                const V inv = hn::IfThenElseZero(hn::Gt(len2, zero), hn::Div(one, hn::Sqrt(len2)));
+                vx = hn::Mul(hn::Neg(px), inv);
+                vy = hn::Mul(hn::Neg(py), inv);
+                vz = hn::Mul(hn::Neg(pz), inv);
+            }
+            const V hx = hn::Add(lx, vx), hy = hn::Add(ly, vy), hz = hn::Add(lz, vz);
+            const V h2 = dot(hx, hy, hz, hx, hy, hz);
+            // Light and viewer (nearly) opposite: no specular (see the scalar stage).
+            const auto half = hn::And(lit, hn::Ge(h2, hn::Set(df, 1e-6f)));
+            const V invH = hn::Div(one, hn::Sqrt(h2));
+            const V ndoth = hn::Mul(dot(nx, ny, nz, hx, hy, hz), invH);
+            const auto shiny = hn::And(half, hn::Gt(ndoth, zero));
+            if (hn::AllFalse(df, shiny)) continue;
+            const V sp = hn::Mul(powLanes(df, shiny, ndoth, hn::Set(df, power)), atten);
+            accumulate(b.specularSum[0] + i, shiny, sp, l.specular.r);
+            accumulate(b.specularSum[1] + i, shiny, sp, l.specular.g);
+            accumulate(b.specularSum[2] + i, shiny, sp, l.specular.b);
+            accumulate(b.specularSum[3] + i, shiny, sp, l.specular.a);
+        }
+    }
+    return i;
+}
+
+unsigned LightLanes(LightKind kind, bool hasNormal, bool specular, bool localViewer, const LightConstants &l,
+                    float power, VertexBatch &b)
+{
+    if (hn::Lanes(hn::ScalableTag<float>()) < 2) return 0;
+    auto pick = [&](auto kindTag) -> unsigned {
+        constexpr LightKind K = decltype(kindTag)::value;
+        if (!hasNormal) return lightOnLanes<K, false, false, false>(l, power, b);
+        if (!specular) return lightOnLanes<K, true, false, false>(l, power, b);
+        return localViewer ? lightOnLanes<K, true, true, true>(l, power, b) : lightOnLanes<K, true, true, false>(l, power, b);
+    };
+    switch (kind) {
+    case LightKind::Point: return pick(std::integral_constant<LightKind, LightKind::Point>());
+    case LightKind::Spot: return pick(std::integral_constant<LightKind, LightKind::Spot>());
+    default: return pick(std::integral_constant<LightKind, LightKind::Directional>());
+    }
+}
+
 } // namespace d3d9emu::backend::cpu::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
 namespace d3d9emu::backend::cpu {
 HWY_EXPORT(FetchLitLanes);
+HWY_EXPORT(LightLanes);
+unsigned lightLanes(LightKind kind, bool hasNormal, bool specular, bool localViewer, const LightConstants &l,
+                    float power, VertexBatch &b)
+{
+    return HWY_DYNAMIC_DISPATCH(LightLanes)(kind, hasNormal, specular, localViewer, l, power, b);
+}
 unsigned fetchLitLanes(const FfpConstants &c, const FvfLayout &layout, const VertexInput &in, uint32_t first,
                        VertexBatch &b, ClipVertex *out, bool hasNormal, bool normalize)
 {

@@ -15,4 +15,10 @@ namespace d3d9emu::backend::cpu {
 unsigned fetchLitLanes(const FfpConstants &c, const FvfLayout &layout, const VertexInput &in, uint32_t first,
                        VertexBatch &b, ClipVertex *out, bool hasNormal, bool normalize);
 
+// One light's stage (see vertex_processor.cpp) for vertices [0, n) of the batch on lanes,
+// n a multiple of the lane count; returns n. The same arithmetic as the scalar stage, in
+// its order, and std::pow itself on each lane that needs it.
+unsigned lightLanes(LightKind kind, bool hasNormal, bool specular, bool localViewer, const LightConstants &l,
+                    float power, VertexBatch &b);
+
 } // namespace d3d9emu::backend::cpu

@@ -131,10 +131,12 @@ void fetchPretransformed(const FfpConstants &, const FvfLayout &layout, const Ve
 
 // --- Lighting stages: one per active light, made for its type --------------------------
 
+// The scalar stage, from vertex `first` of the batch on: the lanes' reference (they are
+// tested to give its bits) and their remainder.
 template <LightKind Kind, bool HasNormal, bool Specular, bool LocalViewer>
-void accumulateLight(const LightConstants &l, float power, VertexBatch &b)
+void accumulateLightFrom(const LightConstants &l, float power, VertexBatch &b, unsigned first)
 {
-    for (unsigned i = 0; i < b.count; ++i) {
+    for (unsigned i = first; i < b.count; ++i) {
         float lx, ly, lz, atten = 1.0f;
         if (Kind == LightKind::Directional) {
             lx = -l.direction[0];
@@ -198,6 +200,13 @@ void accumulateLight(const LightConstants &l, float power, VertexBatch &b)
             b.specularSum[3][i] += s * l.specular.a;
         }
     }
+}
+
+template <LightKind Kind, bool HasNormal, bool Specular, bool LocalViewer>
+void accumulateLight(const LightConstants &l, float power, VertexBatch &b)
+{
+    const unsigned done = lightLanes(Kind, HasNormal, Specular, LocalViewer, l, power, b);
+    accumulateLightFrom<Kind, HasNormal, Specular, LocalViewer>(l, power, b, done);
 }
 
 template <LightKind Kind, bool HasNormal, bool Specular>
