@@ -183,11 +183,14 @@ void Rasterizer::addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, con
     t.invArea = 1.0 / double(area);
     t.flat = flat;
     t.ccw = ccw;
+    // The colour channels the pixels read: the span path reads specular only to add it, and
+    // its alpha (the fog factor) not at all.
+    const int channels = staged_ ? 8 : (merge_.specular ? 7 : 4);
     for (int k = 0; k < 3; ++k) {
         t.z[k] = v[k]->z;
         t.rhw[k] = v[k]->rhw;
         const ScreenVertex &src = flat ? v0 : *v[k];
-        for (int ch = 0; ch < 8; ++ch)
+        for (int ch = 0; ch < channels; ++ch)
             t.attr[k][ch] = flat ? double(src.color[ch]) : double(src.color[ch]) * double(v[k]->rhw);
     }
     if (out_.depthBias != 0.0f || out_.slopeScaleDepthBias != 0.0f) {
