@@ -10,6 +10,11 @@ else()
   message(STATUS "OSMesa not found: bench_frames is not built (apt-get install libosmesa6-dev)")
 endif()
 
+# One scene on one of our backends, for profiling and for alternating two library builds.
+add_executable(bench_profile frames/profile.cpp frames/scenes.cpp frames/d3d9_renderer.cpp)
+target_include_directories(bench_profile PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bench_profile PRIVATE d3d9emu)
+
 # Micro-benchmarks of the CPU backend's stages, against its internal headers.
 find_package(benchmark CONFIG REQUIRED)
 add_executable(bench_micro micro/micro.cpp)
