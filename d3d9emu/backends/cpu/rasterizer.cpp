@@ -163,12 +163,17 @@ void Rasterizer::addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, con
         area = -area;
     }
 
-    Triangle t;
-    t.minX = std::max<int32_t>(clipLeft_, ceilPixel(std::min({x[0], x[1], x[2]})));
-    t.maxX = std::min<int32_t>(clipRight_ - 1, floorPixel(std::max({x[0], x[1], x[2]})));
-    t.minY = std::max<int32_t>(clipTop_, ceilPixel(std::min({y[0], y[1], y[2]})));
-    t.maxY = std::min<int32_t>(clipBottom_ - 1, floorPixel(std::max({y[0], y[1], y[2]})));
-    if (t.minX > t.maxX || t.minY > t.maxY) return;
+    const int32_t minX = std::max<int32_t>(clipLeft_, ceilPixel(std::min({x[0], x[1], x[2]})));
+    const int32_t maxX = std::min<int32_t>(clipRight_ - 1, floorPixel(std::max({x[0], x[1], x[2]})));
+    const int32_t minY = std::max<int32_t>(clipTop_, ceilPixel(std::min({y[0], y[1], y[2]})));
+    const int32_t maxY = std::min<int32_t>(clipBottom_ - 1, floorPixel(std::max({y[0], y[1], y[2]})));
+    if (minX > maxX || minY > maxY) return;
+
+    // Set up in place: copying the finished record into the list was a third of this
+    // function's samples (a rep movsq of 376 bytes per triangle).
+    const uint32_t index = uint32_t(part.triangles.size());
+    Triangle &t = part.triangles.emplace_back();
+    t.minX = minX, t.maxX = maxX, t.minY = minY, t.maxY = maxY;
 
     for (int k = 0; k < 3; ++k) {
         // Edge k runs from vertex k+1 to k+2; E is zero on it and `area` at vertex k.
@@ -215,8 +220,6 @@ void Rasterizer::addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, con
         t.coords = int32_t(part.coords.size());
         part.coords.push_back(c);
     }
-    const uint32_t index = uint32_t(part.triangles.size());
-    part.triangles.push_back(t);
     for (int ty = t.minY / kTileSize; ty <= t.maxY / kTileSize; ++ty)
         for (int tx = t.minX / kTileSize; tx <= t.maxX / kTileSize; ++tx) {
             std::vector<uint32_t> &bin = part.bins[size_t(ty) * tilesX_ + tx];

@@ -58,6 +58,7 @@ public:
     static bool passesCull(D3DCULL cull, int64_t doubleArea);
 
     struct Triangle {
+        Triangle() {} // members are set by addTriangle(), not zeroed first
         int32_t minX, minY, maxX, maxY; // inclusive pixel bounds, inside the clip rectangle
         int64_t a[3], b[3], c[3];       // edge k: E = a*X + b*Y + c at pixel (X, Y)
         int64_t bias[3];                // 0 for top and left edges, -1 otherwise
