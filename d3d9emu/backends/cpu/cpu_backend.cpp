@@ -47,17 +47,14 @@ void CpuBackend::clear(const ClearCall &call)
     auto *ds = static_cast<CpuSurface *>(call.depthStencil);
     for (DWORD r = 0; r < call.rectCount; ++r) {
         const D3DRECT &rect = call.rects[r];
-        auto rows = [&](LONG y2, const auto &row) {
-            for (LONG y = rect.y1; y < y2; ++y) row(y);
-        };
         if ((call.flags & D3DCLEAR_TARGET) && rt) {
             const uint32_t value = packClearColor(call.color, rt->desc().format);
             const LONG x2 = std::min<LONG>(rect.x2, LONG(rt->desc().width));
             const LONG y2 = std::min<LONG>(rect.y2, LONG(rt->desc().height));
-            rows(y2, [&](LONG y) {
+            for (LONG y = rect.y1; y < y2; ++y) {
                 uint32_t *row = reinterpret_cast<uint32_t *>(rt->row(UINT(y)));
                 std::fill(row + rect.x1, row + std::max(rect.x1, x2), value);
-            });
+            }
         }
         if ((call.flags & (D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL)) && ds) {
             const uint32_t max = ds->depthMax();
@@ -69,12 +66,12 @@ void CpuBackend::clear(const ClearCall &call)
             else keep |= 0xFF000000u;
             const LONG x2 = std::min<LONG>(rect.x2, LONG(ds->desc().width));
             const LONG y2 = std::min<LONG>(rect.y2, LONG(ds->desc().height));
-            rows(y2, [&](LONG y) {
+            for (LONG y = rect.y1; y < y2; ++y) {
                 uint32_t *row = ds->pixels32() + size_t(y) * ds->desc().width;
                 if (keep == 0) std::fill(row + rect.x1, row + std::max(rect.x1, x2), value);
                 else
                     for (LONG x = rect.x1; x < x2; ++x) row[x] = (row[x] & keep) | value;
-            });
+            }
         }
     }
 }

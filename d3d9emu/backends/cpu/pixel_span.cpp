@@ -14,7 +14,7 @@ namespace hn = hwy::HWY_NAMESPACE;
 template <class D, class V>
 HWY_INLINE V saturateLanes(D d, V v)
 {
-    const V one = hn::Set(d, 1.0f);
+    const V one = hn::Set(d, hn::TFromD<D>(1));
     v = hn::IfThenElseZero(hn::Gt(v, hn::Zero(d)), v); // NaN and negatives to 0
     return hn::IfThenElse(hn::Lt(v, one), v, one);
 }
@@ -55,8 +55,7 @@ HWY_INLINE hn::Vec<hn::Rebind<int32_t, DD>> depthHalf(DD dd, const SpanJob &job,
     const VD l2 = hn::Sub(hn::Sub(one, l0), l1);
     VD z = hn::Add(hn::Add(hn::Mul(hn::Set(dd, job.z[0]), l0), hn::Mul(hn::Set(dd, job.z[1]), l1)),
                    hn::Mul(hn::Set(dd, job.z[2]), l2));
-    z = hn::IfThenElseZero(hn::Gt(z, hn::Zero(dd)), z);
-    z = hn::IfThenElse(hn::Lt(z, one), z, one);
+    z = saturateLanes(dd, z);
     const VD q = hn::Floor(hn::Add(hn::Mul(z, hn::Set(dd, double(job.depthMax))), hn::Set(dd, 0.5)));
     return hn::DemoteTo(hn::Rebind<int32_t, DD>(), q);
 }
@@ -137,6 +136,7 @@ HWY_INLINE uint64_t shadeLanes(DF df, const SpanJob &job, int x, M covered, uint
         if constexpr (Masked) return hn::MaskedLoad(hn::RebindMask(du, covered), du, p);
         else return hn::LoadU(du, p);
     };
+    hn::Vec<decltype(du)> storedDepth = hn::Zero(du);
     hn::Vec<decltype(di)> q = hn::Zero(di);
     if (depth) {
 #if HWY_TARGET == HWY_SCALAR
@@ -145,15 +145,14 @@ HWY_INLINE uint64_t shadeLanes(DF df, const SpanJob &job, int x, M covered, uint
         const hn::Repartition<double, DF> dd; // half the lanes
         q = hn::Combine(di, depthHalf(dd, job, x + int(hn::Lanes(dd))), depthHalf(dd, job, x));
 #endif
-        const auto stored = hn::BitCast(di, hn::And(load(depth), hn::Set(du, job.depthMax))); // no stencil
+        storedDepth = load(depth);
+        const auto stored = hn::BitCast(di, hn::And(storedDepth, hn::Set(du, job.depthMax))); // no stencil
         pass = hn::And(pass, hn::RebindMask(df, depthLanes(di, job.depthFunc, q, stored)));
         if (hn::AllFalse(df, pass)) return 0;
     }
     const auto store = hn::RebindMask(du, pass);
-    if (depth && job.depthWrite) {
-        const auto old = load(depth);
-        hn::BlendedStore(hn::Or(hn::And(old, hn::Set(du, ~job.depthMax)), hn::BitCast(du, q)), store, du, depth);
-    }
+    if (depth && job.depthWrite)
+        hn::BlendedStore(hn::Or(hn::And(storedDepth, hn::Set(du, ~job.depthMax)), hn::BitCast(du, q)), store, du, depth);
     const VF i = hn::Add(hn::Iota(df, 0.0f), hn::Set(df, float(x)));
     VF inv = hn::Set(df, 1.0f);
     if (job.perspective) {

@@ -89,19 +89,6 @@ inline double interpolateDepth(const double e[3], double invArea, const double z
     return (zs[0] * l0 + zs[1] * l1) + zs[2] * ((1.0 - l0) - l1);
 }
 
-// Barycentric weights from the edge values, depth, and perspective-correct colours.
-inline void interpolate(const double e[3], double invArea, const double zs[3], const double rhw[3],
-                        const double attr[3][8], double &z, double color[8])
-{
-    const double l0 = e[0] * invArea;
-    const double l1 = e[1] * invArea;
-    const double l2 = (1.0 - l0) - l1;
-    z = interpolateDepth(e, invArea, zs);
-    const double r = (rhw[0] * l0 + rhw[1] * l1) + rhw[2] * l2;
-    const double inv = r != 0.0 ? 1.0 / r : 0.0;
-    for (int ch = 0; ch < 8; ++ch) color[ch] = ((attr[0][ch] * l0 + attr[1][ch] * l1) + attr[2][ch] * l2) * inv;
-}
-
 struct Rgba {
     double r, g, b, a;
 };

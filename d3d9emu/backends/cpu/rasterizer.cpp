@@ -122,15 +122,11 @@ bool Rasterizer::begin(const OutputState &output, CpuSurface *renderTarget, CpuS
     tileSamples_.resize(tiles);
     tileListed_.resize(tiles);
     if (parts_.empty()) parts_.resize(1);
-    for (Part &p : parts_) {
-        p.triangles.clear();
-        p.surfaces.clear();
-        p.coords.clear();
-        p.busyTiles.clear();
-        p.boundsArea = 0;
-        p.bins.resize(tiles);
-    }
+    for (Part &p : parts_) p.bins.resize(tiles); // end() left the parts empty
     partCount_ = 1;
+    // The colour channels the pixels read: the span path reads specular only to add it, and
+    // its alpha (the fog factor) not at all.
+    colorChannels_ = staged_ ? 8 : (merge_.specular ? 7 : 4);
     return clipLeft_ < clipRight_ && clipTop_ < clipBottom_;
 }
 
@@ -188,14 +184,11 @@ void Rasterizer::addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, con
     t.invArea = 1.0 / double(area);
     t.flat = flat;
     t.ccw = ccw;
-    // The colour channels the pixels read: the span path reads specular only to add it, and
-    // its alpha (the fog factor) not at all.
-    const int channels = staged_ ? 8 : (merge_.specular ? 7 : 4);
     for (int k = 0; k < 3; ++k) {
         t.z[k] = v[k]->z;
         t.rhw[k] = v[k]->rhw;
         const ScreenVertex &src = flat ? v0 : *v[k];
-        for (int ch = 0; ch < channels; ++ch)
+        for (int ch = 0; ch < colorChannels_; ++ch)
             t.attr[k][ch] = flat ? double(src.color[ch]) : double(src.color[ch]) * double(v[k]->rhw);
     }
     if (out_.depthBias != 0.0f || out_.slopeScaleDepthBias != 0.0f) {
@@ -486,8 +479,7 @@ void Rasterizer::shadeTriangleInTile(const Part &part, const Triangle &t, int x0
     job.perspective = !t.flat && !(t.rhw[0] == t.rhw[1] && t.rhw[1] == t.rhw[2]);
     const double unit = t.flat || job.perspective ? 1.0 : (t.rhw[0] != 0.0 ? 1.0 / t.rhw[0] : 0.0);
     const double l0x = double(t.a[0]) * t.invArea, l1x = double(t.a[1]) * t.invArea;
-    const int channels = merge_.specular ? 7 : 4; // specular alpha only feeds fog (the staged path)
-    for (int ch = 0; ch < channels; ++ch) {
+    for (int ch = 0; ch < colorChannels_; ++ch) {
         const double a0 = t.attr[0][ch], a1 = t.attr[1][ch], a2 = t.attr[2][ch];
         job.colorStep[ch] = t.flat ? 0.0f : float(((a0 - a2) * l0x + (a1 - a2) * l1x) * unit);
         if (t.flat) job.colorBase[ch] = float(a0);
@@ -499,7 +491,7 @@ void Rasterizer::shadeTriangleInTile(const Part &part, const Triangle &t, int x0
         job.count = to - from + 1;
         for (int k = 0; k < 2; ++k) job.e[k] = double(t.a[k] * from + t.b[k] * y + t.c[k]);
         const double l0 = job.e[0] * t.invArea, l1 = job.e[1] * t.invArea, l2 = (1.0 - l0) - l1;
-        for (int ch = 0; !t.flat && ch < channels; ++ch)
+        for (int ch = 0; !t.flat && ch < colorChannels_; ++ch)
             job.colorBase[ch] = float(((t.attr[0][ch] * l0 + t.attr[1][ch] * l1) + t.attr[2][ch] * l2) * unit);
         job.w = float((t.rhw[0] * l0 + t.rhw[1] * l1) + t.rhw[2] * l2);
         job.color = reinterpret_cast<uint32_t *>(rt_->row(UINT(y))) + from;

@@ -117,6 +117,7 @@ private:
     std::vector<unsigned> busyTiles_; // every part's, each tile once
     std::vector<uint8_t> tileListed_;
     static constexpr uint64_t kPixelsForWorkers = 8192;
+    int colorChannels_ = 8; // of Triangle::attr, set up for this draw
     std::vector<uint64_t> tileSamples_;
     struct Line { ScreenVertex v0, v1; };
     std::vector<Line> lines_;
