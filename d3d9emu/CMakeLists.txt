@@ -48,6 +48,11 @@ target_include_directories(d3d9emu
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/d3d9emu-api>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(d3d9emu PRIVATE -Wall -Wextra)
+# The library's calls to its own functions bind inside it: no PLT jump per call (a call
+# per pixel run went through one) and inlining across them is allowed. Programs do not
+# replace our functions with their own.
+target_compile_options(d3d9emu PRIVATE -fno-semantic-interposition)
+target_link_options(d3d9emu PRIVATE -Wl,-Bsymbolic-functions)
 target_link_libraries(d3d9emu PRIVATE glm::glm hwy::hwy SDL2::SDL2 PkgConfig::OIIO Threads::Threads ${CMAKE_DL_LIBS})
 # Vulkan: headers only (the loader is opened at run time), and glslang as static libraries.
 # Debian's glslang CMake package wants the glslangValidator tool, so the libraries are found one by one.

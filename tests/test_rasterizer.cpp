@@ -478,13 +478,15 @@ TEST(Rasterizer, BlendedRunsAreOneResultOnEveryInstructionSet)
     uint32_t seed = 12345;
     auto next = [&] { return seed = seed * 1664525u + 1013904223u; };
     auto unit = [&] { return float(next() >> 8) / float(1 << 24) * 1.2f - 0.1f; }; // a little outside [0, 1]
-    const int count = 37; // whole lane groups and a remainder
+    // Runs of every vector width the span path picks, whole lane groups and remainders.
+    const int counts[] = {1, 3, 4, 5, 8, 11, 16, 37};
     const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
     int checked = 0;
     for (int src = D3DBLEND_ZERO; src <= D3DBLEND_INVBLENDFACTOR; ++src)
         for (int dst = D3DBLEND_ZERO; dst <= D3DBLEND_INVBLENDFACTOR; dst += 3)
             for (int op = D3DBLENDOP_ADD; op <= D3DBLENDOP_MAX; ++op) {
                 SpanJob job{};
+                const int count = counts[(src * 7 + dst * 3 + op) % 8];
                 std::vector<uint32_t> pixels(count), depth(count);
                 for (uint32_t &p : pixels) p = next();
                 for (uint32_t &d : depth) d = next();

@@ -183,10 +183,10 @@ HWY_INLINE uint64_t shadeLanes(DF df, const SpanJob &job, int x, M covered, uint
     return hn::CountTrue(df, pass);
 }
 
-template <bool Merge>
-uint64_t shadeSpanLanes(const SpanJob &job)
+// The run on vectors of df's lanes: whole vectors, then the covered rest.
+template <bool Merge, class DF>
+HWY_INLINE uint64_t shadeRun(DF df, const SpanJob &job)
 {
-    const hn::ScalableTag<float> df;
     const int lanes = int(hn::Lanes(df));
     uint64_t samples = 0;
     int x = 0;
@@ -212,9 +212,45 @@ uint64_t shadeSpanLanes(const SpanJob &job)
     return samples;
 }
 
+// Most runs are short (the Lights scene's average 4.5 pixels at 640x480): a run that
+// fits a narrower vector takes it, rather than paying for the widest vectors' unused
+// lanes (on AVX-512, a 4-pixel run did the work of 16).
+template <bool Merge>
+uint64_t shadeSpanLanes(const SpanJob &job)
+{
+    if (job.count <= 4) return shadeRun<Merge>(hn::CappedTag<float, 4>(), job);
+    if (job.count <= 8) return shadeRun<Merge>(hn::CappedTag<float, 8>(), job);
+    return shadeRun<Merge>(hn::ScalableTag<float>(), job);
+}
+
 uint64_t ShadeSpan(const SpanJob &job)
 {
     return job.merge.plain() ? shadeSpanLanes<false>(job) : shadeSpanLanes<true>(job);
+}
+
+template <bool Merge>
+uint64_t shadeRows(SpanJob &job, const Triangle &t, const TriangleRows &r)
+{
+    uint64_t samples = 0;
+    for (int y = r.y0; y <= r.y1; ++y) {
+        int from = r.x0, to = r.x1;
+        if (!coveredRun(t, y, from, to)) continue;
+        job.count = to - from + 1;
+        for (int k = 0; k < 2; ++k) job.e[k] = double(t.a[k] * from + t.b[k] * y + t.c[k]);
+        const double l0 = job.e[0] * t.invArea, l1 = job.e[1] * t.invArea, l2 = (1.0 - l0) - l1;
+        for (int ch = 0; !t.flat && ch < r.channels; ++ch)
+            job.colorBase[ch] = float(((t.attr[0][ch] * l0 + t.attr[1][ch] * l1) + t.attr[2][ch] * l2) * r.unit);
+        job.w = float((t.rhw[0] * l0 + t.rhw[1] * l1) + t.rhw[2] * l2);
+        job.color = reinterpret_cast<uint32_t *>(r.color + size_t(y) * r.colorPitch) + from;
+        job.depth = r.depth ? r.depth + size_t(y) * r.depthPitch + from : nullptr;
+        samples += shadeSpanLanes<Merge>(job);
+    }
+    return samples;
+}
+
+uint64_t ShadeTriangle(SpanJob job, const Triangle &t, const TriangleRows &rows)
+{
+    return job.merge.plain() ? shadeRows<false>(job, t, rows) : shadeRows<true>(job, t, rows);
 }
 
 } // namespace d3d9emu::backend::cpu::HWY_NAMESPACE
@@ -223,6 +259,11 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace d3d9emu::backend::cpu {
 HWY_EXPORT(ShadeSpan);
+HWY_EXPORT(ShadeTriangle);
 uint64_t shadeSpan(const SpanJob &job) { return HWY_DYNAMIC_DISPATCH(ShadeSpan)(job); }
+uint64_t shadeTriangle(SpanJob job, const Triangle &t, const TriangleRows &rows)
+{
+    return HWY_DYNAMIC_DISPATCH(ShadeTriangle)(job, t, rows);
+}
 } // namespace d3d9emu::backend::cpu
 #endif

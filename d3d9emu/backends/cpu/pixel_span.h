@@ -10,6 +10,8 @@
 
 #include <d3d9.h>
 
+#include "backends/cpu/triangle.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -57,6 +59,23 @@ struct SpanJob {
 
 // Shades the run; returns the number of pixels that passed the depth test.
 uint64_t shadeSpan(const SpanJob &job);
+
+// Where a triangle's rows lie: its rows y0..y1 within the columns x0..x1 of a tile.
+struct TriangleRows {
+    int x0, y0, x1, y1;
+    uint8_t *color;     // the target's first row
+    size_t colorPitch;  // in bytes
+    uint32_t *depth;    // the depth buffer's first row, or null: no depth test
+    size_t depthPitch;  // in pixels
+    int channels;       // the colour channels set up (4, or 8 with specular)
+    double unit;        // what colours are multiplied by: 1/rhw where every vertex shares it, else 1
+};
+
+// Shades the covered run of each row (coveredRun()), as shadeSpan() would, with `job`'s
+// fields that hold for the whole triangle (steps, depths, depth test, merge) already set
+// and the rest set per row. One call per triangle and tile: most runs are a few pixels,
+// and a call per run cost as much as its pixels. Returns the pixels that passed.
+uint64_t shadeTriangle(SpanJob job, const Triangle &t, const TriangleRows &rows);
 
 // --- The per-pixel arithmetic both paths share -------------------------------------------
 

@@ -20,27 +20,6 @@ inline int32_t toFixed(float v)
 inline int32_t ceilPixel(int64_t f) { return int32_t((f + (1 << kSubpixelBits) - 1) >> kSubpixelBits); }
 inline int32_t floorPixel(int64_t f) { return int32_t(f >> kSubpixelBits); }
 
-// Narrows [x0, x1] to the pixels of row y inside the triangle: where every edge value
-// plus its bias (0 on top and left edges) is >= 0. Exact integer arithmetic, so the run
-// is the pixels a per-pixel test would pick; false if none.
-inline bool coveredRun(const Rasterizer::Triangle &t, int y, int &x0, int &x1)
-{
-    const int64_t from = x0;
-    for (int k = 0; k < 3; ++k) {
-        // E(from + d) = e + a * d
-        const int64_t e = t.a[k] * from + t.b[k] * y + t.c[k] + t.bias[k], a = t.a[k];
-        if (a == 0) {
-            if (e < 0) return false;
-        } else if (a > 0) {
-            if (e < 0) x0 = int(std::max<int64_t>(x0, from + (-e + a - 1) / a)); // d >= ceil(-e / a)
-        } else {
-            if (e < 0) return false; // decreasing from a negative value
-            x1 = int(std::min<int64_t>(x1, from + e / -a)); // d <= floor(e / -a)
-        }
-    }
-    return x0 <= x1;
-}
-
 // Calls pixel(x, y, e) for each pixel of [x0, x1] x [y0, y1] inside the triangle, with the
 // pixel's edge values, and endRow(y) after each row. Always inlined: as a call, the
 // blended fill path ran 20% slower (bench_micro FillBlended, 26.6 -> 32.4 ms).
@@ -485,19 +464,9 @@ void Rasterizer::shadeTriangleInTile(const Part &part, const Triangle &t, int x0
         if (t.flat) job.colorBase[ch] = float(a0);
     }
     job.wStep = float((t.rhw[0] - t.rhw[2]) * l0x + (t.rhw[1] - t.rhw[2]) * l1x);
-    for (int y = y0; y <= y1; ++y) {
-        int from = x0, to = x1;
-        if (!coveredRun(t, y, from, to)) continue;
-        job.count = to - from + 1;
-        for (int k = 0; k < 2; ++k) job.e[k] = double(t.a[k] * from + t.b[k] * y + t.c[k]);
-        const double l0 = job.e[0] * t.invArea, l1 = job.e[1] * t.invArea, l2 = (1.0 - l0) - l1;
-        for (int ch = 0; !t.flat && ch < colorChannels_; ++ch)
-            job.colorBase[ch] = float(((t.attr[0][ch] * l0 + t.attr[1][ch] * l1) + t.attr[2][ch] * l2) * unit);
-        job.w = float((t.rhw[0] * l0 + t.rhw[1] * l1) + t.rhw[2] * l2);
-        job.color = reinterpret_cast<uint32_t *>(rt_->row(UINT(y))) + from;
-        job.depth = depth ? ds_->pixels32() + size_t(y) * ds_->desc().width + from : nullptr;
-        samples += shadeSpan(job);
-    }
+    TriangleRows rows{x0, y0, x1, y1, rt_->row(0), size_t(rt_->pitch()), nullptr, 0, colorChannels_, unit};
+    if (depth) rows.depth = ds_->pixels32(), rows.depthPitch = ds_->desc().width;
+    samples += shadeTriangle(job, t, rows);
 }
 
 void Rasterizer::rasterizeTile(unsigned tile)

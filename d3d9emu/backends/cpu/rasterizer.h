@@ -12,6 +12,7 @@
 #include "backends/cpu/cpu_resources.h"
 #include "backends/cpu/pixel_span.h"
 #include "backends/cpu/texture_stages.h"
+#include "backends/cpu/triangle.h"
 #include "backends/cpu/vertex_processor.h"
 #include "util/thread_pool.h"
 
@@ -57,20 +58,7 @@ public:
     // Whether the triangle (clockwise on screen is front-facing) survives this cull mode.
     static bool passesCull(D3DCULL cull, int64_t doubleArea);
 
-    struct Triangle {
-        Triangle() {} // members are set by addTriangle(), not zeroed first
-        int32_t minX, minY, maxX, maxY; // inclusive pixel bounds, inside the clip rectangle
-        int64_t a[3], b[3], c[3];       // edge k: E = a*X + b*Y + c at pixel (X, Y)
-        int64_t bias[3];                // 0 for top and left edges, -1 otherwise
-        double invArea;
-        double z[3];
-        double rhw[3];
-        double attr[3][8]; // colours times rhw, for perspective correction (flat: v0's colours)
-        bool flat;
-        bool ccw;             // counter-clockwise on screen: two-sided stencil's other face
-        int32_t surface = -1; // per-pixel lighting: index into its part's surfaces
-        int32_t coords = -1;  // texture stages: index into its part's coords
-    };
+    using Triangle = cpu::Triangle;
     struct Surface {
         double s[3][kSurfaceFloats]; // the vertices' surfaces times rhw
     };
