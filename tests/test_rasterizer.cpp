@@ -1,6 +1,7 @@
 // The rasteriser through the public API: D3D9's pixel centres and top-left rule, no
 // pixel drawn twice or missed across shared edges, depth test, culling, fill and shade
 // modes, clipping, and the same bits for any number of threads.
+#include "backends/cpu/cpu_resources.h"
 #include "backends/cpu/pixel_span.h"
 #include "support/test_device.h"
 
@@ -552,4 +553,111 @@ TEST(Rasterizer, BlendedRunsAreOneResultOnEveryInstructionSet)
             }
     hwy::SetSupportedTargetsForTest(0);
     std::printf("checked %d blended runs on %zu instruction sets\n", checked, targets.size());
+}
+
+TEST(Rasterizer, DeferredClearsEndAsImmediateClearsWould)
+{
+    // Clears that keep bits (a depth clear keeps the stencil), clears that keep none, tiles
+    // written and drawn into between them, and the memory settled now and then: always
+    // the pixels of clears applied to every pixel at once.
+    using namespace d3d9emu::backend;
+    SurfaceDesc desc;
+    desc.width = 3 * cpu::kTileSize + 5, desc.height = 2 * cpu::kTileSize + 7;
+    desc.format = D3DFMT_D24S8, desc.depthStencil = true;
+    cpu::CpuSurface surface(desc);
+    const unsigned tilesX = 4, tilesY = 3;
+    std::vector<uint32_t> model(size_t(desc.width) * desc.height, 0);
+    uint32_t seed = 99;
+    auto next = [&] { return seed = seed * 1664525u + 1013904223u; };
+    auto memory = [&] {
+        std::vector<uint32_t> m(model.size());
+        std::memcpy(m.data(), surface.pixels32(), m.size() * 4);
+        return m;
+    };
+    const uint32_t keeps[] = {0, 0xFF000000u, 0x00FFFFFFu, 0xFF00FF00u, 0x0000FFFFu};
+    for (int step = 0; step < 3000; ++step) {
+        const unsigned what = next() % 16;
+        if (what < 5) {
+            const uint32_t keep = keeps[next() % 5], value = next() & ~keep;
+            surface.clear(value, keep);
+            for (uint32_t &p : model) p = (p & keep) | value;
+        } else if (what < 15) { // a draw: the tile is written, then some of its pixels
+            const unsigned tx = next() % tilesX, ty = next() % tilesY;
+            surface.writeTile(tx, ty);
+            for (int k = 0; k < 20; ++k) {
+                const unsigned x = tx * cpu::kTileSize + next() % cpu::kTileSize;
+                const unsigned y = ty * cpu::kTileSize + next() % cpu::kTileSize;
+                if (x >= desc.width || y >= desc.height) continue;
+                const uint32_t v = next();
+                surface.pixels32()[size_t(y) * desc.width + x] = v;
+                model[size_t(y) * desc.width + x] = v;
+            }
+        } else {
+            surface.settle();
+            EXPECT_FALSE(surface.clearPending());
+            ASSERT_EQ(memory(), model) << "step " << step;
+        }
+    }
+    surface.settle();
+    EXPECT_EQ(memory(), model);
+}
+
+TEST(Rasterizer, ClearsOfTheWholeTargetMeetLaterDrawsAndReads)
+{
+    // A target of several tiles: the stencil survives depth-only clears in tiles drawn
+    // into and tiles not, a rectangle clear and a line meet the full clear before them,
+    // and the copy read back sees every pixel.
+    TestDevice dev(200, 140, D3DFMT_D24S8);
+    ASSERT_TRUE(dev);
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    dev->SetRenderState(D3DRS_ZENABLE, FALSE);
+    auto rect = [&](float x0, float y0, float x1, float y1, DWORD color) {
+        const TlVertex q[4] = {{x0 - 0.5f, y0 - 0.5f, 0.5f, 1, color}, {x1 - 0.5f, y0 - 0.5f, 0.5f, 1, color},
+                               {x0 - 0.5f, y1 - 0.5f, 0.5f, 1, color}, {x1 - 0.5f, y1 - 0.5f, 0.5f, 1, color}};
+        dev->BeginScene();
+        dev.drawTl(D3DPT_TRIANGLESTRIP, 2, q);
+        dev->EndScene();
+    };
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL, 0xff000000, 1, 0);
+    // Stencil 1 in the left half (two tiles wide and more), by a draw.
+    dev->SetRenderState(D3DRS_STENCILENABLE, TRUE);
+    dev->SetRenderState(D3DRS_STENCILFUNC, D3DCMP_ALWAYS);
+    dev->SetRenderState(D3DRS_STENCILPASS, D3DSTENCILOP_REPLACE);
+    dev->SetRenderState(D3DRS_STENCILREF, 1);
+    rect(0, 0, 100, 140, 0xff101010);
+    // Depth-only clears keep it; a colour clear in between, and one of only the stencil on the bottom rows.
+    dev->Clear(0, nullptr, D3DCLEAR_ZBUFFER, 0, 0.5f, 0);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000080, 1, 0);
+    dev->Clear(0, nullptr, D3DCLEAR_ZBUFFER, 0, 1.0f, 0);
+    const D3DRECT bottom = {0, 130, 200, 140};
+    dev->Clear(1, &bottom, D3DCLEAR_STENCIL, 0, 1, 2);
+    // Green where the stencil is 1, over every tile.
+    dev->SetRenderState(D3DRS_STENCILFUNC, D3DCMP_EQUAL);
+    dev->SetRenderState(D3DRS_STENCILPASS, D3DSTENCILOP_KEEP);
+    rect(0, 0, 200, 140, 0xff00ff00);
+    dev->SetRenderState(D3DRS_STENCILENABLE, FALSE);
+    std::vector<uint32_t> pixels = dev.readBack();
+    ASSERT_EQ(pixels.size(), size_t(200 * 140));
+    for (int y = 0; y < 140; ++y)
+        for (int x = 0; x < 200; ++x)
+            ASSERT_EQ(pixels[size_t(y) * 200 + x] | 0xff000000u, x < 100 && y < 130 ? 0xff00ff00u : 0xff000080u)
+                << x << ", " << y;
+    // A clear of the whole target, a line across the last row of tiles, a clear of the top rows.
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff404040, 1, 0);
+    const TlVertex line[2] = {{0, 120, 0.5f, 1, 0xffff0000}, {200, 120, 0.5f, 1, 0xffff0000}};
+    dev->BeginScene();
+    dev.drawTl(D3DPT_LINELIST, 1, line);
+    dev->EndScene();
+    const D3DRECT top = {0, 0, 200, 10};
+    dev->Clear(1, &top, D3DCLEAR_TARGET, 0xff808080, 1, 0);
+    pixels = dev.readBack();
+    for (int y = 0; y < 140; ++y)
+        for (int x = 0; x < 200; ++x) {
+            const uint32_t want = y == 120 ? 0xffff0000u : y < 10 ? 0xff808080u : 0xff404040u;
+            ASSERT_EQ(pixels[size_t(y) * 200 + x] | 0xff000000u, want) << x << ", " << y;
+        }
+    // A clear read back before anything draws.
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff123456, 1, 0);
+    pixels = dev.readBack();
+    for (uint32_t p : pixels) ASSERT_EQ(p | 0xff000000u, 0xff123456u);
 }

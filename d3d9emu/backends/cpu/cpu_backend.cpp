@@ -45,33 +45,34 @@ void CpuBackend::clear(const ClearCall &call)
 {
     auto *rt = static_cast<CpuSurface *>(call.renderTarget);
     auto *ds = static_cast<CpuSurface *>(call.depthStencil);
+    // Each pixel becomes (pixel & keep) | value: deferred when the rectangle is the whole
+    // surface, else written now over the surface settled first.
+    auto clear = [](CpuSurface &surface, const D3DRECT &rect, uint32_t value, uint32_t keep) {
+        const SurfaceDesc &d = surface.desc();
+        const LONG x2 = std::min<LONG>(rect.x2, LONG(d.width)), y2 = std::min<LONG>(rect.y2, LONG(d.height));
+        if (rect.x1 <= 0 && rect.y1 <= 0 && x2 == LONG(d.width) && y2 == LONG(d.height)) {
+            surface.clear(value, keep);
+            return;
+        }
+        surface.settle();
+        for (LONG y = rect.y1; y < y2; ++y) {
+            uint32_t *row = reinterpret_cast<uint32_t *>(surface.row(UINT(y)));
+            if (keep == 0) std::fill(row + rect.x1, row + std::max(rect.x1, x2), value);
+            else
+                for (LONG x = rect.x1; x < x2; ++x) row[x] = (row[x] & keep) | value;
+        }
+    };
     for (DWORD r = 0; r < call.rectCount; ++r) {
         const D3DRECT &rect = call.rects[r];
-        if ((call.flags & D3DCLEAR_TARGET) && rt) {
-            const uint32_t value = packClearColor(call.color, rt->desc().format);
-            const LONG x2 = std::min<LONG>(rect.x2, LONG(rt->desc().width));
-            const LONG y2 = std::min<LONG>(rect.y2, LONG(rt->desc().height));
-            for (LONG y = rect.y1; y < y2; ++y) {
-                uint32_t *row = reinterpret_cast<uint32_t *>(rt->row(UINT(y)));
-                std::fill(row + rect.x1, row + std::max(rect.x1, x2), value);
-            }
-        }
+        if ((call.flags & D3DCLEAR_TARGET) && rt) clear(*rt, rect, packClearColor(call.color, rt->desc().format), 0);
         if ((call.flags & (D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL)) && ds) {
             const uint32_t max = ds->depthMax();
-            const uint32_t depth = quantizeDepth(call.z, max);
             uint32_t keep = 0, value = 0;
-            if (call.flags & D3DCLEAR_ZBUFFER) value |= depth;
+            if (call.flags & D3DCLEAR_ZBUFFER) value |= quantizeDepth(call.z, max);
             else keep |= max;
             if (call.flags & D3DCLEAR_STENCIL) value |= (call.stencil & 0xFFu) << 24;
             else keep |= 0xFF000000u;
-            const LONG x2 = std::min<LONG>(rect.x2, LONG(ds->desc().width));
-            const LONG y2 = std::min<LONG>(rect.y2, LONG(ds->desc().height));
-            for (LONG y = rect.y1; y < y2; ++y) {
-                uint32_t *row = ds->pixels32() + size_t(y) * ds->desc().width;
-                if (keep == 0) std::fill(row + rect.x1, row + std::max(rect.x1, x2), value);
-                else
-                    for (LONG x = rect.x1; x < x2; ++x) row[x] = (row[x] & keep) | value;
-            }
+            clear(*ds, rect, value, keep);
         }
     }
 }
@@ -80,6 +81,8 @@ void CpuBackend::copy(Surface &src, const RECT *srcRect, Surface &dst, const REC
 {
     auto &s = static_cast<CpuSurface &>(src);
     auto &d = static_cast<CpuSurface &>(dst);
+    s.settle();
+    d.settle();
     copyPixels(s.row(0), s.pitch(), s.desc(), srcRect, d.row(0), d.pitch(), d.desc(), dstRect);
 }
 

@@ -473,6 +473,8 @@ void Rasterizer::rasterizeTile(unsigned tile)
 {
     const int tx = int(tile) % tilesX_, ty = int(tile) / tilesX_;
     const int tileX0 = tx * kTileSize, tileY0 = ty * kTileSize;
+    rt_->writeTile(unsigned(tx), unsigned(ty));
+    if (ds_) ds_->writeTile(unsigned(tx), unsigned(ty));
     uint64_t samples = 0;
     for (unsigned p = 0; p < partCount_; ++p) {
         Part &part = parts_[p];
@@ -518,6 +520,12 @@ void Rasterizer::end()
         parts_[p].triangles.clear();
         parts_[p].surfaces.clear();
         parts_[p].coords.clear();
+    }
+
+    // Lines and points are not binned into tiles: their pixels need the whole surface.
+    if (!lines_.empty() || !points_.empty()) {
+        rt_->settle();
+        if (ds_) ds_->settle();
     }
 
     // Lines: one pixel per column (x-major) or row (y-major) whose centre the segment

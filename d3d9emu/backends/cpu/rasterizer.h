@@ -30,7 +30,6 @@ struct ScreenVertex {
 };
 
 constexpr int kSubpixelBits = 8;
-constexpr int kTileSize = 64;
 
 class Rasterizer {
 public:
