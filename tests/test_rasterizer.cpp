@@ -483,8 +483,9 @@ TEST(Rasterizer, BlendedRunsAreOneResultOnEveryInstructionSet)
     const int counts[] = {1, 3, 4, 5, 8, 11, 16, 37};
     const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
     int checked = 0;
+    for (int alpha = 0; alpha < 2; ++alpha) // X8R8G8B8 and A8R8G8B8
     for (int src = D3DBLEND_ZERO; src <= D3DBLEND_INVBLENDFACTOR; ++src)
-        for (int dst = D3DBLEND_ZERO; dst <= D3DBLEND_INVBLENDFACTOR; dst += 3)
+        for (int dst = D3DBLEND_ZERO; dst <= D3DBLEND_INVBLENDFACTOR; ++dst)
             for (int op = D3DBLENDOP_ADD; op <= D3DBLENDOP_MAX; ++op) {
                 SpanJob job{};
                 const int count = counts[(src * 7 + dst * 3 + op) % 8];
@@ -505,16 +506,17 @@ TEST(Rasterizer, BlendedRunsAreOneResultOnEveryInstructionSet)
                     job.colorBase[ch] = unit() * (job.perspective ? job.w : 1.0f);
                     job.colorStep[ch] = (unit() - 0.5f) * 0.02f;
                 }
-                job.merge.alpha = (src + op) % 2 == 0;
+                job.merge.alpha = alpha == 1;
                 job.merge.specular = (dst + op) % 2 == 0;
                 job.merge.blend = true;
                 job.merge.srcBlend = D3DBLEND(src);
                 job.merge.destBlend = D3DBLEND(dst);
                 job.merge.blendOp = D3DBLENDOP(op);
-                // The alpha channel by other factors and operation (separate alpha blending).
-                job.merge.srcBlendAlpha = D3DBLEND(dst);
-                job.merge.destBlendAlpha = D3DBLEND(src);
-                job.merge.blendOpAlpha = D3DBLENDOP(D3DBLENDOP_MAX + D3DBLENDOP_ADD - op);
+                // The alpha channel by the colour's factors, or by others (separate alpha blending).
+                const bool separate = (src + dst) % 2 == 0;
+                job.merge.srcBlendAlpha = D3DBLEND(separate ? dst : src);
+                job.merge.destBlendAlpha = D3DBLEND(separate ? src : dst);
+                job.merge.blendOpAlpha = separate ? D3DBLENDOP(D3DBLENDOP_MAX + D3DBLENDOP_ADD - op) : D3DBLENDOP(op);
                 for (double &c : job.merge.constant) c = double(next() & 0xFF) / 255.0;
                 job.merge.keep = op == D3DBLENDOP_MIN ? 0x0000FF00u : 0;
 

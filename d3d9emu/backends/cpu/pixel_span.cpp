@@ -10,6 +10,17 @@ HWY_BEFORE_NAMESPACE();
 namespace d3d9emu::backend::cpu::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
+// What the output merger reads, chosen once per run rather than per vector: nothing
+// (plain writes), the pixels under for the common SRCALPHA/INVSRCALPHA blend, or the
+// pixels under for any blend and write mask.
+enum class Merge { Write, AlphaOver, Any };
+
+inline Merge mergeOf(const OutputMerge &m)
+{
+    if (m.plain()) return Merge::Write;
+    return m.alphaOver() ? Merge::AlphaOver : Merge::Any;
+}
+
 // Lane-wise saturate to [0, 1] with NaN as 0: the scalar saturate().
 template <class D, class V>
 HWY_INLINE V saturateLanes(D d, V v)
@@ -124,7 +135,7 @@ HWY_INLINE void blendLanes(DF df, const OutputMerge &m, VU old, VF c[4])
 // lanes only write, and the loop carries none of the merge's code.
 // Masked: only the covered lanes are read (the run's last pixels, where a whole vector
 // could reach past the target's memory).
-template <bool Merge, bool Masked, class DF, class M = hn::Mask<DF>>
+template <Merge kMerge, bool Masked, class DF, class M = hn::Mask<DF>>
 HWY_INLINE uint64_t shadeLanes(DF df, const SpanJob &job, int x, M covered, uint32_t *color, uint32_t *depth)
 {
     const hn::RebindToSigned<DF> di;
@@ -166,8 +177,19 @@ HWY_INLINE uint64_t shadeLanes(DF df, const SpanJob &job, int x, M covered, uint
     for (int ch = 0; ch < 4; ++ch) c[ch] = channel(ch);
     if (m.specular)
         for (int ch = 0; ch < 3; ++ch) c[ch] = hn::Add(c[ch], channel(4 + ch));
-    const auto old = Merge ? load(color) : hn::Zero(du);
-    if (Merge && m.blend) {
+    const auto old = kMerge != Merge::Write ? load(color) : hn::Zero(du);
+    if (kMerge == Merge::AlphaOver) {
+        // blendLanes() for SRCALPHA, INVSRCALPHA and ADD on every channel: its operations
+        // in its order, without its choices.
+        for (VF &v : c) v = saturateLanes(df, v);
+        const VF one = hn::Set(df, 1.0f), toUnit = hn::Set(df, 1.0f / 255.0f), a = c[3], inverse = hn::Sub(one, c[3]);
+        for (int ch = 0; ch < (m.alpha ? 4 : 3); ++ch) {
+            const int shift = ch == 3 ? 24 : 16 - 8 * ch;
+            const auto b = hn::And(hn::ShiftRightSame(old, shift), hn::Set(du, 0xFFu));
+            const VF d = hn::Mul(hn::ConvertTo(df, hn::BitCast(di, b)), toUnit);
+            c[ch] = hn::Add(hn::Mul(c[ch], a), hn::Mul(d, inverse));
+        }
+    } else if (kMerge == Merge::Any && m.blend) {
         for (VF &v : c) v = saturateLanes(df, v);
         blendLanes(df, m, old, c);
     }
@@ -175,7 +197,7 @@ HWY_INLINE uint64_t shadeLanes(DF df, const SpanJob &job, int x, M covered, uint
     const auto a = m.alpha ? byte(c[3]) : hn::Set(du, 0xFFu);
     auto pixel = hn::Or(hn::Or(hn::ShiftLeft<24>(a), hn::ShiftLeft<16>(byte(c[0]))),
                         hn::Or(hn::ShiftLeft<8>(byte(c[1])), byte(c[2])));
-    if (Merge && m.keep) {
+    if (kMerge != Merge::Write && m.keep) {
         const auto keep = hn::Set(du, m.keep);
         pixel = hn::Or(hn::And(old, keep), hn::AndNot(keep, pixel));
     }
@@ -184,20 +206,20 @@ HWY_INLINE uint64_t shadeLanes(DF df, const SpanJob &job, int x, M covered, uint
 }
 
 // The run on vectors of df's lanes: whole vectors, then the covered rest.
-template <bool Merge, class DF>
+template <Merge kMerge, class DF>
 HWY_INLINE uint64_t shadeRun(DF df, const SpanJob &job)
 {
     const int lanes = int(hn::Lanes(df));
     uint64_t samples = 0;
     int x = 0;
     for (; x + lanes <= job.count; x += lanes)
-        samples += shadeLanes<Merge, false>(df, job, x, hn::FirstN(df, size_t(lanes)), job.color + x,
+        samples += shadeLanes<kMerge, false>(df, job, x, hn::FirstN(df, size_t(lanes)), job.color + x,
                                             job.depth ? job.depth + x : nullptr);
     if (x == job.count) return samples;
     const auto rest = hn::FirstN(df, size_t(job.count - x));
 #if HWY_TARGET <= HWY_AVX2
     // Masked loads and stores that touch only the covered lanes' memory.
-    samples += shadeLanes<Merge, true>(df, job, x, rest, job.color + x, job.depth ? job.depth + x : nullptr);
+    samples += shadeLanes<kMerge, true>(df, job, x, rest, job.color + x, job.depth ? job.depth + x : nullptr);
 #else
     // Here a masked load reads the whole vector: the last pixels go through copies.
     constexpr size_t kMaxLanes = HWY_MAX_BYTES / sizeof(float);
@@ -205,7 +227,7 @@ HWY_INLINE uint64_t shadeRun(DF df, const SpanJob &job)
     const int n = job.count - x;
     for (int i = 0; i < n; ++i) color[i] = job.color[x + i];
     for (int i = 0; job.depth && i < n; ++i) depth[i] = job.depth[x + i];
-    samples += shadeLanes<Merge, false>(df, job, x, rest, color, job.depth ? depth : nullptr);
+    samples += shadeLanes<kMerge, false>(df, job, x, rest, color, job.depth ? depth : nullptr);
     for (int i = 0; i < n; ++i) job.color[x + i] = color[i];
     for (int i = 0; job.depth && i < n; ++i) job.depth[x + i] = depth[i];
 #endif
@@ -215,20 +237,24 @@ HWY_INLINE uint64_t shadeRun(DF df, const SpanJob &job)
 // Most runs are short (the Lights scene's average 4.5 pixels at 640x480): a run that
 // fits a narrower vector takes it, rather than paying for the widest vectors' unused
 // lanes (on AVX-512, a 4-pixel run did the work of 16).
-template <bool Merge>
+template <Merge kMerge>
 uint64_t shadeSpanLanes(const SpanJob &job)
 {
-    if (job.count <= 4) return shadeRun<Merge>(hn::CappedTag<float, 4>(), job);
-    if (job.count <= 8) return shadeRun<Merge>(hn::CappedTag<float, 8>(), job);
-    return shadeRun<Merge>(hn::ScalableTag<float>(), job);
+    if (job.count <= 4) return shadeRun<kMerge>(hn::CappedTag<float, 4>(), job);
+    if (job.count <= 8) return shadeRun<kMerge>(hn::CappedTag<float, 8>(), job);
+    return shadeRun<kMerge>(hn::ScalableTag<float>(), job);
 }
 
 uint64_t ShadeSpan(const SpanJob &job)
 {
-    return job.merge.plain() ? shadeSpanLanes<false>(job) : shadeSpanLanes<true>(job);
+    switch (mergeOf(job.merge)) {
+    case Merge::Write: return shadeSpanLanes<Merge::Write>(job);
+    case Merge::AlphaOver: return shadeSpanLanes<Merge::AlphaOver>(job);
+    default: return shadeSpanLanes<Merge::Any>(job);
+    }
 }
 
-template <bool Merge>
+template <Merge kMerge>
 uint64_t shadeRows(SpanJob &job, const Triangle &t, const TriangleRows &r)
 {
     uint64_t samples = 0;
@@ -243,14 +269,18 @@ uint64_t shadeRows(SpanJob &job, const Triangle &t, const TriangleRows &r)
         job.w = float((t.rhw[0] * l0 + t.rhw[1] * l1) + t.rhw[2] * l2);
         job.color = reinterpret_cast<uint32_t *>(r.color + size_t(y) * r.colorPitch) + from;
         job.depth = r.depth ? r.depth + size_t(y) * r.depthPitch + from : nullptr;
-        samples += shadeSpanLanes<Merge>(job);
+        samples += shadeSpanLanes<kMerge>(job);
     }
     return samples;
 }
 
 uint64_t ShadeTriangle(SpanJob job, const Triangle &t, const TriangleRows &rows)
 {
-    return job.merge.plain() ? shadeRows<false>(job, t, rows) : shadeRows<true>(job, t, rows);
+    switch (mergeOf(job.merge)) {
+    case Merge::Write: return shadeRows<Merge::Write>(job, t, rows);
+    case Merge::AlphaOver: return shadeRows<Merge::AlphaOver>(job, t, rows);
+    default: return shadeRows<Merge::Any>(job, t, rows);
+    }
 }
 
 } // namespace d3d9emu::backend::cpu::HWY_NAMESPACE

@@ -36,6 +36,13 @@ struct OutputMerge {
 
     // Plain writes: shadeSpan's fastest lanes.
     bool plain() const { return !blend && keep == 0; }
+    // The usual transparency blend, SRCALPHA and INVSRCALPHA added, alpha as colour.
+    bool alphaOver() const
+    {
+        return blend && srcBlend == D3DBLEND_SRCALPHA && destBlend == D3DBLEND_INVSRCALPHA &&
+               blendOp == D3DBLENDOP_ADD && srcBlendAlpha == srcBlend && destBlendAlpha == destBlend &&
+               blendOpAlpha == blendOp;
+    }
 };
 
 struct SpanJob {
