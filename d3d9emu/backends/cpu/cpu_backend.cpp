@@ -321,6 +321,7 @@ void CpuBackend::draw(const DrawCall &call)
         rasterizer_.setParts(parts);
         pool_.forEach(parts, [&](unsigned part) {
             const uint32_t first = uint32_t(uint64_t(n) * part / parts), last = uint32_t(uint64_t(n) * (part + 1) / parts);
+            rasterizer_.reserve(part, last - first);
             for (uint32_t i = first; i < last; ++i) triangleOf(call, ix, i, part);
         });
         rasterizer_.end();
@@ -339,6 +340,7 @@ void CpuBackend::draw(const DrawCall &call)
     case D3DPT_TRIANGLELIST:
     case D3DPT_TRIANGLESTRIP:
     case D3DPT_TRIANGLEFAN:
+        rasterizer_.reserve(0, n);
         for (uint32_t i = 0; i < n; ++i) triangleOf(call, ix, i, 0);
         break;
     default:

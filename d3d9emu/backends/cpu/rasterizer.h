@@ -46,6 +46,10 @@ public:
     // the draw's triangles cut in submission order, part 0 first. A tile draws part 0's
     // triangles, then part 1's, ..., so the picture is the same bits as from one part.
     void setParts(unsigned count);
+    // Room for this many triangles in a part, so that a frame that sets up more than any
+    // before does not grow the list while drawing (a copy, and fresh pages to fault in:
+    // 10 ms in the key-change scene's 40th frame).
+    void reserve(unsigned part, size_t triangles) { parts_[part].triangles.reserve(triangles); }
     // Queues a triangle; `flat` means every pixel takes v0's colours. Culling happens here.
     void addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, const ScreenVertex &v2, bool flat,
                      unsigned part = 0);
