@@ -3,6 +3,7 @@
 //
 //   ./build/bench/bench_micro [--benchmark_repetitions=5 --benchmark_report_aggregates_only=true]
 #include "backends/backend.h"
+#include "backends/cpu/cpu_resources.h"
 #include "backends/cpu/vertex_processor.h"
 #include "ffp/ffp_key.h"
 #include "ffp/fvf.h"
@@ -181,7 +182,13 @@ void ClearColorAndDepth(benchmark::State &bm)
     call.rects = &all;
     call.rectCount = 1;
     call.flags = D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL;
-    for (auto _ : bm) t.backend->clear(call);
+    // A whole-surface clear is deferred until the memory is used (drawn into, read):
+    // settling both surfaces writes every pixel, which is what is measured.
+    for (auto _ : bm) {
+        t.backend->clear(call);
+        static_cast<backend::cpu::CpuSurface *>(t.color.get())->settle();
+        static_cast<backend::cpu::CpuSurface *>(t.depth.get())->settle();
+    }
     bm.SetBytesProcessed(int64_t(bm.iterations()) * int64_t(Target::kWidth) * Target::kHeight * 8);
 }
 BENCHMARK(ClearColorAndDepth)->Unit(benchmark::kMillisecond);
