@@ -173,3 +173,52 @@ TEST(Blending, SeparateAlphaFactors)
     quad(dev, 0x10c0c0c0);
     EXPECT_EQ(dev.readBack()[5], 0x10c0c0c0u);
 }
+
+TEST(Stencil, SurvivesDepthClearsWhateverWroteIt)
+{
+    // A depth-only clear of a D24S8 surface whose stencil is one value everywhere clears the
+    // stencil to that value too (the fastest clear on both backends): it must be that value.
+    // After a clear of part of the stencil, or a draw that writes it, it is not one value.
+    TestDevice dev(4, 4, D3DFMT_D24S8);
+    ASSERT_TRUE(dev);
+    dev->SetRenderState(D3DRS_ZENABLE, FALSE);
+    auto drawnWhereStencilIs = [&](DWORD ref) {
+        dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 1, 0);
+        dev->SetRenderState(D3DRS_STENCILENABLE, TRUE);
+        dev->SetRenderState(D3DRS_STENCILFUNC, D3DCMP_EQUAL);
+        dev->SetRenderState(D3DRS_STENCILPASS, D3DSTENCILOP_KEEP);
+        dev->SetRenderState(D3DRS_STENCILREF, ref);
+        quad(dev, 0xff00ff00);
+        dev->SetRenderState(D3DRS_STENCILENABLE, FALSE);
+        std::vector<bool> drawn;
+        for (uint32_t p : dev.readBack()) drawn.push_back((p & 0xffffff) == 0x00ff00);
+        return drawn;
+    };
+    const std::vector<bool> all(16, true), none(16, false);
+    // Zero from creation, kept by a depth clear.
+    dev->Clear(0, nullptr, D3DCLEAR_ZBUFFER, 0, 0.5f, 0);
+    EXPECT_EQ(drawnWhereStencilIs(0), all);
+    // 3 everywhere, kept.
+    dev->Clear(0, nullptr, D3DCLEAR_STENCIL, 0, 1, 3);
+    dev->Clear(0, nullptr, D3DCLEAR_ZBUFFER | D3DCLEAR_TARGET, 0, 1, 0);
+    EXPECT_EQ(drawnWhereStencilIs(3), all);
+    // 3 everywhere again (the draw that looked may have written it), 5 on the top row, then
+    // a depth clear: the rest is still 3.
+    dev->Clear(0, nullptr, D3DCLEAR_STENCIL, 0, 1, 3);
+    const D3DRECT top = {0, 0, 4, 1};
+    dev->Clear(1, &top, D3DCLEAR_STENCIL, 0, 1, 5);
+    dev->Clear(0, nullptr, D3DCLEAR_ZBUFFER, 0, 1, 0);
+    std::vector<bool> topRow(16, false);
+    for (int x = 0; x < 4; ++x) topRow[size_t(x)] = true;
+    EXPECT_EQ(drawnWhereStencilIs(5), topRow);
+    // 7 everywhere by a draw, then a depth clear.
+    dev->Clear(0, nullptr, D3DCLEAR_STENCIL, 0, 1, 1);
+    dev->SetRenderState(D3DRS_STENCILENABLE, TRUE);
+    dev->SetRenderState(D3DRS_STENCILFUNC, D3DCMP_ALWAYS);
+    dev->SetRenderState(D3DRS_STENCILPASS, D3DSTENCILOP_REPLACE);
+    dev->SetRenderState(D3DRS_STENCILREF, 7);
+    quad(dev, 0xff0000ff);
+    dev->Clear(0, nullptr, D3DCLEAR_ZBUFFER, 0, 1, 0);
+    EXPECT_EQ(drawnWhereStencilIs(7), all);
+    EXPECT_EQ(drawnWhereStencilIs(1), none);
+}

@@ -185,6 +185,7 @@ HRESULT Device9::submitDraw(backend::DrawCall &call)
     if (lost_) return D3D_OK; // a lost device draws nothing, silently
     uint64_t samples = 0;
     if (!occlusionQueries_.empty()) call.occlusionCounter = &samples;
+    if (call.output.stencilEnable) state_.depthStencil->uniformStencil.reset();
     backend_->draw(call);
     for (Query9 *q : occlusionQueries_) q->samples += samples;
     return D3D_OK;
@@ -328,6 +329,18 @@ HRESULT Device9::Clear(DWORD count, const D3DRECT *rects, DWORD flags, D3DCOLOR 
     call.color = color;
     call.z = z;
     call.stencil = stencil;
+    if (ds && ds->desc().format == D3DFMT_D24S8) {
+        const D3DRECT &r = clipped[0];
+        const bool whole = clipped.size() == 1 && r.x1 <= 0 && r.y1 <= 0 && r.x2 >= LONG(ds->desc().width) &&
+                           r.y2 >= LONG(ds->desc().height);
+        if (flags & D3DCLEAR_STENCIL) {
+            if (whole) ds->uniformStencil = uint8_t(stencil);
+            else if (ds->uniformStencil != uint8_t(stencil)) ds->uniformStencil.reset();
+        } else if ((flags & D3DCLEAR_ZBUFFER) && whole && ds->uniformStencil) {
+            call.flags |= D3DCLEAR_STENCIL; // to the value it has: the same pixels
+            call.stencil = *ds->uniformStencil;
+        }
+    }
     backend_->clear(call);
     return D3D_OK;
 }

@@ -2,6 +2,8 @@
 // buffers and offscreen plain surfaces.
 #pragma once
 
+#include <optional>
+
 #include "api/resource9.h"
 #include "backends/backend.h"
 
@@ -34,6 +36,12 @@ public:
     D3DPOOL pool() const { return pool_; }
     bool isLocked() const { return locked_; }
     bool isTextureLevel() const { return container_ != nullptr; }
+
+    // The stencil value every pixel of a D24S8 surface holds, while that is known: zero from
+    // its creation, or a clear of the whole surface, until a draw with the stencil test on.
+    // Clear then clears the stencil to it with the depth: a clear of every bit, which the
+    // backends do fastest (no pixel keeps old bits; lavapipe defers it into its tiles).
+    std::optional<uint8_t> uniformStencil = uint8_t(0);
 
 private:
     std::unique_ptr<backend::Surface> surface_;

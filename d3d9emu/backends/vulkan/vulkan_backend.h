@@ -162,7 +162,12 @@ private:
     bool ensureImage(VulkanSurface &surface);
     // The image holds the newest pixels: uploads the memory's if they are newer.
     void syncImage(VulkanSurface &surface);
-    void beginRendering(VulkanSurface *target, VulkanSurface *depth);
+    // Starts rendering into these attachments, unless it is under way. With `clears`, always
+    // anew, the aspects it names cleared as rendering starts (see clear()).
+    struct LoadClears {
+        const VkClearValue *color = nullptr, *depth = nullptr, *stencil = nullptr;
+    };
+    void beginRendering(VulkanSurface *target, VulkanSurface *depth, const LoadClears *clears = nullptr);
     void barrier();
     // The pipeline for `key`; null while the compiler thread makes it (async mode) or when
     // it cannot be made.
