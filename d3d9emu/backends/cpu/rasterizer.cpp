@@ -144,22 +144,39 @@ void Rasterizer::addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, con
     const int32_t maxY = std::min<int32_t>(clipBottom_ - 1, floorPixel(std::max({y[0], y[1], y[2]})));
     if (minX > maxX || minY > maxY) return;
 
+    int64_t a[3], b[3], c[3], bias[3];
+    for (int k = 0; k < 3; ++k) {
+        // Edge k runs from vertex k+1 to k+2; E is zero on it and `area` at vertex k.
+        const int i = (k + 1) % 3, j = (k + 2) % 3;
+        const int64_t dx = x[j] - x[i], dy = y[j] - y[i];
+        a[k] = -dy * (1 << kSubpixelBits);
+        b[k] = dx * (1 << kSubpixelBits);
+        c[k] = dy * x[i] - dx * y[i];
+        const bool topLeft = dy < 0 || (dy == 0 && dx > 0);
+        bias[k] = topLeft ? 0 : -1;
+    }
+    // A triangle whose bounds hold a few pixel centres may cover none of them (the
+    // many-lights scene's sphere has 200,000 triangles of under a pixel each): the
+    // coverage test of those few now saves setting it up, binning and shading it.
+    if (int64_t(maxX - minX + 1) * (maxY - minY + 1) <= 4) {
+        bool covers = false;
+        for (int py = minY; py <= maxY && !covers; ++py)
+            for (int px = minX; px <= maxX && !covers; ++px) {
+                covers = true;
+                for (int k = 0; k < 3; ++k) covers = covers && a[k] * px + b[k] * py + c[k] + bias[k] >= 0;
+            }
+        if (!covers) return;
+    }
+
     // Set up in place: copying the finished record into the list was a third of this
     // function's samples (a rep movsq of 376 bytes per triangle).
     const uint32_t index = uint32_t(part.triangles.size());
     Triangle &t = part.triangles.emplace_back();
     t.minX = minX, t.maxX = maxX, t.minY = minY, t.maxY = maxY;
-
-    for (int k = 0; k < 3; ++k) {
-        // Edge k runs from vertex k+1 to k+2; E is zero on it and `area` at vertex k.
-        const int i = (k + 1) % 3, j = (k + 2) % 3;
-        const int64_t dx = x[j] - x[i], dy = y[j] - y[i];
-        t.a[k] = -dy * (1 << kSubpixelBits);
-        t.b[k] = dx * (1 << kSubpixelBits);
-        t.c[k] = dy * x[i] - dx * y[i];
-        const bool topLeft = dy < 0 || (dy == 0 && dx > 0);
-        t.bias[k] = topLeft ? 0 : -1;
-    }
+    std::copy(a, a + 3, t.a);
+    std::copy(b, b + 3, t.b);
+    std::copy(c, c + 3, t.c);
+    std::copy(bias, bias + 3, t.bias);
     t.invArea = 1.0 / double(area);
     t.flat = flat;
     t.ccw = ccw;
