@@ -238,7 +238,7 @@ HWY_INLINE uint64_t shadeRun(DF df, const SpanJob &job)
 // fits a narrower vector takes it, rather than paying for the widest vectors' unused
 // lanes (on AVX-512, a 4-pixel run did the work of 16).
 template <Merge kMerge>
-uint64_t shadeSpanLanes(const SpanJob &job)
+HWY_INLINE uint64_t shadeSpanLanes(const SpanJob &job)
 {
     if (job.count <= 4) return shadeRun<kMerge>(hn::CappedTag<float, 4>(), job);
     if (job.count <= 8) return shadeRun<kMerge>(hn::CappedTag<float, 8>(), job);
