@@ -639,24 +639,19 @@ void VulkanBackend::readBack(VulkanSurface &s)
     s.newer_ = VulkanSurface::Newer::Neither;
 }
 
-void VulkanBackend::beginRendering(VulkanSurface *target, VulkanSurface *depth, const LoadClears *clears)
+void VulkanBackend::beginRendering(VulkanSurface *target, VulkanSurface *depth)
 {
-    if (!clears && rendering_ && target == renderTarget_ && depth == depthStencil_) return;
+    if (rendering_ && target == renderTarget_ && depth == depthStencil_) return;
     endRendering();
     barrier();
     VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     VkRenderingAttachmentInfo depthAttachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    VkRenderingAttachmentInfo stencilAttachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    auto load = [](VkRenderingAttachmentInfo &a, const VkClearValue *value) {
-        a.loadOp = value ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
-        if (value) a.clearValue = *value;
-    };
     VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
     uint32_t width = UINT32_MAX, height = UINT32_MAX;
     if (target) {
         color.imageView = target->view_;
         color.imageLayout = VK_IMAGE_LAYOUT_GENERAL;
-        load(color, clears ? clears->color : nullptr);
+        color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
         color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
         info.colorAttachmentCount = 1;
         info.pColorAttachments = &color;
@@ -666,12 +661,10 @@ void VulkanBackend::beginRendering(VulkanSurface *target, VulkanSurface *depth, 
     if (depth) {
         depthAttachment.imageView = depth->view_;
         depthAttachment.imageLayout = VK_IMAGE_LAYOUT_GENERAL;
+        depthAttachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
         depthAttachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-        stencilAttachment = depthAttachment;
-        load(depthAttachment, clears ? clears->depth : nullptr);
-        load(stencilAttachment, clears ? clears->stencil : nullptr);
         info.pDepthAttachment = &depthAttachment;
-        if (hasStencil(depth->format_)) info.pStencilAttachment = &stencilAttachment;
+        if (hasStencil(depth->format_)) info.pStencilAttachment = &depthAttachment;
         width = std::min(width, depth->desc().width);
         height = std::min(height, depth->desc().height);
     }
@@ -723,29 +716,6 @@ void VulkanBackend::clear(const ClearCall &call)
         a.colorAttachment = 0;
         a.clearValue.depthStencil = {call.z, call.stencil & 0xFFu};
         if (a.aspectMask == 0) --count;
-    }
-    // A clear of every bit of every attachment over the whole render area starts the
-    // rendering with them cleared: lavapipe then defers the clear into its tiles, on its
-    // threads, where vkCmdClearAttachments writes every pixel on the queue's thread first.
-    // (With some bits kept, a depth clear that keeps the stencil, lavapipe's clear on
-    // starting was slower still: 1080p Lights 5.1 ms against 2.5-2.9.)
-    const D3DRECT &first = call.rects[0];
-    if (count && call.rectCount == 1 && first.x1 <= 0 && first.y1 <= 0 && first.x2 >= LONG(width) &&
-        first.y2 >= LONG(height)) {
-        VkClearValue values[2] = {};
-        LoadClears clears;
-        for (uint32_t i = 0; i < count; ++i) {
-            values[i] = attachments[i].clearValue;
-            if (attachments[i].aspectMask & VK_IMAGE_ASPECT_COLOR_BIT) clears.color = &values[i];
-            if (attachments[i].aspectMask & VK_IMAGE_ASPECT_DEPTH_BIT) clears.depth = &values[i];
-            if (attachments[i].aspectMask & VK_IMAGE_ASPECT_STENCIL_BIT) clears.stencil = &values[i];
-        }
-        const bool everything = (!target || clears.color) &&
-                                (!depth || (clears.depth && (!hasStencil(depth->format_) || clears.stencil)));
-        if (everything) {
-            beginRendering(target, depth, &clears);
-            return;
-        }
     }
     std::vector<VkClearRect> rects;
     for (DWORD r = 0; r < call.rectCount; ++r) {

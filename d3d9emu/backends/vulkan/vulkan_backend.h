@@ -162,12 +162,7 @@ private:
     bool ensureImage(VulkanSurface &surface);
     // The image holds the newest pixels: uploads the memory's if they are newer.
     void syncImage(VulkanSurface &surface);
-    // Starts rendering into these attachments, unless it is under way. With `clears`, always
-    // anew, the aspects it names cleared as rendering starts (see clear()).
-    struct LoadClears {
-        const VkClearValue *color = nullptr, *depth = nullptr, *stencil = nullptr;
-    };
-    void beginRendering(VulkanSurface *target, VulkanSurface *depth, const LoadClears *clears = nullptr);
+    void beginRendering(VulkanSurface *target, VulkanSurface *depth);
     void barrier();
     // The pipeline for `key`; null while the compiler thread makes it (async mode) or when
     // it cannot be made.
