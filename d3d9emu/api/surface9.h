@@ -39,8 +39,8 @@ public:
 
     // The stencil value every pixel of a D24S8 surface holds, while that is known: zero from
     // its creation, or a clear of the whole surface, until a draw with the stencil test on.
-    // Clear then clears the stencil to it with the depth: a clear of every bit, which the
-    // backends do fastest (no pixel keeps old bits; lavapipe defers it into its tiles).
+    // Clear then clears the stencil to it with the depth: a clear of every bit, which both
+    // backends do fastest (no pixel keeps old bits).
     std::optional<uint8_t> uniformStencil = uint8_t(0);
 
 private:

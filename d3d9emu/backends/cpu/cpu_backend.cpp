@@ -55,12 +55,7 @@ void CpuBackend::clear(const ClearCall &call)
             return;
         }
         surface.settle();
-        for (LONG y = rect.y1; y < y2; ++y) {
-            uint32_t *row = reinterpret_cast<uint32_t *>(surface.row(UINT(y)));
-            if (keep == 0) std::fill(row + rect.x1, row + std::max(rect.x1, x2), value);
-            else
-                for (LONG x = rect.x1; x < x2; ++x) row[x] = (row[x] & keep) | value;
-        }
+        if (rect.x1 < x2 && rect.y1 < y2) surface.fill(UINT(rect.x1), UINT(rect.y1), UINT(x2), UINT(y2), value, keep);
     };
     for (DWORD r = 0; r < call.rectCount; ++r) {
         const D3DRECT &rect = call.rects[r];

@@ -58,15 +58,13 @@ void CpuSurface::clear(uint32_t value, uint32_t keep)
     if (clears_.size() > 8) settle();
 }
 
-void CpuSurface::fillTile(unsigned tx, unsigned ty, const Clear &c)
+void CpuSurface::fill(unsigned x0, unsigned y0, unsigned x1, unsigned y1, uint32_t value, uint32_t keep)
 {
-    const unsigned x0 = tx * kTileSize, x1 = std::min(desc_.width, x0 + kTileSize);
-    const unsigned y1 = std::min(desc_.height, (ty + 1) * kTileSize);
-    for (unsigned y = ty * kTileSize; y < y1; ++y) {
+    for (unsigned y = y0; y < y1; ++y) {
         uint32_t *p = reinterpret_cast<uint32_t *>(row(y));
-        if (c.keep == 0) std::fill(p + x0, p + x1, c.value);
+        if (keep == 0) std::fill(p + x0, p + x1, value);
         else
-            for (unsigned x = x0; x < x1; ++x) p[x] = (p[x] & c.keep) | c.value;
+            for (unsigned x = x0; x < x1; ++x) p[x] = (p[x] & keep) | value;
     }
 }
 

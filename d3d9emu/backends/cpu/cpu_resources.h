@@ -3,8 +3,8 @@
 
 #include "backends/backend.h"
 
+#include <algorithm>
 #include <cstdint>
-
 #include <cstdlib>
 #include <memory>
 #include <vector>
@@ -63,13 +63,19 @@ public:
     bool clearPending() const { return !clears_.empty(); }
     // Writes every pending tile.
     void settle();
+    // Every 32-bit pixel of [x0, x1) x [y0, y1) becomes (pixel & keep) | value, now.
+    void fill(unsigned x0, unsigned y0, unsigned x1, unsigned y1, uint32_t value, uint32_t keep);
 
 private:
     struct Clear {
         uint32_t value, keep;
         bool operator==(const Clear &o) const { return value == o.value && keep == o.keep; }
     };
-    void fillTile(unsigned tx, unsigned ty, const Clear &c);
+    void fillTile(unsigned tx, unsigned ty, const Clear &c)
+    {
+        fill(tx * kTileSize, ty * kTileSize, std::min(desc_.width, (tx + 1) * kTileSize),
+             std::min(desc_.height, (ty + 1) * kTileSize), c.value, c.keep);
+    }
 
     struct Free {
         void operator()(uint8_t *p) const { std::free(p); }

@@ -73,22 +73,24 @@ HWY_INLINE hn::Vec<hn::Rebind<int32_t, DD>> depthHalf(DD dd, const SpanJob &job,
 
 // mergePixel()'s blend on lanes: `c` (RGBA, saturated, specular added) becomes the
 // blended colour over the pixels `old`.
+// The byte at `shift` of each pixel in `old`, in [0, 1]: unpack()'s channel on lanes.
+template <class DF, class VU>
+HWY_INLINE hn::Vec<DF> channelLanes(DF df, VU old, int shift)
+{
+    const auto b = hn::And(hn::ShiftRightSame(old, shift), hn::Set(hn::RebindToUnsigned<DF>(), 0xFFu));
+    return hn::Mul(hn::ConvertTo(df, hn::BitCast(hn::RebindToSigned<DF>(), b)), hn::Set(df, 1.0f / 255.0f));
+}
+
 template <class DF, class VU, class VF = hn::Vec<DF>>
 HWY_INLINE void blendLanes(DF df, const OutputMerge &m, VU old, VF c[4])
 {
-    const hn::RebindToSigned<DF> di;
-    const hn::RebindToUnsigned<DF> du;
-    const VF one = hn::Set(df, 1.0f), toUnit = hn::Set(df, 1.0f / 255.0f);
+    const VF one = hn::Set(df, 1.0f);
     VF d[4], k[4];
     for (int ch = 0; ch < 4; ++ch) k[ch] = hn::Set(df, float(m.constant[ch]));
-    auto byteOf = [&](int shift) {
-        const VU b = hn::And(hn::ShiftRightSame(old, shift), hn::Set(du, 0xFFu));
-        return hn::Mul(hn::ConvertTo(df, hn::BitCast(di, b)), toUnit);
-    };
-    d[0] = byteOf(16);
-    d[1] = byteOf(8);
-    d[2] = byteOf(0);
-    d[3] = m.alpha ? byteOf(24) : one;
+    d[0] = channelLanes(df, old, 16);
+    d[1] = channelLanes(df, old, 8);
+    d[2] = channelLanes(df, old, 0);
+    d[3] = m.alpha ? channelLanes(df, old, 24) : one;
     const VF *s = c;
     auto factor = [&](D3DBLEND f, int ch) -> VF {
         switch (f) {
@@ -182,11 +184,9 @@ HWY_INLINE uint64_t shadeLanes(DF df, const SpanJob &job, int x, M covered, uint
         // blendLanes() for SRCALPHA, INVSRCALPHA and ADD on every channel: its operations
         // in its order, without its choices.
         for (VF &v : c) v = saturateLanes(df, v);
-        const VF one = hn::Set(df, 1.0f), toUnit = hn::Set(df, 1.0f / 255.0f), a = c[3], inverse = hn::Sub(one, c[3]);
+        const VF a = c[3], inverse = hn::Sub(hn::Set(df, 1.0f), c[3]);
         for (int ch = 0; ch < (m.alpha ? 4 : 3); ++ch) {
-            const int shift = ch == 3 ? 24 : 16 - 8 * ch;
-            const auto b = hn::And(hn::ShiftRightSame(old, shift), hn::Set(du, 0xFFu));
-            const VF d = hn::Mul(hn::ConvertTo(df, hn::BitCast(di, b)), toUnit);
+            const VF d = channelLanes(df, old, ch == 3 ? 24 : 16 - 8 * ch);
             c[ch] = hn::Add(hn::Mul(c[ch], a), hn::Mul(d, inverse));
         }
     } else if (kMerge == Merge::Any && m.blend) {

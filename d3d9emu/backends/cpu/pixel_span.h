@@ -74,7 +74,7 @@ struct TriangleRows {
     size_t colorPitch;  // in bytes
     uint32_t *depth;    // the depth buffer's first row, or null: no depth test
     size_t depthPitch;  // in pixels
-    int channels;       // the colour channels set up (4, or 8 with specular)
+    int channels;       // the colour channels set up (4, or 7 with specular)
     double unit;        // what colours are multiplied by: 1/rhw where every vertex shares it, else 1
 };
 
