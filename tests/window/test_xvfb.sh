@@ -4,15 +4,22 @@
 # has the tutorial's yellow cylinder) and end through its own message loop with exit code 0.
 set -euo pipefail
 program=$1
-display=":$((90 + $$ % 100))"
-Xvfb "$display" -screen 0 640x480x24 -nolisten tcp > /dev/null 2>&1 &
-xvfb=$!
 out=$(mktemp -d)
-trap 'kill "$xvfb" 2> /dev/null || true; wait "$xvfb" 2> /dev/null || true; rm -rf "$out"' EXIT
-for _ in $(seq 50); do
-    [ -e "/tmp/.X11-unix/X${display#:}" ] && break
+# Xvfb picks a free display itself and writes its number once it accepts clients: the CPU
+# and Vulkan runs of this test start side by side, and a number of our own choosing could
+# be the other run's server, which goes away in the middle of this run.
+Xvfb -displayfd 3 -screen 0 640x480x24 -nolisten tcp 3> "$out.display" > /dev/null 2>&1 &
+xvfb=$!
+# On any failure the program's own messages (a validation message, a sanitizer report) show.
+trap 'status=$?; [ $status -ne 0 ] && cat "$out.stderr" >&2 2> /dev/null
+      kill "$xvfb" 2> /dev/null || true; wait "$xvfb" 2> /dev/null || true
+      rm -rf "$out" "$out.display" "$out.xwd" "$out.stderr"; exit $status' EXIT
+for _ in $(seq 100); do
+    [ -s "$out.display" ] && break
     sleep 0.1
 done
+display=":$(head -n 1 "$out.display")"
+[ "$display" != ":" ] || { echo "test_xvfb: Xvfb did not start" >&2; exit 1; }
 DISPLAY=$display D3D9EMU_HEADLESS=0 D3D9EMU_FRAMES=60 D3D9EMU_CAPTURE=$out D3D9EMU_STATS=1 timeout 60 "$program" \
     2> "$out.stderr" &
 app=$!
@@ -29,4 +36,3 @@ cat "$out.stderr" >&2
 python3 "$(dirname "$0")/screen_has_picture.py" "$out.xwd" 1000
 # The Vulkan backend shows its frames through its own swap chain, not through SDL.
 if [ "${D3D9EMU_BACKEND:-cpu}" = vulkan ]; then grep -q "swapchain-presents=60" "$out.stderr"; fi
-rm -f "$out.xwd" "$out.stderr"
