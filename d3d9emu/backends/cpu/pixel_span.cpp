@@ -155,8 +155,12 @@ HWY_INLINE uint64_t shadeLanes(DF df, const SpanJob &job, int x, M covered, uint
 #if HWY_TARGET == HWY_SCALAR
         q = depthHalf(hn::Rebind<double, DF>(), job, x); // one lane
 #else
-        const hn::Repartition<double, DF> dd; // half the lanes
-        q = hn::Combine(di, depthHalf(dd, job, x + int(hn::Lanes(dd))), depthHalf(dd, job, x));
+        if constexpr (hn::MaxLanes(df) * sizeof(double) <= HWY_MAX_BYTES) {
+            q = depthHalf(hn::Rebind<double, DF>(), job, x); // every lane in one vector of doubles
+        } else {
+            const hn::Repartition<double, DF> dd; // half the lanes
+            q = hn::Combine(di, depthHalf(dd, job, x + int(hn::Lanes(dd))), depthHalf(dd, job, x));
+        }
 #endif
         storedDepth = load(depth);
         const auto stored = hn::BitCast(di, hn::And(storedDepth, hn::Set(du, job.depthMax))); // no stencil
