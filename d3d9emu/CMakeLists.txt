@@ -8,6 +8,7 @@ add_library(d3d9emu SHARED
   api/device9_unsupported.cpp
   api/direct3d9.cpp
   api/guids.cpp
+  api/index_range.cpp
   api/object_tracker.cpp
   api/query9.cpp
   api/surface9.cpp

@@ -1,5 +1,11 @@
 // Vertex and index buffers: Lock/Unlock semantics, bounds and descriptions.
+#include "api/index_range.h"
 #include "support/test_device.h"
+
+#include <algorithm>
+#include <vector>
+
+#include <hwy/targets.h>
 
 TEST(Buffers, LockedBytesPersistAndBoundsAreChecked)
 {
@@ -188,4 +194,40 @@ TEST(Buffers, DiscardWhileADrawIsInFlightRenamesTheBuffer)
     EXPECT_EQ(px[4 * 64 + 4] & 0xFFFFFF, 0xFF0000u);  // the first draw kept the first contents
     EXPECT_EQ(px[4 * 64 + 36] & 0xFFFFFF, 0x00FF00u); // the second draw read the new ones
     vb->Release();
+}
+
+TEST(Buffers, IndexRangeIsTheSameOnEveryInstructionSet)
+{
+    // The draw's vertex range comes from a scan of its indices on SIMD lanes: every
+    // length (whole vectors and a rest), offset and width against a loop over the indices.
+    std::vector<uint32_t> i32(300);
+    std::vector<uint16_t> i16(300);
+    uint32_t seed = 12345;
+    for (size_t i = 0; i < i32.size(); ++i) {
+        seed = seed * 1664525u + 1013904223u;
+        i32[i] = seed >> (seed & 15); // large and small values
+        i16[i] = uint16_t(seed >> 16);
+    }
+    i32[150] = 0xFFFFFFFFu, i32[151] = 0;
+    i16[170] = 0xFFFF, i16[171] = 0;
+    const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
+    ASSERT_FALSE(targets.empty());
+    for (int64_t target : targets) {
+        hwy::SetSupportedTargetsForTest(target);
+        for (uint32_t first : {0u, 1u, 7u, 149u})
+            for (uint32_t count = 1; first + count <= 300; count += count < 40 ? 1 : 13) {
+                uint32_t lo32 = ~0u, hi32 = 0, lo16 = ~0u, hi16 = 0;
+                for (uint32_t i = first; i < first + count; ++i) {
+                    lo32 = std::min(lo32, i32[i]), hi32 = std::max(hi32, i32[i]);
+                    lo16 = std::min<uint32_t>(lo16, i16[i]), hi16 = std::max<uint32_t>(hi16, i16[i]);
+                }
+                const auto r32 = d3d9emu::api::scanIndices(reinterpret_cast<const uint8_t *>(i32.data()), true, first, count);
+                const auto r16 = d3d9emu::api::scanIndices(reinterpret_cast<const uint8_t *>(i16.data()), false, first, count);
+                ASSERT_EQ(r32.min, lo32) << hwy::TargetName(target) << " first " << first << " count " << count;
+                ASSERT_EQ(r32.max, hi32) << hwy::TargetName(target) << " first " << first << " count " << count;
+                ASSERT_EQ(r16.min, lo16) << hwy::TargetName(target) << " first " << first << " count " << count;
+                ASSERT_EQ(r16.max, hi16) << hwy::TargetName(target) << " first " << first << " count " << count;
+            }
+    }
+    hwy::SetSupportedTargetsForTest(0);
 }

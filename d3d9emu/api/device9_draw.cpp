@@ -2,6 +2,7 @@
 // call draws nothing and returns D3DERR_INVALIDCALL), reduced to an FfpKey, and handed
 // to the backend as one DrawCall.
 #include "api/device9.h"
+#include "api/index_range.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,27 +27,6 @@ template <typename T>
 T enumState(DWORD value, DWORD min, DWORD max, T fallback)
 {
     return value >= min && value <= max ? T(value) : fallback;
-}
-
-struct IndexRange {
-    uint32_t min = std::numeric_limits<uint32_t>::max();
-    uint32_t max = 0;
-};
-
-IndexRange scanIndices(const uint8_t *data, bool index32, uint32_t first, uint32_t count)
-{
-    IndexRange r;
-    if (index32) {
-        const uint32_t *p = reinterpret_cast<const uint32_t *>(data) + first;
-        for (uint32_t i = 0; i < count; ++i) { r.min = std::min(r.min, p[i]); r.max = std::max(r.max, p[i]); }
-    } else {
-        const uint16_t *p = reinterpret_cast<const uint16_t *>(data) + first;
-        for (uint32_t i = 0; i < count; ++i) {
-            r.min = std::min<uint32_t>(r.min, p[i]);
-            r.max = std::max<uint32_t>(r.max, p[i]);
-        }
-    }
-    return r;
 }
 
 D3DTEXTUREFILTERTYPE filterState(DWORD value, D3DTEXTUREFILTERTYPE none)
