@@ -6,6 +6,7 @@
 #include "support/test_device.h"
 
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 
 #include <hwy/targets.h>
@@ -377,22 +378,14 @@ std::vector<uint32_t> renderLitCylinder(const char *threads, bool blendOneZero =
     return dev.readBack();
 }
 
-// Thousands of overlapping, blended triangles (many cross the near plane and are clipped,
-// some are culled), without a depth test: the picture depends on their order.
-std::vector<uint32_t> renderTriangleCloud(const char *threads)
+struct V { // a cloud triangle's corner
+    float x, y, z;
+    D3DCOLOR color;
+};
+
+// The triangle clouds' camera and states, blended without a depth test, and the scene begun.
+void beginCloud(TestDevice &dev)
 {
-    ScopedEnv env("D3D9EMU_THREADS", threads);
-    TestDevice dev(160, 120);
-    if (!dev) return {};
-    struct V {
-        float x, y, z;
-        D3DCOLOR color;
-    };
-    std::vector<V> v;
-    uint32_t seed = 7;
-    auto unit = [&] { return float((seed = seed * 1664525u + 1013904223u) >> 8) / float(1 << 24); };
-    for (int i = 0; i < 3 * 6000; ++i)
-        v.push_back({unit() * 6 - 3, unit() * 4.5f - 2.25f, unit() * 6 - 1, 0x60000000u | (seed & 0xFFFFFFu)});
     D3DXMATRIX view, proj;
     D3DXVECTOR3 eye(0, 0, -3), at(0, 0, 0), up(0, 1, 0);
     D3DXMatrixLookAtLH(&view, &eye, &at, &up);
@@ -408,9 +401,74 @@ std::vector<uint32_t> renderTriangleCloud(const char *threads)
     dev->SetFVF(D3DFVF_XYZ | D3DFVF_DIFFUSE);
     dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 1.0f, 0);
     dev->BeginScene();
+}
+
+// Thousands of overlapping, blended triangles (many cross the near plane and are clipped,
+// some are culled), without a depth test: the picture depends on their order.
+std::vector<uint32_t> renderTriangleCloud(const char *threads)
+{
+    ScopedEnv env("D3D9EMU_THREADS", threads);
+    TestDevice dev(160, 120);
+    if (!dev) return {};
+    std::vector<V> v;
+    uint32_t seed = 7;
+    auto unit = [&] { return float((seed = seed * 1664525u + 1013904223u) >> 8) / float(1 << 24); };
+    for (int i = 0; i < 3 * 6000; ++i)
+        v.push_back({unit() * 6 - 3, unit() * 4.5f - 2.25f, unit() * 6 - 1, 0x60000000u | (seed & 0xFFFFFFu)});
+    beginCloud(dev);
     dev->DrawPrimitiveUP(D3DPT_TRIANGLELIST, UINT(v.size() / 3), v.data(), sizeof(V));
     dev->EndScene();
     return dev.readBack();
+}
+
+// 22,000 triangles of the cloud's kind drawn from an index buffer (more indices than one
+// thread copies alone), their vertices after 100 unused ones that BaseVertexIndex skips;
+// or, with `expanded`, the same triangles' vertices one after another, not indexed.
+std::vector<uint32_t> renderIndexedCloud(const char *threads, bool index32, bool expanded = false)
+{
+    ScopedEnv env("D3D9EMU_THREADS", threads);
+    TestDevice dev(160, 120);
+    if (!dev) return {};
+    constexpr int kSkipped = 100, kVertices = 20000, kTriangles = 22000;
+    std::vector<V> v(kSkipped, V{0, 0, 0, 0});
+    uint32_t seed = 11;
+    auto next = [&] { return seed = seed * 1664525u + 1013904223u; };
+    auto unit = [&] { return float(next() >> 8) / float(1 << 24); };
+    for (int i = 0; i < kVertices; ++i)
+        v.push_back({unit() * 6 - 3, unit() * 4.5f - 2.25f, unit() * 6 - 1, 0x60000000u | (seed & 0xFFFFFFu)});
+    std::vector<uint32_t> indices;
+    for (int i = 0; i < 3 * kTriangles; ++i) indices.push_back(next() % kVertices);
+    beginCloud(dev);
+    IDirect3DVertexBuffer9 *vb = nullptr;
+    IDirect3DIndexBuffer9 *ib = nullptr;
+    if (expanded) {
+        std::vector<V> list;
+        for (uint32_t i : indices) list.push_back(v[kSkipped + i]);
+        dev->DrawPrimitiveUP(D3DPT_TRIANGLELIST, kTriangles, list.data(), sizeof(V));
+    } else {
+        void *p = nullptr;
+        if (FAILED(dev->CreateVertexBuffer(UINT(v.size() * sizeof(V)), 0, D3DFVF_XYZ | D3DFVF_DIFFUSE, D3DPOOL_MANAGED,
+                                           &vb, nullptr)) ||
+            FAILED(dev->CreateIndexBuffer(UINT(indices.size() * (index32 ? 4 : 2)), 0,
+                                          index32 ? D3DFMT_INDEX32 : D3DFMT_INDEX16, D3DPOOL_MANAGED, &ib, nullptr)))
+            return {};
+        vb->Lock(0, 0, &p, 0);
+        std::memcpy(p, v.data(), v.size() * sizeof(V));
+        vb->Unlock();
+        ib->Lock(0, 0, &p, 0);
+        for (size_t i = 0; i < indices.size(); ++i)
+            if (index32) static_cast<uint32_t *>(p)[i] = indices[i];
+            else static_cast<uint16_t *>(p)[i] = uint16_t(indices[i]);
+        ib->Unlock();
+        dev->SetStreamSource(0, vb, 0, sizeof(V));
+        dev->SetIndices(ib);
+        dev->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, kSkipped, 0, kVertices, 0, kTriangles);
+    }
+    dev->EndScene();
+    std::vector<uint32_t> picture = dev.readBack();
+    if (vb) vb->Release();
+    if (ib) ib->Release();
+    return picture;
 }
 
 // The picture `render` draws with one thread, checked to be the same with several.
@@ -433,6 +491,22 @@ TEST(Rasterizer, SameBitsWhenThreadsSetUpTrianglesTogether)
     int lit = 0;
     for (uint32_t p : one) lit += (p & 0xFFFFFF) != 0;
     EXPECT_GT(lit, int(one.size()) * 3 / 4); // the triangles cover most of the target
+}
+
+TEST(Rasterizer, LargeIndexedDrawsReadTheVerticesTheirIndicesName)
+{
+    // Indices copied by several threads, BaseVertexIndex added: the same picture as the
+    // triangles' vertices drawn one after another, for both index sizes.
+    const std::vector<uint32_t> expanded = renderIndexedCloud("1", false, true);
+    ASSERT_FALSE(expanded.empty());
+    for (bool index32 : {false, true}) {
+        const std::vector<uint32_t> one =
+            sameOnAnyThreadCount([&](const char *t) { return renderIndexedCloud(t, index32); }, "2", "5");
+        EXPECT_EQ(one, expanded) << (index32 ? "32" : "16") << "-bit indices";
+    }
+    int lit = 0;
+    for (uint32_t p : expanded) lit += (p & 0xFFFFFF) != 0;
+    EXPECT_GT(lit, int(expanded.size()) * 3 / 4);
 }
 
 TEST(Rasterizer, SameBitsForOneOrManyThreads)

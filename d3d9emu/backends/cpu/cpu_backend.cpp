@@ -278,19 +278,26 @@ void CpuBackend::draw(const DrawCall &call)
     // 2. Primitive assembly in local vertex numbers (0 = minIndex).
     const uint32_t indexCount = uint32_t(verticesFor(call.primitive, call.primitiveCount));
     indices_.resize(indexCount);
+    // In parallel: the many-lights scene's 1.2 million indices were a millisecond with the
+    // other thread idle. The shift is added modulo 2^32 (every result is in range: the
+    // device checked the draw's indices), which the compiler puts on vectors.
+    uint32_t *out = indices_.data();
     if (call.indexed) {
         const uint8_t *idx = call.indices.data;
         if (call.indices.buffer) idx = static_cast<CpuBuffer *>(call.indices.buffer)->data();
-        const int64_t shift = int64_t(call.baseVertex) - int64_t(call.minIndex);
-        if (call.indices.index32) {
-            const uint32_t *p = reinterpret_cast<const uint32_t *>(idx) + call.startIndex;
-            for (uint32_t i = 0; i < indexCount; ++i) indices_[i] = uint32_t(int64_t(p[i]) + shift);
-        } else {
-            const uint16_t *p = reinterpret_cast<const uint16_t *>(idx) + call.startIndex;
-            for (uint32_t i = 0; i < indexCount; ++i) indices_[i] = uint32_t(int64_t(p[i]) + shift);
-        }
+        const uint32_t shift = uint32_t(call.baseVertex) - call.minIndex;
+        const bool index32 = call.indices.index32;
+        pool_.forRanges(indexCount, kParallelIndices, 1, [&](uint32_t begin, uint32_t end) {
+            if (index32) {
+                const uint32_t *p = reinterpret_cast<const uint32_t *>(idx) + call.startIndex;
+                for (uint32_t i = begin; i < end; ++i) out[i] = p[i] + shift;
+            } else {
+                const uint16_t *p = reinterpret_cast<const uint16_t *>(idx) + call.startIndex;
+                for (uint32_t i = begin; i < end; ++i) out[i] = p[i] + shift;
+            }
+        });
     } else {
-        for (uint32_t i = 0; i < indexCount; ++i) indices_[i] = i;
+        for (uint32_t i = 0; i < indexCount; ++i) out[i] = i;
     }
 
     // 3. Clip, set up and rasterise.

@@ -46,6 +46,7 @@ private:
     void emitPolygon(const DrawCall &call, const ScreenVertex *screen, unsigned count, bool flat, unsigned part = 0);
 
     static constexpr uint32_t kTrianglesForWorkers = 2048;
+    static constexpr uint32_t kParallelIndices = 65536; // below, one thread copies them sooner
     const bool perPixelLighting_;
     ThreadPool pool_;
     VertexProcessor vertices_;
