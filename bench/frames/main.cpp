@@ -129,25 +129,40 @@ int main(int argc, char **argv)
         if (s.name.find(filter) == std::string::npos) continue;
         if (s.kind == Kind::KeyChanges) {
             // Frame-time stability: every frame timed once, from a fresh device, so that each
-            // new key costs what it costs the first time (on Vulkan: a warm shader cache).
-            // Vulkan: each key's shaders compiled before its first draw (the default), and
-            // compiled on a thread while the uber-shader draws (D3D9EMU_VK_SHADERS=async).
-            for (const char *backend : {"cpu", "vulkan", "vulkan/async"}) {
-                const bool async = std::string(backend) == "vulkan/async";
-                if (async) setenv("D3D9EMU_VK_SHADERS", "async", 1);
-                // Each run from an empty shader cache: every key is new to the machine.
-                const std::string cache = "/tmp/d3d9emu-bench-keys-" + std::to_string(getpid()) + (async ? "-a" : "");
+            // new key costs what it costs the first time. Vulkan: each key's shaders compiled
+            // before its first draw (the default), and compiled on a thread while the
+            // uber-shader draws (D3D9EMU_VK_SHADERS=async); each from an empty shader cache
+            // (every key new to the machine: ours and Mesa's), then again with the caches the
+            // first run left (a program's second start).
+            struct Run {
+                const char *name, *backend;
+                bool async, warm;
+            };
+            const Run runs[] = {{"cpu", "cpu", false, false},
+                                {"vulkan", "vulkan", false, false},
+                                {"vulkan, warm cache", "vulkan", false, true},
+                                {"vulkan/async", "vulkan", true, false},
+                                {"vulkan/async, warm cache", "vulkan", true, true}};
+            const char *userCache = std::getenv("XDG_CACHE_HOME");
+            const std::string kept = userCache ? userCache : "";
+            std::string cache;
+            for (const Run &run : runs) {
+                if (!run.warm) {
+                    if (!cache.empty()) std::filesystem::remove_all(cache);
+                    cache = "/tmp/d3d9emu-bench-keys-" + std::to_string(getpid()) + "-" + std::to_string(&run - runs);
+                    std::filesystem::remove_all(cache);
+                }
                 setenv("XDG_CACHE_HOME", cache.c_str(), 1);
-                auto fresh = makeOurs(s, async ? "vulkan" : backend);
+                if (run.async) setenv("D3D9EMU_VK_SHADERS", "async", 1);
+                auto fresh = makeOurs(s, run.backend);
                 unsetenv("D3D9EMU_VK_SHADERS");
                 const std::vector<double> t = timeFrames(*fresh, 0, 400);
                 fresh.reset();
-                std::filesystem::remove_all(cache);
                 const double med = median(t);
                 // Frame 0 also pays for the device's first frame (pages of the targets, the
                 // workers starting); the keys that follow appear at frames 50, 100, ...
                 const size_t worst = size_t(std::max_element(t.begin() + 1, t.end()) - t.begin());
-                const std::string name = s.name + " (" + backend + ")";
+                const std::string name = s.name + " (" + run.name + ")";
                 std::printf("%-28s %10.3f  first frame %.3f ms; worst later frame %zu: %.3f ms = %.2fx the median\n",
                             name.c_str(), med, t[0], worst, t[worst], t[worst] / med);
                 char line[512];
@@ -155,11 +170,14 @@ int main(int argc, char **argv)
                               "%s    {\"scene\": \"%s\", \"backend\": \"%s\", \"median_ms\": %.4f, "
                               "\"first_frame_ms\": %.4f, \"worst_ms\": %.4f, \"worst_frame\": %zu, "
                               "\"worst_over_median\": %.3f}",
-                              firstScene ? "" : ",\n", s.name.c_str(), backend, med, t[0], t[worst], worst,
+                              firstScene ? "" : ",\n", s.name.c_str(), run.name, med, t[0], t[worst], worst,
                               t[worst] / med);
                 json += line;
                 firstScene = false;
             }
+            std::filesystem::remove_all(cache);
+            if (userCache) setenv("XDG_CACHE_HOME", kept.c_str(), 1);
+            else unsetenv("XDG_CACHE_HOME");
             continue;
         }
         auto cpu = makeOurs(s, "cpu");
