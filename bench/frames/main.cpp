@@ -160,18 +160,32 @@ int main(int argc, char **argv)
                 fresh.reset();
                 const double med = median(t);
                 // Frame 0 also pays for the device's first frame (pages of the targets, the
-                // workers starting); the keys that follow appear at frames 50, 100, ...
-                const size_t worst = size_t(std::max_element(t.begin() + 1, t.end()) - t.begin());
+                // workers starting). A key's cost shows in the frame it appears in (0, 50,
+                // 100, ...) or, with async compiles, in one of the next ten, where its own
+                // pipeline is first drawn with. Each frame is measured against the median of
+                // its key's 50 frames (eight lights take longer than one, every frame); the
+                // other frames' worst is this machine's noise, printed beside it.
+                std::vector<double> keyMedian;
+                for (size_t k = 0; k * 50 < t.size(); ++k)
+                    keyMedian.push_back(median(std::vector<double>(t.begin() + k * 50,
+                                                                   t.begin() + std::min(t.size(), k * 50 + 50))));
+                auto over = [&](size_t f) { return t[f] / keyMedian[f / 50]; };
+                size_t worstKey = 1, worstOther = 10;
+                for (size_t f = 1; f < t.size(); ++f) {
+                    size_t &worst = f % 50 < 10 ? worstKey : worstOther;
+                    if (over(f) > over(worst)) worst = f;
+                }
                 const std::string name = s.name + " (" + run.name + ")";
-                std::printf("%-28s %10.3f  first frame %.3f ms; worst later frame %zu: %.3f ms = %.2fx the median\n",
-                            name.c_str(), med, t[0], worst, t[worst], t[worst] / med);
+                std::printf("%-28s %10.3f  first frame %.3f ms; worst frame of a new key: %zu, %.3f ms = %.2fx its key's "
+                            "median; of the others: %.2fx\n",
+                            name.c_str(), med, t[0], worstKey, t[worstKey], over(worstKey), over(worstOther));
                 char line[512];
                 std::snprintf(line, sizeof line,
                               "%s    {\"scene\": \"%s\", \"backend\": \"%s\", \"median_ms\": %.4f, "
-                              "\"first_frame_ms\": %.4f, \"worst_ms\": %.4f, \"worst_frame\": %zu, "
-                              "\"worst_over_median\": %.3f}",
-                              firstScene ? "" : ",\n", s.name.c_str(), run.name, med, t[0], t[worst], worst,
-                              t[worst] / med);
+                              "\"first_frame_ms\": %.4f, \"worst_key_ms\": %.4f, \"worst_key_frame\": %zu, "
+                              "\"worst_key_over_key_median\": %.3f, \"worst_other_over_key_median\": %.3f}",
+                              firstScene ? "" : ",\n", s.name.c_str(), run.name, med, t[0], t[worstKey], worstKey,
+                              over(worstKey), over(worstOther));
                 json += line;
                 firstScene = false;
             }
