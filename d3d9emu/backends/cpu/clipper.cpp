@@ -28,7 +28,7 @@ ClipVertex lerp(const ClipVertex &a, const ClipVertex &b, float t)
     r.z = a.z + (b.z - a.z) * t;
     r.w = a.w + (b.w - a.w) * t;
     for (int i = 0; i < 8; ++i) r.color[i] = a.color[i] + (b.color[i] - a.color[i]) * t;
-    for (int i = 0; i < kSurfaceFloats; ++i) r.surface[i] = a.surface[i] + (b.surface[i] - a.surface[i]) * t;
+    // The texture coordinates' floats hold the surface too, when that is what the draw has.
     for (unsigned s = 0; s < kMaxTextureStages; ++s)
         for (int i = 0; i < 4; ++i) r.tex[s][i] = a.tex[s][i] + (b.tex[s][i] - a.tex[s][i]) * t;
     return r;

@@ -22,11 +22,14 @@
 namespace d3d9emu::backend::cpu {
 
 // A vertex after the viewport transform: x and y in pixels, z in [MinZ, MaxZ], 1/w.
-struct ScreenVertex {
+// Laid out as ClipVertex, for the same reasons.
+struct alignas(64) ScreenVertex {
     float x, y, z, rhw;
     float color[8]; // diffuse RGBA, specular RGBA
-    float surface[kSurfaceFloats]; // per-pixel lighting's inputs (see ClipVertex)
-    float tex[kMaxTextureStages][4]; // texture coordinates by stage (see ClipVertex)
+    union { // one or the other, as in ClipVertex
+        float surface[kSurfaceFloats]; // per-pixel lighting's inputs
+        float tex[kMaxTextureStages][4]; // texture coordinates by stage
+    };
 };
 
 constexpr int kSubpixelBits = 8;

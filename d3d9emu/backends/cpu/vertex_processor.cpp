@@ -464,7 +464,7 @@ void runRange(const VertexRoutine &r, const FfpKey &key, const FfpConstants &con
         if (r.finish) lightBatch(r, constants, batch, out + first);
         if (key.vertexFog) fogStage(key, constants, input, first, batch.count, out + first);
         if (!r.finish) continue;
-        if (!keepSurface) continue;
+        if (!keepSurface || key.stageCount) continue; // the surface shares the texture coordinates' floats
         for (unsigned i = 0; i < batch.count; ++i) {
             float *s = out[first + i].surface;
             const float in[kSurfaceFloats] = {batch.px[i], batch.py[i], batch.pz[i], batch.nx[i], batch.ny[i],

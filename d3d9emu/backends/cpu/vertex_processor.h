@@ -20,13 +20,19 @@ constexpr int kSurfaceFloats = 14;
 
 // A processed vertex: clip-space position (or, for XYZRHW input, screen x, y, z and 1/w),
 // then the diffuse and specular colours, RGBA each; with per-pixel lighting also the
-// lighting inputs.
-struct ClipVertex {
+// lighting inputs, or with texture stages their coordinates. A draw has one or the other
+// (per-pixel lighting is for draws without stages), so they share their floats. Each
+// vertex starts a cache line: the position and colours, which every draw writes and
+// reads, are then one line, not two for most vertices.
+struct alignas(64) ClipVertex {
     float x, y, z, w;
     float color[8];
-    float surface[kSurfaceFloats];
-    float tex[kMaxTextureStages][4]; // each sampled stage's coordinates, after texgen and transform
+    union {
+        float surface[kSurfaceFloats];
+        float tex[kMaxTextureStages][4]; // each sampled stage's coordinates, after texgen and transform
+    };
 };
+static_assert(kSurfaceFloats <= kMaxTextureStages * 4, "the surface lies within the texture coordinates' floats");
 
 constexpr unsigned kVertexBatch = 64;
 
