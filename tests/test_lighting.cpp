@@ -523,3 +523,44 @@ TEST_F(Lighting, FetchOnLanesGivesTheScalarBits)
     vertices[200].nx = 3e30f; // its square overflows
     expectSameOnEveryTarget(processOnEveryTarget(state, layout, vertices));
 }
+
+TEST_F(Lighting, MaterialCombineOnLanesGivesTheScalarBits)
+{
+    // Every choice of the four colour sources (material, vertex diffuse, vertex specular),
+    // with specular on and off, a material with a NaN, an infinity, a negative and a
+    // large component, and sums above one: the combine on four lanes and the scalar
+    // combine (the SCALAR target, and each batch's last vertices) agree bit for bit.
+    D3DLIGHT9 &sun = light(0, D3DLIGHT_DIRECTIONAL);
+    sun.Direction = {0.2f, -0.7f, 0.6f};
+    sun.Diffuse = {3, 0.5f, 0.25f, 1};
+    sun.Ambient = {0.2f, 0.1f, 0.3f, 1};
+    sun.Specular = {1, 2, 0.5f, 1};
+    state.material.Diffuse = {0.9f, std::nanf(""), 0.7f, 0.8f};
+    state.material.Ambient = {-0.5f, 0.4f, 7, 1};
+    state.material.Specular = {1, HUGE_VALF, 0.25f, 1};
+    state.material.Emissive = {0.1f, 0.2f, 0.3f, 0};
+    state.material.Power = 8;
+    state.renderStates[D3DRS_AMBIENT] = 0xFF404040;
+    state.renderStates[D3DRS_COLORVERTEX] = TRUE;
+    state.view._43 = 3.0f;
+    FvfLayout layout;
+    ASSERT_TRUE(parseFvf(D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_DIFFUSE | D3DFVF_SPECULAR, layout));
+    std::vector<Vertex> vertices = spiralMesh(-2, -0.5f);
+    for (size_t i = 0; i < vertices.size(); ++i) {
+        vertices[i].diffuse = 0x80000000u | uint32_t(i * 2654435761u & 0xFFFFFFu);
+        vertices[i].specular = uint32_t(i * 40503u) * 0x01010101u;
+    }
+    const D3DRENDERSTATETYPE sources[4] = {D3DRS_DIFFUSEMATERIALSOURCE, D3DRS_AMBIENTMATERIALSOURCE,
+                                           D3DRS_SPECULARMATERIALSOURCE, D3DRS_EMISSIVEMATERIALSOURCE};
+    int lit = 0;
+    for (int choice = 0; choice < 81; ++choice) {
+        for (int s = 0, c = choice; s < 4; ++s, c /= 3) state.renderStates[sources[s]] = DWORD(c % 3); // D3DMCS_*
+        for (DWORD specular : {FALSE, TRUE}) {
+            state.renderStates[D3DRS_SPECULARENABLE] = specular;
+            const std::vector<std::vector<float>> results = processOnEveryTarget(state, layout, vertices);
+            expectSameOnEveryTarget(results);
+            for (size_t i = 0; i < results[0].size(); i += 12) lit += results[0][i + 4] > 0.05f;
+        }
+    }
+    EXPECT_GT(lit, 10000); // the colours are there
+}

@@ -196,6 +196,59 @@ unsigned LightLanes(LightKind kind, bool hasNormal, bool specular, bool localVie
     }
 }
 
+// finishLit's saturate on lanes: NaN and negatives to 0, above 1 to 1.
+template <class D, class V>
+HWY_INLINE V saturateLanes(D d, V v)
+{
+    v = hn::IfThenElseZero(hn::Gt(v, hn::Zero(d)), v);
+    return hn::IfThenElse(hn::Lt(v, hn::Set(d, 1.0f)), v, hn::Set(d, 1.0f));
+}
+
+unsigned FinishLitLanes(const VertexRoutine &r, const FfpConstants &c, const VertexBatch &b, ClipVertex *out)
+{
+#if HWY_TARGET == HWY_SCALAR
+    (void)r, (void)c, (void)b, (void)out;
+    return 0; // the scalar combine takes them all
+#else
+    // Four vertices at a time: their eight colour channels are then two 4x4 transposes
+    // from one vector per channel to one per vertex, stored into the vertices' colours.
+    const hn::FixedTag<float, 4> d;
+    using V = hn::Vec<decltype(d)>;
+    const Color4 *material[4] = {&c.materialDiffuse, &c.materialAmbient, &c.materialSpecular, &c.materialEmissive};
+    auto source = [&](int which, int ch, unsigned i) -> V {
+        switch (r.sources[which]) {
+        case ColorSource::VertexDiffuse: return hn::LoadU(d, b.diffuse[ch] + i);
+        case ColorSource::VertexSpecular: return hn::LoadU(d, b.specular[ch] + i);
+        default: return hn::Set(d, (&material[which]->r)[ch]);
+        }
+    };
+    const float ga[3] = {c.globalAmbient.r, c.globalAmbient.g, c.globalAmbient.b};
+    const unsigned n = b.count / 4 * 4;
+    for (unsigned i = 0; i < n; i += 4) {
+        V color[8];
+        for (int ch = 0; ch < 3; ++ch) { // emissive + ambient * (global + lights') + diffuse * lights'
+            const V ambient = hn::Mul(source(1, ch, i), hn::Add(hn::Set(d, ga[ch]), hn::LoadU(d, b.ambientSum[ch] + i)));
+            const V v = hn::Add(hn::Add(source(3, ch, i), ambient), hn::Mul(source(0, ch, i), hn::LoadU(d, b.diffuseSum[ch] + i)));
+            color[ch] = saturateLanes(d, v);
+        }
+        color[3] = saturateLanes(d, source(0, 3, i));
+        for (int ch = 0; ch < 4; ++ch)
+            color[4 + ch] = r.specular ? saturateLanes(d, hn::Mul(source(2, ch, i), hn::LoadU(d, b.specularSum[ch] + i)))
+                                       : hn::Zero(d);
+        for (int half = 0; half < 2; ++half) {
+            const V *q = color + 4 * half; // R, G, B, A of four vertices
+            const V rg01 = hn::InterleaveLower(d, q[0], q[1]), ba01 = hn::InterleaveLower(d, q[2], q[3]);
+            const V rg23 = hn::InterleaveUpper(d, q[0], q[1]), ba23 = hn::InterleaveUpper(d, q[2], q[3]);
+            hn::StoreU(hn::ConcatLowerLower(d, ba01, rg01), d, out[i].color + 4 * half);
+            hn::StoreU(hn::ConcatUpperUpper(d, ba01, rg01), d, out[i + 1].color + 4 * half);
+            hn::StoreU(hn::ConcatLowerLower(d, ba23, rg23), d, out[i + 2].color + 4 * half);
+            hn::StoreU(hn::ConcatUpperUpper(d, ba23, rg23), d, out[i + 3].color + 4 * half);
+        }
+    }
+    return n;
+#endif
+}
+
 } // namespace d3d9emu::backend::cpu::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -203,6 +256,11 @@ HWY_AFTER_NAMESPACE();
 namespace d3d9emu::backend::cpu {
 HWY_EXPORT(FetchLitLanes);
 HWY_EXPORT(LightLanes);
+HWY_EXPORT(FinishLitLanes);
+unsigned finishLitLanes(const VertexRoutine &r, const FfpConstants &c, const VertexBatch &b, ClipVertex *out)
+{
+    return HWY_DYNAMIC_DISPATCH(FinishLitLanes)(r, c, b, out);
+}
 unsigned lightLanes(LightKind kind, bool hasNormal, bool specular, bool localViewer, const LightConstants &l,
                     float power, VertexBatch &b)
 {

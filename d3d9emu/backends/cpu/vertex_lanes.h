@@ -21,4 +21,9 @@ unsigned fetchLitLanes(const FfpConstants &c, const FvfLayout &layout, const Ver
 unsigned lightLanes(LightKind kind, bool hasNormal, bool specular, bool localViewer, const LightConstants &l,
                     float power, VertexBatch &b);
 
+// The material combine (finishLit in vertex_processor.cpp) for vertices [0, n) of the
+// batch on four lanes, n the largest multiple of four; returns n (0 where the target has
+// no four-lane vectors). Its arithmetic in its order: the same bits.
+unsigned finishLitLanes(const VertexRoutine &r, const FfpConstants &c, const VertexBatch &b, ClipVertex *out);
+
 } // namespace d3d9emu::backend::cpu

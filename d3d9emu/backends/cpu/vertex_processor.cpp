@@ -252,14 +252,14 @@ SourceRef source(const Color4 &material, const VertexBatch &b)
 }
 
 template <ColorSource D, ColorSource A, ColorSource S, ColorSource E, bool Specular>
-void finishLit(const FfpConstants &c, VertexBatch &b, ClipVertex *out)
+void finishLit(const FfpConstants &c, const VertexBatch &b, ClipVertex *out, unsigned first)
 {
     const SourceRef cd = source<D>(c.materialDiffuse, b);
     const SourceRef ca = source<A>(c.materialAmbient, b);
     const SourceRef cs = source<S>(c.materialSpecular, b);
     const SourceRef ce = source<E>(c.materialEmissive, b);
     const float ga[3] = {c.globalAmbient.r, c.globalAmbient.g, c.globalAmbient.b};
-    for (unsigned i = 0; i < b.count; ++i) {
+    for (unsigned i = first; i < b.count; ++i) {
         ClipVertex &o = out[i];
         for (int ch = 0; ch < 3; ++ch) {
             const float v = ce.channel[ch][i * ce.step] + ca.channel[ch][i * ca.step] * (ga[ch] + b.ambientSum[ch][i]) +
@@ -421,6 +421,9 @@ VertexRoutine buildVertexRoutine(const FfpKey &key)
         r.lights[i] = lightStageFor(key.lightKinds[i], key.hasNormal, key.specular, key.localViewer);
     r.finish = FinishPicker<>::pick(key.specular != 0, key.diffuseSource, key.ambientSource, key.specularSource,
                                     key.emissiveSource);
+    r.sources[0] = key.diffuseSource, r.sources[1] = key.ambientSource;
+    r.sources[2] = key.specularSource, r.sources[3] = key.emissiveSource;
+    r.specular = key.specular != 0;
     return r;
 }
 
@@ -447,7 +450,7 @@ void lightBatch(const VertexRoutine &r, const FfpConstants &constants, VertexBat
     }
     for (int ch = 0; ch < 4; ++ch) std::memset(batch.specularSum[ch], 0, n);
     for (unsigned l = 0; l < r.lightCount; ++l) r.lights[l](constants.lights[l], constants.materialPower, batch);
-    r.finish(constants, batch, out);
+    r.finish(constants, batch, out, finishLitLanes(r, constants, batch, out));
 }
 
 namespace {

@@ -57,13 +57,18 @@ struct VertexInput {
 using FetchStage = void (*)(const FfpConstants &, const FvfLayout &, const VertexInput &, uint32_t first,
                             VertexBatch &, ClipVertex *out);
 using LightStage = void (*)(const LightConstants &, float power, VertexBatch &);
-using FinishStage = void (*)(const FfpConstants &, VertexBatch &, ClipVertex *out);
+// The material combine of the batch's vertices from `first` on.
+using FinishStage = void (*)(const FfpConstants &, const VertexBatch &, ClipVertex *out, unsigned first);
 
 struct VertexRoutine {
     FetchStage fetch = nullptr;
     unsigned lightCount = 0;
     LightStage lights[kMaxActiveLights] = {};
     FinishStage finish = nullptr; // null for unlit routines: fetch writes the colours
+    // The combine's colour sources (diffuse, ambient, specular, emissive) and whether it
+    // computes specular, for its lanes (finishLitLanes); `finish` does the batch's rest.
+    ColorSource sources[4] = {};
+    bool specular = false;
 };
 
 // Builds the routine of a key (exposed for tests that look at the composition).
