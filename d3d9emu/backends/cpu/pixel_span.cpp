@@ -4,6 +4,8 @@
 #include <hwy/foreach_target.h> // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include "backends/cpu/lanes-inl.h"
+
 #include "backends/cpu/pixel_span.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -19,15 +21,6 @@ inline Merge mergeOf(const OutputMerge &m)
 {
     if (m.plain()) return Merge::Write;
     return m.alphaOver() ? Merge::AlphaOver : Merge::Any;
-}
-
-// Lane-wise saturate to [0, 1] with NaN as 0: the scalar saturate().
-template <class D, class V>
-HWY_INLINE V saturateLanes(D d, V v)
-{
-    const V one = hn::Set(d, hn::TFromD<D>(1));
-    v = hn::IfThenElseZero(hn::Gt(v, hn::Zero(d)), v); // NaN and negatives to 0
-    return hn::IfThenElse(hn::Lt(v, one), v, one);
 }
 
 // Saturated, times 255, rounded: the scalar toByte() in single precision, as an integer lane.

@@ -3,6 +3,8 @@
 #include <hwy/foreach_target.h> // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include "backends/cpu/lanes-inl.h"
+
 #include "backends/cpu/vertex_lanes.h"
 
 #include <cfloat>
@@ -194,14 +196,6 @@ unsigned LightLanes(LightKind kind, bool hasNormal, bool specular, bool localVie
     case LightKind::Spot: return pick(std::integral_constant<LightKind, LightKind::Spot>());
     default: return pick(std::integral_constant<LightKind, LightKind::Directional>());
     }
-}
-
-// finishLit's saturate on lanes: NaN and negatives to 0, above 1 to 1.
-template <class D, class V>
-HWY_INLINE V saturateLanes(D d, V v)
-{
-    v = hn::IfThenElseZero(hn::Gt(v, hn::Zero(d)), v);
-    return hn::IfThenElse(hn::Lt(v, hn::Set(d, 1.0f)), v, hn::Set(d, 1.0f));
 }
 
 unsigned FinishLitLanes(const VertexRoutine &r, const FfpConstants &c, const VertexBatch &b, ClipVertex *out)
