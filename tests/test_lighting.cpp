@@ -395,7 +395,7 @@ TEST(VertexRoutines, EachKeyGetsARoutineOnceAndOnlyTheStagesItNeeds)
     FfpKey unlit;
     unlit.lighting = 0;
     backend::cpu::VertexRoutine r = backend::cpu::buildVertexRoutine(unlit);
-    EXPECT_EQ(r.finish, nullptr);
+    EXPECT_FALSE(r.lit);
     EXPECT_EQ(r.lightCount, 0u);
     FfpKey lit;
     lit.lighting = 1;
@@ -406,7 +406,7 @@ TEST(VertexRoutines, EachKeyGetsARoutineOnceAndOnlyTheStagesItNeeds)
     r = backend::cpu::buildVertexRoutine(lit);
     EXPECT_EQ(r.lightCount, 2u);
     EXPECT_NE(r.lights[0], r.lights[1]); // made for their types
-    EXPECT_NE(r.finish, nullptr);
+    EXPECT_TRUE(r.lit);
     FfpKey spec = lit;
     spec.specular = 1;
     EXPECT_NE(backend::cpu::buildVertexRoutine(spec).lights[0], r.lights[0]);

@@ -241,23 +241,22 @@ struct SourceRef {
     unsigned step;
 };
 
-template <ColorSource Source>
-SourceRef source(const Color4 &material, const VertexBatch &b)
+SourceRef source(ColorSource from, const Color4 &material, const VertexBatch &b)
 {
-    if (Source == ColorSource::VertexDiffuse)
-        return SourceRef{{b.diffuse[0], b.diffuse[1], b.diffuse[2], b.diffuse[3]}, 1};
-    if (Source == ColorSource::VertexSpecular)
+    if (from == ColorSource::VertexDiffuse) return SourceRef{{b.diffuse[0], b.diffuse[1], b.diffuse[2], b.diffuse[3]}, 1};
+    if (from == ColorSource::VertexSpecular)
         return SourceRef{{b.specular[0], b.specular[1], b.specular[2], b.specular[3]}, 1};
     return SourceRef{{&material.r, &material.g, &material.b, &material.a}, 0};
 }
 
-template <ColorSource D, ColorSource A, ColorSource S, ColorSource E, bool Specular>
-void finishLit(const FfpConstants &c, const VertexBatch &b, ClipVertex *out, unsigned first)
+// The material combine of the batch's vertices from `first` on: those the lanes left
+// (finishLitLanes, whose arithmetic is this in this order), or all on the SCALAR target.
+void finishLit(const VertexRoutine &r, const FfpConstants &c, const VertexBatch &b, ClipVertex *out, unsigned first)
 {
-    const SourceRef cd = source<D>(c.materialDiffuse, b);
-    const SourceRef ca = source<A>(c.materialAmbient, b);
-    const SourceRef cs = source<S>(c.materialSpecular, b);
-    const SourceRef ce = source<E>(c.materialEmissive, b);
+    const SourceRef cd = source(r.sources[0], c.materialDiffuse, b);
+    const SourceRef ca = source(r.sources[1], c.materialAmbient, b);
+    const SourceRef cs = source(r.sources[2], c.materialSpecular, b);
+    const SourceRef ce = source(r.sources[3], c.materialEmissive, b);
     const float ga[3] = {c.globalAmbient.r, c.globalAmbient.g, c.globalAmbient.b};
     for (unsigned i = first; i < b.count; ++i) {
         ClipVertex &o = out[i];
@@ -268,30 +267,9 @@ void finishLit(const FfpConstants &c, const VertexBatch &b, ClipVertex *out, uns
         }
         o.color[3] = saturate(cd.channel[3][i * cd.step]);
         for (int ch = 0; ch < 4; ++ch)
-            o.color[4 + ch] = Specular ? saturate(cs.channel[ch][i * cs.step] * b.specularSum[ch][i]) : 0.0f;
+            o.color[4 + ch] = r.specular ? saturate(cs.channel[ch][i * cs.step] * b.specularSum[ch][i]) : 0.0f;
     }
 }
-
-// Resolves the five runtime choices of finishLit to one instantiation, one level at a time.
-template <ColorSource... Chosen>
-struct FinishPicker {
-    template <typename... Rest>
-    static FinishStage pick(bool specular, ColorSource next, Rest... rest)
-    {
-        switch (next) {
-        case ColorSource::VertexDiffuse:
-            return FinishPicker<Chosen..., ColorSource::VertexDiffuse>::pick(specular, rest...);
-        case ColorSource::VertexSpecular:
-            return FinishPicker<Chosen..., ColorSource::VertexSpecular>::pick(specular, rest...);
-        default:
-            return FinishPicker<Chosen..., ColorSource::Material>::pick(specular, rest...);
-        }
-    }
-    static FinishStage pick(bool specular)
-    {
-        return specular ? &finishLit<Chosen..., true> : &finishLit<Chosen..., false>;
-    }
-};
 
 template <bool Lit, bool HasNormal, bool Normalize>
 FetchStage pickFetch(bool hasDiffuse, bool hasSpecular)
@@ -419,8 +397,7 @@ VertexRoutine buildVertexRoutine(const FfpKey &key)
     r.lightCount = key.lightCount;
     for (unsigned i = 0; i < key.lightCount; ++i)
         r.lights[i] = lightStageFor(key.lightKinds[i], key.hasNormal, key.specular, key.localViewer);
-    r.finish = FinishPicker<>::pick(key.specular != 0, key.diffuseSource, key.ambientSource, key.specularSource,
-                                    key.emissiveSource);
+    r.lit = true;
     r.sources[0] = key.diffuseSource, r.sources[1] = key.ambientSource;
     r.sources[2] = key.specularSource, r.sources[3] = key.emissiveSource;
     r.specular = key.specular != 0;
@@ -450,7 +427,7 @@ void lightBatch(const VertexRoutine &r, const FfpConstants &constants, VertexBat
     }
     for (int ch = 0; ch < 4; ++ch) std::memset(batch.specularSum[ch], 0, n);
     for (unsigned l = 0; l < r.lightCount; ++l) r.lights[l](constants.lights[l], constants.materialPower, batch);
-    r.finish(constants, batch, out, finishLitLanes(r, constants, batch, out));
+    finishLit(r, constants, batch, out, finishLitLanes(r, constants, batch, out));
 }
 
 namespace {
@@ -464,9 +441,9 @@ void runRange(const VertexRoutine &r, const FfpKey &key, const FfpConstants &con
         batch.count = std::min<uint32_t>(kVertexBatch, end - first);
         r.fetch(constants, layout, input, first, batch, out + first);
         if (key.stageCount) texCoordStage(key, constants, layout, input, first, batch.count, out + first);
-        if (r.finish) lightBatch(r, constants, batch, out + first);
+        if (r.lit) lightBatch(r, constants, batch, out + first);
         if (key.vertexFog) fogStage(key, constants, input, first, batch.count, out + first);
-        if (!r.finish) continue;
+        if (!r.lit) continue;
         if (!keepSurface || key.stageCount) continue; // the surface shares the texture coordinates' floats
         for (unsigned i = 0; i < batch.count; ++i) {
             float *s = out[first + i].surface;

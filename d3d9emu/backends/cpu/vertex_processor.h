@@ -57,16 +57,13 @@ struct VertexInput {
 using FetchStage = void (*)(const FfpConstants &, const FvfLayout &, const VertexInput &, uint32_t first,
                             VertexBatch &, ClipVertex *out);
 using LightStage = void (*)(const LightConstants &, float power, VertexBatch &);
-// The material combine of the batch's vertices from `first` on.
-using FinishStage = void (*)(const FfpConstants &, const VertexBatch &, ClipVertex *out, unsigned first);
-
 struct VertexRoutine {
     FetchStage fetch = nullptr;
+    bool lit = false; // the lights and the material combine run; else fetch writes the colours
     unsigned lightCount = 0;
     LightStage lights[kMaxActiveLights] = {};
-    FinishStage finish = nullptr; // null for unlit routines: fetch writes the colours
-    // The combine's colour sources (diffuse, ambient, specular, emissive) and whether it
-    // computes specular, for its lanes (finishLitLanes); `finish` does the batch's rest.
+    // The material combine's colour sources (diffuse, ambient, specular, emissive) and
+    // whether it computes specular.
     ColorSource sources[4] = {};
     bool specular = false;
 };
