@@ -22,7 +22,8 @@ add_executable(d3d9emu_tests
 target_include_directories(d3d9emu_tests PRIVATE ${PROJECT_SOURCE_DIR}/d3d9emu ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(d3d9emu_tests PRIVATE d3d9emu GTest::gtest_main glm::glm hwy::hwy)
 # The invalid-call table runs as one test: a process per row would cost more than the rows.
-gtest_discover_tests(d3d9emu_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-Table/InvalidCall.*")
+# The Vulkan backend's own tests run apart, with the other Vulkan tests' sanitizer options.
+gtest_discover_tests(d3d9emu_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-Table/InvalidCall.*:VulkanBackend.*")
 add_test(NAME invalid_call_table COMMAND d3d9emu_tests --gtest_filter=Table/InvalidCall.*)
 
 # The Win32 layer, in its own executable: it brings the window functions, not main().
@@ -40,6 +41,10 @@ gtest_discover_tests(d3d9emu_win32_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRON
 # loader has unloaded by exit, which no suppression can name (valgrind finds nothing of ours).
 set(vulkan_common_env "D3D9EMU_VK_VALIDATION=1;XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/vulkan-cache;ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1")
 set(vulkan_env "D3D9EMU_BACKEND=vulkan;${vulkan_common_env}")
+# Device choice and missing-driver errors (on a fresh machine LeakSanitizer reported 384 bytes
+# from lavapipe, already unloaded, in every asan run of these).
+add_test(NAME vulkan_backend_choice COMMAND d3d9emu_tests --gtest_filter=VulkanBackend.*)
+set_tests_properties(vulkan_backend_choice PROPERTIES ENVIRONMENT "${vulkan_common_env}")
 # They run where the build put banana.bmp, as the Textures tutorial looks for it there.
 set(tutorials createdevice vertices matrices lights textures textures_tci)
 set(tutorial_dir ${PROJECT_BINARY_DIR}/samples/tutorials)
