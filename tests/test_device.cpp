@@ -275,6 +275,41 @@ TEST(Device, ResetRecreatesTheSwapChainAndRefusesWithDefaultPoolResources)
     EXPECT_EQ(dev.readBack().size(), 200u);
 }
 
+// Programs release their default-pool resources before Reset without unbinding them (a
+// window's WM_SIZE handler, DXUT's OnLostDevice): only the application's own references hold
+// Reset back, and the reset frees what only the device still had bound.
+TEST(Device, ResetIgnoresReleasedDefaultPoolResourcesThatAreStillBound)
+{
+    TestDevice dev(8, 8);
+    ASSERT_TRUE(dev);
+    IDirect3DVertexBuffer9 *vb = nullptr, *kept = nullptr;
+    IDirect3DIndexBuffer9 *ib = nullptr;
+    IDirect3DSurface9 *rt = nullptr;
+    ASSERT_EQ(dev->CreateVertexBuffer(64, 0, 0, D3DPOOL_DEFAULT, &vb, nullptr), D3D_OK);
+    ASSERT_EQ(dev->CreateIndexBuffer(64, 0, D3DFMT_INDEX16, D3DPOOL_DEFAULT, &ib, nullptr), D3D_OK);
+    ASSERT_EQ(dev->CreateRenderTarget(8, 8, D3DFMT_A8R8G8B8, D3DMULTISAMPLE_NONE, 0, FALSE, &rt, nullptr), D3D_OK);
+    dev->SetStreamSource(0, vb, 0, 16);
+    dev->SetStreamSource(1, vb, 0, 16); // bound twice, counted once
+    dev->SetIndices(ib);
+    dev->SetRenderTarget(1, rt);
+    vb->Release();
+    ib->Release();
+    rt->Release();
+    D3DPRESENT_PARAMETERS pp = windowedParams(16, 16);
+    EXPECT_EQ(dev->Reset(&pp), D3D_OK);
+    IDirect3DVertexBuffer9 *bound = nullptr;
+    UINT offset = 0, stride = 0;
+    dev->GetStreamSource(0, &bound, &offset, &stride);
+    EXPECT_EQ(bound, nullptr); // Reset unbound it (and so freed it)
+
+    // One the application still holds does hold Reset back, bound or not.
+    ASSERT_EQ(dev->CreateVertexBuffer(64, 0, 0, D3DPOOL_DEFAULT, &kept, nullptr), D3D_OK);
+    dev->SetStreamSource(0, kept, 0, 16);
+    EXPECT_EQ(dev->Reset(&pp), D3DERR_INVALIDCALL);
+    kept->Release();
+    EXPECT_EQ(dev->Reset(&pp), D3D_OK);
+}
+
 TEST(Device, RenderingIntoCreatedTargets)
 {
     TestDevice dev(8, 8);

@@ -194,6 +194,40 @@ void Device9::releaseBindings()
     for (Texture9 *&t : state_.textures) rebind<Texture9>(t, nullptr);
 }
 
+// D3DPOOL_DEFAULT resources the application has released that the device still has bound
+// (a stream, the indices, a texture, a render target): they do not hold Reset back, since
+// programs release their default-pool objects before Reset without unbinding them first,
+// and Windows resets. Reset's unbinding then deletes them.
+int Device9::boundOnlyDefaultPool()
+{
+    std::vector<const void *> seen;
+    auto released = [&](const TrackedChild *object, D3DPOOL pool) {
+        if (!object || object->publicRefs() != 0 || pool != D3DPOOL_DEFAULT) return 0;
+        if (std::find(seen.begin(), seen.end(), object) != seen.end()) return 0;
+        seen.push_back(object);
+        return 1;
+    };
+    int count = 0;
+    for (StreamSource &s : state_.streams) {
+        D3DVERTEXBUFFER_DESC desc = {};
+        if (s.buffer && SUCCEEDED(s.buffer->GetDesc(&desc))) count += released(s.buffer, desc.Pool);
+    }
+    D3DINDEXBUFFER_DESC indexDesc = {};
+    if (state_.indices && SUCCEEDED(state_.indices->GetDesc(&indexDesc))) count += released(state_.indices, indexDesc.Pool);
+    for (Texture9 *t : state_.textures) {
+        D3DSURFACE_DESC desc = {};
+        if (t && SUCCEEDED(t->GetLevelDesc(0, &desc))) count += released(t, desc.Pool);
+    }
+    for (Surface9 *rt : state_.renderTargets) {
+        D3DSURFACE_DESC desc = {};
+        if (rt && rt != backBuffer_ && SUCCEEDED(rt->GetDesc(&desc))) count += released(rt, desc.Pool);
+    }
+    D3DSURFACE_DESC depthDesc = {};
+    if (state_.depthStencil && state_.depthStencil != autoDepthStencil_ && SUCCEEDED(state_.depthStencil->GetDesc(&depthDesc)))
+        count += released(state_.depthStencil, depthDesc.Pool);
+    return count;
+}
+
 void Device9::resetState()
 {
     releaseBindings();
@@ -335,7 +369,7 @@ HRESULT Device9::Reset(D3DPRESENT_PARAMETERS *params)
     // or holds the implicit surfaces. Any failed Reset leaves the device lost (documented
     // for Reset): rendering does nothing and Present reports D3DERR_DEVICELOST until a
     // Reset succeeds. The state stays as it was.
-    if (defaultPoolResources_ > 0 || backBuffer_->publicRefs() > 0 ||
+    if (defaultPoolResources_ - boundOnlyDefaultPool() > 0 || backBuffer_->publicRefs() > 0 ||
         (autoDepthStencil_ && autoDepthStencil_->publicRefs() > 0)) {
         lost_ = true;
         return D3DERR_INVALIDCALL;

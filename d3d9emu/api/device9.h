@@ -213,6 +213,7 @@ private:
     template <class Make>
     HRESULT createWithin(D3DPOOL pool, uint64_t bytes, Make make);
     void releaseBindings();
+    int boundOnlyDefaultPool();
     void resetState();
     void printStatistics() const;
 
