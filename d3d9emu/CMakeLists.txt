@@ -49,6 +49,11 @@ target_include_directories(d3d9emu
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/d3d9emu-api>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(d3d9emu PRIVATE -Wall -Wextra)
+# What programs written for MSVC need of the compiler (the pkg-config module passes the same):
+# MSVC's #pragma warning and #pragma comment, which GCC 12 warns of under -Wall whatever a
+# header says; and no type-based alias analysis, which MSVC never does and which code that
+# hands a float to SetRenderState as *(DWORD*)&f relies on.
+target_compile_options(d3d9emu INTERFACE -Wno-unknown-pragmas -fno-strict-aliasing)
 # The library's calls to its own functions bind inside it: no PLT jump per call (a call
 # per pixel run went through one) and inlining across them is allowed. Programs do not
 # replace our functions with their own.
@@ -84,8 +89,12 @@ set_target_properties(d3d9emu PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 # d3d9emu_win32 adds main() for programs that define WinMain or wWinMain;
 # d3d9emu_win32_core is the same without main(), for tests that bring their own.
 add_library(d3d9emu_win32_core STATIC
+  win32/gdi.cpp
+  win32/input.cpp
   win32/message_queue.cpp
+  win32/scripted_input.cpp
   win32/system.cpp
+  win32/virtual_keys.cpp
   win32/windows.cpp
 )
 target_include_directories(d3d9emu_win32_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

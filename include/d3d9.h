@@ -8,6 +8,8 @@
 #define DIRECT3D_VERSION 0x0900
 #endif
 
+/* As the Windows SDK's d3d9.h: programs that include only <d3d9.h> or <d3dx9.h> use Win32. */
+#include "windows.h"
 #include "d3d9types.h"
 #include "d3d9caps.h"
 

@@ -14,7 +14,18 @@
 #define D3DXToRadian(degree) ((degree) * (D3DX_PI / 180.0f))
 #define D3DXToDegree(radian) ((radian) * (180.0f / D3DX_PI))
 
+/* MSVC lets a program take the address of a temporary, as in
+ * D3DXMatrixLookAtLH(&view, &D3DXVECTOR3(0, 3, -5), ...); so do these types from C++11 on.
+ * The temporary lives to the end of the full expression, as on MSVC. */
+#if __cplusplus >= 201103L
+#define D3D9EMU_ADDRESS_OF_TEMPORARY(T) \
+    T *operator&() && { return this; }
+#else
+#define D3D9EMU_ADDRESS_OF_TEMPORARY(T)
+#endif
+
 struct D3DXVECTOR2 {
+    D3D9EMU_ADDRESS_OF_TEMPORARY(D3DXVECTOR2)
     FLOAT x, y;
 
     D3DXVECTOR2() {}
@@ -40,6 +51,7 @@ struct D3DXVECTOR2 {
 };
 
 struct D3DXVECTOR3 : public D3DVECTOR {
+    D3D9EMU_ADDRESS_OF_TEMPORARY(D3DXVECTOR3)
     D3DXVECTOR3() {}
     D3DXVECTOR3(const FLOAT *p) { x = p[0]; y = p[1]; z = p[2]; }
     D3DXVECTOR3(const D3DVECTOR &v) { x = v.x; y = v.y; z = v.z; }
@@ -64,6 +76,7 @@ struct D3DXVECTOR3 : public D3DVECTOR {
 };
 
 struct D3DXVECTOR4 {
+    D3D9EMU_ADDRESS_OF_TEMPORARY(D3DXVECTOR4)
     FLOAT x, y, z, w;
 
     D3DXVECTOR4() {}
@@ -93,6 +106,7 @@ struct D3DXMATRIX;
 extern "C" D3DXMATRIX *WINAPI D3DXMatrixMultiply(D3DXMATRIX *pOut, const D3DXMATRIX *pM1, const D3DXMATRIX *pM2);
 
 struct D3DXMATRIX : public D3DMATRIX {
+    D3D9EMU_ADDRESS_OF_TEMPORARY(D3DXMATRIX)
     D3DXMATRIX() {}
     D3DXMATRIX(const FLOAT *p) { memcpy(&_11, p, sizeof(D3DMATRIX)); }
     D3DXMATRIX(const D3DMATRIX &mat) { memcpy(&_11, &mat, sizeof(D3DMATRIX)); }
@@ -153,6 +167,7 @@ typedef D3DXMATRIX *LPD3DXMATRIX;
 typedef D3DXMATRIXA16 *LPD3DXMATRIXA16;
 
 struct D3DXQUATERNION {
+    D3D9EMU_ADDRESS_OF_TEMPORARY(D3DXQUATERNION)
     FLOAT x, y, z, w;
 
     D3DXQUATERNION() {}
@@ -184,6 +199,7 @@ struct D3DXQUATERNION {
 };
 
 struct D3DXCOLOR {
+    D3D9EMU_ADDRESS_OF_TEMPORARY(D3DXCOLOR)
     FLOAT r, g, b, a;
 
     D3DXCOLOR() {}

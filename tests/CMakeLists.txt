@@ -28,10 +28,15 @@ add_test(NAME invalid_call_table COMMAND d3d9emu_tests --gtest_filter=Table/Inva
 
 # The Win32 layer, in its own executable: it brings the window functions, not main().
 find_package(SDL2 CONFIG REQUIRED)
-add_executable(d3d9emu_win32_tests test_win32.cpp)
-target_include_directories(d3d9emu_win32_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_executable(d3d9emu_win32_tests test_win32.cpp test_win32_strings.cpp)
+target_include_directories(d3d9emu_win32_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/d3d9emu)
 target_link_libraries(d3d9emu_win32_tests PRIVATE d3d9emu_win32_core GTest::gtest_main SDL2::SDL2)
-gtest_discover_tests(d3d9emu_win32_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT D3D9EMU_HEADLESS=1)
+gtest_discover_tests(d3d9emu_win32_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-Win32Scripted.*"
+  PROPERTIES ENVIRONMENT D3D9EMU_HEADLESS=1)
+# D3D9EMU_INPUT and the fixed clock are read once per process: these run in one of their own.
+add_test(NAME scripted_input_and_fixed_clocks COMMAND d3d9emu_win32_tests --gtest_filter=Win32Scripted.*)
+set_tests_properties(scripted_input_and_fixed_clocks PROPERTIES ENVIRONMENT
+  "D3D9EMU_HEADLESS=1;D3D9EMU_FIXED_TIMESTEP_MS=16;D3D9EMU_INPUT=1:key:VK_F2\\;3:click:10,20\\;4:move:5,6\\;5:wheel:-120\\;6:down:A\\;6:bogus")
 
 # The tutorials unchanged, headless: a fixed clock, D3D9EMU_FRAMES to end them through
 # their own message loops, and the last captured frame against its golden image.

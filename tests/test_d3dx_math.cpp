@@ -228,3 +228,28 @@ TEST(D3DXMath, ToRadian)
 {
     EXPECT_NEAR(D3DXToRadian(180.0f), D3DX_PI, 1e-6);
 }
+
+// MSVC takes the address of a temporary, and legacy code does it everywhere; the temporary
+// lives to the end of the full expression, so the call sees the values it was given.
+TEST(D3DXMath, TheAddressOfATemporaryAsMsvcAllows)
+{
+    D3DXMATRIX fromTemporaries, fromNamed;
+    D3DXMatrixLookAtLH(&fromTemporaries, &D3DXVECTOR3(0.0f, 3.0f, -5.0f), &D3DXVECTOR3(0.0f, 0.0f, 0.0f),
+                       &D3DXVECTOR3(0.0f, 1.0f, 0.0f));
+    const D3DXVECTOR3 eye(0.0f, 3.0f, -5.0f), at(0.0f, 0.0f, 0.0f), up(0.0f, 1.0f, 0.0f);
+    D3DXMatrixLookAtLH(&fromNamed, &eye, &at, &up);
+    EXPECT_EQ(std::memcmp(&fromTemporaries, &fromNamed, sizeof(D3DXMATRIX)), 0);
+
+    D3DXMATRIX product;
+    D3DXMatrixMultiply(&product, &D3DXMATRIX(fromNamed), &D3DXMATRIXA16(fromNamed));
+    D3DXMATRIX expected;
+    D3DXMatrixMultiply(&expected, &fromNamed, &fromNamed);
+    EXPECT_EQ(std::memcmp(&product, &expected, sizeof(D3DXMATRIX)), 0);
+    D3DXVECTOR4 v;
+    D3DXVec4Transform(&v, &D3DXVECTOR4(1.0f, 2.0f, 3.0f, 1.0f), &fromNamed);
+    EXPECT_NE(v.w, 0.0f);
+    const D3DXCOLOR *c = &D3DXCOLOR(1.0f, 0.5f, 0.25f, 1.0f);
+    (void)c; // compiles; the pointer dangles after this statement, as on MSVC
+    D3DXVECTOR3 lvalue(1.0f, 2.0f, 3.0f);
+    EXPECT_EQ(&lvalue.x, reinterpret_cast<float *>(&lvalue)); // & of an lvalue is the built-in one
+}

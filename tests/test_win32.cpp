@@ -4,9 +4,12 @@
 #include "support/test_device.h"
 
 #include <windows.h>
+#include <windowsx.h>
 
 #include <SDL.h>
 
+#include <cstdlib>
+#include <string>
 #include <vector>
 
 namespace {
@@ -208,4 +211,401 @@ TEST_F(Win32, UnicodeFunctionsAndTimers)
     const DWORD t0 = GetTickCount();
     Sleep(5);
     EXPECT_GE(GetTickCount() - t0, 4u);
+}
+
+namespace {
+
+// What WM_NCCREATE and WM_CREATE pointed lParam at, and whether WM_NCCREATE is refused.
+LPVOID gNcCreateParam = nullptr, gCreateParam = nullptr;
+bool gRefuseNcCreate = false;
+
+LRESULT CALLBACK CreateParamsProc(HWND hwnd, UINT msg, WPARAM wParam, LPARAM lParam)
+{
+    if (msg == WM_NCCREATE) {
+        gNcCreateParam = reinterpret_cast<CREATESTRUCTA *>(lParam)->lpCreateParams;
+        if (gRefuseNcCreate) return FALSE;
+    }
+    if (msg == WM_CREATE) gCreateParam = reinterpret_cast<CREATESTRUCTA *>(lParam)->lpCreateParams;
+    return DefWindowProcA(hwnd, msg, wParam, lParam);
+}
+
+LRESULT CALLBACK ReplacementProc(HWND, UINT msg, WPARAM, LPARAM) { return msg == WM_USER ? 42 : 0; }
+
+UINT_PTR gTimerProcId = 0;
+void CALLBACK RecordTimer(HWND, UINT, UINT_PTR id, DWORD) { gTimerProcId = id; }
+
+// The messages of `kind` waiting now, dispatched as a loop would.
+std::vector<MSG> drain()
+{
+    std::vector<MSG> out;
+    MSG msg;
+    for (int i = 0; i < 100 && PeekMessageA(&msg, nullptr, 0, 0, PM_REMOVE); ++i) {
+        if (msg.message != WM_PAINT) out.push_back(msg);
+        TranslateMessage(&msg);
+        DispatchMessageA(&msg);
+    }
+    return out;
+}
+
+const MSG *findMessage(const std::vector<MSG> &messages, UINT message)
+{
+    for (const MSG &m : messages)
+        if (m.message == message) return &m;
+    return nullptr;
+}
+
+} // namespace
+
+TEST_F(Win32, StockObjectsBrushesAndTheDeviceContextOfFontSizingCode)
+{
+    HGDIOBJ black = GetStockObject(BLACK_BRUSH);
+    EXPECT_NE(black, nullptr);
+    EXPECT_NE(black, GetStockObject(WHITE_BRUSH));
+    EXPECT_EQ(GetStockObject(BLACK_BRUSH), black); // the same object every time
+    EXPECT_NE(GetStockObject(DEFAULT_GUI_FONT), nullptr);
+    EXPECT_EQ(GetStockObject(9), nullptr); // no stock object has index 9
+    EXPECT_EQ(GetStockObject(-1), nullptr);
+    EXPECT_TRUE(DeleteObject(black)); // deleting a stock object does nothing and succeeds
+    HBRUSH brush = CreateSolidBrush(RGB(10, 20, 30));
+    ASSERT_NE(brush, nullptr);
+    EXPECT_TRUE(DeleteObject(brush));
+    EXPECT_FALSE(DeleteObject(brush)); // no longer an object
+
+    // A window class with a stock brush, as nearly every program registers it.
+    WNDCLASSA wc = {CS_CLASSDC, RecordingProc, 0, 0, GetModuleHandleA(nullptr), LoadIconA(nullptr, IDI_APPLICATION),
+                    LoadCursorA(nullptr, IDC_ARROW), static_cast<HBRUSH>(GetStockObject(BLACK_BRUSH)), nullptr,
+                    "stock brush"};
+    ASSERT_NE(RegisterClassA(&wc), 0);
+    HWND hwnd = CreateWindowA("stock brush", "x", WS_OVERLAPPEDWINDOW, 0, 0, 32, 32, nullptr, nullptr, nullptr, nullptr);
+    ASSERT_NE(hwnd, nullptr);
+
+    HDC dc = GetDC(hwnd);
+    ASSERT_NE(dc, nullptr);
+    EXPECT_EQ(GetDeviceCaps(dc, LOGPIXELSY), 96);
+    EXPECT_EQ(GetDeviceCaps(dc, LOGPIXELSX), 96);
+    EXPECT_EQ(GetDeviceCaps(dc, BITSPIXEL), 32);
+    EXPECT_EQ(GetDeviceCaps(nullptr, LOGPIXELSY), 0);
+    // The SDK's way to a 12-point font height: -MulDiv(12, LOGPIXELSY, 72).
+    EXPECT_EQ(-MulDiv(12, GetDeviceCaps(dc, LOGPIXELSY), 72), -16);
+    HFONT font = CreateFontA(-16, 0, 0, 0, FW_BOLD, FALSE, FALSE, FALSE, DEFAULT_CHARSET, OUT_DEFAULT_PRECIS,
+                             CLIP_DEFAULT_PRECIS, DEFAULT_QUALITY, DEFAULT_PITCH | FF_DONTCARE, "Arial");
+    ASSERT_NE(font, nullptr);
+    EXPECT_NE(SelectObject(dc, font), nullptr);
+    testing::internal::CaptureStderr();
+    EXPECT_FALSE(TextOutA(dc, 0, 0, "hi", 2)); // GDI cannot draw here: it says so, once
+    EXPECT_FALSE(TextOutA(dc, 0, 0, "hi", 2));
+    const std::string said = testing::internal::GetCapturedStderr();
+    EXPECT_NE(said.find("TextOut"), std::string::npos);
+    EXPECT_EQ(said.find("TextOut"), said.rfind("TextOut"));
+    EXPECT_TRUE(DeleteObject(font));
+    EXPECT_EQ(ReleaseDC(hwnd, dc), 1);
+    EXPECT_NE(GetDC(nullptr), nullptr); // the screen's
+
+    PAINTSTRUCT ps;
+    InvalidateRect(hwnd, nullptr, TRUE);
+    EXPECT_NE(BeginPaint(hwnd, &ps), nullptr);
+    EXPECT_EQ(ps.rcPaint.right, 32);
+    EXPECT_TRUE(EndPaint(hwnd, &ps));
+    MSG msg;
+    EXPECT_FALSE(PeekMessageA(&msg, hwnd, 0, 0, PM_NOREMOVE)); // BeginPaint validated it
+    DestroyWindow(hwnd);
+    EXPECT_TRUE(UnregisterClassA("stock brush", nullptr));
+}
+
+TEST_F(Win32, MulDivRoundsHalfAwayFromZeroAndFailsOnZeroOrOverflow)
+{
+    EXPECT_EQ(MulDiv(3, 1, 2), 2);
+    EXPECT_EQ(MulDiv(-3, 1, 2), -2);
+    EXPECT_EQ(MulDiv(3, 1, -2), -2);
+    EXPECT_EQ(MulDiv(-3, -1, -2), -2);
+    EXPECT_EQ(MulDiv(10, 96, 72), 13);
+    EXPECT_EQ(MulDiv(5, 7, 0), -1);
+    EXPECT_EQ(MulDiv(65536, 65536, 1), -1);
+    EXPECT_EQ(MulDiv(65536, 65536, 4), 1073741824);
+}
+
+TEST_F(Win32, StockCursorsAndIconsLoadAndResourcesOfAnRcFileDoNot)
+{
+    EXPECT_NE(LoadCursorA(nullptr, IDC_ARROW), nullptr);
+    EXPECT_NE(LoadCursorW(nullptr, MAKEINTRESOURCEW(32512)), nullptr);
+    EXPECT_NE(LoadIconA(nullptr, IDI_APPLICATION), LoadIconA(nullptr, IDI_WARNING));
+    EXPECT_NE(LoadImageA(nullptr, IDC_ARROW, IMAGE_CURSOR, 0, 0, LR_SHARED), nullptr);
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(LoadIconA(GetModuleHandleA(nullptr), MAKEINTRESOURCEA(101)), nullptr); // IDI_MYICON of an .rc
+    EXPECT_EQ(GetLastError(), DWORD(ERROR_RESOURCE_NAME_NOT_FOUND));
+    EXPECT_EQ(LoadImageA(nullptr, "sky.bmp", IMAGE_BITMAP, 0, 0, LR_LOADFROMFILE), nullptr);
+    EXPECT_NE(testing::internal::GetCapturedStderr().find("LoadIcon"), std::string::npos);
+}
+
+TEST_F(Win32, WindowTextPositionSizeAndLongs)
+{
+    HWND hwnd = create(64, 48);
+    ASSERT_NE(hwnd, nullptr);
+    EXPECT_TRUE(SetWindowTextA(hwnd, "FPS: 60.0"));
+    char text[32];
+    EXPECT_EQ(GetWindowTextA(hwnd, text, 32), 9);
+    EXPECT_STREQ(text, "FPS: 60.0");
+    EXPECT_EQ(GetWindowTextA(hwnd, text, 4), 3); // cut to fit, terminated
+    EXPECT_STREQ(text, "FPS");
+    EXPECT_TRUE(SetWindowTextW(hwnd, L"\u00e9t\u00e9"));
+    wchar_t wide[8];
+    EXPECT_EQ(GetWindowTextW(hwnd, wide, 8), 3);
+    EXPECT_EQ(std::wstring(wide), L"\u00e9t\u00e9");
+    EXPECT_EQ(GetWindowTextLengthW(hwnd), 3);
+
+    // AdjustWindowRect adds no frame: a window here is its client area.
+    RECT r = {0, 0, 640, 480};
+    EXPECT_TRUE(AdjustWindowRect(&r, WS_OVERLAPPEDWINDOW, FALSE));
+    EXPECT_EQ(r.right - r.left, 640);
+    EXPECT_EQ(r.bottom - r.top, 480);
+    EXPECT_FALSE(AdjustWindowRect(nullptr, WS_OVERLAPPEDWINDOW, FALSE));
+
+    // Resizing by the program sends WM_SIZE at once, as on Windows.
+    gSeen.clear();
+    EXPECT_TRUE(SetWindowPos(hwnd, nullptr, 0, 0, 100, 80, SWP_NOMOVE | SWP_NOZORDER));
+    EXPECT_TRUE(seen(WM_SIZE));
+    RECT client, window;
+    ASSERT_TRUE(GetClientRect(hwnd, &client));
+    ASSERT_TRUE(GetWindowRect(hwnd, &window));
+    EXPECT_EQ(client.right, 100);
+    EXPECT_EQ(client.bottom, 80);
+    EXPECT_EQ(window.right - window.left, 100);
+    EXPECT_TRUE(MoveWindow(hwnd, 0, 0, 50, 40, TRUE));
+    ASSERT_TRUE(GetClientRect(hwnd, &client));
+    EXPECT_EQ(client.right, 50);
+
+    // The user data slot and the window procedure, as C++ frameworks use them.
+    int object = 0;
+    EXPECT_EQ(SetWindowLongPtrA(hwnd, GWLP_USERDATA, reinterpret_cast<LONG_PTR>(&object)), 0);
+    EXPECT_EQ(GetWindowLongPtrA(hwnd, GWLP_USERDATA), reinterpret_cast<LONG_PTR>(&object));
+    const LONG_PTR old = SetWindowLongPtrA(hwnd, GWLP_WNDPROC, reinterpret_cast<LONG_PTR>(ReplacementProc));
+    EXPECT_EQ(old, reinterpret_cast<LONG_PTR>(RecordingProc));
+    EXPECT_EQ(SendMessageA(hwnd, WM_USER, 0, 0), 42);
+    SetWindowLongPtrA(hwnd, GWLP_WNDPROC, old);
+    EXPECT_EQ(GetWindowLongPtrA(nullptr, GWLP_USERDATA), 0);
+    EXPECT_EQ(GetLastError(), DWORD(ERROR_INVALID_WINDOW_HANDLE));
+    EXPECT_GT(GetSystemMetrics(SM_CXSCREEN), 0);
+    DestroyWindow(hwnd);
+}
+
+TEST_F(Win32, CreateParamsReachWM_NCCREATEAndWM_CREATE)
+{
+    WNDCLASSEXA wc = {sizeof(WNDCLASSEXA), 0, CreateParamsProc, 0, 0, nullptr, nullptr, nullptr, nullptr, nullptr,
+                      "params", nullptr};
+    ASSERT_NE(RegisterClassExA(&wc), 0);
+    int app = 0;
+    HWND hwnd = CreateWindowExA(0, "params", "x", 0, 0, 0, 8, 8, nullptr, nullptr, nullptr, &app);
+    ASSERT_NE(hwnd, nullptr);
+    EXPECT_EQ(gNcCreateParam, &app);
+    EXPECT_EQ(gCreateParam, &app);
+    DestroyWindow(hwnd);
+    gRefuseNcCreate = true;
+    EXPECT_EQ(CreateWindowExA(0, "params", "x", 0, 0, 0, 8, 8, nullptr, nullptr, nullptr, &app), nullptr);
+    gRefuseNcCreate = false;
+    EXPECT_TRUE(UnregisterClassA("params", nullptr));
+}
+
+TEST_F(Win32, RectHelpersBehaveAsDocumented)
+{
+    RECT a, b, r;
+    SetRect(&a, 0, 0, 10, 10);
+    SetRect(&b, 5, 5, 20, 20);
+    EXPECT_TRUE(IntersectRect(&r, &a, &b));
+    EXPECT_EQ(r.left, 5);
+    EXPECT_EQ(r.right, 10);
+    EXPECT_TRUE(UnionRect(&r, &a, &b));
+    EXPECT_EQ(r.right, 20);
+    EXPECT_EQ(r.top, 0);
+    SetRect(&b, 30, 30, 40, 40);
+    EXPECT_FALSE(IntersectRect(&r, &a, &b));
+    EXPECT_TRUE(IsRectEmpty(&r));
+    POINT inside = {9, 9}, edge = {10, 5};
+    EXPECT_TRUE(PtInRect(&a, inside));
+    EXPECT_FALSE(PtInRect(&a, edge)); // right and bottom edges are outside
+    InflateRect(&a, 2, 3);
+    EXPECT_EQ(a.left, -2);
+    EXPECT_EQ(a.bottom, 13);
+    OffsetRect(&a, 2, 3);
+    RECT c;
+    SetRect(&c, 0, 0, 14, 16);
+    EXPECT_TRUE(EqualRect(&a, &c));
+    SetRectEmpty(&c);
+    EXPECT_TRUE(IsRectEmpty(&c));
+}
+
+TEST_F(Win32, TimersPostWM_TIMERAndCallTheirProcedures)
+{
+    HWND hwnd = create();
+    ASSERT_NE(hwnd, nullptr);
+    EXPECT_NE(SetTimer(hwnd, 7, 10, nullptr), UINT_PTR(0));
+    MSG msg;
+    int loops = 0;
+    do {
+        ASSERT_TRUE(GetMessageA(&msg, nullptr, 0, 0));
+        DispatchMessageA(&msg);
+    } while (msg.message != WM_TIMER && ++loops < 1000);
+    EXPECT_EQ(msg.message, UINT(WM_TIMER));
+    EXPECT_EQ(msg.hwnd, hwnd);
+    EXPECT_EQ(msg.wParam, WPARAM(7));
+    EXPECT_TRUE(KillTimer(hwnd, 7));
+    EXPECT_FALSE(KillTimer(hwnd, 7));
+
+    const UINT_PTR id = SetTimer(nullptr, 0, 10, RecordTimer); // a thread timer with a procedure
+    ASSERT_NE(id, UINT_PTR(0));
+    loops = 0;
+    while (gTimerProcId != id && ++loops < 1000 && GetMessageA(&msg, nullptr, 0, 0)) DispatchMessageA(&msg);
+    EXPECT_EQ(gTimerProcId, id);
+    EXPECT_TRUE(KillTimer(nullptr, id));
+    DestroyWindow(hwnd);
+}
+
+TEST_F(Win32, KeysAndMouseArriveAsMessagesAndAsKeyboardState)
+{
+    HWND hwnd = create(64, 48);
+    ASSERT_NE(hwnd, nullptr);
+    ShowWindow(hwnd, SW_SHOW);
+    SDL_Window *sdl = reinterpret_cast<SDL_Window *>(hwnd);
+    drain();
+
+    SDL_Event e = {};
+    e.type = SDL_KEYDOWN;
+    e.key.windowID = SDL_GetWindowID(sdl);
+    e.key.keysym.sym = SDLK_F2;
+    SDL_PushEvent(&e);
+    std::vector<MSG> got = drain();
+    const MSG *down = findMessage(got, WM_KEYDOWN);
+    ASSERT_NE(down, nullptr);
+    EXPECT_EQ(down->wParam, WPARAM(VK_F2));
+    EXPECT_NE(GetAsyncKeyState(VK_F2) & 0x8000, 0);
+    EXPECT_LT(GetKeyState(VK_F2), 0);
+    BYTE keys[256];
+    ASSERT_TRUE(GetKeyboardState(keys));
+    EXPECT_NE(keys[VK_F2] & 0x80, 0);
+    e.type = SDL_KEYUP;
+    SDL_PushEvent(&e);
+    got = drain();
+    ASSERT_NE(findMessage(got, WM_KEYUP), nullptr);
+    EXPECT_EQ(findMessage(got, WM_KEYUP)->lParam & (LPARAM(1) << 31), LPARAM(1) << 31);
+    EXPECT_EQ(GetAsyncKeyState(VK_F2), 0);
+
+    e = SDL_Event{};
+    e.type = SDL_MOUSEBUTTONDOWN;
+    e.button.windowID = SDL_GetWindowID(sdl);
+    e.button.button = SDL_BUTTON_LEFT;
+    e.button.x = 12;
+    e.button.y = 34;
+    SDL_PushEvent(&e);
+    got = drain();
+    const MSG *click = findMessage(got, WM_LBUTTONDOWN);
+    ASSERT_NE(click, nullptr);
+    EXPECT_EQ(GET_X_LPARAM(click->lParam), 12);
+    EXPECT_EQ(GET_Y_LPARAM(click->lParam), 34);
+    EXPECT_EQ(click->wParam & MK_LBUTTON, WPARAM(MK_LBUTTON));
+    EXPECT_NE(GetAsyncKeyState(VK_LBUTTON) & 0x8000, 0);
+    POINT p;
+    ASSERT_TRUE(GetCursorPos(&p));
+    ASSERT_TRUE(ScreenToClient(hwnd, &p));
+    EXPECT_EQ(p.x, 12);
+    EXPECT_EQ(p.y, 34);
+    ASSERT_TRUE(ClientToScreen(hwnd, &p));
+    POINT screen;
+    GetCursorPos(&screen);
+    EXPECT_EQ(p.x, screen.x);
+    e.type = SDL_MOUSEBUTTONUP;
+    SDL_PushEvent(&e);
+    drain();
+    EXPECT_EQ(GetAsyncKeyState(VK_LBUTTON), 0);
+
+    EXPECT_EQ(SetCapture(hwnd), nullptr);
+    EXPECT_EQ(GetCapture(), hwnd);
+    EXPECT_TRUE(ReleaseCapture());
+    EXPECT_EQ(GetCapture(), nullptr);
+    EXPECT_EQ(ShowCursor(FALSE), -1);
+    EXPECT_EQ(ShowCursor(TRUE), 0);
+    DestroyWindow(hwnd);
+}
+
+// Run by the scripted_input_and_fixed_clocks test with D3D9EMU_INPUT and
+// D3D9EMU_FIXED_TIMESTEP_MS=16 set (both are read once per process).
+TEST(Win32Scripted, InputArrivesAtItsFramesAndEveryClockFollowsThePresents)
+{
+    ASSERT_STREQ(std::getenv("D3D9EMU_FIXED_TIMESTEP_MS"), "16");
+    ScopedEnv headless("D3D9EMU_HEADLESS", "1");
+    WNDCLASSEXA wc = {sizeof(WNDCLASSEXA), 0, RecordingProc, 0, 0, nullptr, nullptr, nullptr, nullptr, nullptr,
+                      "scripted", nullptr};
+    ASSERT_NE(RegisterClassExA(&wc), 0);
+    HWND hwnd = CreateWindowA("scripted", "x", WS_OVERLAPPEDWINDOW, 0, 0, 64, 48, nullptr, nullptr, nullptr, nullptr);
+    ASSERT_NE(hwnd, nullptr);
+    ShowWindow(hwnd, SW_SHOW);
+    IDirect3D9 *d3d = Direct3DCreate9(D3D_SDK_VERSION);
+    D3DPRESENT_PARAMETERS pp;
+    HRESULT hr;
+    IDirect3DDevice9 *dev = deviceOn(d3d, hwnd, pp, hr);
+    ASSERT_EQ(hr, D3D_OK);
+
+    // Frame by frame: what arrived before the frame was presented, and the clocks then.
+    std::vector<std::vector<MSG>> perFrame;
+    std::vector<bool> f2Down;
+    for (int frame = 0; frame < 8; ++frame) {
+        perFrame.push_back(drain());
+        f2Down.push_back((GetAsyncKeyState(VK_F2) & 0x8000) != 0);
+        EXPECT_EQ(GetTickCount(), DWORD(16 * frame));
+        EXPECT_EQ(GetTickCount64(), ULONGLONG(16 * frame));
+        EXPECT_EQ(timeGetTime(), DWORD(16 * frame));
+        LARGE_INTEGER c, f;
+        QueryPerformanceCounter(&c);
+        QueryPerformanceFrequency(&f);
+        EXPECT_EQ(c.QuadPart, LONGLONG(16 * frame) * f.QuadPart / 1000);
+        SYSTEMTIME st;
+        GetSystemTime(&st);
+        EXPECT_EQ(st.wYear, 2000);
+        EXPECT_EQ(st.wMilliseconds, WORD(16 * frame));
+        dev->Present(nullptr, nullptr, nullptr, nullptr);
+    }
+    // D3D9EMU_INPUT="1:key:VK_F2;3:click:10,20;4:move:5,6;5:wheel:-120;6:down:A;6:bogus"
+    EXPECT_EQ(findMessage(perFrame[0], WM_KEYDOWN), nullptr);
+    ASSERT_NE(findMessage(perFrame[1], WM_KEYDOWN), nullptr);
+    EXPECT_EQ(findMessage(perFrame[1], WM_KEYDOWN)->wParam, WPARAM(VK_F2));
+    EXPECT_TRUE(f2Down[1]);
+    ASSERT_NE(findMessage(perFrame[2], WM_KEYUP), nullptr);
+    EXPECT_FALSE(f2Down[2]);
+    const MSG *click = findMessage(perFrame[3], WM_LBUTTONDOWN);
+    ASSERT_NE(click, nullptr);
+    EXPECT_EQ(GET_X_LPARAM(click->lParam), 10);
+    EXPECT_EQ(GET_Y_LPARAM(click->lParam), 20);
+    EXPECT_NE(findMessage(perFrame[3], WM_MOUSEMOVE), nullptr); // it moved there first
+    EXPECT_NE(findMessage(perFrame[4], WM_LBUTTONUP), nullptr);
+    const MSG *move = findMessage(perFrame[4], WM_MOUSEMOVE);
+    ASSERT_NE(move, nullptr);
+    EXPECT_EQ(GET_X_LPARAM(move->lParam), 5);
+    const MSG *wheel = findMessage(perFrame[5], WM_MOUSEWHEEL);
+    ASSERT_NE(wheel, nullptr);
+    EXPECT_EQ(GET_WHEEL_DELTA_WPARAM(wheel->wParam), -120);
+    ASSERT_NE(findMessage(perFrame[6], WM_CHAR), nullptr); // TranslateMessage made the character
+    EXPECT_EQ(findMessage(perFrame[6], WM_CHAR)->wParam, WPARAM('a'));
+    EXPECT_LT(GetKeyState('A'), 0); // held: no "up" was scripted
+    dev->Release();
+    d3d->Release();
+    DestroyWindow(hwnd);
+}
+
+// A program whose GetMessage loop draws only on WM_TIMER still runs when its clock moves
+// only with presented frames.
+TEST(Win32Scripted, ATimerDrivenLoopRunsOnTheFixedClock)
+{
+    ScopedEnv headless("D3D9EMU_HEADLESS", "1");
+    WNDCLASSEXA wc = {sizeof(WNDCLASSEXA), 0, RecordingProc, 0, 0, nullptr, nullptr, nullptr, nullptr, nullptr,
+                      "timer loop", nullptr};
+    ASSERT_NE(RegisterClassExA(&wc), 0);
+    HWND hwnd = CreateWindowA("timer loop", "x", WS_OVERLAPPEDWINDOW, 0, 0, 16, 16, nullptr, nullptr, nullptr, nullptr);
+    ASSERT_NE(hwnd, nullptr);
+    ASSERT_NE(SetTimer(hwnd, 1, 33, nullptr), UINT_PTR(0));
+    MSG msg;
+    while (PeekMessageA(&msg, nullptr, 0, 0, PM_REMOVE)) { // an earlier test's WM_QUIT
+    }
+    int timers = 0;
+    for (int i = 0; i < 50 && timers < 3 && GetMessageA(&msg, nullptr, 0, 0); ++i)
+        if (msg.message == WM_TIMER) ++timers;
+    EXPECT_EQ(timers, 3);
+    DestroyWindow(hwnd);
 }

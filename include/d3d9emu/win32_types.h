@@ -75,6 +75,10 @@ typedef CHAR *LPSTR;
 typedef const CHAR *LPCSTR;
 typedef WCHAR *LPWSTR;
 typedef const WCHAR *LPCWSTR;
+typedef CHAR *PSTR;
+typedef const CHAR *PCSTR;
+typedef WCHAR *PWSTR;
+typedef const WCHAR *PCWSTR;
 
 #ifndef TRUE
 #define TRUE 1
@@ -93,8 +97,19 @@ D3D9EMU_DECLARE_HANDLE(HDC);
 D3D9EMU_DECLARE_HANDLE(HICON);
 D3D9EMU_DECLARE_HANDLE(HBRUSH);
 D3D9EMU_DECLARE_HANDLE(HMENU);
+D3D9EMU_DECLARE_HANDLE(HFONT);
+D3D9EMU_DECLARE_HANDLE(HBITMAP);
+D3D9EMU_DECLARE_HANDLE(HPEN);
+D3D9EMU_DECLARE_HANDLE(HRGN);
+D3D9EMU_DECLARE_HANDLE(HPALETTE);
 typedef HICON HCURSOR;
 typedef HINSTANCE HMODULE;
+typedef void *HGDIOBJ;
+typedef WORD ATOM;
+typedef DWORD COLORREF;
+typedef BYTE BOOLEAN;
+typedef int64_t LONG64;
+typedef uint64_t DWORD64;
 
 typedef union _LARGE_INTEGER {
     __extension__ struct {
@@ -193,6 +208,10 @@ inline bool operator!=(REFGUID a, REFGUID b) { return !IsEqualGUID(a, b); }
 #define LOWORD(l) ((WORD)((DWORD_PTR)(l) & 0xffff))
 #define HIWORD(l) ((WORD)(((DWORD_PTR)(l) >> 16) & 0xffff))
 #endif
+#define LOBYTE(w) ((BYTE)((DWORD_PTR)(w) & 0xff))
+#define HIBYTE(w) ((BYTE)(((DWORD_PTR)(w) >> 8) & 0xff))
+#define MAKEWORD(a, b) ((WORD)(((BYTE)((DWORD_PTR)(a) & 0xff)) | ((WORD)((BYTE)((DWORD_PTR)(b) & 0xff))) << 8))
+#define MAKELONG(a, b) ((LONG)(((WORD)((DWORD_PTR)(a) & 0xffff)) | ((DWORD)((WORD)((DWORD_PTR)(b) & 0xffff))) << 16))
 
 /* COM's root interface, as a C++ abstract class. */
 struct IUnknown {

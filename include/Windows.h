@@ -1,0 +1,2 @@
+/* <Windows.h>, as Windows programs often spell it. */
+#include "windows.h"

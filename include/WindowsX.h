@@ -1,0 +1,2 @@
+/* <WindowsX.h>, as Windows programs sometimes spell it. */
+#include "windowsx.h"
