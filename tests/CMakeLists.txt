@@ -64,9 +64,46 @@ foreach(tutorial ${tutorials})
   set_tests_properties(vulkan_tutorial_${tutorial}_headless PROPERTIES ENVIRONMENT "${vulkan_env}")
 endforeach()
 
+# The corpus (samples/corpus/programs.txt): programs written as D3D9 code is found in the
+# wild, each run headless with the keys and clicks its line gives, on both backends, its last
+# frame against its golden image; and the two backends' pictures against each other.
+file(STRINGS ${PROJECT_SOURCE_DIR}/samples/corpus/programs.txt corpus_lines REGEX "^[a-z]")
+# A line of programs.txt: name, charset, frames, then the input entries.
+macro(corpus_fields line)
+  string(REGEX REPLACE "[ \t]+" ";" fields "${line}")
+  list(GET fields 0 name)
+  list(GET fields 2 frames)
+  set(input "")
+  list(LENGTH fields count)
+  if(count GREATER 3)
+    list(SUBLIST fields 3 -1 input)
+    list(JOIN input " " input)
+  endif()
+endmacro()
+# Where the Vulkan backend may differ more than a golden image's tolerance, and why:
+# trilinear filtering on walls seen at a slant, where lavapipe approximates the level of detail
+# (as for the conformance suite's perspective floor): mortar lines move by up to 8/255.
+set(corpus_vulkan_tolerance_lightmap_room 10)
+foreach(line ${corpus_lines})
+  corpus_fields("${line}")
+  foreach(prefix "" vulkan_)
+    set(tolerance "")
+    if(prefix STREQUAL "vulkan_")
+      set(tolerance "${corpus_vulkan_tolerance_${name}}")
+    endif()
+    add_test(NAME ${prefix}corpus_${name}_headless
+      COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:corpus_${name}> -DCOMPARE=$<TARGET_FILE:compare_images>
+              -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/golden/corpus/${name}.png -DFRAMES=${frames} "-DINPUT=${input}"
+              -DMAX_DIFFERENCE=${tolerance} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${prefix}corpus_${name}
+              -DWORKDIR=${tutorial_dir} -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_tutorial.cmake)
+  endforeach()
+  set_tests_properties(vulkan_corpus_${name}_headless PROPERTIES ENVIRONMENT "${vulkan_env}")
+endforeach()
+
+
 # The same tutorial sources compile for Windows, against the Windows headers.
 add_test(NAME tutorials_compile_against_windows_headers
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/headers/compile_for_windows.sh ${PROJECT_SOURCE_DIR}/samples/tutorials)
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/headers/compile_for_windows.sh ${PROJECT_SOURCE_DIR}/samples)
 
 # One tutorial in a real window on Xvfb, started and stopped by the test script.
 # On Vulkan the frames reach the window through a Vulkan swap chain (VK_KHR_xlib_surface).
@@ -179,6 +216,15 @@ foreach(tutorial ${tutorials})
             -DMAX_DIFFERENCE=${difference} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/backends_tutorial_${tutorial}
             -DWORKDIR=${tutorial_dir} -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_backends.cmake)
   list(APPEND agree_tests backends_agree_tutorial_${tutorial})
+endforeach()
+foreach(line ${corpus_lines})
+  corpus_fields("${line}")
+  add_test(NAME backends_agree_corpus_${name}
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:corpus_${name}> -DCOMPARE=$<TARGET_FILE:compare_images>
+            -DFRAMES=${frames} "-DINPUT=${input}" -DMAX_DIFFERENCE=${corpus_vulkan_tolerance_${name}}
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/backends_corpus_${name}
+            -DWORKDIR=${tutorial_dir} -P ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_backends.cmake)
+  list(APPEND agree_tests backends_agree_corpus_${name})
 endforeach()
 set_tests_properties(${agree_tests} PROPERTIES ENVIRONMENT "${vulkan_common_env}")
 add_test(NAME vulkan_shader_cache_second_run_compiles_nothing

@@ -1,15 +1,25 @@
 # Renders one program on the CPU and the Vulkan backend and compares the two pictures:
 # at most MAX_DIFFERENCE/255 per channel anywhere (without it: a golden image's tolerance). PROGRAM is a sample (SAMPLE=1: it takes
 # --out, and ARGS) or a tutorial (captured through D3D9EMU_CAPTURE, run in WORKDIR).
+# FRAMES (8 unless given) frames at 40 ms each, the last compared; INPUT is D3D9EMU_INPUT.
+if(NOT FRAMES)
+  set(FRAMES 8)
+endif()
 set(ENV{D3D9EMU_HEADLESS} 1)
-set(ENV{D3D9EMU_FRAMES} 8)
+set(ENV{D3D9EMU_FRAMES} ${FRAMES})
 set(ENV{D3D9EMU_FIXED_TIMESTEP_MS} 40)
+if(INPUT)
+  set(ENV{D3D9EMU_INPUT} "${INPUT}")
+endif()
+include(${CMAKE_CURRENT_LIST_DIR}/frame_file.cmake)
+math(EXPR last "${FRAMES} - 1")
+frame_file(${last} last_frame)
 foreach(backend cpu vulkan)
   set(ENV{D3D9EMU_BACKEND} ${backend})
   file(REMOVE_RECURSE ${OUT}/${backend})
   file(MAKE_DIRECTORY ${OUT}/${backend})
   if(SAMPLE)
-    execute_process(COMMAND ${PROGRAM} ${ARGS} --frames 8 --ms-per-frame 40 --out ${OUT}/${backend}/frame_00007.png
+    execute_process(COMMAND ${PROGRAM} ${ARGS} --frames 8 --ms-per-frame 40 --out ${OUT}/${backend}/${last_frame}
                     RESULT_VARIABLE rc TIMEOUT 120)
   else()
     set(ENV{D3D9EMU_CAPTURE} ${OUT}/${backend})
@@ -23,7 +33,7 @@ set(limit "")
 if(MAX_DIFFERENCE)
   set(limit --max-difference ${MAX_DIFFERENCE})
 endif()
-execute_process(COMMAND ${COMPARE} ${OUT}/vulkan/frame_00007.png ${OUT}/cpu/frame_00007.png ${limit} RESULT_VARIABLE rc)
+execute_process(COMMAND ${COMPARE} ${OUT}/vulkan/${last_frame} ${OUT}/cpu/${last_frame} ${limit} RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the Vulkan backend's picture differs from the CPU backend's beyond the tolerance")
 endif()

@@ -15,11 +15,24 @@ g++ -o "$prefix/outside_app" "$app" $(pkg-config --cflags --libs d3d9emu)
 "$prefix/outside_app"
 test -f "$libdir/cmake/d3d9emu/d3d9emuConfig.cmake"
 
-# An SDK-style tutorial, unchanged, with the Win32 layer's module.
-tutorial=$(dirname "$app")/../../samples/tutorials/vertices/main.cpp
-# shellcheck disable=SC2046
-g++ -o "$prefix/tutorial" "$tutorial" $(pkg-config --cflags --libs --static d3d9emu-win32)
-D3D9EMU_HEADLESS=1 D3D9EMU_FRAMES=2 "$prefix/tutorial"
+# The SDK-style tutorials and the corpus, unchanged, with pkg-config alone (no --static: the
+# module brings SDL2 for the static win32 libraries), warning-free under -Wall, each run
+# headless for two frames.
+samples=$(dirname "$app")/../../samples
+build_and_run() { # NAME SOURCE CHARSET
+    local defs=""
+    [ "$3" = unicode ] && defs="-DUNICODE -D_UNICODE"
+    # shellcheck disable=SC2046,SC2086
+    g++ -Wall -Werror $defs -o "$prefix/$1" "$2" $(pkg-config --cflags --libs d3d9emu d3d9emu-win32)
+    (cd "$build_dir/samples/tutorials" && D3D9EMU_HEADLESS=1 D3D9EMU_FRAMES=2 "$prefix/$1" > /dev/null)
+}
+for t in createdevice:unicode vertices:ansi matrices:ansi lights:unicode textures:unicode; do
+    build_and_run "tutorial_${t%%:*}" "$samples/tutorials/${t%%:*}/main.cpp" "${t##*:}"
+done
+grep '^[a-z]' "$samples/corpus/programs.txt" | while read -r name charset _; do
+    build_and_run "corpus_$name" "$samples/corpus/$name.cpp" "$charset"
+done
+tutorial=$samples/tutorials/vertices/main.cpp
 
 # The same tutorial through the CMake package, as the README's "Porting" section shows.
 mkdir -p "$prefix/consumer"
@@ -34,4 +47,4 @@ CMAKE
 cmake -S "$prefix/consumer" -B "$prefix/consumer/build" -DCMAKE_PREFIX_PATH="$prefix" > /dev/null
 cmake --build "$prefix/consumer/build" > /dev/null
 D3D9EMU_HEADLESS=1 D3D9EMU_FRAMES=2 "$prefix/consumer/build/vertices"
-echo "test_install: the outside program and the tutorial built with pkg-config and with the CMake package, and ran"
+echo "test_install: the outside program, the tutorials and the corpus built with pkg-config alone, and a tutorial with the CMake package, and ran"

@@ -5,8 +5,11 @@
 //       window to blue whenever Windows asks for it to be painted (WM_PAINT).
 //       Written as the DirectX SDK wrote its tutorials, in the Unicode spelling.
 //-----------------------------------------------------------------------------
-#include <windows.h>
 #include <d3d9.h>
+// The DirectX SDK's tutorials include strsafe.h between these two pragmas.
+#pragma warning( disable : 4996 ) // disable deprecated warning
+#include <strsafe.h>
+#pragma warning( default : 4996 )
 
 LPDIRECT3D9 g_pD3D = NULL;             // Used to create the D3DDevice
 LPDIRECT3DDEVICE9 g_pd3dDevice = NULL; // Our rendering device

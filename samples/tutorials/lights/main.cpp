@@ -5,9 +5,13 @@
 //       and a white directional light whose direction turns with timeGetTime(),
 //       over a little ambient light. The Unicode spelling.
 //-----------------------------------------------------------------------------
-#include <windows.h>
+#include <Windows.h>
 #include <mmsystem.h>
 #include <d3dx9.h>
+// The DirectX SDK's tutorials include strsafe.h between these two pragmas.
+#pragma warning( disable : 4996 ) // disable deprecated warning
+#include <strsafe.h>
+#pragma warning( default : 4996 )
 
 LPDIRECT3D9 g_pD3D = NULL;
 LPDIRECT3DDEVICE9 g_pd3dDevice = NULL;

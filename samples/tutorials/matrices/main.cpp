@@ -5,9 +5,13 @@
 //       world matrix driven by timeGetTime(), seen through view and projection
 //       matrices, with lighting off. The ANSI spelling.
 //-----------------------------------------------------------------------------
-#include <windows.h>
+#include <Windows.h>
 #include <mmsystem.h>
 #include <d3dx9.h>
+// The DirectX SDK's tutorials include strsafe.h between these two pragmas.
+#pragma warning( disable : 4996 ) // disable deprecated warning
+#include <strsafe.h>
+#pragma warning( default : 4996 )
 
 LPDIRECT3D9 g_pD3D = NULL;
 LPDIRECT3DDEVICE9 g_pd3dDevice = NULL;

@@ -8,9 +8,13 @@
 //       texture transform (the projection, then a scale and offset into [0, 1])
 //       projects the image onto the cylinder from the eye.
 //-----------------------------------------------------------------------------
-#include <windows.h>
+#include <Windows.h>
 #include <mmsystem.h>
 #include <d3dx9.h>
+// The DirectX SDK's tutorials include strsafe.h between these two pragmas.
+#pragma warning( disable : 4996 ) // disable deprecated warning
+#include <strsafe.h>
+#pragma warning( default : 4996 )
 
 LPDIRECT3D9 g_pD3D = NULL;
 LPDIRECT3DDEVICE9 g_pd3dDevice = NULL;

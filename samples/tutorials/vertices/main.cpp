@@ -5,8 +5,11 @@
 //       vertices drawn as one triangle, rendered whenever no message is waiting.
 //       Written as the DirectX SDK wrote its tutorials, in the ANSI spelling.
 //-----------------------------------------------------------------------------
-#include <windows.h>
 #include <d3d9.h>
+// The DirectX SDK's tutorials include strsafe.h between these two pragmas.
+#pragma warning( disable : 4996 ) // disable deprecated warning
+#include <strsafe.h>
+#pragma warning( default : 4996 )
 
 LPDIRECT3D9 g_pD3D = NULL;
 LPDIRECT3DDEVICE9 g_pd3dDevice = NULL;
