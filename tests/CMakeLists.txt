@@ -131,6 +131,12 @@ foreach(std c++98 c++03 c++11 c++14 c++17 c++20)
     COMMAND ${CMAKE_CXX_COMPILER} -std=${std} -Wall -Wextra -pedantic -Werror -fsyntax-only
             -I${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/headers/all_headers.cpp)
 endforeach()
+# ... and in the Unicode spelling, where the TCHAR names are the W ones.
+foreach(std c++98 c++20)
+  add_test(NAME headers_compile_unicode_${std}
+    COMMAND ${CMAKE_CXX_COMPILER} -std=${std} -DUNICODE -D_UNICODE -Wall -Wextra -pedantic -Werror -fsyntax-only
+            -I${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/headers/all_headers.cpp)
+endforeach()
 
 # Golden images of the samples: render, then compare with the committed PNG.
 add_executable(compare_images golden/compare_images.cpp)

@@ -5,6 +5,13 @@
 #include <d3d9types.h>
 #include <d3dx9.h>
 #include <d3dx9math.h>
+#include <mmsystem.h>
+#include <strsafe.h>
+#include <tchar.h>
+#include <windows.h>
+#include <windowsx.h>
+#include <Windows.h>
+#include <D3DX9.h>
 
 static D3DXMATRIXA16 aligned;
 
@@ -17,6 +24,10 @@ int main()
     D3DCOLOR c = D3DCOLOR_XRGB(1, 2, 3);
     HRESULT hr = D3DERR_INVALIDCALL;
     IDirect3D9 *d3d = 0;
+    char text[16];
+    StringCchPrintfA(text, 16, "%d", 42);
+    wchar_t wide[16];
+    swprintf_s(wide, L"%s", L"wide");
     (void)aligned;
     (void)c;
     return FAILED(hr) && d3d == 0 ? 0 : 1;
