@@ -31,6 +31,7 @@ add_library(d3d9emu SHARED
   backends/vulkan/vulkan_swapchain.cpp
   d3dx/d3dx_image.cpp
   d3dx/d3dx_math.cpp
+  d3dx/d3dx_objects.cpp
   d3dx/d3dx_texture.cpp
   ffp/ffp_reduce.cpp
   ffp/fvf.cpp

@@ -1,8 +1,9 @@
-/* D3DX 9: the utility library beside Direct3D 9 (math and image files). */
+/* D3DX 9: the utility library beside Direct3D 9 (math, matrix stacks, buffers, image files). */
 #ifndef D3D9EMU_D3DX9_H
 #define D3D9EMU_D3DX9_H
 
 #include "d3d9.h"
+#include "d3dx9core.h"
 #include "d3dx9math.h"
 #include "d3dx9tex.h"
 

@@ -320,4 +320,31 @@ D3DXCOLOR *WINAPI D3DXColorLerp(D3DXCOLOR *pOut, const D3DXCOLOR *pC1, const D3D
 
 } /* extern "C" */
 
+/* A stack of matrices, as hierarchies are drawn: the top starts as the identity; Push
+ * duplicates it, Pop drops it (popping the last one leaves the identity). The plain calls
+ * multiply the top by the new matrix on the right (top * M), the Local ones on the left
+ * (M * top). */
+extern "C" const GUID IID_ID3DXMatrixStack;
+
+struct ID3DXMatrixStack : public IUnknown {
+    virtual HRESULT STDMETHODCALLTYPE Pop() = 0;
+    virtual HRESULT STDMETHODCALLTYPE Push() = 0;
+    virtual HRESULT STDMETHODCALLTYPE LoadIdentity() = 0;
+    virtual HRESULT STDMETHODCALLTYPE LoadMatrix(const D3DXMATRIX *pM) = 0;
+    virtual HRESULT STDMETHODCALLTYPE MultMatrix(const D3DXMATRIX *pM) = 0;
+    virtual HRESULT STDMETHODCALLTYPE MultMatrixLocal(const D3DXMATRIX *pM) = 0;
+    virtual HRESULT STDMETHODCALLTYPE RotateAxis(const D3DXVECTOR3 *pV, FLOAT Angle) = 0;
+    virtual HRESULT STDMETHODCALLTYPE RotateAxisLocal(const D3DXVECTOR3 *pV, FLOAT Angle) = 0;
+    virtual HRESULT STDMETHODCALLTYPE RotateYawPitchRoll(FLOAT Yaw, FLOAT Pitch, FLOAT Roll) = 0;
+    virtual HRESULT STDMETHODCALLTYPE RotateYawPitchRollLocal(FLOAT Yaw, FLOAT Pitch, FLOAT Roll) = 0;
+    virtual HRESULT STDMETHODCALLTYPE Scale(FLOAT x, FLOAT y, FLOAT z) = 0;
+    virtual HRESULT STDMETHODCALLTYPE ScaleLocal(FLOAT x, FLOAT y, FLOAT z) = 0;
+    virtual HRESULT STDMETHODCALLTYPE Translate(FLOAT x, FLOAT y, FLOAT z) = 0;
+    virtual HRESULT STDMETHODCALLTYPE TranslateLocal(FLOAT x, FLOAT y, FLOAT z) = 0;
+    virtual D3DXMATRIX *STDMETHODCALLTYPE GetTop() = 0;
+};
+typedef ID3DXMatrixStack *LPD3DXMATRIXSTACK;
+
+extern "C" HRESULT WINAPI D3DXCreateMatrixStack(DWORD Flags, LPD3DXMATRIXSTACK *ppStack);
+
 #endif /* D3D9EMU_D3DX9MATH_H */
