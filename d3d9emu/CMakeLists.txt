@@ -33,6 +33,7 @@ add_library(d3d9emu SHARED
   d3dx/d3dx_math.cpp
   d3dx/d3dx_objects.cpp
   d3dx/d3dx_texture.cpp
+  d3dx/d3dx_vertex_format.cpp
   ffp/ffp_reduce.cpp
   ffp/fvf.cpp
   formats/texture_formats.cpp

@@ -13,8 +13,8 @@ import subprocess
 import sys
 
 MINGW = "/usr/share/mingw-w64/include"
-MINGW_HEADERS = ["d3d9.h", "d3d9types.h", "d3d9caps.h", "d3dx9.h", "d3dx9math.h", "d3dx9tex.h"]
-OUR_HEADERS = ["d3d9.h", "d3d9types.h", "d3d9caps.h", "d3dx9.h", "d3dx9math.h", "d3dx9tex.h"]
+MINGW_HEADERS = ["d3d9.h", "d3d9types.h", "d3d9caps.h", "d3dx9.h", "d3dx9math.h", "d3dx9tex.h", "d3dx9core.h", "d3dx9mesh.h"]
+OUR_HEADERS = ["d3d9.h", "d3d9types.h", "d3d9caps.h", "d3dx9.h", "d3dx9math.h", "d3dx9tex.h", "d3dx9core.h", "d3dx9mesh.h"]
 NAME = re.compile(r"^(D3D|_FACD|S_|E_|MAX_|MAXD3D)[A-Za-z0-9_]*$")
 # The Win32 headers: every integer macro in them must also be in mingw-w64's, with its value.
 MINGW_WIN32_HEADERS = ["_mingw.h", "corecrt.h", "errno.h", "minwindef.h", "windef.h", "winnt.h", "winerror.h", "winbase.h",
