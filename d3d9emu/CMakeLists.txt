@@ -51,11 +51,9 @@ target_include_directories(d3d9emu
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/d3d9emu-api>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(d3d9emu PRIVATE -Wall -Wextra)
-# What programs written for MSVC need of the compiler (the pkg-config module passes the same):
-# MSVC's #pragma warning and #pragma comment, which GCC 12 warns of under -Wall whatever a
-# header says; and no type-based alias analysis, which MSVC never does and which code that
-# hands a float to SetRenderState as *(DWORD*)&f relies on.
-target_compile_options(d3d9emu INTERFACE -Wno-unknown-pragmas -fno-strict-aliasing)
+# MSVC's #pragma warning and #pragma comment in programs that include our headers: GCC 12
+# warns of them under -Wall whatever a header says (the pkg-config module passes the same).
+target_compile_options(d3d9emu INTERFACE -Wno-unknown-pragmas)
 # The library's calls to its own functions bind inside it: no PLT jump per call (a call
 # per pixel run went through one) and inlining across them is allowed. Programs do not
 # replace our functions with their own.
@@ -102,6 +100,9 @@ add_library(d3d9emu_win32_core STATIC
 target_include_directories(d3d9emu_win32_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(d3d9emu_win32_core PRIVATE -Wall -Wextra)
 target_link_libraries(d3d9emu_win32_core PUBLIC d3d9emu PRIVATE SDL2::SDL2)
+# Programs written for Windows rely on MSVC doing no type-based alias analysis (a float handed
+# to SetRenderState as *(DWORD*)&f): they are compiled without it (d3d9emu-win32.pc says so too).
+target_compile_options(d3d9emu_win32_core INTERFACE -fno-strict-aliasing)
 add_library(d3d9emu_win32 STATIC win32/entry.cpp)
 target_compile_options(d3d9emu_win32 PRIVATE -Wall -Wextra)
 target_link_libraries(d3d9emu_win32 PUBLIC d3d9emu_win32_core)
