@@ -31,7 +31,9 @@ add_library(d3d9emu SHARED
   backends/vulkan/vulkan_swapchain.cpp
   d3dx/d3dx_image.cpp
   d3dx/d3dx_math.cpp
+  d3dx/d3dx_mesh.cpp
   d3dx/d3dx_objects.cpp
+  d3dx/d3dx_shapes.cpp
   d3dx/d3dx_texture.cpp
   d3dx/d3dx_vertex_format.cpp
   ffp/ffp_reduce.cpp

@@ -6,6 +6,7 @@
 #include "d3dx9core.h"
 #include "d3dx9math.h"
 #include "d3dx9mesh.h"
+#include "d3dx9shape.h"
 #include "d3dx9tex.h"
 
 #include <float.h> /* FLT_MAX for D3DX_DEFAULT_FLOAT */

@@ -1,15 +1,123 @@
-/* D3DX's vertex-format helpers: flexible vertex formats and vertex declarations, into each
- * other, and their sizes. (The mesh objects of the SDK's d3dx9mesh.h are not here yet.) */
+/* D3DX meshes: ID3DXMesh (vertex, index and attribute buffers, subsets drawn through the
+ * device, attribute tables, cloning, the attribute sort, adjacency), and the vertex-format
+ * helpers: flexible vertex formats and vertex declarations into each other, their sizes.
+ * (.x files and the progressive, patch and skinned meshes are not here yet.) */
 #ifndef D3D9EMU_D3DX9MESH_H
 #define D3D9EMU_D3DX9MESH_H
 
 #include "d3d9.h"
+#include "d3dx9core.h"
 
 enum _MAX_FVF_DECL_SIZE {
     MAX_FVF_DECL_SIZE = MAXD3DDECLLENGTH + 1 /* the elements and D3DDECL_END */
 };
 
+typedef enum _D3DXMESH {
+    D3DXMESH_32BIT = 0x001,
+    D3DXMESH_DONOTCLIP = 0x002,
+    D3DXMESH_POINTS = 0x004,
+    D3DXMESH_RTPATCHES = 0x008,
+    D3DXMESH_NPATCHES = 0x4000,
+    D3DXMESH_VB_SYSTEMMEM = 0x010,
+    D3DXMESH_VB_MANAGED = 0x020,
+    D3DXMESH_VB_WRITEONLY = 0x040,
+    D3DXMESH_VB_DYNAMIC = 0x080,
+    D3DXMESH_VB_SOFTWAREPROCESSING = 0x8000,
+    D3DXMESH_IB_SYSTEMMEM = 0x100,
+    D3DXMESH_IB_MANAGED = 0x200,
+    D3DXMESH_IB_WRITEONLY = 0x400,
+    D3DXMESH_IB_DYNAMIC = 0x800,
+    D3DXMESH_IB_SOFTWAREPROCESSING = 0x10000,
+    D3DXMESH_VB_SHARE = 0x1000,
+    D3DXMESH_USEHWONLY = 0x2000,
+    D3DXMESH_SYSTEMMEM = 0x110,
+    D3DXMESH_MANAGED = 0x220,
+    D3DXMESH_WRITEONLY = 0x440,
+    D3DXMESH_DYNAMIC = 0x880,
+    D3DXMESH_SOFTWAREPROCESSING = 0x18000
+} D3DXMESH;
+
+typedef enum _D3DXMESHOPT {
+    D3DXMESHOPT_DEVICEINDEPENDENT = 0x00400000,
+    D3DXMESHOPT_COMPACT = 0x01000000,
+    D3DXMESHOPT_ATTRSORT = 0x02000000,
+    D3DXMESHOPT_VERTEXCACHE = 0x04000000,
+    D3DXMESHOPT_STRIPREORDER = 0x08000000,
+    D3DXMESHOPT_IGNOREVERTS = 0x10000000,
+    D3DXMESHOPT_DONOTSPLIT = 0x20000000
+} D3DXMESHOPT;
+
+/* The faces of one attribute (subset) and the vertices they use. */
+typedef struct _D3DXATTRIBUTERANGE {
+    DWORD AttribId;
+    DWORD FaceStart;
+    DWORD FaceCount;
+    DWORD VertexStart;
+    DWORD VertexCount;
+} D3DXATTRIBUTERANGE, *LPD3DXATTRIBUTERANGE;
+
+typedef struct _D3DXMATERIAL {
+    D3DMATERIAL9 MatD3D;
+    LPSTR pTextureFilename;
+} D3DXMATERIAL, *LPD3DXMATERIAL;
+
+extern "C" const GUID IID_ID3DXBaseMesh;
+extern "C" const GUID IID_ID3DXMesh;
+
+struct ID3DXMesh;
+
+struct ID3DXBaseMesh : public IUnknown {
+    /* Draws the faces of one attribute with DrawIndexedPrimitive, after setting the mesh's FVF
+     * (or declaration), vertex buffer and index buffer on the device, as D3DX does. */
+    virtual HRESULT STDMETHODCALLTYPE DrawSubset(DWORD AttribId) = 0;
+    virtual DWORD STDMETHODCALLTYPE GetNumFaces() = 0;
+    virtual DWORD STDMETHODCALLTYPE GetNumVertices() = 0;
+    virtual DWORD STDMETHODCALLTYPE GetFVF() = 0;
+    virtual HRESULT STDMETHODCALLTYPE GetDeclaration(D3DVERTEXELEMENT9 Declaration[MAX_FVF_DECL_SIZE]) = 0;
+    virtual DWORD STDMETHODCALLTYPE GetNumBytesPerVertex() = 0;
+    virtual DWORD STDMETHODCALLTYPE GetOptions() = 0;
+    virtual HRESULT STDMETHODCALLTYPE GetDevice(IDirect3DDevice9 **ppDevice) = 0;
+    virtual HRESULT STDMETHODCALLTYPE CloneMeshFVF(DWORD Options, DWORD FVF, IDirect3DDevice9 *pD3DDevice,
+                                                   ID3DXMesh **ppCloneMesh) = 0;
+    virtual HRESULT STDMETHODCALLTYPE CloneMesh(DWORD Options, const D3DVERTEXELEMENT9 *pDeclaration,
+                                                IDirect3DDevice9 *pD3DDevice, ID3DXMesh **ppCloneMesh) = 0;
+    virtual HRESULT STDMETHODCALLTYPE GetVertexBuffer(IDirect3DVertexBuffer9 **ppVB) = 0;
+    virtual HRESULT STDMETHODCALLTYPE GetIndexBuffer(IDirect3DIndexBuffer9 **ppIB) = 0;
+    virtual HRESULT STDMETHODCALLTYPE LockVertexBuffer(DWORD Flags, LPVOID *ppData) = 0;
+    virtual HRESULT STDMETHODCALLTYPE UnlockVertexBuffer() = 0;
+    virtual HRESULT STDMETHODCALLTYPE LockIndexBuffer(DWORD Flags, LPVOID *ppData) = 0;
+    virtual HRESULT STDMETHODCALLTYPE UnlockIndexBuffer() = 0;
+    virtual HRESULT STDMETHODCALLTYPE GetAttributeTable(D3DXATTRIBUTERANGE *pAttribTable, DWORD *pAttribTableSize) = 0;
+    virtual HRESULT STDMETHODCALLTYPE ConvertPointRepsToAdjacency(const DWORD *pPRep, DWORD *pAdjacency) = 0;
+    virtual HRESULT STDMETHODCALLTYPE ConvertAdjacencyToPointReps(const DWORD *pAdjacency, DWORD *pPRep) = 0;
+    virtual HRESULT STDMETHODCALLTYPE GenerateAdjacency(FLOAT Epsilon, DWORD *pAdjacency) = 0;
+    virtual HRESULT STDMETHODCALLTYPE UpdateSemantics(D3DVERTEXELEMENT9 Declaration[MAX_FVF_DECL_SIZE]) = 0;
+};
+typedef ID3DXBaseMesh *LPD3DXBASEMESH;
+
+struct ID3DXMesh : public ID3DXBaseMesh {
+    virtual HRESULT STDMETHODCALLTYPE LockAttributeBuffer(DWORD Flags, DWORD **ppData) = 0;
+    virtual HRESULT STDMETHODCALLTYPE UnlockAttributeBuffer() = 0;
+    virtual HRESULT STDMETHODCALLTYPE Optimize(DWORD Flags, const DWORD *pAdjacencyIn, DWORD *pAdjacencyOut,
+                                               DWORD *pFaceRemap, LPD3DXBUFFER *ppVertexRemap,
+                                               ID3DXMesh **ppOptMesh) = 0;
+    virtual HRESULT STDMETHODCALLTYPE OptimizeInplace(DWORD Flags, const DWORD *pAdjacencyIn, DWORD *pAdjacencyOut,
+                                                      DWORD *pFaceRemap, LPD3DXBUFFER *ppVertexRemap) = 0;
+    virtual HRESULT STDMETHODCALLTYPE SetAttributeTable(const D3DXATTRIBUTERANGE *pAttribTable,
+                                                        DWORD cAttribTableSize) = 0;
+};
+typedef ID3DXMesh *LPD3DXMESH;
+
 extern "C" {
+
+/* A mesh of NumFaces triangles and NumVertices vertices of the declaration's layout (stream 0
+ * only), its buffers in the pools and usages the D3DXMESH_ flags name (D3DPOOL_DEFAULT when
+ * none does); attributes 0 and no attribute table. */
+HRESULT WINAPI D3DXCreateMesh(DWORD NumFaces, DWORD NumVertices, DWORD Options,
+                              const D3DVERTEXELEMENT9 *pDeclaration, IDirect3DDevice9 *pD3DDevice,
+                              LPD3DXMESH *ppMesh);
+HRESULT WINAPI D3DXCreateMeshFVF(DWORD NumFaces, DWORD NumVertices, DWORD Options, DWORD FVF,
+                                 IDirect3DDevice9 *pD3DDevice, LPD3DXMESH *ppMesh);
 
 /* The declaration of an FVF's vertex, in FVF order, ended by D3DDECL_END; D3DERR_INVALIDCALL
  * for a code with no declaration (XYZW, five weights without a LASTBETA flag, reserved bits,

@@ -6,6 +6,7 @@ include(GoogleTest)
 add_executable(d3d9emu_tests
   test_buffers.cpp
   test_d3dx_math.cpp
+  test_d3dx_mesh.cpp
   test_d3dx_objects.cpp
   test_d3dx_vertex_format.cpp
   test_device.cpp

@@ -1,0 +1,560 @@
+// ID3DXMesh and D3DX's shape builders. The shapes are held to what Windows returns, as
+// recorded in Wine's d3dx9 mesh tests: vertex and face counts, the order of vertices and
+// faces, positions and normals, the box's and polygon's adjacency, and the arguments
+// refused. The expected meshes are written here from those facts, independently of the
+// library's code (the torus, for one, by face number rather than by vertex).
+#include "support/test_device.h"
+
+#include <d3dx9.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Vertex {
+    D3DXVECTOR3 position, normal;
+};
+
+struct Expected {
+    std::vector<Vertex> vertices;
+    std::vector<DWORD> indices; // three a face
+};
+
+bool near(float a, float b) { return std::fabs(a - b) <= 1e-5f * std::max(1.0f, std::fabs(b)) || (a != a && b != b); }
+
+bool nearVec(const D3DXVECTOR3 &a, const D3DXVECTOR3 &b) { return near(a.x, b.x) && near(a.y, b.y) && near(a.z, b.z); }
+
+// The mesh's buffers and layout against the expected vertices and faces.
+void expectMesh(ID3DXMesh *mesh, const Expected &e, const std::string &name)
+{
+    ASSERT_NE(mesh, nullptr) << name;
+    EXPECT_EQ(mesh->GetFVF(), DWORD(D3DFVF_XYZ | D3DFVF_NORMAL)) << name;
+    EXPECT_EQ(mesh->GetOptions(), DWORD(D3DXMESH_MANAGED)) << name;
+    ASSERT_EQ(mesh->GetNumVertices(), e.vertices.size()) << name;
+    ASSERT_EQ(mesh->GetNumFaces() * 3, e.indices.size()) << name;
+    IDirect3DVertexBuffer9 *vb = nullptr;
+    IDirect3DIndexBuffer9 *ib = nullptr;
+    ASSERT_EQ(mesh->GetVertexBuffer(&vb), D3D_OK);
+    ASSERT_EQ(mesh->GetIndexBuffer(&ib), D3D_OK);
+    D3DVERTEXBUFFER_DESC vd;
+    D3DINDEXBUFFER_DESC id;
+    vb->GetDesc(&vd);
+    ib->GetDesc(&id);
+    EXPECT_EQ(vd.Pool, D3DPOOL_MANAGED) << name;
+    EXPECT_EQ(vd.Usage, 0u) << name;
+    EXPECT_EQ(vd.FVF, DWORD(D3DFVF_XYZ | D3DFVF_NORMAL)) << name;
+    EXPECT_EQ(vd.Size, e.vertices.size() * 24) << name;
+    EXPECT_EQ(id.Format, D3DFMT_INDEX16) << name;
+    EXPECT_EQ(id.Pool, D3DPOOL_MANAGED) << name;
+    EXPECT_EQ(id.Size, e.indices.size() * 2) << name;
+    vb->Release();
+    ib->Release();
+    Vertex *v = nullptr;
+    WORD *idx = nullptr;
+    ASSERT_EQ(mesh->LockVertexBuffer(D3DLOCK_READONLY, reinterpret_cast<void **>(&v)), D3D_OK);
+    int bad = 0;
+    for (size_t i = 0; i < e.vertices.size() && bad < 5; ++i) {
+        if (!nearVec(v[i].position, e.vertices[i].position) || !nearVec(v[i].normal, e.vertices[i].normal)) {
+            ++bad;
+            ADD_FAILURE() << name << ": vertex " << i << " at (" << v[i].position.x << ", " << v[i].position.y << ", "
+                          << v[i].position.z << ") normal (" << v[i].normal.x << ", " << v[i].normal.y << ", "
+                          << v[i].normal.z << "), expected (" << e.vertices[i].position.x << ", "
+                          << e.vertices[i].position.y << ", " << e.vertices[i].position.z << ") normal ("
+                          << e.vertices[i].normal.x << ", " << e.vertices[i].normal.y << ", " << e.vertices[i].normal.z
+                          << ")";
+        }
+    }
+    mesh->UnlockVertexBuffer();
+    ASSERT_EQ(mesh->LockIndexBuffer(D3DLOCK_READONLY, reinterpret_cast<void **>(&idx)), D3D_OK);
+    for (size_t i = 0; i < e.indices.size() && bad < 10; ++i)
+        if (idx[i] != e.indices[i]) {
+            ++bad;
+            ADD_FAILURE() << name << ": face " << i / 3 << " corner " << i % 3 << " is " << idx[i] << ", expected "
+                          << e.indices[i];
+        }
+    mesh->UnlockIndexBuffer();
+}
+
+Vertex vtx(float x, float y, float z, float nx, float ny, float nz)
+{
+    Vertex v;
+    v.position = D3DXVECTOR3(x, y, z);
+    v.normal = D3DXVECTOR3(nx, ny, nz);
+    return v;
+}
+
+void face(Expected &e, DWORD a, DWORD b, DWORD c)
+{
+    e.indices.push_back(a);
+    e.indices.push_back(b);
+    e.indices.push_back(c);
+}
+
+// Angles start + i * step for i < n, accumulated in float.
+std::vector<float> angles(float start, float step, UINT n)
+{
+    std::vector<float> a;
+    for (float angle = start; a.size() < n; angle += step) a.push_back(angle);
+    return a;
+}
+
+Expected sphere(float r, UINT slices, UINT stacks)
+{
+    Expected e;
+    const std::vector<float> theta = angles(D3DX_PI / stacks, D3DX_PI / stacks, stacks);
+    const std::vector<float> phi = angles(D3DX_PI / 2, -2 * D3DX_PI / slices, slices);
+    auto ring = [slices](UINT slice, UINT stack) { return DWORD(stack * slices + slice + 1); };
+    e.vertices.push_back(vtx(0, 0, r, 0, 0, 1));
+    for (UINT st = 0; st < stacks - 1; ++st)
+        for (UINT sl = 0; sl < slices; ++sl) {
+            const float x = std::sin(theta[st]) * std::cos(phi[sl]), y = std::sin(theta[st]) * std::sin(phi[sl]),
+                        z = std::cos(theta[st]);
+            e.vertices.push_back(vtx(r * x, r * y, r * z, x, y, z));
+        }
+    e.vertices.push_back(vtx(0, 0, -r, 0, 0, -1));
+    for (UINT sl = 1; sl < slices; ++sl) face(e, 0, sl + 1, sl);
+    face(e, 0, 1, slices);
+    for (UINT st = 1; st < stacks - 1; ++st) {
+        for (UINT sl = 1; sl < slices; ++sl) {
+            face(e, ring(sl - 1, st - 1), ring(sl, st - 1), ring(sl - 1, st));
+            face(e, ring(sl, st - 1), ring(sl, st), ring(sl - 1, st));
+        }
+        face(e, ring(slices - 1, st - 1), ring(0, st - 1), ring(slices - 1, st));
+        face(e, ring(0, st - 1), ring(0, st), ring(slices - 1, st));
+    }
+    const DWORD bottom = DWORD(e.vertices.size() - 1);
+    for (UINT sl = 1; sl < slices; ++sl) face(e, ring(sl - 1, stacks - 2), ring(sl, stacks - 2), bottom);
+    face(e, ring(slices - 1, stacks - 2), ring(0, stacks - 2), bottom);
+    return e;
+}
+
+Expected cylinder(float r1, float r2, float length, UINT slices, UINT stacks)
+{
+    Expected e;
+    const std::vector<float> theta = angles(D3DX_PI / 2, -2 * D3DX_PI / slices, slices);
+    auto ring = [slices](UINT slice, UINT r) { return DWORD(r * slices + slice + 1); };
+    float zNormal = (r1 - r2) / length;
+    if (zNormal != zNormal) zNormal = 0.0f;
+    float radius = r1, z = -length / 2;
+    e.vertices.push_back(vtx(0, 0, z, 0, 0, -1));
+    for (UINT sl = 0; sl < slices; ++sl)
+        e.vertices.push_back(vtx(radius * std::cos(theta[sl]), radius * std::sin(theta[sl]), z, 0, 0, -1));
+    for (UINT sl = 1; sl < slices; ++sl) face(e, 0, sl, sl + 1);
+    face(e, 0, slices, 1);
+    for (UINT r = 1; r <= stacks + 1; ++r) {
+        for (UINT sl = 0; sl < slices; ++sl) {
+            D3DXVECTOR3 n(std::cos(theta[sl]), std::sin(theta[sl]), zNormal);
+            D3DXVec3Normalize(&n, &n);
+            e.vertices.push_back(vtx(radius * std::cos(theta[sl]), radius * std::sin(theta[sl]), z, n.x, n.y, n.z));
+        }
+        if (r > 1) {
+            for (UINT sl = 1; sl < slices; ++sl) {
+                face(e, ring(sl - 1, r - 1), ring(sl - 1, r), ring(sl, r - 1));
+                face(e, ring(sl, r - 1), ring(sl - 1, r), ring(sl, r));
+            }
+            face(e, ring(slices - 1, r - 1), ring(slices - 1, r), ring(0, r - 1));
+            face(e, ring(0, r - 1), ring(slices - 1, r), ring(0, r));
+        }
+        if (r < stacks + 1) {
+            z += length / stacks;
+            radius -= (r1 - r2) / stacks;
+        }
+    }
+    const DWORD last = 2 + slices * (3 + stacks) - 1;
+    for (UINT sl = 0; sl < slices; ++sl)
+        e.vertices.push_back(vtx(radius * std::cos(theta[sl]), radius * std::sin(theta[sl]), z, 0, 0, 1));
+    for (UINT sl = 1; sl < slices; ++sl) face(e, ring(sl - 1, stacks + 2), last, ring(sl, stacks + 2));
+    face(e, ring(slices - 1, stacks + 2), last, ring(0, stacks + 2));
+    e.vertices.push_back(vtx(0, 0, z, 0, 0, 1));
+    return e;
+}
+
+Expected torus(float inner, float outer, UINT sides, UINT rings)
+{
+    Expected e;
+    float theta = 0.0f;
+    for (UINT i = 0; i < rings; ++i, theta += D3DX_PI / rings * -2.0f) {
+        float phi = 0.0f;
+        for (UINT j = 0; j < sides; ++j, phi += D3DX_PI / sides * 2.0f)
+            e.vertices.push_back(vtx((inner * std::cos(phi) + outer) * std::cos(theta),
+                                     (inner * std::cos(phi) + outer) * std::sin(theta), inner * std::sin(phi),
+                                     std::cos(phi) * std::cos(theta), std::cos(phi) * std::sin(theta), std::sin(phi)));
+    }
+    // Face by face number: faces 2p and 2p+1 belong to vertex p; the last ring's reach ring 0.
+    const DWORD faces = sides * rings * 2;
+    DWORD i = 0;
+    for (; i < faces - sides * 2; ++i)
+        face(e, i % 2 ? i / 2 + sides : i / 2, (i / 2 + 1) % sides ? i / 2 + 1 : i / 2 + 1 - sides,
+             (i + 1) % (sides * 2) ? (i + 1) / 2 + sides : (i + 1) / 2);
+    for (DWORD j = 0; i < faces; ++i, ++j)
+        face(e, i % 2 ? j / 2 : i / 2, (i / 2 + 1) % sides ? i / 2 + 1 : i / 2 + 1 - sides,
+             i == faces - 1 ? 0 : (j + 1) / 2);
+    return e;
+}
+
+} // namespace
+
+TEST(D3DXMesh, CreateMeshChecksItsArgumentsAndDescribesItself)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    const D3DVERTEXELEMENT9 decl[] = {{0, 0, D3DDECLTYPE_FLOAT3, D3DDECLMETHOD_DEFAULT, D3DDECLUSAGE_POSITION, 0},
+                                      {0, 12, D3DDECLTYPE_FLOAT3, D3DDECLMETHOD_DEFAULT, D3DDECLUSAGE_NORMAL, 0},
+                                      D3DDECL_END()};
+    // A layout with no FVF: 8 bytes of padding before the second texture coordinates.
+    const D3DVERTEXELEMENT9 padded[] = {{0, 0, D3DDECLTYPE_FLOAT3, D3DDECLMETHOD_DEFAULT, D3DDECLUSAGE_POSITION, 0},
+                                        {0, 12, D3DDECLTYPE_FLOAT3, D3DDECLMETHOD_DEFAULT, D3DDECLUSAGE_NORMAL, 0},
+                                        {0, 24, D3DDECLTYPE_FLOAT1, D3DDECLMETHOD_DEFAULT, D3DDECLUSAGE_PSIZE, 0},
+                                        {0, 28, D3DDECLTYPE_D3DCOLOR, D3DDECLMETHOD_DEFAULT, D3DDECLUSAGE_COLOR, 1},
+                                        {0, 32, D3DDECLTYPE_FLOAT1, D3DDECLMETHOD_DEFAULT, D3DDECLUSAGE_TEXCOORD, 0},
+                                        {0, 44, D3DDECLTYPE_FLOAT4, D3DDECLMETHOD_DEFAULT, D3DDECLUSAGE_TEXCOORD, 1},
+                                        D3DDECL_END()};
+    const D3DVERTEXELEMENT9 twoStreams[] = {
+        {0, 0, D3DDECLTYPE_FLOAT3, D3DDECLMETHOD_DEFAULT, D3DDECLUSAGE_POSITION, 0},
+        {1, 0, D3DDECLTYPE_FLOAT3, D3DDECLMETHOD_DEFAULT, D3DDECLUSAGE_NORMAL, 0}, D3DDECL_END()};
+    ID3DXMesh *mesh = nullptr;
+    EXPECT_EQ(D3DXCreateMesh(0, 0, 0, nullptr, nullptr, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateMesh(1, 3, D3DXMESH_MANAGED, decl, nullptr, &mesh), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateMesh(0, 3, D3DXMESH_MANAGED, decl, dev.device, &mesh), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateMesh(1, 0, D3DXMESH_MANAGED, decl, dev.device, &mesh), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateMesh(1, 3, D3DXMESH_MANAGED, nullptr, dev.device, &mesh), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateMesh(1, 3, D3DXMESH_MANAGED, decl, dev.device, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateMesh(1, 3, D3DXMESH_MANAGED, twoStreams, dev.device, &mesh), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateMeshFVF(1, 3, D3DXMESH_MANAGED, 0xdeadbeef, dev.device, &mesh), D3DERR_INVALIDCALL);
+    ASSERT_EQ(D3DXCreateMesh(1, 3, 0, decl, dev.device, &mesh), D3D_OK);
+    mesh->Release();
+
+    ASSERT_EQ(D3DXCreateMesh(1, 3, D3DXMESH_MANAGED, decl, dev.device, &mesh), D3D_OK);
+    IDirect3DDevice9 *device = nullptr;
+    EXPECT_EQ(mesh->GetDevice(nullptr), D3DERR_INVALIDCALL);
+    ASSERT_EQ(mesh->GetDevice(&device), D3D_OK);
+    EXPECT_EQ(device, dev.device);
+    device->Release();
+    D3DVERTEXELEMENT9 got[MAX_FVF_DECL_SIZE];
+    EXPECT_EQ(mesh->GetDeclaration(nullptr), D3DERR_INVALIDCALL);
+    ASSERT_EQ(mesh->GetDeclaration(got), D3D_OK);
+    EXPECT_EQ(std::memcmp(got, decl, sizeof(decl)), 0);
+    EXPECT_EQ(mesh->GetFVF(), DWORD(D3DFVF_XYZ | D3DFVF_NORMAL));
+    EXPECT_EQ(mesh->GetOptions(), DWORD(D3DXMESH_MANAGED));
+    EXPECT_EQ(mesh->GetNumBytesPerVertex(), 24u);
+    DWORD size = 99;
+    EXPECT_EQ(mesh->GetAttributeTable(nullptr, &size), D3D_OK);
+    EXPECT_EQ(size, 0u); // no table until one is set or the mesh is sorted
+    ID3DXBaseMesh *base = nullptr;
+    ASSERT_EQ(mesh->QueryInterface(IID_ID3DXBaseMesh, reinterpret_cast<void **>(&base)), S_OK);
+    EXPECT_EQ(base->Release(), 1u);
+    EXPECT_EQ(mesh->Release(), 0u);
+
+    ASSERT_EQ(D3DXCreateMesh(1, 3, D3DXMESH_MANAGED, padded, dev.device, &mesh), D3D_OK);
+    EXPECT_EQ(mesh->GetFVF(), 0u);
+    EXPECT_EQ(mesh->GetNumBytesPerVertex(), 60u);
+    IDirect3DVertexBuffer9 *vb = nullptr;
+    ASSERT_EQ(mesh->GetVertexBuffer(&vb), D3D_OK);
+    D3DVERTEXBUFFER_DESC vd;
+    vb->GetDesc(&vd);
+    EXPECT_EQ(vd.Size, 180u);
+    EXPECT_EQ(vd.FVF, 0u);
+    vb->Release();
+    mesh->Release();
+
+    // The options pick the pools and the index size.
+    ASSERT_EQ(D3DXCreateMeshFVF(2, 70000, D3DXMESH_SYSTEMMEM | D3DXMESH_32BIT, D3DFVF_XYZ, dev.device, &mesh), D3D_OK);
+    IDirect3DIndexBuffer9 *ib = nullptr;
+    ASSERT_EQ(mesh->GetIndexBuffer(&ib), D3D_OK);
+    D3DINDEXBUFFER_DESC id;
+    ib->GetDesc(&id);
+    EXPECT_EQ(id.Format, D3DFMT_INDEX32);
+    EXPECT_EQ(id.Pool, D3DPOOL_SYSTEMMEM);
+    ib->Release();
+    mesh->Release();
+    EXPECT_EQ(D3DXCreateMeshFVF(2, 70000, D3DXMESH_MANAGED, D3DFVF_XYZ, dev.device, &mesh), D3DERR_INVALIDCALL);
+}
+
+TEST(D3DXShapes, TheBoxAsWindowsBuildsItWithItsAdjacency)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    ID3DXMesh *box = nullptr;
+    ID3DXBuffer *adjacency = nullptr;
+    EXPECT_EQ(D3DXCreateBox(dev.device, 2.0f, 20.0f, 4.9f, nullptr, &adjacency), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateBox(nullptr, 22.0f, 20.0f, 4.9f, &box, &adjacency), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateBox(dev.device, -2.0f, 20.0f, 4.9f, &box, &adjacency), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateBox(dev.device, 22.0f, -20.0f, 4.9f, &box, &adjacency), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateBox(dev.device, 22.0f, 20.0f, -4.9f, &box, &adjacency), D3DERR_INVALIDCALL);
+    ASSERT_EQ(D3DXCreateBox(dev.device, 10.9f, 20.0f, 4.9f, &box, &adjacency), D3D_OK);
+
+    // Corners side by side (-x, +y, +x, -y, +z, -z), each side's normal, two faces a side.
+    static const float c[24][3] = {{-1, -1, -1}, {-1, -1, 1}, {-1, 1, 1},  {-1, 1, -1}, {-1, 1, -1}, {-1, 1, 1},
+                                   {1, 1, 1},    {1, 1, -1},  {1, 1, -1},  {1, 1, 1},   {1, -1, 1},  {1, -1, -1},
+                                   {-1, -1, 1},  {-1, -1, -1}, {1, -1, -1}, {1, -1, 1},  {-1, -1, 1}, {1, -1, 1},
+                                   {1, 1, 1},    {-1, 1, 1},  {-1, -1, -1}, {-1, 1, -1}, {1, 1, -1},  {1, -1, -1}};
+    static const float n[6][3] = {{-1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    Expected e;
+    for (int i = 0; i < 24; ++i)
+        e.vertices.push_back(vtx(c[i][0] * 10.9f / 2, c[i][1] * 10.0f, c[i][2] * 4.9f / 2, n[i / 4][0], n[i / 4][1],
+                                 n[i / 4][2]));
+    for (DWORD i = 0, next = 0; i < 12; ++i) {
+        const DWORD a = next++, b = next++;
+        face(e, a, b, i % 2 ? next - 4 : next);
+    }
+    expectMesh(box, e, "box");
+    static const DWORD expectedAdjacency[36] = {6, 9, 1, 2, 10, 0, 1, 9, 3, 4, 10, 2, 3, 8, 5, 7, 11, 4,
+                                                0, 11, 7, 5, 8, 6, 7, 4, 9, 2, 0, 8, 1, 3, 11, 5, 6, 10};
+    ASSERT_EQ(adjacency->GetBufferSize(), sizeof(expectedAdjacency));
+    const DWORD *got = static_cast<const DWORD *>(adjacency->GetBufferPointer());
+    for (int i = 0; i < 36; ++i) EXPECT_EQ(got[i], expectedAdjacency[i]) << "adjacency " << i;
+    adjacency->Release();
+    box->Release();
+}
+
+TEST(D3DXShapes, PolygonsWithTheirAdjacencyAndTheSidesRefused)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    ID3DXMesh *polygon = reinterpret_cast<ID3DXMesh *>(0x1);
+    ID3DXBuffer *adjacency = reinterpret_cast<ID3DXBuffer *>(0x1);
+    EXPECT_EQ(D3DXCreatePolygon(dev.device, 2.0f, 11, nullptr, &adjacency), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreatePolygon(nullptr, 2.0f, 11, &polygon, &adjacency), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreatePolygon(dev.device, -2.0f, 11, &polygon, &adjacency), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreatePolygon(dev.device, 2.0f, 0, &polygon, &adjacency), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreatePolygon(dev.device, 2.0f, 2, &polygon, &adjacency), D3DERR_INVALIDCALL);
+    EXPECT_EQ(polygon, reinterpret_cast<ID3DXMesh *>(0x1)); // untouched on failure
+    EXPECT_EQ(adjacency, reinterpret_cast<ID3DXBuffer *>(0x1));
+
+    ASSERT_EQ(D3DXCreatePolygon(dev.device, 3.0f, 11, &polygon, &adjacency), D3D_OK);
+    ASSERT_EQ(adjacency->GetBufferSize(), 33 * sizeof(DWORD));
+    const DWORD *a = static_cast<const DWORD *>(adjacency->GetBufferPointer());
+    for (DWORD i = 0; i < 11; ++i) {
+        EXPECT_EQ(a[i * 3], (i + 10) % 11);
+        EXPECT_EQ(a[i * 3 + 1], 0xFFFFFFFFu); // the outer edge
+        EXPECT_EQ(a[i * 3 + 2], (i + 1) % 11);
+    }
+    adjacency->Release();
+    polygon->Release();
+
+    const struct {
+        float length;
+        UINT sides;
+    } cases[] = {{2.0f, 3}, {10.0f, 3}, {10.0f, 5}, {10.0f, 10}, {20.0f, 10}, {20.0f, 32000}};
+    for (const auto &p : cases) {
+        Expected e;
+        const float half = D3DX_PI / p.sides, scale = 0.5f * p.length / std::sin(half);
+        e.vertices.push_back(vtx(0, 0, 0, 0, 0, 1));
+        for (UINT i = 0; i < p.sides; ++i) {
+            e.vertices.push_back(vtx(std::cos(half * 2.0f * i) * scale, std::sin(half * 2.0f * i) * scale, 0, 0, 0, 1));
+            face(e, 0, i + 1, i + 1 == p.sides ? 1 : i + 2);
+        }
+        ASSERT_EQ(D3DXCreatePolygon(dev.device, p.length, p.sides, &polygon, nullptr), D3D_OK);
+        expectMesh(polygon, e, "polygon " + std::to_string(p.sides));
+        polygon->Release();
+    }
+}
+
+TEST(D3DXShapes, SpheresCylindersAndToriAsWindowsBuildsThem)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    ID3DXMesh *m = nullptr;
+    EXPECT_EQ(D3DXCreateSphere(nullptr, 0.0f, 0, 0, nullptr, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateSphere(dev.device, 1.0f, 1, 1, &m, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateSphere(dev.device, 1.0f, 2, 1, &m, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateSphere(dev.device, 1.0f, 1, 2, &m, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateSphere(dev.device, -0.1f, 1, 2, &m, nullptr), D3DERR_INVALIDCALL);
+    const struct {
+        float r;
+        UINT slices, stacks;
+    } spheres[] = {{0.0f, 2, 2}, {1.0f, 2, 2}, {1.0f, 3, 2}, {1.0f, 4, 4}, {1.0f, 3, 4}, {5.0f, 6, 7}, {10.0f, 11, 12}};
+    for (const auto &s : spheres) {
+        ASSERT_EQ(D3DXCreateSphere(dev.device, s.r, s.slices, s.stacks, &m, nullptr), D3D_OK);
+        expectMesh(m, sphere(s.r, s.slices, s.stacks),
+                   "sphere " + std::to_string(s.slices) + "x" + std::to_string(s.stacks));
+        m->Release();
+    }
+
+    EXPECT_EQ(D3DXCreateCylinder(nullptr, 1.0f, 1.0f, 1.0f, 2, 1, &m, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateCylinder(dev.device, -0.1f, 1.0f, 1.0f, 2, 1, &m, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateCylinder(dev.device, 1.0f, -0.1f, 1.0f, 2, 1, &m, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateCylinder(dev.device, 1.0f, 1.0f, -0.1f, 2, 1, &m, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateCylinder(dev.device, 1.0f, 1.0f, 1.0f, 1, 1, &m, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateCylinder(dev.device, 1.0f, 1.0f, 1.0f, 2, 0, &m, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateCylinder(dev.device, 1.0f, 1.0f, 1.0f, 2, 1, nullptr, nullptr), D3DERR_INVALIDCALL);
+    ASSERT_EQ(D3DXCreateCylinder(dev.device, 1.0f, 1.0f, 0.0f, 2, 1, &m, nullptr), D3D_OK); // length 0 is fine
+    m->Release();
+    const struct {
+        float r1, r2, length;
+        UINT slices, stacks;
+    } cylinders[] = {{0.0f, 0.0f, 0.0f, 2, 1}, {1.0f, 1.0f, 1.0f, 2, 1}, {1.0f, 1.0f, 2.0f, 3, 4},
+                     {3.0f, 2.0f, 4.0f, 3, 4}, {2.0f, 3.0f, 4.0f, 3, 4}, {3.0f, 4.0f, 5.0f, 11, 20}};
+    for (const auto &c : cylinders) {
+        ASSERT_EQ(D3DXCreateCylinder(dev.device, c.r1, c.r2, c.length, c.slices, c.stacks, &m, nullptr), D3D_OK);
+        expectMesh(m, cylinder(c.r1, c.r2, c.length, c.slices, c.stacks),
+                   "cylinder " + std::to_string(c.slices) + "x" + std::to_string(c.stacks));
+        m->Release();
+    }
+
+    EXPECT_EQ(D3DXCreateTorus(nullptr, 0.0f, 0.0f, 3, 3, &m, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateTorus(dev.device, -1.0f, 0.0f, 3, 3, &m, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateTorus(dev.device, 0.0f, -1.0f, 3, 3, &m, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateTorus(dev.device, 0.0f, 0.0f, 2, 3, &m, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateTorus(dev.device, 0.0f, 0.0f, 3, 2, &m, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(D3DXCreateTorus(dev.device, 0.0f, 0.0f, 3, 3, nullptr, nullptr), D3DERR_INVALIDCALL);
+    const struct {
+        float inner, outer;
+        UINT sides, rings;
+    } tori[] = {{0.0f, 0.0f, 3, 3}, {1.0f, 1.0f, 3, 3}, {1.0f, 1.0f, 32, 64}, {0.0f, 1.0f, 5, 5},
+                {1.0f, 0.0f, 5, 5}, {5.0f, 0.2f, 8, 8}, {0.2f, 1.0f, 60, 3}, {0.2f, 1.0f, 8, 70}};
+    for (const auto &t : tori) {
+        ASSERT_EQ(D3DXCreateTorus(dev.device, t.inner, t.outer, t.sides, t.rings, &m, nullptr), D3D_OK);
+        expectMesh(m, torus(t.inner, t.outer, t.sides, t.rings),
+                   "torus " + std::to_string(t.sides) + "x" + std::to_string(t.rings));
+        m->Release();
+    }
+}
+
+// Two triangles of attributes 1 and 0: DrawSubset draws one subset's faces only, with the
+// application's states around it, before and after the attribute sort.
+TEST(D3DXMesh, DrawSubsetDrawsOneAttributesFacesAndTheSortKeepsThem)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    struct V {
+        float x, y, z;
+        DWORD c;
+    };
+    ID3DXMesh *mesh = nullptr;
+    ASSERT_EQ(D3DXCreateMeshFVF(2, 6, D3DXMESH_MANAGED, D3DFVF_XYZ | D3DFVF_DIFFUSE, dev.device, &mesh), D3D_OK);
+    V *v = nullptr;
+    ASSERT_EQ(mesh->LockVertexBuffer(0, reinterpret_cast<void **>(&v)), D3D_OK);
+    const V verts[6] = {{-1, 1, 0.5f, 0xffff0000}, {0, 1, 0.5f, 0xffff0000}, {-1, -1, 0.5f, 0xffff0000},  // left, red
+                        {0, 1, 0.5f, 0xff00ff00},  {1, 1, 0.5f, 0xff00ff00}, {1, -1, 0.5f, 0xff00ff00}}; // right, green
+    std::memcpy(v, verts, sizeof(verts));
+    mesh->UnlockVertexBuffer();
+    WORD *idx = nullptr;
+    ASSERT_EQ(mesh->LockIndexBuffer(0, reinterpret_cast<void **>(&idx)), D3D_OK);
+    for (WORD i = 0; i < 6; ++i) idx[i] = i;
+    mesh->UnlockIndexBuffer();
+    DWORD *attributes = nullptr;
+    ASSERT_EQ(mesh->LockAttributeBuffer(0, &attributes), D3D_OK);
+    attributes[0] = 1;
+    attributes[1] = 0;
+    mesh->UnlockAttributeBuffer();
+
+    auto draw = [&](DWORD subset) {
+        dev->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0xff000000, 1.0f, 0);
+        dev->SetRenderState(D3DRS_LIGHTING, FALSE);
+        dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+        dev->BeginScene();
+        EXPECT_EQ(mesh->DrawSubset(subset), D3D_OK);
+        dev->EndScene();
+        return dev.readBack();
+    };
+    std::vector<uint32_t> px = draw(1);
+    ASSERT_EQ(px.size(), 256u);
+    EXPECT_EQ(px[4 * 16 + 2] & 0xffffff, 0xff0000u); // the left triangle, attribute 1
+    EXPECT_EQ(px[4 * 16 + 13] & 0xffffff, 0u);
+    px = draw(0);
+    EXPECT_EQ(px[4 * 16 + 2] & 0xffffff, 0u);
+    EXPECT_EQ(px[4 * 16 + 13] & 0xffffff, 0x00ff00u);
+    px = draw(7); // no such subset: nothing drawn
+    EXPECT_EQ(px[4 * 16 + 2] & 0xffffff, 0u);
+
+    // The attribute sort: face 1 (attribute 0) first; the table names both subsets.
+    DWORD faceRemap[2] = {9, 9};
+    ID3DXBuffer *vertexRemap = nullptr;
+    const DWORD adjacencyIn[6] = {0xFFFFFFFF, 1, 0xFFFFFFFF, 0, 0xFFFFFFFF, 0xFFFFFFFF};
+    DWORD adjacencyOut[6];
+    ASSERT_EQ(mesh->OptimizeInplace(D3DXMESHOPT_ATTRSORT, adjacencyIn, adjacencyOut, faceRemap, &vertexRemap), D3D_OK);
+    EXPECT_EQ(faceRemap[0], 1u);
+    EXPECT_EQ(faceRemap[1], 0u);
+    EXPECT_EQ(adjacencyOut[0], 1u); // the old face 1's first edge, to the old face 0, now face 1
+    EXPECT_EQ(adjacencyOut[3], 0xFFFFFFFFu);
+    EXPECT_EQ(adjacencyOut[4], 0u); // the old face 0's second edge, to the old face 1, now face 0
+    ASSERT_NE(vertexRemap, nullptr);
+    EXPECT_EQ(vertexRemap->GetBufferSize(), 6 * sizeof(DWORD));
+    vertexRemap->Release();
+    D3DXATTRIBUTERANGE table[4];
+    DWORD size = 4;
+    ASSERT_EQ(mesh->GetAttributeTable(table, &size), D3D_OK);
+    ASSERT_EQ(size, 2u);
+    EXPECT_EQ(table[0].AttribId, 0u);
+    EXPECT_EQ(table[0].FaceStart, 0u);
+    EXPECT_EQ(table[0].VertexStart, 3u);
+    EXPECT_EQ(table[0].VertexCount, 3u);
+    EXPECT_EQ(table[1].AttribId, 1u);
+    EXPECT_EQ(table[1].FaceStart, 1u);
+    px = draw(1);
+    EXPECT_EQ(px[4 * 16 + 2] & 0xffffff, 0xff0000u);
+    EXPECT_EQ(px[4 * 16 + 13] & 0xffffff, 0u);
+    EXPECT_EQ(mesh->OptimizeInplace(0x80000000, nullptr, nullptr, nullptr, nullptr), D3DERR_INVALIDCALL);
+
+    // A clone keeps the vertices (a colour the source lacks is zero), the faces and the table.
+    ID3DXMesh *clone = nullptr;
+    ASSERT_EQ(mesh->CloneMeshFVF(D3DXMESH_MANAGED | D3DXMESH_32BIT, D3DFVF_XYZ | D3DFVF_NORMAL | D3DFVF_DIFFUSE,
+                                 dev.device, &clone),
+              D3D_OK);
+    struct W {
+        float x, y, z, nx, ny, nz;
+        DWORD c;
+    };
+    W *w = nullptr;
+    ASSERT_EQ(clone->LockVertexBuffer(D3DLOCK_READONLY, reinterpret_cast<void **>(&w)), D3D_OK);
+    EXPECT_EQ(w[4].x, 1.0f);
+    EXPECT_EQ(w[4].nx, 0.0f);
+    EXPECT_EQ(w[4].c, 0xff00ff00u);
+    clone->UnlockVertexBuffer();
+    DWORD *i32 = nullptr;
+    ASSERT_EQ(clone->LockIndexBuffer(D3DLOCK_READONLY, reinterpret_cast<void **>(&i32)), D3D_OK);
+    EXPECT_EQ(i32[0], 3u); // the sorted order
+    clone->UnlockIndexBuffer();
+    size = 0;
+    clone->GetAttributeTable(nullptr, &size);
+    EXPECT_EQ(size, 2u);
+    clone->Release();
+    mesh->Release();
+}
+
+TEST(D3DXMesh, AdjacencyJoinsFacesAcrossCoincidentVerticesAndPointRepsComeBack)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    // Two triangles of a square, each with vertices of its own: (0,1,2) and (3,5,4), where 3 is
+    // (nearly) at 2's place and 5 at 1's, so that they share the edge 1-2 the other way round.
+    ID3DXMesh *mesh = nullptr;
+    ASSERT_EQ(D3DXCreateMeshFVF(2, 6, D3DXMESH_SYSTEMMEM, D3DFVF_XYZ, dev.device, &mesh), D3D_OK);
+    D3DXVECTOR3 *p = nullptr;
+    ASSERT_EQ(mesh->LockVertexBuffer(0, reinterpret_cast<void **>(&p)), D3D_OK);
+    p[0] = D3DXVECTOR3(0, 0, 0);
+    p[1] = D3DXVECTOR3(1, 0, 0);
+    p[2] = D3DXVECTOR3(0, 1, 0);
+    p[3] = D3DXVECTOR3(0, 1.0005f, 0);
+    p[4] = D3DXVECTOR3(1, 1, 0);
+    p[5] = D3DXVECTOR3(1, 0, 0);
+    mesh->UnlockVertexBuffer();
+    WORD *idx = nullptr;
+    ASSERT_EQ(mesh->LockIndexBuffer(0, reinterpret_cast<void **>(&idx)), D3D_OK);
+    const WORD faces[6] = {0, 1, 2, 3, 5, 4};
+    std::memcpy(idx, faces, sizeof(faces));
+    mesh->UnlockIndexBuffer();
+    DWORD adjacency[6];
+    ASSERT_EQ(mesh->GenerateAdjacency(0.0f, adjacency), D3D_OK);
+    EXPECT_EQ(adjacency[1], 0xFFFFFFFFu); // 2 and 3 are apart at epsilon 0
+    ASSERT_EQ(mesh->GenerateAdjacency(0.001f, adjacency), D3D_OK);
+    EXPECT_EQ(adjacency[0], 0xFFFFFFFFu);
+    EXPECT_EQ(adjacency[1], 1u); // edge 1-2 of face 0 is edge 3-5 of face 1
+    EXPECT_EQ(adjacency[2], 0xFFFFFFFFu);
+    EXPECT_EQ(adjacency[3], 0u);
+    EXPECT_EQ(adjacency[4], 0xFFFFFFFFu);
+    DWORD reps[6];
+    ASSERT_EQ(mesh->ConvertAdjacencyToPointReps(adjacency, reps), D3D_OK);
+    EXPECT_EQ(reps[3], 2u);
+    EXPECT_EQ(reps[5], 1u);
+    EXPECT_EQ(reps[4], 4u);
+    DWORD back[6];
+    ASSERT_EQ(mesh->ConvertPointRepsToAdjacency(reps, back), D3D_OK);
+    EXPECT_EQ(std::memcmp(back, adjacency, sizeof(back)), 0);
+    EXPECT_EQ(mesh->GenerateAdjacency(-1.0f, adjacency), D3DERR_INVALIDCALL);
+    EXPECT_EQ(mesh->GenerateAdjacency(0.0f, nullptr), D3DERR_INVALIDCALL);
+    mesh->Release();
+}
