@@ -11,7 +11,8 @@ cd "$(dirname "$0")"
 packages=(cmake ninja-build g++ pkg-config python3 libglm-dev libopenimageio-dev libhwy-dev
           libgtest-dev libgmock-dev libbenchmark-dev mingw-w64-common libsdl2-dev xvfb x11-apps
           g++-mingw-w64-x86-64 clang libclang-rt-14-dev valgrind nlohmann-json3-dev python3-matplotlib
-          libosmesa6-dev libvulkan-dev libvulkan1 mesa-vulkan-drivers glslang-dev spirv-tools vulkan-validationlayers)
+          libosmesa6-dev libvulkan-dev libvulkan1 mesa-vulkan-drivers glslang-dev spirv-tools vulkan-validationlayers
+          libfreetype-dev libfontconfig-dev fonts-liberation2)
 
 install_missing() {
     local missing=()

@@ -29,11 +29,13 @@ add_library(d3d9emu SHARED
   backends/vulkan/vulkan_backend.cpp
   backends/vulkan/vulkan_device.cpp
   backends/vulkan/vulkan_swapchain.cpp
+  d3dx/d3dx_font.cpp
   d3dx/d3dx_image.cpp
   d3dx/d3dx_math.cpp
   d3dx/d3dx_mesh.cpp
   d3dx/d3dx_objects.cpp
   d3dx/d3dx_shapes.cpp
+  d3dx/d3dx_sprite.cpp
   d3dx/d3dx_texture.cpp
   d3dx/d3dx_vertex_format.cpp
   ffp/ffp_reduce.cpp
@@ -62,6 +64,9 @@ target_compile_options(d3d9emu INTERFACE -Wno-unknown-pragmas)
 target_compile_options(d3d9emu PRIVATE -fno-semantic-interposition)
 target_link_options(d3d9emu PRIVATE -Wl,-Bsymbolic-functions)
 target_link_libraries(d3d9emu PRIVATE glm::glm hwy::hwy SDL2::SDL2 PkgConfig::OIIO Threads::Threads ${CMAKE_DL_LIBS})
+# ID3DXFont's glyphs: FreeType rasterises the face fontconfig matches to the name.
+pkg_check_modules(FONTS REQUIRED IMPORTED_TARGET freetype2 fontconfig)
+target_link_libraries(d3d9emu PRIVATE PkgConfig::FONTS)
 # Vulkan: headers only (the loader is opened at run time), and glslang as static libraries.
 # Debian's glslang CMake package wants the glslangValidator tool, so the libraries are found one by one.
 find_path(VULKAN_INCLUDE_DIR vulkan/vulkan.h REQUIRED)

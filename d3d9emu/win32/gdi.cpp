@@ -158,6 +158,14 @@ COLORREF WINAPI SetBkColor(HDC dc, COLORREF) { return findDc(dc) ? RGB(255, 255,
 
 int WINAPI SetBkMode(HDC dc, int mode) { return findDc(dc) && (mode == TRANSPARENT || mode == OPAQUE) ? OPAQUE : 0; }
 
+BOOL WINAPI GetTextMetricsA(HDC, LPTEXTMETRICA)
+{
+    unsupportedOnce("GetTextMetrics", "GDI fonts are not rasterised here; ID3DXFont::GetTextMetrics answers for its font");
+    return FALSE;
+}
+
+BOOL WINAPI GetTextMetricsW(HDC dc, LPTEXTMETRICW) { return GetTextMetricsA(dc, nullptr); }
+
 BOOL WINAPI TextOutA(HDC, int, int, LPCSTR, int)
 {
     unsupportedOnce("TextOut", "GDI cannot draw here; draw text with ID3DXFont");

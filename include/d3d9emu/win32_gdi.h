@@ -218,6 +218,9 @@ int WINAPI GetDeviceCaps(HDC dc, int index);
 COLORREF WINAPI SetTextColor(HDC dc, COLORREF color);
 COLORREF WINAPI SetBkColor(HDC dc, COLORREF color);
 int WINAPI SetBkMode(HDC dc, int mode);
+/* No GDI font is rasterised here: FALSE, said once on stderr (ID3DXFont has its own). */
+BOOL WINAPI GetTextMetricsA(HDC dc, LPTEXTMETRICA metrics);
+BOOL WINAPI GetTextMetricsW(HDC dc, LPTEXTMETRICW metrics);
 /* Cannot draw here: FALSE, said once on stderr. */
 BOOL WINAPI TextOutA(HDC dc, int x, int y, LPCSTR text, int count);
 BOOL WINAPI TextOutW(HDC dc, int x, int y, LPCWSTR text, int count);
@@ -228,5 +231,6 @@ BOOL WINAPI TextOutW(HDC dc, int x, int y, LPCWSTR text, int count);
 #define CreateFont D3D9EMU_AW(CreateFont)
 #define CreateFontIndirect D3D9EMU_AW(CreateFontIndirect)
 #define TextOut D3D9EMU_AW(TextOut)
+#define GetTextMetrics D3D9EMU_AW(GetTextMetrics)
 
 #endif /* D3D9EMU_WIN32_GDI_H */

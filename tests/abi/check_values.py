@@ -80,7 +80,7 @@ def generate(include_dir, out_path):
     for h in OUR_HEADERS:
         text = read_joined(os.path.join(include_dir, h))
         for name, value in defines(text).items():
-            if NAME.match(name) and not re.search(r"[\d.]f\b|\.\d|FLT_MAX", value) and not name.endswith("_H"):
+            if NAME.match(name) and not re.search(r"[\d.]f\b|\.\d|FLT_MAX|D3D9EMU", value) and not name.endswith("_H"):
                 names.append(name)
         names += [n for n, _ in enumerators(text) if n and NAME.match(n)]
     for h in OUR_WIN32_HEADERS:
