@@ -38,6 +38,7 @@ add_library(d3d9emu SHARED
   d3dx/d3dx_sprite.cpp
   d3dx/d3dx_texture.cpp
   d3dx/d3dx_vertex_format.cpp
+  d3dx/d3dx_xfile.cpp
   ffp/ffp_reduce.cpp
   ffp/fvf.cpp
   formats/texture_formats.cpp

@@ -61,6 +61,26 @@ typedef struct _D3DXMATERIAL {
     LPSTR pTextureFilename;
 } D3DXMATERIAL, *LPD3DXMATERIAL;
 
+typedef enum _D3DXEFFECTDEFAULTTYPE {
+    D3DXEDT_STRING = 1,
+    D3DXEDT_FLOATS = 2,
+    D3DXEDT_DWORD = 3,
+    D3DXEDT_FORCEDWORD = 0x7fffffff
+} D3DXEFFECTDEFAULTTYPE;
+
+typedef struct _D3DXEFFECTDEFAULT {
+    LPSTR pParamName;
+    D3DXEFFECTDEFAULTTYPE Type;
+    DWORD NumBytes;
+    LPVOID pValue;
+} D3DXEFFECTDEFAULT, *LPD3DXEFFECTDEFAULT;
+
+typedef struct _D3DXEFFECTINSTANCE {
+    LPSTR pEffectFilename;
+    DWORD NumDefaults;
+    LPD3DXEFFECTDEFAULT pDefaults;
+} D3DXEFFECTINSTANCE, *LPD3DXEFFECTINSTANCE;
+
 extern "C" const GUID IID_ID3DXBaseMesh;
 extern "C" const GUID IID_ID3DXMesh;
 
@@ -119,6 +139,22 @@ HRESULT WINAPI D3DXCreateMesh(DWORD NumFaces, DWORD NumVertices, DWORD Options,
 HRESULT WINAPI D3DXCreateMeshFVF(DWORD NumFaces, DWORD NumVertices, DWORD Options, DWORD FVF,
                                  IDirect3DDevice9 *pD3DDevice, LPD3DXMESH *ppMesh);
 
+/* The meshes of a .x file (the text format) as one mesh: frames' transforms applied, polygons
+ * as fans; the materials as D3DXMATERIALs with their texture names in the same buffer (one
+ * default material when the file has none); one empty effect instance a material; the
+ * adjacency as GenerateAdjacency(0) gives it. E_FAIL for a file without a mesh,
+ * D3DXERR_INVALIDDATA (and a line on stderr naming file and line) for a malformed one. */
+HRESULT WINAPI D3DXLoadMeshFromXA(LPCSTR pFilename, DWORD Options, IDirect3DDevice9 *pD3DDevice,
+                                  LPD3DXBUFFER *ppAdjacency, LPD3DXBUFFER *ppMaterials,
+                                  LPD3DXBUFFER *ppEffectInstances, DWORD *pNumMaterials, LPD3DXMESH *ppMesh);
+HRESULT WINAPI D3DXLoadMeshFromXW(LPCWSTR pFilename, DWORD Options, IDirect3DDevice9 *pD3DDevice,
+                                  LPD3DXBUFFER *ppAdjacency, LPD3DXBUFFER *ppMaterials,
+                                  LPD3DXBUFFER *ppEffectInstances, DWORD *pNumMaterials, LPD3DXMESH *ppMesh);
+HRESULT WINAPI D3DXLoadMeshFromXInMemory(LPCVOID Memory, DWORD SizeOfMemory, DWORD Options,
+                                         IDirect3DDevice9 *pD3DDevice, LPD3DXBUFFER *ppAdjacency,
+                                         LPD3DXBUFFER *ppMaterials, LPD3DXBUFFER *ppEffectInstances,
+                                         DWORD *pNumMaterials, LPD3DXMESH *ppMesh);
+
 /* The declaration of an FVF's vertex, in FVF order, ended by D3DDECL_END; D3DERR_INVALIDCALL
  * for a code with no declaration (XYZW, five weights without a LASTBETA flag, reserved bits,
  * more than 8 texture coordinate sets). A LASTBETA flag without blend weights is ignored. */
@@ -132,5 +168,7 @@ UINT WINAPI D3DXGetDeclVertexSize(const D3DVERTEXELEMENT9 *pDecl, DWORD Stream);
 /* The elements before D3DDECL_END. */
 UINT WINAPI D3DXGetDeclLength(const D3DVERTEXELEMENT9 *pDecl);
 }
+
+#define D3DXLoadMeshFromX D3D9EMU_AW(D3DXLoadMeshFromX)
 
 #endif /* D3D9EMU_D3DX9MESH_H */
