@@ -56,7 +56,7 @@ set(vulkan_env "D3D9EMU_BACKEND=vulkan;${vulkan_common_env}")
 add_test(NAME vulkan_backend_choice COMMAND d3d9emu_tests --gtest_filter=VulkanBackend.*)
 set_tests_properties(vulkan_backend_choice PROPERTIES ENVIRONMENT "${vulkan_common_env}")
 # They run where the build put banana.bmp, as the Textures tutorial looks for it there.
-set(tutorials createdevice vertices matrices lights textures textures_tci)
+set(tutorials createdevice vertices matrices lights textures textures_tci meshes)
 set(tutorial_dir ${PROJECT_BINARY_DIR}/samples/tutorials)
 foreach(tutorial ${tutorials})
   foreach(prefix "" vulkan_)

@@ -24,3 +24,6 @@ add_d3d9_tutorial(matrices)
 add_d3d9_tutorial(lights UNICODE)
 add_d3d9_tutorial(textures UNICODE)
 add_d3d9_tutorial(textures_tci UNICODE SOURCE textures DEFINE SHOW_HOW_TO_USE_TCI)
+add_d3d9_tutorial(meshes UNICODE)
+# Its mesh, beside the tutorials (made by meshes/make_spindle.py, ours to ship).
+configure_file(meshes/spindle.x ${CMAKE_CURRENT_BINARY_DIR}/spindle.x COPYONLY)

@@ -14,10 +14,10 @@ for h in Windows WindowsX D3D9 D3DX9; do
     lower=$(echo "$h" | tr '[:upper:]' '[:lower:]')
     echo "#include <$lower.h>" > "$aliases/$h.h"
 done
-for t in createdevice vertices matrices lights textures textures_tci; do
+for t in createdevice vertices matrices lights textures textures_tci meshes; do
     defs=""
     src=$t
-    case $t in createdevice | lights | textures) defs="-DUNICODE -D_UNICODE" ;; esac
+    case $t in createdevice | lights | textures | meshes) defs="-DUNICODE -D_UNICODE" ;; esac
     case $t in textures_tci) defs="-DUNICODE -D_UNICODE -DSHOW_HOW_TO_USE_TCI" src=textures ;; esac
     # shellcheck disable=SC2086
     x86_64-w64-mingw32-g++ $defs -DD3DXMATRIXA16=D3DXMATRIX -fsyntax-only -Wall -Wextra -Werror -Wno-unknown-pragmas -I"$aliases" \

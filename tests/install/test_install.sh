@@ -26,7 +26,7 @@ build_and_run() { # NAME SOURCE CHARSET
     g++ -Wall -Werror $defs -o "$prefix/$1" "$2" $(pkg-config --cflags --libs d3d9emu d3d9emu-win32)
     (cd "$build_dir/samples/tutorials" && D3D9EMU_HEADLESS=1 D3D9EMU_FRAMES=2 "$prefix/$1" > /dev/null)
 }
-for t in createdevice:unicode vertices:ansi matrices:ansi lights:unicode textures:unicode; do
+for t in createdevice:unicode vertices:ansi matrices:ansi lights:unicode textures:unicode meshes:unicode; do
     build_and_run "tutorial_${t%%:*}" "$samples/tutorials/${t%%:*}/main.cpp" "${t##*:}"
 done
 grep '^[a-z]' "$samples/corpus/programs.txt" | while read -r name charset _; do
