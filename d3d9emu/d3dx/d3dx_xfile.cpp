@@ -178,21 +178,10 @@ private:
         expect(Token::Open, "'{'");
         return name;
     }
-    void skipBlock() // from '{' (or just after it, with depth 1) to its '}'
+    void skipBlock() // from '{' to its '}'
     {
-        int depth = 0;
-        if (tok_.kind == Token::Open) {
-            depth = 1;
-            advance();
-        } else {
-            fail("expected '{'");
-        }
-        while (depth > 0) {
-            if (tok_.kind == Token::End) fail("the file ends inside an object");
-            if (tok_.kind == Token::Open) ++depth;
-            if (tok_.kind == Token::Close) --depth;
-            advance();
-        }
+        expect(Token::Open, "'{'");
+        skipRest();
     }
     void skipRest() // inside an object, to its '}'
     {
