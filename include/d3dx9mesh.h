@@ -167,6 +167,12 @@ UINT WINAPI D3DXGetFVFVertexSize(DWORD FVF);
 UINT WINAPI D3DXGetDeclVertexSize(const D3DVERTEXELEMENT9 *pDecl, DWORD Stream);
 /* The elements before D3DDECL_END. */
 UINT WINAPI D3DXGetDeclLength(const D3DVERTEXELEMENT9 *pDecl);
+
+/* Each vertex's unit normal from the faces around it, weighted by their angles at it; with
+ * pAdjacency, vertices its point reps join share one. Positions of FLOAT1..FLOAT4 (xyz read),
+ * normals of FLOAT3 or FLOAT4 (w written 1), else D3DERR_INVALIDCALL. A vertex with no face of
+ * any area gets (0, 0, 0). */
+HRESULT WINAPI D3DXComputeNormals(LPD3DXBASEMESH pMesh, const DWORD *pAdjacency);
 }
 
 #define D3DXLoadMeshFromX D3D9EMU_AW(D3DXLoadMeshFromX)

@@ -8,6 +8,7 @@
 #include <d3dx9.h>
 
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -557,4 +558,144 @@ TEST(D3DXMesh, AdjacencyJoinsFacesAcrossCoincidentVerticesAndPointRepsComeBack)
     EXPECT_EQ(mesh->GenerateAdjacency(-1.0f, adjacency), D3DERR_INVALIDCALL);
     EXPECT_EQ(mesh->GenerateAdjacency(0.0f, nullptr), D3DERR_INVALIDCALL);
     mesh->Release();
+}
+
+namespace {
+
+// Sets every vertex's normal (FLOAT3 or FLOAT4) to NaN, so that what ComputeNormals leaves
+// unwritten shows.
+void clearNormals(ID3DXMesh *mesh, DWORD normalOffset, int floats)
+{
+    BYTE *v = nullptr;
+    ASSERT_EQ(mesh->LockVertexBuffer(0, reinterpret_cast<void **>(&v)), D3D_OK);
+    const float nan = std::nanf("");
+    for (DWORD i = 0; i < mesh->GetNumVertices(); ++i)
+        for (int k = 0; k < floats; ++k)
+            std::memcpy(v + i * mesh->GetNumBytesPerVertex() + normalOffset + k * sizeof(float), &nan, sizeof(float));
+    mesh->UnlockVertexBuffer();
+}
+
+void expectNormals(ID3DXMesh *mesh, DWORD normalOffset, const std::vector<D3DXVECTOR3> &expected,
+                   const std::string &name, bool fourth = false)
+{
+    ASSERT_EQ(mesh->GetNumVertices(), expected.size()) << name;
+    BYTE *v = nullptr;
+    ASSERT_EQ(mesh->LockVertexBuffer(D3DLOCK_READONLY, reinterpret_cast<void **>(&v)), D3D_OK);
+    for (size_t i = 0; i < expected.size(); ++i) {
+        float n[4];
+        std::memcpy(n, v + i * mesh->GetNumBytesPerVertex() + normalOffset, sizeof(n[0]) * (fourth ? 4 : 3));
+        // Wine's tests hold Windows' normals to 1e-4.
+        EXPECT_NEAR(n[0], expected[i].x, 1e-4f) << name << " vertex " << i;
+        EXPECT_NEAR(n[1], expected[i].y, 1e-4f) << name << " vertex " << i;
+        EXPECT_NEAR(n[2], expected[i].z, 1e-4f) << name << " vertex " << i;
+        if (fourth) EXPECT_EQ(n[3], 1.0f) << name << " vertex " << i;
+    }
+    mesh->UnlockVertexBuffer();
+}
+
+ID3DXMesh *cloneAs(ID3DXMesh *mesh, BYTE positionType, BYTE normalType, bool normalFirst, IDirect3DDevice9 *device)
+{
+    const BYTE positionSize = BYTE(4 * (positionType + 1)), normalSize = BYTE(4 * (normalType + 1));
+    const D3DVERTEXELEMENT9 position = {0, WORD(normalFirst ? normalSize : 0), positionType, D3DDECLMETHOD_DEFAULT,
+                                        D3DDECLUSAGE_POSITION, 0};
+    const D3DVERTEXELEMENT9 normal = {0, WORD(normalFirst ? 0 : positionSize), normalType, D3DDECLMETHOD_DEFAULT,
+                                      D3DDECLUSAGE_NORMAL, 0};
+    const D3DVERTEXELEMENT9 decl[] = {normalFirst ? normal : position, normalFirst ? position : normal, D3DDECL_END()};
+    ID3DXMesh *clone = nullptr;
+    EXPECT_EQ(mesh->CloneMesh(0, decl, device, &clone), D3D_OK);
+    return clone;
+}
+
+} // namespace
+
+// Windows' answers in Wine's test_compute_normals: face normals without adjacency, the
+// angle-weighted corner normal where the box's adjacency joins its sides, zero where no face
+// has area, and the layouts it refuses.
+TEST(D3DXMesh, ComputeNormalsWeighsTheFacesAroundAVertexByTheirAngles)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    EXPECT_EQ(D3DXComputeNormals(nullptr, nullptr), D3DERR_INVALIDCALL);
+    ID3DXMesh *box = nullptr;
+    ID3DXBuffer *adjacency = nullptr;
+    ASSERT_EQ(D3DXCreateBox(dev.device, 1.0f, 1.0f, 1.0f, &box, &adjacency), D3D_OK);
+    const DWORD *adj = static_cast<const DWORD *>(adjacency->GetBufferPointer());
+
+    ID3DXMesh *clone = nullptr;
+    ASSERT_EQ(box->CloneMeshFVF(0, D3DFVF_XYZ, dev.device, &clone), D3D_OK);
+    EXPECT_EQ(D3DXComputeNormals(clone, nullptr), D3DERR_INVALIDCALL) << "no normals";
+    clone->Release();
+    ASSERT_EQ(box->CloneMeshFVF(0, D3DFVF_NORMAL, dev.device, &clone), D3D_OK);
+    EXPECT_EQ(D3DXComputeNormals(clone, nullptr), D3DERR_INVALIDCALL) << "no positions";
+    clone->Release();
+    for (BYTE type : {BYTE(D3DDECLTYPE_FLOAT1), BYTE(D3DDECLTYPE_FLOAT2)}) {
+        clone = cloneAs(box, D3DDECLTYPE_FLOAT3, type, false, dev.device);
+        ASSERT_NE(clone, nullptr);
+        EXPECT_EQ(D3DXComputeNormals(clone, nullptr), D3DERR_INVALIDCALL) << "normals of type " << int(type);
+        clone->Release();
+    }
+
+    // The box's sides in order -x, +y, +x, -y, +z, -z, four corners each.
+    static const float corner[24][3] = {{-1, -1, -1}, {-1, -1, 1}, {-1, 1, 1},   {-1, 1, -1}, {-1, 1, -1}, {-1, 1, 1},
+                                        {1, 1, 1},    {1, 1, -1},  {1, 1, -1},   {1, 1, 1},   {1, -1, 1},  {1, -1, -1},
+                                        {-1, -1, 1},  {-1, -1, -1}, {1, -1, -1}, {1, -1, 1},  {-1, -1, 1}, {1, -1, 1},
+                                        {1, 1, 1},    {-1, 1, 1},  {-1, -1, -1}, {-1, 1, -1}, {1, 1, -1},  {1, -1, -1}};
+    static const float side[6][3] = {{-1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    std::vector<D3DXVECTOR3> faceNormals, cornerNormals, zeros(24, D3DXVECTOR3(0, 0, 0));
+    const float k = 1.0f / std::sqrt(3.0f);
+    for (int i = 0; i < 24; ++i) {
+        faceNormals.emplace_back(side[i / 4][0], side[i / 4][1], side[i / 4][2]);
+        cornerNormals.emplace_back(corner[i][0] * k, corner[i][1] * k, corner[i][2] * k);
+    }
+    const DWORD normalAfterPosition = sizeof(D3DXVECTOR3);
+    clearNormals(box, normalAfterPosition, 3);
+    EXPECT_EQ(D3DXComputeNormals(box, nullptr), D3D_OK);
+    expectNormals(box, normalAfterPosition, faceNormals, "box without adjacency");
+    clearNormals(box, normalAfterPosition, 3);
+    EXPECT_EQ(D3DXComputeNormals(box, adj), D3D_OK);
+    expectNormals(box, normalAfterPosition, cornerNormals, "box with adjacency");
+
+    // The box cloned to another layout, its normals cleared and computed with the adjacency.
+    auto expectClone = [&](BYTE positionType, BYTE normalType, bool normalFirst,
+                           const std::vector<D3DXVECTOR3> &expected, const std::string &name) {
+        ID3DXMesh *c = cloneAs(box, positionType, normalType, normalFirst, dev.device);
+        ASSERT_NE(c, nullptr) << name;
+        const DWORD offset = normalFirst ? 0 : 4 * (positionType + 1);
+        const bool fourth = normalType == D3DDECLTYPE_FLOAT4;
+        clearNormals(c, offset, fourth ? 4 : 3);
+        EXPECT_EQ(D3DXComputeNormals(c, adj), D3D_OK) << name;
+        expectNormals(c, offset, expected, name, fourth);
+        c->Release();
+    };
+    expectClone(D3DDECLTYPE_FLOAT3, D3DDECLTYPE_FLOAT4, true, cornerNormals, "FLOAT4 normals first");
+    expectClone(D3DDECLTYPE_FLOAT1, D3DDECLTYPE_FLOAT3, false, zeros, "FLOAT1 positions: no face has area");
+    // Positions cut to x, y: the -z and +z sides keep their areas, seen from either side.
+    static const float zSign[24] = {-1, 1, 1, -1, -1, 1, 1, -1, -1, 1, 1, -1, 1, -1, -1, 1, 1, 1, 1, 1, -1, -1, -1, -1};
+    std::vector<D3DXVECTOR3> flat;
+    for (float z : zSign) flat.emplace_back(0.0f, 0.0f, z);
+    expectClone(D3DDECLTYPE_FLOAT2, D3DDECLTYPE_FLOAT3, false, flat, "FLOAT2 positions");
+    expectClone(D3DDECLTYPE_FLOAT4, D3DDECLTYPE_FLOAT3, false, cornerNormals, "FLOAT4 positions: w unused");
+    adjacency->Release();
+    box->Release();
+
+    // A sphere of 4 slices and 6 stacks shares its vertices: the same with and without adjacency.
+    static const float sphere[22][3] = {
+        {0, 0, 1},           {0, 0.582244f, 0.813014f},   {0.582244f, 0, 0.813014f},   {0, -0.582244f, 0.813014f},
+        {-0.582244f, 0, 0.813014f}, {0, 0.890608f, 0.454772f}, {0.890608f, 0, 0.454772f}, {0, -0.890608f, 0.454772f},
+        {-0.890608f, 0, 0.454772f}, {0, 1, 0},              {1, 0, 0},                {0, -1, 0},
+        {-1, 0, 0},          {0, 0.890608f, -0.454773f}, {0.890608f, 0, -0.454772f}, {0, -0.890608f, -0.454773f},
+        {-0.890608f, 0, -0.454773f}, {0, 0.582244f, -0.813015f}, {0.582244f, 0, -0.813015f},
+        {0, -0.582244f, -0.813015f}, {-0.582243f, 0, -0.813015f}, {0, 0, -1}};
+    std::vector<D3DXVECTOR3> sphereNormals;
+    for (const auto &n : sphere) sphereNormals.emplace_back(n[0], n[1], n[2]);
+    ID3DXMesh *ball = nullptr;
+    ASSERT_EQ(D3DXCreateSphere(dev.device, 1.0f, 4, 6, &ball, &adjacency), D3D_OK);
+    clearNormals(ball, normalAfterPosition, 3);
+    EXPECT_EQ(D3DXComputeNormals(ball, nullptr), D3D_OK);
+    expectNormals(ball, normalAfterPosition, sphereNormals, "sphere without adjacency");
+    clearNormals(ball, normalAfterPosition, 3);
+    EXPECT_EQ(D3DXComputeNormals(ball, static_cast<const DWORD *>(adjacency->GetBufferPointer())), D3D_OK);
+    expectNormals(ball, normalAfterPosition, sphereNormals, "sphere with adjacency");
+    adjacency->Release();
+    ball->Release();
 }
