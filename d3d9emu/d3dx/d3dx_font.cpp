@@ -212,16 +212,21 @@ private:
 HRESULT Font::open()
 {
     // The face: fontconfig's best match for the name, weight and slant (Arial to Liberation Sans).
+    // The match uses a configuration of its own, destroyed after it (about 4 ms with the font
+    // caches built): fontconfig's process-wide one is only freed by FcFini, which would pull it
+    // from under an application that uses fontconfig too, and left alone it is memory that
+    // LeakSanitizer reports at exit with Debian 12's fontconfig.
     const std::string name = narrowFace(desc_.FaceName);
+    FcConfig *config = FcInitLoadConfigAndFonts();
     FcPattern *pattern = FcPatternCreate();
     if (!name.empty()) FcPatternAddString(pattern, FC_FAMILY, reinterpret_cast<const FcChar8 *>(name.c_str()));
     const UINT weight = desc_.Weight ? desc_.Weight : FW_NORMAL;
     FcPatternAddInteger(pattern, FC_WEIGHT, FcWeightFromOpenType(int(weight)));
     FcPatternAddInteger(pattern, FC_SLANT, desc_.Italic ? FC_SLANT_ITALIC : FC_SLANT_ROMAN);
-    FcConfigSubstitute(nullptr, pattern, FcMatchPattern);
+    FcConfigSubstitute(config, pattern, FcMatchPattern);
     FcDefaultSubstitute(pattern);
     FcResult result = FcResultNoMatch;
-    FcPattern *match = FcFontMatch(nullptr, pattern, &result);
+    FcPattern *match = config ? FcFontMatch(config, pattern, &result) : nullptr;
     FcPatternDestroy(pattern);
     FcChar8 *file = nullptr;
     int index = 0, matchedWeight = FC_WEIGHT_REGULAR, matchedSlant = FC_SLANT_ROMAN;
@@ -233,6 +238,7 @@ HRESULT Font::open()
     }
     const std::string path = file ? reinterpret_cast<const char *>(file) : "";
     if (match) FcPatternDestroy(match);
+    if (config) FcConfigDestroy(config);
     if (path.empty() || FT_Init_FreeType(&library_) != 0 || FT_New_Face(library_, path.c_str(), index, &face_) != 0) {
         std::fprintf(stderr, "d3d9emu: D3DXCreateFont: no font for \"%s\" (install fonts-liberation2)\n", name.c_str());
         return D3DXERR_INVALIDDATA;
