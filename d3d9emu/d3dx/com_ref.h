@@ -1,5 +1,5 @@
-// Reference counting for the D3DX objects that belong to no device (buffers, matrix stacks):
-// QueryInterface answers IUnknown and the object's own interface.
+// Reference counting for the D3DX objects: QueryInterface answers IUnknown, the object's own
+// interface and, where it has one, the interface it extends (ID3DXBaseMesh for ID3DXMesh).
 #pragma once
 
 #include <d3d9.h>
@@ -11,13 +11,13 @@ namespace d3d9emu::d3dx {
 template <class Interface>
 class ComRef : public Interface {
 public:
-    explicit ComRef(const GUID &iid) : iid_(iid) {}
+    explicit ComRef(const GUID &iid, const GUID *baseIid = nullptr) : iid_(iid), baseIid_(baseIid) {}
     virtual ~ComRef() = default;
 
     HRESULT STDMETHODCALLTYPE QueryInterface(REFIID riid, void **object) override
     {
         if (!object) return E_POINTER;
-        if (riid == IID_IUnknown || riid == iid_) {
+        if (riid == IID_IUnknown || riid == iid_ || (baseIid_ && riid == *baseIid_)) {
             AddRef();
             *object = static_cast<Interface *>(this);
             return S_OK;
@@ -36,7 +36,17 @@ public:
 
 private:
     const GUID &iid_;
+    const GUID *baseIid_;
     std::atomic<ULONG> refs_{1};
 };
+
+// GetDevice of an object that holds its device: a new reference to it.
+inline HRESULT handOutDevice(IDirect3DDevice9 *held, IDirect3DDevice9 **device)
+{
+    if (!device) return D3DERR_INVALIDCALL;
+    held->AddRef();
+    *device = held;
+    return D3D_OK;
+}
 
 } // namespace d3d9emu::d3dx

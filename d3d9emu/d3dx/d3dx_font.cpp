@@ -65,13 +65,7 @@ public:
     }
     HRESULT open();
 
-    HRESULT STDMETHODCALLTYPE GetDevice(IDirect3DDevice9 **device) override
-    {
-        if (!device) return D3DERR_INVALIDCALL;
-        device_->AddRef();
-        *device = device_;
-        return D3D_OK;
-    }
+    HRESULT STDMETHODCALLTYPE GetDevice(IDirect3DDevice9 **device) override { return handOutDevice(device_, device); }
     HRESULT STDMETHODCALLTYPE GetDescA(D3DXFONT_DESCA *desc) override
     {
         if (!desc) return D3DERR_INVALIDCALL;

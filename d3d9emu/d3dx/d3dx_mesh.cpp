@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <atomic>
 #include <cstring>
 #include <map>
 #include <new>
@@ -37,30 +36,10 @@ DWORD usageOf(DWORD options, DWORD writeOnly, DWORD dynamic, DWORD software)
 
 bool isFloatType(BYTE type) { return type <= D3DDECLTYPE_FLOAT4; }
 
-class Mesh final : public ID3DXMesh {
+class Mesh final : public ComRef<ID3DXMesh> {
 public:
     static HRESULT create(DWORD faces, DWORD vertices, DWORD options, const D3DVERTEXELEMENT9 *decl,
                           IDirect3DDevice9 *device, Mesh **out);
-
-    HRESULT STDMETHODCALLTYPE QueryInterface(REFIID riid, void **object) override
-    {
-        if (!object) return E_POINTER;
-        if (riid == IID_IUnknown || riid == IID_ID3DXBaseMesh || riid == IID_ID3DXMesh) {
-            AddRef();
-            *object = static_cast<ID3DXMesh *>(this);
-            return S_OK;
-        }
-        *object = nullptr;
-        return E_NOINTERFACE;
-    }
-    ULONG STDMETHODCALLTYPE AddRef() override { return ++refs_; }
-    ULONG STDMETHODCALLTYPE Release() override
-    {
-        if (refs_ == 0) return 0;
-        const ULONG r = --refs_;
-        if (r == 0) delete this;
-        return r;
-    }
 
     HRESULT STDMETHODCALLTYPE DrawSubset(DWORD attribId) override;
     DWORD STDMETHODCALLTYPE GetNumFaces() override { return faces_; }
@@ -74,13 +53,7 @@ public:
     }
     DWORD STDMETHODCALLTYPE GetNumBytesPerVertex() override { return vertexSize_; }
     DWORD STDMETHODCALLTYPE GetOptions() override { return options_; }
-    HRESULT STDMETHODCALLTYPE GetDevice(IDirect3DDevice9 **device) override
-    {
-        if (!device) return D3DERR_INVALIDCALL;
-        device_->AddRef();
-        *device = device_;
-        return D3D_OK;
-    }
+    HRESULT STDMETHODCALLTYPE GetDevice(IDirect3DDevice9 **device) override { return handOutDevice(device_, device); }
     HRESULT STDMETHODCALLTYPE CloneMeshFVF(DWORD options, DWORD fvf, IDirect3DDevice9 *device,
                                            ID3DXMesh **clone) override
     {
@@ -162,7 +135,7 @@ public:
     }
 
 private:
-    Mesh() = default;
+    Mesh() : ComRef(IID_ID3DXMesh, &IID_ID3DXBaseMesh) {}
     ~Mesh()
     {
         if (declaration_) declaration_->Release();
@@ -180,7 +153,6 @@ private:
     static void rangesFromRuns(const std::vector<DWORD> &attributes, const std::vector<DWORD> &indices,
                                std::vector<D3DXATTRIBUTERANGE> &out, bool mergeIds);
 
-    std::atomic<ULONG> refs_{1};
     IDirect3DDevice9 *device_ = nullptr;
     IDirect3DVertexBuffer9 *vb_ = nullptr;
     IDirect3DIndexBuffer9 *ib_ = nullptr;

@@ -63,13 +63,7 @@ public:
         device_->Release();
     }
 
-    HRESULT STDMETHODCALLTYPE GetDevice(IDirect3DDevice9 **device) override
-    {
-        if (!device) return D3DERR_INVALIDCALL;
-        device_->AddRef();
-        *device = device_;
-        return D3D_OK;
-    }
+    HRESULT STDMETHODCALLTYPE GetDevice(IDirect3DDevice9 **device) override { return handOutDevice(device_, device); }
     HRESULT STDMETHODCALLTYPE GetTransform(D3DXMATRIX *m) override
     {
         if (!m) return D3DERR_INVALIDCALL;
