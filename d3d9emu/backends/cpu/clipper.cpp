@@ -51,7 +51,9 @@ unsigned Clipper::clipTriangle(const ClipVertex &a, const ClipVertex &b, const C
             const ClipVertex &cur = in[i], &nxt = in[(i + 1) % count];
             const float dc = distance(p, cur), dn = distance(p, nxt);
             const bool curIn = dc >= 0.0f, nxtIn = dn >= 0.0f;
-            if (curIn) next[n++] = cur;
+            // A plane adds at most one vertex to a convex polygon; rounding at extreme
+            // coordinates can make one that is not quite convex, so both writes are bounded.
+            if (curIn && n < kMaxClippedVertices) next[n++] = cur;
             if (curIn != nxtIn && n < kMaxClippedVertices) next[n++] = lerp(cur, nxt, dc / (dc - dn));
         }
         count = n;
