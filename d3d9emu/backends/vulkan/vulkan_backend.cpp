@@ -1031,7 +1031,7 @@ void VulkanBackend::draw(const DrawCall &call)
     const bool perPixel = config_.lighting == "per-pixel";
     const bool d3d9Raster = device_->geometryShaders();
     key.shader = shaderKeyFor(call, mode_ == ShaderMode::Uber, perPixel, d3d9Raster);
-    key.stride = call.layout.stride;
+    key.stride = call.stream.stride; // the stream's, which may be wider than the vertex
     key.normal = call.layout.normal;
     key.diffuse = call.layout.diffuse;
     key.specular = call.layout.specular;
