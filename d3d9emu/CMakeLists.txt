@@ -13,6 +13,7 @@ add_library(d3d9emu SHARED
   api/query9.cpp
   api/surface9.cpp
   api/texture9.cpp
+  api/vertex_declaration9.cpp
   backends/factory.cpp
   backends/cpu/clipper.cpp
   backends/cpu/cpu_backend.cpp
@@ -44,6 +45,7 @@ add_library(d3d9emu SHARED
   d3dx/xfile_tokens.cpp
   ffp/ffp_reduce.cpp
   ffp/fvf.cpp
+  ffp/vertex_declaration.cpp
   formats/texture_formats.cpp
   present/capture.cpp
   present/image_file.cpp

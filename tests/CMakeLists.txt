@@ -22,6 +22,7 @@ add_executable(d3d9emu_tests
   test_textures.cpp
   test_threads.cpp
   test_validation.cpp
+  test_vertex_declaration.cpp
   test_vulkan.cpp
 )
 target_include_directories(d3d9emu_tests PRIVATE ${PROJECT_SOURCE_DIR}/d3d9emu ${CMAKE_CURRENT_SOURCE_DIR})

@@ -328,9 +328,11 @@ const std::vector<Row> &rows()
          [](Fixture &f) { return f.dev->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 0, 4, 0, 2); }},
         {"BeginScene twice", D3DERR_INVALIDCALL, Inside, [](Fixture &f) { return f.dev->BeginScene(); }},
         {"EndScene without BeginScene", D3DERR_INVALIDCALL, Outside, [](Fixture &f) { return f.dev->EndScene(); }},
-        {"DrawPrimitive with no FVF", D3DERR_INVALIDCALL, Inside,
+        // SetFVF(0) keeps the declaration set (Wine's tests record it); unsetting the
+        // declaration leaves nothing to draw with.
+        {"DrawPrimitive with no FVF or declaration", D3DERR_INVALIDCALL, Inside,
          [](Fixture &f) {
-             f.dev->SetFVF(0);
+             f.dev->SetVertexDeclaration(nullptr);
              const HRESULT hr = f.dev->DrawPrimitive(D3DPT_TRIANGLELIST, 0, 1);
              f.dev->SetFVF(kTlFvf);
              return hr;

@@ -134,6 +134,7 @@ Device9::~Device9()
     if (config_.stats) printStatistics();
     delete backBuffer_;
     delete autoDepthStencil_;
+    for (auto &[fvf, declaration] : fvfDeclarations_) delete declaration;
     parent_->Release();
 }
 
@@ -192,6 +193,7 @@ void Device9::releaseBindings()
     for (Surface9 *&rt : state_.renderTargets) rebind<Surface9>(rt, nullptr);
     rebind<Surface9>(state_.depthStencil, nullptr);
     for (Texture9 *&t : state_.textures) rebind<Texture9>(t, nullptr);
+    rebind<VertexDeclaration9>(state_.vertexDeclaration, nullptr);
 }
 
 // D3DPOOL_DEFAULT resources the application has released that the device still has bound

@@ -10,6 +10,7 @@
 #include "api/query9.h"
 #include "api/surface9.h"
 #include "api/texture9.h"
+#include "api/vertex_declaration9.h"
 #include "backends/backend.h"
 #include "ffp/ffp_key.h"
 #include "present/capture.h"
@@ -20,6 +21,7 @@
 #include <d3d9.h>
 
 #include <atomic>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -220,9 +222,12 @@ private:
     // draw helpers (device9_draw.cpp)
     HRESULT prepareDraw(D3DPRIMITIVETYPE type, UINT count, backend::DrawCall &call, uint32_t &indexCount);
     HRESULT submitDraw(backend::DrawCall &call);
-    bool streamZeroFits(const FvfLayout &layout) const; // a buffer with a stride the FVF fits in
+    HRESULT checkStreams(const backend::VertexStream *up) const;
+    HRESULT sourceVertices(const backend::VertexStream *up, uint32_t first, uint32_t count, int64_t instance,
+                           backend::DrawCall &call);
     void unsetStreamZero();
     void updateFfp(const FvfLayout &layout);
+    VertexDeclaration9 *fvfDeclaration(DWORD fvf);
 
     ULONG dropReference();
 
@@ -250,9 +255,12 @@ private:
     std::vector<Query9 *> occlusionQueries_;
     uint64_t occlusionSamples_ = 0;
 
-    // The FFP reduction, kept until a state it reads changes.
+    // SetFVF's declarations, one per code, owned by the device.
+    std::map<DWORD, VertexDeclaration9 *> fvfDeclarations_;
+    std::vector<uint8_t> gathered_; // a draw's vertices gathered from a declaration's streams
+
+    // The FFP reduction, kept until a state it reads changes (the declaration included).
     bool ffpDirty_ = true;
-    DWORD ffpFvf_ = 0;
     FfpKey ffpKey_;
     FfpConstants ffpConstants_{};
     uint64_t ffpReductions_ = 0;

@@ -55,12 +55,11 @@ backend::SamplerState samplerFor(const std::array<DWORD, kSamplerStateCount> &s,
 
 void Device9::updateFfp(const FvfLayout &layout)
 {
-    if (!ffpDirty_ && layout.fvf == ffpFvf_) {
+    if (!ffpDirty_) {
         ++ffpReuses_;
         return;
     }
     reduceFfp(state_, layout, ffpKey_, ffpConstants_);
-    ffpFvf_ = layout.fvf;
     ffpDirty_ = false;
     ++ffpReductions_;
 }
@@ -72,7 +71,9 @@ HRESULT Device9::prepareDraw(D3DPRIMITIVETYPE type, UINT count, backend::DrawCal
     if (n == 0 && count != 0) return D3DERR_INVALIDCALL;
     if (count > 0x00FFFFFF) return D3DERR_INVALIDCALL; // D3DCAPS9::MaxPrimitiveCount
     indexCount = uint32_t(n);
-    if (state_.fvf == 0 || !parseFvf(state_.fvf, call.layout) || !call.layout.hasPosition) return D3DERR_INVALIDCALL;
+    const VertexDeclaration9 *declaration = state_.vertexDeclaration;
+    if (!declaration || !declaration->inputs().layout.hasPosition) return D3DERR_INVALIDCALL;
+    call.layout = declaration->inputs().layout;
     updateFfp(call.layout);
     call.key = ffpKey_;
     call.constants = &ffpConstants_;
@@ -154,10 +155,86 @@ void Device9::unsetStreamZero()
     s.stride = 0;
 }
 
-bool Device9::streamZeroFits(const FvfLayout &layout) const
+// Whether the streams the declaration reads are there: bound (UP draws: only stream 0,
+// the caller's memory), and for SetFVF's declarations with a stride the vertex fits in.
+HRESULT Device9::checkStreams(const backend::VertexStream *up) const
 {
-    const StreamSource &s = state_.streams[0];
-    return s.buffer && s.stride != 0 && s.stride >= layout.stride;
+    const VertexDeclaration9 &declaration = *state_.vertexDeclaration;
+    const VertexInputs &in = declaration.inputs();
+    for (unsigned s = 0; s < kDeclarationStreams; ++s) {
+        if (!(in.streams & (1u << s))) continue;
+        if (up && s != 0) return D3DERR_INVALIDCALL; // a UP draw has stream 0 only
+        const uint32_t stride = up ? up->stride : state_.streams[s].stride;
+        if (!up && !state_.streams[s].buffer) return D3DERR_INVALIDCALL;
+        if (declaration.fromFvf() && (stride == 0 || stride < in.extent[s])) return D3DERR_INVALIDCALL;
+    }
+    return D3D_OK;
+}
+
+// Points the draw at vertices [first, first + count) of the declaration's streams: the stream
+// itself where the declaration is one stream the backends read as it is, else those vertices
+// gathered into packed FVF ones. `up` is stream 0 in the UP draws. `instance` >= 0: the draw
+// is that instance, and streams of instance data are read at its vertex. Fails where a
+// stream would be read past its end.
+HRESULT Device9::sourceVertices(const backend::VertexStream *up, uint32_t first, uint32_t count, int64_t instance,
+                                backend::DrawCall &call)
+{
+    const VertexInputs &in = state_.vertexDeclaration->inputs();
+    auto instanceVertex = [&](unsigned s) -> int64_t {
+        const UINT frequency = state_.streams[s].frequency;
+        if (instance < 0 || !(frequency & D3DSTREAMSOURCE_INSTANCEDATA)) return -1;
+        return instance / std::max<UINT>(frequency & 0x3FFFFFFF, 1);
+    };
+    // Every stream read must hold what is read of it.
+    bool perVertex = true;
+    for (unsigned s = 0; s < kDeclarationStreams && !up; ++s) {
+        if (!(in.streams & (1u << s))) continue;
+        const StreamSource &src = state_.streams[s];
+        const int64_t fixed = instanceVertex(s);
+        perVertex = perVertex && fixed < 0;
+        const uint64_t last = fixed >= 0 ? uint64_t(fixed) : uint64_t(first) + count - 1;
+        if (uint64_t(src.offset) + last * src.stride + in.extent[s] > src.buffer->buffer().size())
+            return D3DERR_INVALIDCALL;
+    }
+    const int s0 = in.directStream;
+    const uint32_t directStride = s0 < 0 ? 0 : up ? up->stride : state_.streams[s0].stride;
+    if (s0 >= 0 && perVertex && directStride != 0 && directStride >= in.layout.stride) {
+        if (up) call.stream = *up;
+        else call.stream = backend::VertexStream{&state_.streams[s0].buffer->buffer(), nullptr, state_.streams[s0].offset,
+                                                 directStride};
+        call.minIndex = first;
+        call.vertexCount = count;
+        return D3D_OK;
+    }
+
+    StreamRead reads[kDeclarationStreams];
+    std::vector<backend::Buffer *> locked;
+    for (unsigned s = 0; s < kDeclarationStreams; ++s) {
+        if (!(in.streams & (1u << s))) continue;
+        if (up) {
+            reads[s] = StreamRead{up->data, up->stride, -1};
+            continue;
+        }
+        const StreamSource &src = state_.streams[s];
+        backend::Buffer &b = src.buffer->buffer();
+        reads[s] = StreamRead{b.lock(0, b.size(), D3DLOCK_READONLY) + src.offset, src.stride, instanceVertex(s)};
+        locked.push_back(&b);
+    }
+    // A stride of 0 lets a few bytes stand for millions of vertices; past this the draw is
+    // refused rather than the memory taken.
+    const uint64_t bytes = uint64_t(count) * in.layout.stride;
+    if (bytes > (uint64_t(1) << 29)) {
+        for (backend::Buffer *b : locked) b->unlock();
+        return E_OUTOFMEMORY;
+    }
+    gathered_.resize(size_t(bytes));
+    gatherVertices(in, reads, first, count, gathered_.data());
+    for (backend::Buffer *b : locked) b->unlock();
+    call.stream = backend::VertexStream{nullptr, gathered_.data(), 0, in.layout.stride};
+    call.baseVertex -= int32_t(first); // the gathered vertices start at `first`
+    call.minIndex = 0;
+    call.vertexCount = count;
+    return D3D_OK;
 }
 
 HRESULT Device9::submitDraw(backend::DrawCall &call)
@@ -178,15 +255,11 @@ HRESULT Device9::DrawPrimitive(D3DPRIMITIVETYPE type, UINT startVertex, UINT cou
     uint32_t vertices = 0;
     HRESULT hr = prepareDraw(type, count, call, vertices);
     if (FAILED(hr)) return hr;
-    if (!streamZeroFits(call.layout)) return D3DERR_INVALIDCALL;
+    if (FAILED(hr = checkStreams(nullptr))) return hr;
     if (count == 0) return D3D_OK;
-    const StreamSource &s = state_.streams[0];
-    const uint64_t end = uint64_t(s.offset) + (uint64_t(startVertex) + vertices - 1) * s.stride + call.layout.stride;
-    if (end > s.buffer->buffer().size()) return D3DERR_INVALIDCALL; // would read past the buffer
-    call.stream = backend::VertexStream{&s.buffer->buffer(), nullptr, s.offset, s.stride};
+    // Not indexed, so not instanced: instance data is read per vertex as any other.
+    if (FAILED(hr = sourceVertices(nullptr, startVertex, vertices, -1, call))) return hr;
     call.startVertex = startVertex;
-    call.minIndex = startVertex;
-    call.vertexCount = vertices;
     return submitDraw(call);
 }
 
@@ -197,9 +270,9 @@ HRESULT Device9::DrawIndexedPrimitive(D3DPRIMITIVETYPE type, INT baseVertex, UIN
     uint32_t indexCount = 0;
     HRESULT hr = prepareDraw(type, count, call, indexCount);
     if (FAILED(hr)) return hr;
-    if (!streamZeroFits(call.layout) || !state_.indices) return D3DERR_INVALIDCALL;
+    if (FAILED(hr = checkStreams(nullptr))) return hr;
+    if (!state_.indices) return D3DERR_INVALIDCALL;
     if (count == 0) return D3D_OK;
-    const StreamSource &s = state_.streams[0];
     backend::Buffer &ib = state_.indices->buffer();
     const bool index32 = state_.indices->format() == D3DFMT_INDEX32;
     const uint64_t indexSize = index32 ? 4 : 2;
@@ -209,17 +282,22 @@ HRESULT Device9::DrawIndexedPrimitive(D3DPRIMITIVETYPE type, INT baseVertex, UIN
     const IndexRange range = scanIndices(ib.lock(0, ib.size(), D3DLOCK_READONLY), index32, startIndex, indexCount);
     ib.unlock();
     const int64_t first = int64_t(baseVertex) + range.min, last = int64_t(baseVertex) + range.max;
-    if (first < 0) return D3DERR_INVALIDCALL;
-    if (uint64_t(s.offset) + uint64_t(last) * s.stride + call.layout.stride > s.buffer->buffer().size())
-        return D3DERR_INVALIDCALL;
-    call.stream = backend::VertexStream{&s.buffer->buffer(), nullptr, s.offset, s.stride};
+    if (first < 0 || last > int64_t(0xFFFFFFFF)) return D3DERR_INVALIDCALL;
     call.indexed = true;
     call.indices = backend::IndexStream{&ib, nullptr, index32};
-    call.baseVertex = baseVertex;
     call.startIndex = startIndex;
-    call.minIndex = uint32_t(first);
-    call.vertexCount = uint32_t(last - first + 1);
-    return submitDraw(call);
+    // Instancing: stream 0 marked INDEXEDDATA | n draws the geometry n times, each reading
+    // the streams marked INSTANCEDATA | d at vertex instance / d.
+    const UINT frequency = state_.streams[0].frequency;
+    const bool instanced = frequency & D3DSTREAMSOURCE_INDEXEDDATA;
+    const int64_t instances = instanced ? int64_t(frequency & 0x3FFFFFFF) : 1;
+    for (int64_t i = 0; i < instances; ++i) {
+        call.baseVertex = baseVertex;
+        if (FAILED(hr = sourceVertices(nullptr, uint32_t(first), uint32_t(last - first + 1), instanced ? i : -1, call)))
+            return hr;
+        if (FAILED(hr = submitDraw(call))) return hr;
+    }
+    return D3D_OK;
 }
 
 HRESULT Device9::DrawPrimitiveUP(D3DPRIMITIVETYPE type, UINT count, const void *data, UINT stride)
@@ -229,12 +307,12 @@ HRESULT Device9::DrawPrimitiveUP(D3DPRIMITIVETYPE type, UINT count, const void *
     uint32_t vertices = 0;
     HRESULT hr = prepareDraw(type, count, call, vertices);
     if (FAILED(hr)) return hr;
-    if (!data || stride == 0 || stride < call.layout.stride) return D3DERR_INVALIDCALL;
+    if (!data || stride == 0) return D3DERR_INVALIDCALL;
+    const backend::VertexStream up{nullptr, static_cast<const uint8_t *>(data), 0, stride};
+    if (FAILED(hr = checkStreams(&up))) return hr;
     unsetStreamZero(); // as documented for the UP draws
     if (count == 0) return D3D_OK;
-    call.stream = backend::VertexStream{nullptr, static_cast<const uint8_t *>(data), 0, stride};
-    call.minIndex = 0;
-    call.vertexCount = vertices;
+    if (FAILED(hr = sourceVertices(&up, 0, vertices, -1, call))) return hr;
     return submitDraw(call);
 }
 
@@ -246,8 +324,10 @@ HRESULT Device9::DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE type, UINT minIndex, UI
     uint32_t indexCount = 0;
     HRESULT hr = prepareDraw(type, count, call, indexCount);
     if (FAILED(hr)) return hr;
-    if (!data || !indexData || stride == 0 || stride < call.layout.stride) return D3DERR_INVALIDCALL;
+    if (!data || !indexData || stride == 0) return D3DERR_INVALIDCALL;
     if (indexFormat != D3DFMT_INDEX16 && indexFormat != D3DFMT_INDEX32) return D3DERR_INVALIDCALL;
+    const backend::VertexStream up{nullptr, static_cast<const uint8_t *>(data), 0, stride};
+    if (FAILED(hr = checkStreams(&up))) return hr;
     const bool index32 = indexFormat == D3DFMT_INDEX32;
     const IndexRange range = scanIndices(static_cast<const uint8_t *>(indexData), index32, 0, indexCount);
     // The caller's vertex memory is known to hold [0, minIndex + numVertices): an index
@@ -256,11 +336,9 @@ HRESULT Device9::DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE type, UINT minIndex, UI
     unsetStreamZero(); // and the indices, as documented for DrawIndexedPrimitiveUP
     rebind<IndexBuffer9>(state_.indices, nullptr);
     if (count == 0) return D3D_OK;
-    call.stream = backend::VertexStream{nullptr, static_cast<const uint8_t *>(data), 0, stride};
     call.indexed = true;
     call.indices = backend::IndexStream{nullptr, static_cast<const uint8_t *>(indexData), index32};
-    call.minIndex = range.min;
-    call.vertexCount = range.max - range.min + 1;
+    if (FAILED(hr = sourceVertices(&up, range.min, range.max - range.min + 1, -1, call))) return hr;
     return submitDraw(call);
 }
 

@@ -296,12 +296,27 @@ HRESULT Device9::GetScissorRect(RECT *rect)
     return D3D_OK;
 }
 
+// SetFVF sets a declaration made of the code, one per code for the device's life (Wine's
+// tests record Windows handing the same object back). SetFVF(0) changes nothing. D3D9 takes
+// any code: an invalid one gets a declaration with nothing to draw, and the draw fails.
+VertexDeclaration9 *Device9::fvfDeclaration(DWORD fvf)
+{
+    VertexDeclaration9 *&declaration = fvfDeclarations_[fvf];
+    if (!declaration) {
+        std::vector<D3DVERTEXELEMENT9> elements;
+        if (!declarationFromFvf(fvf, elements)) elements.clear();
+        declaration = new VertexDeclaration9(this, std::move(elements), fvf);
+    }
+    return declaration;
+}
+
 HRESULT Device9::SetFVF(DWORD fvf)
 {
     const auto guard = lock();
-    // D3D9 stores any code here; an invalid one fails the draw that uses it.
-    if (fvf != state_.fvf) ffpDirty_ = true;
-    state_.fvf = fvf;
+    if (fvf == 0) return D3D_OK;
+    VertexDeclaration9 *declaration = fvfDeclaration(fvf);
+    if (declaration != state_.vertexDeclaration) ffpDirty_ = true;
+    rebind<VertexDeclaration9>(state_.vertexDeclaration, declaration);
     return D3D_OK;
 }
 
@@ -309,7 +324,39 @@ HRESULT Device9::GetFVF(DWORD *fvf)
 {
     const auto guard = lock();
     if (!fvf) return D3DERR_INVALIDCALL;
-    *fvf = state_.fvf;
+    const VertexDeclaration9 *d = state_.vertexDeclaration;
+    *fvf = !d ? 0 : d->fromFvf() ? d->fromFvf() : d->fvf();
+    return D3D_OK;
+}
+
+HRESULT Device9::CreateVertexDeclaration(const D3DVERTEXELEMENT9 *elements, IDirect3DVertexDeclaration9 **declaration)
+{
+    const auto guard = lock();
+    if (!declaration) return D3DERR_INVALIDCALL;
+    *declaration = nullptr;
+    if (!elements) return D3DERR_INVALIDCALL;
+    std::vector<D3DVERTEXELEMENT9> read;
+    const HRESULT hr = readDeclaration(elements, read);
+    if (FAILED(hr)) return hr;
+    *declaration = new VertexDeclaration9(this, std::move(read), 0);
+    return D3D_OK;
+}
+
+HRESULT Device9::SetVertexDeclaration(IDirect3DVertexDeclaration9 *declaration)
+{
+    const auto guard = lock();
+    auto *d = static_cast<VertexDeclaration9 *>(declaration);
+    if (d != state_.vertexDeclaration) ffpDirty_ = true;
+    rebind<VertexDeclaration9>(state_.vertexDeclaration, d);
+    return D3D_OK;
+}
+
+HRESULT Device9::GetVertexDeclaration(IDirect3DVertexDeclaration9 **declaration)
+{
+    const auto guard = lock();
+    if (!declaration) return D3DERR_INVALIDCALL;
+    *declaration = state_.vertexDeclaration;
+    if (*declaration) (*declaration)->AddRef();
     return D3D_OK;
 }
 
@@ -340,7 +387,12 @@ HRESULT Device9::GetStreamSource(UINT stream, IDirect3DVertexBuffer9 **buffer, U
 HRESULT Device9::SetStreamSourceFreq(UINT stream, UINT setting)
 {
     const auto guard = lock();
+    // Refused: a zero divider and instance data in stream 0 (recorded answers of Windows),
+    // both kinds of data at once (as Wine refuses it).
+    const UINT kinds = setting & (D3DSTREAMSOURCE_INDEXEDDATA | D3DSTREAMSOURCE_INSTANCEDATA);
     if (stream >= kMaxStreams || setting == 0) return D3DERR_INVALIDCALL;
+    if (kinds == (D3DSTREAMSOURCE_INDEXEDDATA | D3DSTREAMSOURCE_INSTANCEDATA)) return D3DERR_INVALIDCALL;
+    if (stream == 0 && kinds == D3DSTREAMSOURCE_INSTANCEDATA) return D3DERR_INVALIDCALL;
     state_.streams[stream].frequency = setting;
     return D3D_OK;
 }

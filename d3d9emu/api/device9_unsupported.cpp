@@ -79,24 +79,6 @@ HRESULT Device9::ProcessVertices(UINT, UINT, UINT, IDirect3DVertexBuffer9 *, IDi
     return notImplemented("IDirect3DDevice9::ProcessVertices");
 }
 
-HRESULT Device9::CreateVertexDeclaration(const D3DVERTEXELEMENT9 *, IDirect3DVertexDeclaration9 **decl)
-{
-    if (decl) *decl = nullptr;
-    return notImplemented("IDirect3DDevice9::CreateVertexDeclaration");
-}
-
-HRESULT Device9::SetVertexDeclaration(IDirect3DVertexDeclaration9 *decl)
-{
-    return decl ? notImplemented("IDirect3DDevice9::SetVertexDeclaration") : D3D_OK;
-}
-
-HRESULT Device9::GetVertexDeclaration(IDirect3DVertexDeclaration9 **decl)
-{
-    if (!decl) return D3DERR_INVALIDCALL;
-    *decl = nullptr;
-    return D3D_OK;
-}
-
 HRESULT Device9::CreateVertexShader(const DWORD *, IDirect3DVertexShader9 **shader)
 {
     if (shader) *shader = nullptr;

@@ -231,8 +231,13 @@ void fillCaps(D3DCAPS9 &c, D3DDEVTYPE type)
     c.MaxPointSize = 64.0f;
     c.MaxPrimitiveCount = 0x00FFFFFF;
     c.MaxVertexIndex = 0x00FFFFFF;
-    c.MaxStreams = 1;
+    // Vertex declarations: 16 streams, offsets in them, every declaration type (gathered
+    // into floats where a backend does not read the type itself).
+    c.MaxStreams = 16;
     c.MaxStreamStride = 508;
+    c.DevCaps2 |= D3DDEVCAPS2_STREAMOFFSET | D3DDEVCAPS2_VERTEXELEMENTSCANSHARESTREAMOFFSET;
+    c.DeclTypes = D3DDTCAPS_UBYTE4 | D3DDTCAPS_UBYTE4N | D3DDTCAPS_SHORT2N | D3DDTCAPS_SHORT4N | D3DDTCAPS_USHORT2N |
+                  D3DDTCAPS_USHORT4N | D3DDTCAPS_UDEC3 | D3DDTCAPS_DEC3N | D3DDTCAPS_FLOAT16_2 | D3DDTCAPS_FLOAT16_4;
     c.VertexShaderVersion = D3DVS_VERSION(0, 0);
     c.PixelShaderVersion = D3DPS_VERSION(0, 0);
     c.MasterAdapterOrdinal = 0;

@@ -187,7 +187,7 @@ void DeviceState::setDefaults(bool hasAutoDepthStencil)
     textureTransform.fill(identityMatrix());
     lights.clear();
     std::memset(&material, 0, sizeof material);
-    fvf = 0;
+    vertexDeclaration = nullptr;
     streams.fill(StreamSource{});
     indices = nullptr;
     std::memset(&scissorRect, 0, sizeof scissorRect);

@@ -16,6 +16,7 @@ class VertexBuffer9;
 class IndexBuffer9;
 class Surface9;
 class Texture9;
+class VertexDeclaration9;
 } // namespace api
 
 constexpr unsigned kMaxActiveLights = 8;
@@ -49,7 +50,7 @@ struct DeviceState {
     std::array<D3DMATRIX, kMaxTextureStages> textureTransform{};
     std::map<DWORD, LightSlot> lights; // sparse: any DWORD index may be set
     D3DMATERIAL9 material{};
-    DWORD fvf = 0;
+    api::VertexDeclaration9 *vertexDeclaration = nullptr; // SetFVF sets one made of its code
     std::array<StreamSource, kMaxStreams> streams{};
     api::IndexBuffer9 *indices = nullptr;
     D3DVIEWPORT9 viewport{};

@@ -79,7 +79,7 @@ bool knownResult(HRESULT hr)
     switch (hr) {
     case D3D_OK: case S_FALSE: case D3DERR_INVALIDCALL: case D3DERR_NOTAVAILABLE: case D3DERR_OUTOFVIDEOMEMORY:
     case E_OUTOFMEMORY: case D3DERR_DEVICELOST: case D3DERR_DEVICENOTRESET: case D3DERR_NOTFOUND:
-    case D3DERR_MOREDATA: case E_NOINTERFACE:
+    case D3DERR_MOREDATA: case E_NOINTERFACE: case E_FAIL: // E_FAIL: CreateVertexDeclaration's refusals
         return true;
     default:
         return false;
@@ -131,9 +131,11 @@ struct Session {
     IDirect3DIndexBuffer9 *ibs[3] = {};
     IDirect3DSurface9 *surfaces[4] = {};
     IDirect3DQuery9 *queries[2] = {};
+    IDirect3DVertexDeclaration9 *declarations[3] = {};
 
     void releaseAll()
     {
+        for (auto &o : declarations) release(o);
         for (auto &o : vbs) release(o);
         for (auto &o : ibs) release(o);
         for (auto &o : surfaces) release(o);
@@ -158,7 +160,10 @@ D3DPRESENT_PARAMETERS presentParams(Input &in)
 void step(Session &s, Input &in)
 {
     IDirect3DDevice9 *d = s.device;
-    switch (in.u8() % 36) {
+    // The last four byte values are the calls added after the seeds were made (vertex
+    // declarations, stream frequencies), so that the seeds keep their meaning.
+    const uint8_t op = in.u8();
+    switch (op < 252 ? op % 36 : 36 + (op - 252)) {
     case 0: {
         auto &vb = slot(s.vbs, in);
         release(vb);
@@ -419,6 +424,40 @@ void step(Session &s, Input &in)
     case 34: {
         IDirect3DSurface9 *surface = slot(s.surfaces, in);
         if (surface) CHECK(d->ColorFill(surface, nullptr, in.u32()));
+        break;
+    }
+    case 36: { // a declaration of up to five elements of any stream, offset, type and usage
+        auto &declaration = slot(s.declarations, in);
+        release(declaration);
+        D3DVERTEXELEMENT9 elements[6];
+        const unsigned count = in.u8() % 6;
+        for (unsigned i = 0; i < count; ++i) {
+            const uint8_t offset = in.u8();
+            elements[i] = {WORD(in.u8() % 5), WORD(offset & 1 ? offset : offset & ~3), BYTE(in.u8() % 19), BYTE(in.u8() % 8),
+                           BYTE(in.u8() % 15), BYTE(in.u8() % 10)};
+        }
+        elements[count] = D3DDECL_END();
+        CHECK(d->CreateVertexDeclaration(elements, &declaration));
+        break;
+    }
+    case 37: CHECK(d->SetVertexDeclaration(in.u8() & 3 ? slot(s.declarations, in) : nullptr)); break;
+    case 38: {
+        const UINT stream = in.u8() % 5;
+        const UINT kinds[4] = {0, D3DSTREAMSOURCE_INDEXEDDATA, D3DSTREAMSOURCE_INSTANCEDATA,
+                               D3DSTREAMSOURCE_INDEXEDDATA | D3DSTREAMSOURCE_INSTANCEDATA};
+        CHECK(d->SetStreamSourceFreq(stream, kinds[in.u8() % 4] | (in.u8() % 6)));
+        break;
+    }
+    case 39: { // a declaration back from the device, and its elements
+        IDirect3DVertexDeclaration9 *declaration = nullptr;
+        CHECK(d->GetVertexDeclaration(&declaration));
+        if (declaration) {
+            D3DVERTEXELEMENT9 elements[MAXD3DDECLLENGTH + 1];
+            UINT count = 0;
+            CHECK(declaration->GetDeclaration(nullptr, &count));
+            if (count <= MAXD3DDECLLENGTH + 1) CHECK(declaration->GetDeclaration(elements, &count));
+            declaration->Release();
+        }
         break;
     }
     default: { // StretchRect between any two surfaces
