@@ -11,6 +11,7 @@ add_library(d3d9emu SHARED
   api/index_range.cpp
   api/object_tracker.cpp
   api/query9.cpp
+  api/state_block9.cpp
   api/surface9.cpp
   api/texture9.cpp
   api/vertex_declaration9.cpp

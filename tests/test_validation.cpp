@@ -837,8 +837,10 @@ TEST(Validation, UnimplementedEntryPointsFailLoudlyNotSilently)
     IDirect3DCubeTexture9 *cube = reinterpret_cast<IDirect3DCubeTexture9 *>(1);
     EXPECT_EQ(dev->CreateCubeTexture(16, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, &cube, nullptr), D3DERR_INVALIDCALL);
     EXPECT_EQ(cube, nullptr);
-    IDirect3DStateBlock9 *sb = nullptr;
-    EXPECT_EQ(dev->CreateStateBlock(D3DSBT_ALL, &sb), D3DERR_INVALIDCALL);
+    IDirect3DVertexShader9 *vs = reinterpret_cast<IDirect3DVertexShader9 *>(1);
+    const DWORD function[] = {0xFFFE0101, 0x0000FFFF}; // vs_1_1, end
+    EXPECT_EQ(dev->CreateVertexShader(function, &vs), D3DERR_INVALIDCALL);
+    EXPECT_EQ(vs, nullptr);
     // Unbinding is fine: fixed-function programs reset these.
     EXPECT_EQ(dev->SetTexture(0, nullptr), D3D_OK);
     EXPECT_EQ(dev->SetVertexShader(nullptr), D3D_OK);

@@ -315,6 +315,7 @@ ULONG Device9::dropReference()
         // bindings frees them, and they no longer hold the device.
         refs_ = 1; // keep the device alive while its children let go
         releaseBindings();
+        recording_.reset(); // a block never ended
         refs_ = 0;
         delete this;
     }

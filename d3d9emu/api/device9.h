@@ -8,6 +8,7 @@
 #include "api/buffer9.h"
 #include "api/object_tracker.h"
 #include "api/query9.h"
+#include "api/state_block9.h"
 #include "api/surface9.h"
 #include "api/texture9.h"
 #include "api/vertex_declaration9.h"
@@ -229,6 +230,12 @@ private:
     void updateFfp(const FvfLayout &layout);
     VertexDeclaration9 *fvfDeclaration(DWORD fvf);
 
+    // state helpers (device9_state.cpp)
+    DeviceState &setTarget();
+    HeldStates *recordingHeld();
+    LightSlot &lightToSet(DWORD index);
+    void setDeclaration(VertexDeclaration9 *declaration);
+
     ULONG dropReference();
 
     std::atomic<ULONG> refs_{1};
@@ -258,6 +265,7 @@ private:
     // SetFVF's declarations, one per code, owned by the device.
     std::map<DWORD, VertexDeclaration9 *> fvfDeclarations_;
     std::vector<uint8_t> gathered_; // a draw's vertices gathered from a declaration's streams
+    std::unique_ptr<BlockContents> recording_; // between BeginStateBlock and EndStateBlock
 
     // The FFP reduction, kept until a state it reads changes (the declaration included).
     bool ffpDirty_ = true;

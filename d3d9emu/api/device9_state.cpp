@@ -9,25 +9,6 @@ namespace d3d9emu::api {
 
 namespace {
 
-// Index into the world matrices, or -1 for VIEW/PROJECTION/TEXTUREn, or -2 if invalid.
-int transformSlot(D3DTRANSFORMSTATETYPE state)
-{
-    if (state >= 256 && state < 256 + int(kMaxWorldMatrices)) return int(state) - 256;
-    if (state == D3DTS_VIEW || state == D3DTS_PROJECTION) return -1;
-    if (state >= D3DTS_TEXTURE0 && state <= D3DTS_TEXTURE7) return -1;
-    return -2;
-}
-
-D3DMATRIX *transformOf(DeviceState &s, D3DTRANSFORMSTATETYPE state)
-{
-    const int slot = transformSlot(state);
-    if (slot >= 0) return &s.world[size_t(slot)];
-    if (slot == -2) return nullptr;
-    if (state == D3DTS_VIEW) return &s.view;
-    if (state == D3DTS_PROJECTION) return &s.projection;
-    return &s.textureTransform[size_t(state - D3DTS_TEXTURE0)];
-}
-
 D3DMATRIX multiply(const D3DMATRIX &a, const D3DMATRIX &b)
 {
     D3DMATRIX r;
@@ -55,13 +36,45 @@ bool affectsFfp(D3DRENDERSTATETYPE state)
 
 } // namespace
 
+// While a state block records, Set* calls write into it and leave the device's state as it
+// was (Get* still answers the device's), as in Wine.
+DeviceState &Device9::setTarget() { return recording_ ? recording_->values : state_; }
+
+HeldStates *Device9::recordingHeld() { return recording_ ? &recording_->held : nullptr; }
+
+// The light SetLight or LightEnable writes: one never set is made with the documented
+// default light. A block recording only LightEnable takes the device's light to go with it.
+LightSlot &Device9::lightToSet(DWORD index)
+{
+    if (HeldStates *held = recordingHeld()) held->lights.insert(index);
+    DeviceState &s = setTarget();
+    auto it = s.lights.find(index);
+    if (it == s.lights.end()) {
+        auto current = state_.lights.find(index);
+        LightSlot slot;
+        slot.light = defaultLight();
+        if (recording_ && current != state_.lights.end()) slot = current->second;
+        it = s.lights.emplace(index, slot).first;
+    }
+    return it->second;
+}
+
+void Device9::setDeclaration(VertexDeclaration9 *declaration)
+{
+    VertexDeclaration9 *&slot = setTarget().vertexDeclaration;
+    if (HeldStates *held = recordingHeld()) held->declaration = true;
+    else if (declaration != slot) ffpDirty_ = true;
+    rebind<VertexDeclaration9>(slot, declaration);
+}
+
 HRESULT Device9::SetTransform(D3DTRANSFORMSTATETYPE state, const D3DMATRIX *matrix)
 {
     const auto guard = lock();
-    D3DMATRIX *slot = transformOf(state_, state);
+    D3DMATRIX *slot = transformOf(setTarget(), state);
     if (!matrix || !slot) return D3DERR_INVALIDCALL;
+    if (HeldStates *held = recordingHeld()) held->transforms.set(state);
+    else if (std::memcmp(slot, matrix, sizeof *matrix) != 0) ffpDirty_ = true;
     *slot = *matrix;
-    ffpDirty_ = true;
     return D3D_OK;
 }
 
@@ -79,7 +92,8 @@ HRESULT Device9::MultiplyTransform(D3DTRANSFORMSTATETYPE state, const D3DMATRIX 
     const auto guard = lock();
     D3DMATRIX *slot = transformOf(state_, state);
     if (!matrix || !slot) return D3DERR_INVALIDCALL;
-    // The new matrix is applied first: M = matrix * M, in D3D's row-vector order.
+    // The new matrix is applied first: M = matrix * M, in D3D's row-vector order. Not
+    // recorded in a state block: Wine's tests find Windows applying it to the device.
     *slot = multiply(*matrix, *slot);
     ffpDirty_ = true;
     return D3D_OK;
@@ -96,7 +110,8 @@ HRESULT Device9::SetViewport(const D3DVIEWPORT9 *vp)
         return D3DERR_INVALIDCALL;
     if (!(vp->MinZ >= 0.0f && vp->MinZ <= 1.0f && vp->MaxZ >= 0.0f && vp->MaxZ <= 1.0f))
         return D3DERR_INVALIDCALL;
-    state_.viewport = *vp;
+    setTarget().viewport = *vp;
+    if (HeldStates *held = recordingHeld()) held->viewport = true;
     return D3D_OK;
 }
 
@@ -112,8 +127,10 @@ HRESULT Device9::SetMaterial(const D3DMATERIAL9 *material)
 {
     const auto guard = lock();
     if (!material) return D3DERR_INVALIDCALL;
-    state_.material = *material;
-    ffpDirty_ = true;
+    DeviceState &s = setTarget();
+    if (HeldStates *held = recordingHeld()) held->material = true;
+    else if (std::memcmp(&s.material, material, sizeof *material) != 0) ffpDirty_ = true;
+    s.material = *material;
     return D3D_OK;
 }
 
@@ -129,20 +146,18 @@ HRESULT Device9::SetLight(DWORD index, const D3DLIGHT9 *light)
 {
     const auto guard = lock();
     if (!light) return D3DERR_INVALIDCALL;
+    // D3D9 accepts a light of an undefined type; such a light lights nothing.
     const bool knownType = light->Type >= D3DLIGHT_POINT && light->Type <= D3DLIGHT_DIRECTIONAL;
-    if (!knownType) {
-        // D3D9 accepts a light of an undefined type; such a light lights nothing.
-        state_.lights[index].light = *light;
-        ffpDirty_ = true;
-        return D3D_OK;
+    if (knownType) {
+        const D3DVECTOR &d = light->Direction;
+        const bool needsDirection = light->Type != D3DLIGHT_POINT;
+        if (needsDirection && !(d.x * d.x + d.y * d.y + d.z * d.z > 0.0f)) return D3DERR_INVALIDCALL;
+        if (light->Type != D3DLIGHT_DIRECTIONAL && !(light->Range >= 0.0f)) return D3DERR_INVALIDCALL;
+        if (light->Type == D3DLIGHT_SPOT && !(light->Falloff >= 0.0f)) return D3DERR_INVALIDCALL;
     }
-    const D3DVECTOR &d = light->Direction;
-    const bool needsDirection = light->Type != D3DLIGHT_POINT;
-    if (needsDirection && !(d.x * d.x + d.y * d.y + d.z * d.z > 0.0f)) return D3DERR_INVALIDCALL;
-    if (light->Type != D3DLIGHT_DIRECTIONAL && !(light->Range >= 0.0f)) return D3DERR_INVALIDCALL;
-    if (light->Type == D3DLIGHT_SPOT && !(light->Falloff >= 0.0f)) return D3DERR_INVALIDCALL;
-    state_.lights[index].light = *light; // keeps the enable state of an existing index
-    ffpDirty_ = true;
+    LightSlot &slot = lightToSet(index); // keeps the enable state of an existing index
+    if (!recording_ && std::memcmp(&slot.light, light, sizeof *light) != 0) ffpDirty_ = true;
+    slot.light = *light;
     return D3D_OK;
 }
 
@@ -159,15 +174,9 @@ HRESULT Device9::GetLight(DWORD index, D3DLIGHT9 *light)
 HRESULT Device9::LightEnable(DWORD index, BOOL enable)
 {
     const auto guard = lock();
-    auto it = state_.lights.find(index);
-    if (it == state_.lights.end()) {
-        // Enabling (or disabling) a light never set creates the documented default light.
-        LightSlot slot;
-        slot.light = defaultLight();
-        it = state_.lights.emplace(index, slot).first;
-    }
-    it->second.enabled = enable != FALSE;
-    ffpDirty_ = true;
+    LightSlot &slot = lightToSet(index);
+    if (!recording_ && slot.enabled != (enable != FALSE)) ffpDirty_ = true;
+    slot.enabled = enable != FALSE;
     return D3D_OK;
 }
 
@@ -186,7 +195,8 @@ HRESULT Device9::SetClipPlane(DWORD index, const float *plane)
 {
     const auto guard = lock();
     if (!plane || index >= kMaxClipPlanes) return D3DERR_INVALIDCALL;
-    std::memcpy(state_.clipPlanes[index].data(), plane, sizeof(float) * 4);
+    std::memcpy(setTarget().clipPlanes[index].data(), plane, sizeof(float) * 4);
+    if (HeldStates *held = recordingHeld()) held->clipPlanes.set(index);
     return D3D_OK;
 }
 
@@ -202,8 +212,10 @@ HRESULT Device9::SetRenderState(D3DRENDERSTATETYPE state, DWORD value)
 {
     const auto guard = lock();
     if (!isValidRenderState(state)) return D3DERR_INVALIDCALL;
-    state_.renderStates[state] = value;
-    if (affectsFfp(state)) ffpDirty_ = true;
+    DWORD &slot = setTarget().renderStates[state];
+    if (HeldStates *held = recordingHeld()) held->renderStates.set(state);
+    else if (slot != value && affectsFfp(state)) ffpDirty_ = true;
+    slot = value;
     return D3D_OK;
 }
 
@@ -227,8 +239,10 @@ HRESULT Device9::SetTextureStageState(DWORD stage, D3DTEXTURESTAGESTATETYPE type
 {
     const auto guard = lock();
     if (stage >= kMaxTextureStages || !isValidTextureStageState(type)) return D3DERR_INVALIDCALL;
-    state_.textureStageStates[stage][type] = value;
-    ffpDirty_ = true; // the stages are the key's pixel half
+    DWORD &slot = setTarget().textureStageStates[stage][type];
+    if (HeldStates *held = recordingHeld()) held->stageStates[stage].set(type);
+    else if (slot != value) ffpDirty_ = true; // the stages are the key's pixel half
+    slot = value;
     return D3D_OK;
 }
 
@@ -257,8 +271,10 @@ HRESULT Device9::SetTexture(DWORD stage, IDirect3DBaseTexture9 *texture)
     auto *t = static_cast<Texture9 *>(texture);
     if (t && (t->device() != this || t->pool() == D3DPOOL_SYSTEMMEM || t->pool() == D3DPOOL_SCRATCH))
         return D3DERR_INVALIDCALL;
-    if ((state_.textures[stage] != nullptr) != (t != nullptr)) ffpDirty_ = true;
-    rebind<Texture9>(state_.textures[stage], t);
+    Texture9 *&slot = setTarget().textures[stage];
+    if (HeldStates *held = recordingHeld()) held->textures.set(stage);
+    else if ((slot != nullptr) != (t != nullptr)) ffpDirty_ = true;
+    rebind<Texture9>(slot, t);
     return D3D_OK;
 }
 
@@ -276,7 +292,8 @@ HRESULT Device9::SetSamplerState(DWORD sampler, D3DSAMPLERSTATETYPE type, DWORD 
     const auto guard = lock();
     const int slot = samplerSlot(sampler);
     if (slot < 0 || !isValidSamplerState(type)) return D3DERR_INVALIDCALL;
-    state_.samplerStates[size_t(slot)][type] = value;
+    setTarget().samplerStates[size_t(slot)][type] = value;
+    if (HeldStates *held = recordingHeld()) held->samplerStates[size_t(slot)].set(type);
     return D3D_OK;
 }
 
@@ -284,7 +301,8 @@ HRESULT Device9::SetScissorRect(const RECT *rect)
 {
     const auto guard = lock();
     if (!rect) return D3DERR_INVALIDCALL;
-    state_.scissorRect = *rect;
+    setTarget().scissorRect = *rect;
+    if (HeldStates *held = recordingHeld()) held->scissor = true;
     return D3D_OK;
 }
 
@@ -314,9 +332,7 @@ HRESULT Device9::SetFVF(DWORD fvf)
 {
     const auto guard = lock();
     if (fvf == 0) return D3D_OK;
-    VertexDeclaration9 *declaration = fvfDeclaration(fvf);
-    if (declaration != state_.vertexDeclaration) ffpDirty_ = true;
-    rebind<VertexDeclaration9>(state_.vertexDeclaration, declaration);
+    setDeclaration(fvfDeclaration(fvf));
     return D3D_OK;
 }
 
@@ -345,9 +361,7 @@ HRESULT Device9::CreateVertexDeclaration(const D3DVERTEXELEMENT9 *elements, IDir
 HRESULT Device9::SetVertexDeclaration(IDirect3DVertexDeclaration9 *declaration)
 {
     const auto guard = lock();
-    auto *d = static_cast<VertexDeclaration9 *>(declaration);
-    if (d != state_.vertexDeclaration) ffpDirty_ = true;
-    rebind<VertexDeclaration9>(state_.vertexDeclaration, d);
+    setDeclaration(static_cast<VertexDeclaration9 *>(declaration));
     return D3D_OK;
 }
 
@@ -365,7 +379,8 @@ HRESULT Device9::SetStreamSource(UINT stream, IDirect3DVertexBuffer9 *buffer, UI
     const auto guard = lock();
     if (stream >= kMaxStreams) return D3DERR_INVALIDCALL;
     if (offset & 3) return D3DERR_INVALIDCALL; // offsets are multiples of 4, as on D3D9 hardware
-    StreamSource &s = state_.streams[stream];
+    StreamSource &s = setTarget().streams[stream];
+    if (HeldStates *held = recordingHeld()) held->streams.set(stream);
     rebind<VertexBuffer9>(s.buffer, static_cast<VertexBuffer9 *>(buffer));
     s.offset = offset;
     s.stride = stride;
@@ -393,7 +408,8 @@ HRESULT Device9::SetStreamSourceFreq(UINT stream, UINT setting)
     if (stream >= kMaxStreams || setting == 0) return D3DERR_INVALIDCALL;
     if (kinds == (D3DSTREAMSOURCE_INDEXEDDATA | D3DSTREAMSOURCE_INSTANCEDATA)) return D3DERR_INVALIDCALL;
     if (stream == 0 && kinds == D3DSTREAMSOURCE_INSTANCEDATA) return D3DERR_INVALIDCALL;
-    state_.streams[stream].frequency = setting;
+    setTarget().streams[stream].frequency = setting;
+    if (HeldStates *held = recordingHeld()) held->frequencies.set(stream);
     return D3D_OK;
 }
 
@@ -408,7 +424,8 @@ HRESULT Device9::GetStreamSourceFreq(UINT stream, UINT *setting)
 HRESULT Device9::SetIndices(IDirect3DIndexBuffer9 *buffer)
 {
     const auto guard = lock();
-    rebind<IndexBuffer9>(state_.indices, static_cast<IndexBuffer9 *>(buffer));
+    rebind<IndexBuffer9>(setTarget().indices, static_cast<IndexBuffer9 *>(buffer));
+    if (HeldStates *held = recordingHeld()) held->indices = true;
     return D3D_OK;
 }
 
@@ -495,6 +512,35 @@ HRESULT Device9::ValidateDevice(DWORD *passes)
     const auto guard = lock();
     if (!passes) return D3DERR_INVALIDCALL;
     *passes = 1;
+    return D3D_OK;
+}
+
+HRESULT Device9::CreateStateBlock(D3DSTATEBLOCKTYPE type, IDirect3DStateBlock9 **block)
+{
+    const auto guard = lock();
+    if (!block) return D3DERR_INVALIDCALL;
+    *block = nullptr;
+    if (recording_ || (type != D3DSBT_ALL && type != D3DSBT_PIXELSTATE && type != D3DSBT_VERTEXSTATE))
+        return D3DERR_INVALIDCALL;
+    *block = new StateBlock9(this, type, state_);
+    return D3D_OK;
+}
+
+HRESULT Device9::BeginStateBlock()
+{
+    const auto guard = lock();
+    if (recording_) return D3DERR_INVALIDCALL;
+    recording_ = std::make_unique<BlockContents>();
+    return D3D_OK;
+}
+
+HRESULT Device9::EndStateBlock(IDirect3DStateBlock9 **block)
+{
+    const auto guard = lock();
+    if (!block) return D3DERR_INVALIDCALL;
+    *block = nullptr;
+    if (!recording_) return D3DERR_INVALIDCALL;
+    *block = new StateBlock9(this, std::move(recording_));
     return D3D_OK;
 }
 

@@ -40,20 +40,6 @@ HRESULT Device9::CreateCubeTexture(UINT, UINT, DWORD, D3DFORMAT, D3DPOOL, IDirec
     return notImplemented("IDirect3DDevice9::CreateCubeTexture");
 }
 
-HRESULT Device9::CreateStateBlock(D3DSTATEBLOCKTYPE, IDirect3DStateBlock9 **block)
-{
-    if (block) *block = nullptr;
-    return notImplemented("IDirect3DDevice9::CreateStateBlock");
-}
-
-HRESULT Device9::BeginStateBlock() { return notImplemented("IDirect3DDevice9::BeginStateBlock"); }
-
-HRESULT Device9::EndStateBlock(IDirect3DStateBlock9 **block)
-{
-    if (block) *block = nullptr;
-    return notImplemented("IDirect3DDevice9::EndStateBlock");
-}
-
 HRESULT Device9::SetPaletteEntries(UINT, const PALETTEENTRY *)
 {
     return notImplemented("IDirect3DDevice9::SetPaletteEntries");

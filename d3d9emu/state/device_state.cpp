@@ -167,6 +167,20 @@ D3DLIGHT9 defaultLight()
     return light;
 }
 
+D3DMATRIX *transformOf(DeviceState &s, D3DTRANSFORMSTATETYPE type)
+{
+    if (type >= 256 && type < 256 + int(kMaxWorldMatrices)) return &s.world[size_t(type) - 256];
+    if (type == D3DTS_VIEW) return &s.view;
+    if (type == D3DTS_PROJECTION) return &s.projection;
+    if (type >= D3DTS_TEXTURE0 && type <= D3DTS_TEXTURE7) return &s.textureTransform[size_t(type - D3DTS_TEXTURE0)];
+    return nullptr;
+}
+
+const D3DMATRIX *transformOf(const DeviceState &s, D3DTRANSFORMSTATETYPE type)
+{
+    return transformOf(const_cast<DeviceState &>(s), type);
+}
+
 D3DMATRIX identityMatrix()
 {
     D3DMATRIX m;

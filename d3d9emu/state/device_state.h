@@ -78,6 +78,11 @@ int samplerSlot(DWORD sampler);
 // The D3DLIGHT9 that LightEnable creates for an index that was never set.
 D3DLIGHT9 defaultLight();
 
+// The matrix of a transform state (VIEW, PROJECTION, TEXTURE0-7, WORLDMATRIX(0-255)), or
+// null for any other value.
+D3DMATRIX *transformOf(DeviceState &state, D3DTRANSFORMSTATETYPE type);
+const D3DMATRIX *transformOf(const DeviceState &state, D3DTRANSFORMSTATETYPE type);
+
 // The identity matrix.
 D3DMATRIX identityMatrix();
 

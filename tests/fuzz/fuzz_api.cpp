@@ -132,9 +132,11 @@ struct Session {
     IDirect3DSurface9 *surfaces[4] = {};
     IDirect3DQuery9 *queries[2] = {};
     IDirect3DVertexDeclaration9 *declarations[3] = {};
+    IDirect3DStateBlock9 *blocks[3] = {};
 
     void releaseAll()
     {
+        for (auto &o : blocks) release(o);
         for (auto &o : declarations) release(o);
         for (auto &o : vbs) release(o);
         for (auto &o : ibs) release(o);
@@ -160,10 +162,10 @@ D3DPRESENT_PARAMETERS presentParams(Input &in)
 void step(Session &s, Input &in)
 {
     IDirect3DDevice9 *d = s.device;
-    // The last four byte values are the calls added after the seeds were made (vertex
-    // declarations, stream frequencies), so that the seeds keep their meaning.
+    // The last eight byte values are the calls added after the seeds were made (vertex
+    // declarations, stream frequencies, state blocks), so that the seeds keep their meaning.
     const uint8_t op = in.u8();
-    switch (op < 252 ? op % 36 : 36 + (op - 252)) {
+    switch (op < 248 ? op % 36 : 36 + (op - 248)) {
     case 0: {
         auto &vb = slot(s.vbs, in);
         release(vb);
@@ -460,6 +462,28 @@ void step(Session &s, Input &in)
         }
         break;
     }
+    case 40: { // recording: begun, or ended into a slot (a recording never ended is left open)
+        if (in.u8() & 1) {
+            CHECK(d->BeginStateBlock());
+        } else {
+            auto &block = slot(s.blocks, in);
+            release(block);
+            CHECK(d->EndStateBlock(&block));
+        }
+        break;
+    }
+    case 41: {
+        auto &block = slot(s.blocks, in);
+        release(block);
+        CHECK(d->CreateStateBlock(D3DSTATEBLOCKTYPE(in.u8() % 5), &block));
+        break;
+    }
+    case 42: {
+        IDirect3DStateBlock9 *block = slot(s.blocks, in);
+        if (block) CHECK(in.u8() & 1 ? block->Apply() : block->Capture());
+        break;
+    }
+    case 43: release(slot(s.blocks, in)); break;
     default: { // StretchRect between any two surfaces
         IDirect3DSurface9 *src = slot(s.surfaces, in), *dst = slot(s.surfaces, in);
         RECT r = {in.u8(), in.u8(), in.u8(), in.u8()};
