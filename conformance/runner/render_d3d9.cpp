@@ -109,6 +109,9 @@ struct D3D9Renderer::Impl {
     IDirect3D9 *d3d = nullptr;
     IDirect3DDevice9 *device = nullptr;
     IDirect3DVertexBuffer9 *vb = nullptr;
+    IDirect3DVertexDeclaration9 *declaration = nullptr; // Scene::streams: the vertices in...
+    IDirect3DVertexBuffer9 *streams[3] = {};           // ...these, with these strides
+    UINT streamStrides[3] = {};
     IDirect3DIndexBuffer9 *ib = nullptr;
     IDirect3DSurface9 *readback = nullptr;
     ID3DXMesh *mesh = nullptr; // a D3DX shape scene's
@@ -125,6 +128,8 @@ struct D3D9Renderer::Impl {
         release(mesh);
         for (ID3DXFont *&f : fonts) release(f);
         release(vb);
+        for (IDirect3DVertexBuffer9 *&b : streams) release(b);
+        release(declaration);
         release(ib);
         release(readback);
         release(device);
@@ -133,6 +138,10 @@ struct D3D9Renderer::Impl {
 };
 
 namespace {
+
+// The scene's vertices through a vertex declaration, as Scene::streams names it.
+void makeStreams(IDirect3DDevice9 *device, const Scene &scene, IDirect3DVertexDeclaration9 *&declaration,
+                 IDirect3DVertexBuffer9 *(&streams)[3], UINT (&strides)[3]);
 
 // The scene's D3DX shape, made by D3DXCreate* with the scene's arguments.
 HRESULT createShape(IDirect3DDevice9 *device, const Scene &scene, ID3DXMesh **mesh)
@@ -272,6 +281,7 @@ D3D9Renderer::D3D9Renderer(const std::string &method, const Scene &scene) : impl
         std::memcpy(p, bytes.data(), bytes.size());
         m.vb->Unlock();
     }
+    if (!scene.streams.empty()) makeStreams(m.device, scene, m.declaration, m.streams, m.streamStrides);
     for (const Text &t : scene.texts) {
         ID3DXFont *font = nullptr;
         if (FAILED(D3DXCreateFontA(m.device, t.height, 0, UINT(t.weight), 1, t.italic, DEFAULT_CHARSET,
@@ -297,6 +307,81 @@ D3D9Renderer::D3D9Renderer(const std::string &method, const Scene &scene) : impl
 }
 
 D3D9Renderer::~D3D9Renderer() = default;
+
+namespace {
+
+void makeStreams(IDirect3DDevice9 *device, const Scene &scene, IDirect3DVertexDeclaration9 *&declaration,
+                 IDirect3DVertexBuffer9 *(&streams)[3], UINT (&strides)[3])
+{
+    const bool three = scene.streams == "three";
+    if (!three && scene.streams != "packed") throw std::runtime_error(scene.name + ": unknown streams " + scene.streams);
+    std::vector<D3DVERTEXELEMENT9> elements;
+    std::vector<uint8_t> bytes[3];
+    auto element = [&](int stream, BYTE type, BYTE usage, BYTE index, UINT size) {
+        elements.push_back({WORD(stream), WORD(strides[stream]), type, D3DDECLMETHOD_DEFAULT, usage, index});
+        strides[stream] += size;
+    };
+    const bool normal = scene.hasNormal && !scene.transformed;
+    if (scene.transformed) element(0, D3DDECLTYPE_FLOAT4, D3DDECLUSAGE_POSITIONT, 0, 16);
+    else element(0, D3DDECLTYPE_FLOAT3, D3DDECLUSAGE_POSITION, 0, 12);
+    if (normal) element(three ? 1 : 0, three ? D3DDECLTYPE_FLOAT3 : D3DDECLTYPE_SHORT4N, D3DDECLUSAGE_NORMAL, 0, three ? 12 : 8);
+    if (scene.hasDiffuse) element(three ? 1 : 0, three ? D3DDECLTYPE_D3DCOLOR : D3DDECLTYPE_UBYTE4N, D3DDECLUSAGE_COLOR, 0, 4);
+    if (scene.hasSpecular)
+        element(three ? 2 : 0, three ? D3DDECLTYPE_D3DCOLOR : D3DDECLTYPE_FLOAT4, D3DDECLUSAGE_COLOR, 1, three ? 4 : 16);
+    if (scene.texCoords)
+        element(three ? 2 : 0, BYTE(D3DDECLTYPE_FLOAT1 + scene.texCoords - 1), D3DDECLUSAGE_TEXCOORD, 0,
+                4 * UINT(scene.texCoords));
+    for (const Vertex &v : scene.vertices)
+        for (const D3DVERTEXELEMENT9 &e : elements) {
+            std::vector<uint8_t> &out = bytes[e.Stream];
+            auto put = [&](const void *p, size_t n) {
+                out.insert(out.end(), static_cast<const uint8_t *>(p), static_cast<const uint8_t *>(p) + n);
+            };
+            auto rgba = [](uint32_t c, float f[4]) {
+                f[0] = float((c >> 16) & 0xFF) / 255.0f, f[1] = float((c >> 8) & 0xFF) / 255.0f;
+                f[2] = float(c & 0xFF) / 255.0f, f[3] = float(c >> 24) / 255.0f;
+            };
+            if (e.Usage == D3DDECLUSAGE_POSITION || e.Usage == D3DDECLUSAGE_POSITIONT) {
+                const float p[4] = {float(v.position[0]), float(v.position[1]), float(v.position[2]), float(v.position[3])};
+                put(p, e.Usage == D3DDECLUSAGE_POSITIONT ? 16 : 12);
+            } else if (e.Usage == D3DDECLUSAGE_NORMAL && e.Type == D3DDECLTYPE_FLOAT3) {
+                const float n[3] = {float(v.normal[0]), float(v.normal[1]), float(v.normal[2])};
+                put(n, 12);
+            } else if (e.Usage == D3DDECLUSAGE_NORMAL) { // SHORT4N, the fourth unused
+                int16_t n[4] = {};
+                for (int i = 0; i < 3; ++i) n[i] = int16_t(std::lround(std::clamp(v.normal[i], -1.0, 1.0) * 32767.0));
+                put(n, 8);
+            } else if (e.Usage == D3DDECLUSAGE_COLOR && e.Type == D3DDECLTYPE_D3DCOLOR) {
+                put(e.UsageIndex ? &v.specular : &v.diffuse, 4);
+            } else if (e.Usage == D3DDECLUSAGE_COLOR && e.Type == D3DDECLTYPE_UBYTE4N) { // R, G, B, A bytes
+                const uint32_t c = v.diffuse;
+                const uint8_t b[4] = {uint8_t(c >> 16), uint8_t(c >> 8), uint8_t(c), uint8_t(c >> 24)};
+                put(b, 4);
+            } else if (e.Usage == D3DDECLUSAGE_COLOR) { // FLOAT4
+                float f[4];
+                rgba(e.UsageIndex ? v.specular : v.diffuse, f);
+                put(f, 16);
+            } else {
+                const float t[4] = {float(v.tex[0]), float(v.tex[1]), float(v.tex[2]), float(v.tex[3])};
+                put(t, 4 * size_t(scene.texCoords));
+            }
+        }
+    elements.push_back(D3DDECL_END());
+    if (FAILED(device->CreateVertexDeclaration(elements.data(), &declaration)))
+        throw std::runtime_error("cannot make the vertex declaration of " + scene.name);
+    for (int i = 0; i < 3; ++i) {
+        if (bytes[i].empty()) continue;
+        void *p = nullptr;
+        if (FAILED(device->CreateVertexBuffer(UINT(bytes[i].size()), D3DUSAGE_WRITEONLY, 0, D3DPOOL_MANAGED,
+                                              &streams[i], nullptr)) ||
+            FAILED(streams[i]->Lock(0, 0, &p, 0)))
+            throw std::runtime_error("cannot make a vertex stream of " + scene.name);
+        std::memcpy(p, bytes[i].data(), bytes[i].size());
+        streams[i]->Unlock();
+    }
+}
+
+} // namespace
 
 void D3D9Renderer::draw(size_t frame, uint32_t clearColor)
 {
@@ -352,6 +437,10 @@ void D3D9Renderer::draw(size_t frame, uint32_t clearColor)
     d->BeginScene();
     d->SetFVF(m.fvf);
     d->SetStreamSource(0, m.vb, 0, m.stride);
+    if (m.declaration) {
+        d->SetVertexDeclaration(m.declaration);
+        for (UINT i = 0; i < 3; ++i) d->SetStreamSource(i, m.streams[i], 0, m.streamStrides[i]);
+    }
     if (m.mesh) {
         m.mesh->DrawSubset(0); // SetFVF, SetStreamSource, SetIndices and the draw, as D3DX does them
     } else if (m.primitiveCount && m.vb) {

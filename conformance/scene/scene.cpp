@@ -107,6 +107,7 @@ Scene loadScene(const std::string &path)
             s.vertices.push_back(x);
         }
         if (j.contains("indices")) s.indices = j["indices"].get<std::vector<uint32_t>>();
+        s.streams = j.value("streams", "");
         if (j.contains("texts"))
             for (const json &t : j["texts"]) {
                 Text x;

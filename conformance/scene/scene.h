@@ -77,6 +77,11 @@ struct Scene {
     // D3DXCreate*'s numeric arguments): the runner draws it with ID3DXMesh::DrawSubset and
     // puts its vertices and faces in `vertices` and `indices` for the reference.
     std::string d3dxShape;
+    // How the runner feeds the vertices to the device: "" one FVF stream; "three" a vertex
+    // declaration over three streams (position; normal and diffuse; specular and texture
+    // coordinates); "packed" one stream of declaration types (SHORT4N normal, UBYTE4N
+    // diffuse, FLOAT4 specular). The reference reads the same vertices as doubles.
+    std::string streams;
     std::vector<double> d3dxArgs;
     std::vector<Text> texts; // drawn after the primitives
     double world[16], view[16], projection[16];

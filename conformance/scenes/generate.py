@@ -669,6 +669,26 @@ def d3dx_text():
     return out
 
 
+def streams(scenes):
+    """Scenes of the other categories drawn again through vertex declarations: over three
+    streams, and packed in declaration types (SHORT4N normals, UBYTE4N diffuse, FLOAT4
+    specular). The reference reads the vertices as it always does."""
+    chosen = ["ffp_spot_lv1_spec1_specular-color2_norm1", "ffp_point_lv0_spec1_diffuse-color1_norm0",
+              "lights_8_mixed_sparse_indices", "lighting_off_vertex_colors", "fog_from_specular_alpha",
+              "stage_op_modulate", "stage_arg_specular", "texgen_cameraspacereflectionvector_localviewer1",
+              "sampler_trilinear_perspective_floor"]
+    by_name = {s["name"]: s for s in scenes}
+    out = []
+    for name in chosen:
+        for layout in ("three", "packed"):
+            s = json.loads(json.dumps(by_name[name]))
+            s["name"] = f"streams_{layout}_{name}"
+            s["category"] = "streams"
+            s["streams"] = layout
+            out.append(s)
+    return out
+
+
 def main():
     outdir = sys.argv[1]
     os.makedirs(outdir, exist_ok=True)
@@ -677,6 +697,7 @@ def main():
             os.remove(os.path.join(outdir, old))
     scenes = (ffp_cross() + one_at_a_time() + raster() + stability() + series() + pixel_pipeline() + d3dx_shapes()
               + d3dx_text())
+    scenes += streams(scenes)
     names = set()
     for s in scenes:
         assert s["name"] not in names, s["name"]
