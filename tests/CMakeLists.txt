@@ -5,6 +5,7 @@ include(GoogleTest)
 # the library's internal headers).
 add_executable(d3d9emu_tests
   test_buffers.cpp
+  test_clip_planes.cpp
   test_d3dx_font.cpp
   test_d3dx_math.cpp
   test_d3dx_mesh.cpp

@@ -112,6 +112,7 @@ struct Lit {
     double clip[4];
     double color[8]; // diffuse rgba, specular rgba
     double tex[kStages][4];
+    double planeDistance[6]; // to each user clip plane, in world space (>= 0: kept)
 };
 
 struct Pipeline {
@@ -143,6 +144,7 @@ struct Pipeline {
     Lit run(const Vertex &v) const
     {
         Lit out = light(v);
+        clipDistances(v, out.planeDistance);
         for (int st = 0; st < kStages; ++st) coordinates(v, st, out.tex[st]);
         const uint32_t vertexFog = s.state("FOGVERTEXMODE", 0), tableFog = s.state("FOGTABLEMODE", 0);
         if (!s.transformed && s.state("FOGENABLE", 0) && tableFog == 0 && vertexFog >= 1 && vertexFog <= 3) {
@@ -200,6 +202,22 @@ struct Pipeline {
         const uint32_t count = s.stageState(size_t(stage), "TEXTURETRANSFORMFLAGS", 0) & 0xFF;
         if (!s.transformed && count >= 1 && count <= 4) transform(t, s.textureMatrix, out);
         else std::copy(t, t + 4, out);
+    }
+
+    // D3D9's fixed-function clip planes are in world space: the distance of the vertex's
+    // world position to each enabled one (with CLIPPING on, for vertices not pre-transformed).
+    void clipDistances(const Vertex &v, double out[6]) const
+    {
+        const uint32_t enabled = s.transformed || !s.state("CLIPPING", 1) ? 0 : s.state("CLIPPLANEENABLE", 0);
+        const double p[4] = {v.position[0], v.position[1], v.position[2], 1.0};
+        double w[4];
+        transform(p, s.world, w);
+        for (size_t i = 0; i < 6; ++i) {
+            out[i] = 1.0;
+            if (!(enabled & (1u << i)) || i >= s.clipPlanes.size()) continue;
+            const std::array<double, 4> &q = s.clipPlanes[i];
+            out[i] = q[0] * w[0] + q[1] * w[1] + q[2] * w[2] + q[3] * w[3];
+        }
     }
 
     Lit light(const Vertex &v) const
@@ -628,29 +646,65 @@ bool toScreen(const Scene &s, const Lit &v, Screen &out)
     return true;
 }
 
-// Clips a polygon in clip space against 0 <= z and z <= w (D3D9's near and far planes).
-std::vector<Lit> clipNearFar(std::vector<Lit> poly)
+// A point between two vertices, every value interpolated linearly in clip space.
+Lit between(const Lit &a, const Lit &b, double t)
 {
-    for (int plane = 0; plane < 2; ++plane) {
-        auto dist = [plane](const Lit &v) { return plane == 0 ? v.clip[2] : v.clip[3] - v.clip[2]; };
+    Lit m;
+    for (int k = 0; k < 4; ++k) m.clip[k] = a.clip[k] + (b.clip[k] - a.clip[k]) * t;
+    for (int k = 0; k < 8; ++k) m.color[k] = a.color[k] + (b.color[k] - a.color[k]) * t;
+    for (int st = 0; st < kStages; ++st)
+        for (int k = 0; k < 4; ++k) m.tex[st][k] = a.tex[st][k] + (b.tex[st][k] - a.tex[st][k]) * t;
+    for (int k = 0; k < 6; ++k) m.planeDistance[k] = a.planeDistance[k] + (b.planeDistance[k] - a.planeDistance[k]) * t;
+    return m;
+}
+
+// Signed distance to clip plane k: D3D9's near (0 <= z) and far (z <= w), then the six user planes.
+double planeDistance(const Lit &v, int k)
+{
+    return k == 0 ? v.clip[2] : k == 1 ? v.clip[3] - v.clip[2] : v.planeDistance[k - 2];
+}
+
+// Clips a polygon in clip space against the first `planes` of near, far and the user planes.
+std::vector<Lit> clipPolygon(std::vector<Lit> poly, int planes)
+{
+    for (int plane = 0; plane < planes; ++plane) {
+        auto dist = [plane](const Lit &v) { return planeDistance(v, plane); };
         std::vector<Lit> out;
         for (size_t i = 0; i < poly.size(); ++i) {
             const Lit &a = poly[i], &b = poly[(i + 1) % poly.size()];
             const double da = dist(a), db = dist(b);
             if (da >= 0) out.push_back(a);
-            if ((da >= 0) != (db >= 0)) {
-                const double t = da / (da - db);
-                Lit m;
-                for (int k = 0; k < 4; ++k) m.clip[k] = a.clip[k] + (b.clip[k] - a.clip[k]) * t;
-                for (int k = 0; k < 8; ++k) m.color[k] = a.color[k] + (b.color[k] - a.color[k]) * t;
-                for (int st = 0; st < kStages; ++st)
-                    for (int k = 0; k < 4; ++k) m.tex[st][k] = a.tex[st][k] + (b.tex[st][k] - a.tex[st][k]) * t;
-                out.push_back(m);
-            }
+            if ((da >= 0) != (db >= 0)) out.push_back(between(a, b, da / (da - db)));
         }
         poly = out;
     }
     return poly;
+}
+
+// A line cut to its part inside the user clip planes; false when none is left.
+bool clipSegment(Lit &a, Lit &b)
+{
+    double t0 = 0, t1 = 1;
+    for (int k = 0; k < 6; ++k) {
+        const double da = a.planeDistance[k], db = b.planeDistance[k];
+        if (da < 0 && db < 0) return false;
+        if (da >= 0 && db >= 0) continue;
+        const double t = da / (da - db);
+        if (da < 0) t0 = std::max(t0, t);
+        else t1 = std::min(t1, t);
+    }
+    if (!(t0 <= t1)) return false;
+    const Lit a0 = a;
+    if (t0 > 0) a = between(a0, b, t0);
+    if (t1 < 1) b = between(a0, b, t1);
+    return true;
+}
+
+bool insideUserPlanes(const Lit &v)
+{
+    for (double d : v.planeDistance)
+        if (!(d >= 0)) return false;
+    return true;
 }
 
 bool finite(const Lit &v)
@@ -795,7 +849,10 @@ void drawTriangle(Target &t, const Scene &s, Lit a, Lit b, Lit c)
         for (Lit *v : {&b, &c}) std::copy(a.color, a.color + 8, v->color);
     if (!finite(a) || !finite(b) || !finite(c)) return;
     std::vector<Lit> poly = {a, b, c};
-    if (!s.transformed) poly = clipNearFar(poly);
+    // Outline and corners are cut by the user planes as lines and points are, after the
+    // near and far planes; filled triangles by all of them.
+    const uint32_t fill = s.state("FILLMODE", 3);
+    if (!s.transformed) poly = clipPolygon(poly, fill == 3 ? 8 : 2);
     std::vector<Screen> screen(poly.size());
     for (size_t i = 0; i < poly.size(); ++i)
         if (!toScreen(s, poly[i], screen[i])) return;
@@ -806,13 +863,17 @@ void drawTriangle(Target &t, const Scene &s, Lit a, Lit b, Lit c)
     // A triangle of no area has no facing and is not drawn, in any fill mode.
     const uint32_t cull = s.state("CULLMODE", 3);
     if (area == 0 || (cull == 3 && area < 0) || (cull == 2 && area > 0)) return;
-    const uint32_t fill = s.state("FILLMODE", 3);
     if (fill == 3) {
         for (size_t i = 1; i + 1 < screen.size(); ++i) fillTriangle(t, screen[0], screen[i], screen[i + 1]);
     } else if (fill == 2) {
-        for (size_t i = 0; i < screen.size(); ++i) drawLine(t, screen[i], screen[(i + 1) % screen.size()], false);
+        for (size_t i = 0; i < poly.size(); ++i) {
+            Lit from = poly[i], to = poly[(i + 1) % poly.size()];
+            Screen sf, st;
+            if (clipSegment(from, to) && toScreen(s, from, sf) && toScreen(s, to, st)) drawLine(t, sf, st, false);
+        }
     } else {
-        for (const Screen &p : screen) drawPoint(t, p);
+        for (size_t i = 0; i < poly.size(); ++i)
+            if (insideUserPlanes(poly[i])) drawPoint(t, screen[i]);
     }
 }
 
@@ -914,13 +975,13 @@ Image renderReference(const Scene &s, size_t frame)
             Screen a, b;
             Lit la = at(i), lb = at(i + 1);
             if (s.state("SHADEMODE", 2) == 1) std::copy(la.color, la.color + 8, lb.color);
-            if (finite(la) && finite(lb) && toScreen(s, la, a) && toScreen(s, lb, b))
+            if (finite(la) && finite(lb) && clipSegment(la, lb) && toScreen(s, la, a) && toScreen(s, lb, b))
                 drawLine(target, a, b, s.state("LASTPIXEL", 1) != 0);
         }
     } else if (s.primitive == "pointlist") {
         for (size_t i = 0; i < n; ++i) {
             Screen p;
-            if (finite(at(i)) && toScreen(s, at(i), p)) drawPoint(target, p);
+            if (finite(at(i)) && insideUserPlanes(at(i)) && toScreen(s, at(i), p)) drawPoint(target, p);
         }
     }
     drawTexts(s, image);

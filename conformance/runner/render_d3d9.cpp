@@ -58,6 +58,8 @@ const std::map<std::string, D3DRENDERSTATETYPE> kStates = {
     {"CCW_STENCILPASS", D3DRS_CCW_STENCILPASS},
     {"CCW_STENCILFUNC", D3DRS_CCW_STENCILFUNC},
     {"DEPTHBIAS", D3DRS_DEPTHBIAS},
+    {"CLIPPLANEENABLE", D3DRS_CLIPPLANEENABLE},
+    {"CLIPPING", D3DRS_CLIPPING},
     {"SLOPESCALEDEPTHBIAS", D3DRS_SLOPESCALEDEPTHBIAS},
 };
 
@@ -432,6 +434,11 @@ void D3D9Renderer::draw(size_t frame, uint32_t clearColor)
         x.Phi = float(l.phi);
         d->SetLight(l.index, &x);
         d->LightEnable(l.index, l.enabled);
+    }
+    for (size_t i = 0; i < s.clipPlanes.size(); ++i) {
+        const float plane[4] = {float(s.clipPlanes[i][0]), float(s.clipPlanes[i][1]), float(s.clipPlanes[i][2]),
+                                float(s.clipPlanes[i][3])};
+        d->SetClipPlane(DWORD(i), plane);
     }
     d->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL, clearColor, 1.0f, 0);
     d->BeginScene();

@@ -108,6 +108,12 @@ Scene loadScene(const std::string &path)
         }
         if (j.contains("indices")) s.indices = j["indices"].get<std::vector<uint32_t>>();
         s.streams = j.value("streams", "");
+        if (j.contains("clipPlanes"))
+            for (const json &p : j["clipPlanes"]) {
+                std::array<double, 4> plane{};
+                for (size_t i = 0; i < 4; ++i) plane[i] = number(p.at(i));
+                s.clipPlanes.push_back(plane);
+            }
         if (j.contains("texts"))
             for (const json &t : j["texts"]) {
                 Text x;

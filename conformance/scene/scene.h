@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -82,6 +83,8 @@ struct Scene {
     // coordinates); "packed" one stream of declaration types (SHORT4N normal, UBYTE4N
     // diffuse, FLOAT4 specular). The reference reads the same vertices as doubles.
     std::string streams;
+    // User clip planes (SetClipPlane, world space), enabled by the CLIPPLANEENABLE state.
+    std::vector<std::array<double, 4>> clipPlanes;
     std::vector<double> d3dxArgs;
     std::vector<Text> texts; // drawn after the primitives
     double world[16], view[16], projection[16];

@@ -669,6 +669,52 @@ def d3dx_text():
     return out
 
 
+def clip_planes():
+    """User clip planes (world space): a lit sphere cut by one, two and six planes, moved by
+    its world matrix and seen from a turned camera; lines, points, wireframe, a textured
+    quad cut through its texture coordinates, and CLIPPING off."""
+    out = []
+    sv, si = sphere(colors=True)
+    lit = {"lights": [light(DIRECTIONAL)], "fvf": {"normal": True, "diffuse": True, "specular": True},
+           "states": {"SPECULARENABLE": 1, "DIFFUSEMATERIALSOURCE": COLOR1}}
+
+    def case(name, planes, enable, **kw):
+        args = dict(lit)
+        args.update(kw)
+        args["states"] = dict(lit["states"], CLIPPLANEENABLE=enable, **kw.get("states", {}))
+        out.append(scene("clip_" + name, category="clip", vertices=kw.pop("vertices", sv),
+                         indices=kw.pop("indices", si), clipPlanes=planes,
+                         **{k: v for k, v in args.items() if k not in ("vertices", "indices")}))
+
+    case("one_plane", [[1.0, 0.3, 0.0, -0.2]], 1)
+    case("two_planes", [[1.0, 0.0, 0.0, 0.1], [0.0, -1.0, 0.2, 0.35]], 3)
+    case("six_planes", [[1, 0, 0, 0.7], [-1, 0, 0, 0.7], [0, 1, 0, 0.6], [0, -1, 0, 0.6], [0, 0, 1, 0.8],
+                        [0.5, 0.5, -1, 0.9]], 0x3F)
+    case("plane_not_enabled", [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]], 2)
+    case("world_moved", [[1.0, 0.0, 0.0, -0.3]], 1, world=mul(rotation_y(0.9), [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0,
+                                                                                  0.4, 0.1, 0.2, 1]))
+    case("camera_turned", [[0.0, 1.0, 0.5, 0.1]], 1, view=look_at([2.0, 1.5, -3.5], [0, 0, 0], [0, 1, 0]))
+    case("clipping_off", [[1.0, 0.0, 0.0, 0.0]], 1, states={"CLIPPING": 0})
+    case("wireframe", [[1.0, 0.3, 0.0, -0.2]], 1, states={"FILLMODE": FILL_WIREFRAME, "LIGHTING": 0},
+         tolerance=40, note="as raster_fill_wireframe: where two edges meet, the edge drawn last (here with "
+         "the vertex specular added, so neighbours differ more)")
+    case("point_fill", [[1.0, 0.3, 0.0, -0.2]], 1, states={"FILLMODE": FILL_POINT, "LIGHTING": 0})
+    # A line fan from the centre and the sphere's vertices as points.
+    rays = []
+    for k in range(16):
+        a = 2 * math.pi * k / 16
+        rays += [{"p": [0.0, 0.0, 0.0], "n": [0, 0, -1], "d": 0xFFFFFFFF},
+                 {"p": [1.6 * math.cos(a), 1.6 * math.sin(a), 0.0], "n": [0, 0, -1], "d": 0xFF40C0FF}]
+    out.append(scene("clip_lines", category="clip", vertices=rays, primitive="linelist",
+                     fvf={"normal": True, "diffuse": True}, clipPlanes=[[1.0, -0.5, 0.0, 0.15]],
+                     states={"LIGHTING": 0, "CLIPPLANEENABLE": 1}))
+    # Turned a little: the sphere's rings would put points exactly on pixel edges.
+    out.append(scene("clip_points", category="clip", vertices=sv, primitive="pointlist", world=rotation_y(0.37),
+                     fvf={"normal": True, "diffuse": True}, clipPlanes=[[0.0, 1.0, 0.0, -0.1]],
+                     states={"LIGHTING": 0, "CLIPPLANEENABLE": 1}))
+    return out
+
+
 def streams(scenes):
     """Scenes of the other categories drawn again through vertex declarations: over three
     streams, and packed in declaration types (SHORT4N normals, UBYTE4N diffuse, FLOAT4
@@ -696,7 +742,7 @@ def main():
         if old.endswith(".json"):
             os.remove(os.path.join(outdir, old))
     scenes = (ffp_cross() + one_at_a_time() + raster() + stability() + series() + pixel_pipeline() + d3dx_shapes()
-              + d3dx_text())
+              + d3dx_text() + clip_planes())
     scenes += streams(scenes)
     names = set()
     for s in scenes:

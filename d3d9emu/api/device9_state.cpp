@@ -28,6 +28,7 @@ bool affectsFfp(D3DRENDERSTATETYPE state)
     case D3DRS_TEXTUREFACTOR: case D3DRS_ALPHATESTENABLE: case D3DRS_ALPHAFUNC:
     case D3DRS_FOGENABLE: case D3DRS_FOGCOLOR: case D3DRS_FOGTABLEMODE: case D3DRS_FOGVERTEXMODE:
     case D3DRS_FOGSTART: case D3DRS_FOGEND: case D3DRS_FOGDENSITY: case D3DRS_RANGEFOGENABLE:
+    case D3DRS_CLIPPLANEENABLE: case D3DRS_CLIPPING:
         return true;
     default:
         return false;
@@ -195,8 +196,10 @@ HRESULT Device9::SetClipPlane(DWORD index, const float *plane)
 {
     const auto guard = lock();
     if (!plane || index >= kMaxClipPlanes) return D3DERR_INVALIDCALL;
-    std::memcpy(setTarget().clipPlanes[index].data(), plane, sizeof(float) * 4);
+    float *slot = setTarget().clipPlanes[index].data();
     if (HeldStates *held = recordingHeld()) held->clipPlanes.set(index);
+    else if (std::memcmp(slot, plane, sizeof(float) * 4) != 0) ffpDirty_ = true;
+    std::memcpy(slot, plane, sizeof(float) * 4);
     return D3D_OK;
 }
 

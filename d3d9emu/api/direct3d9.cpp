@@ -225,7 +225,7 @@ void fillCaps(D3DCAPS9 &c, D3DDEVTYPE type)
                              D3DVTXPCAPS_POSITIONALLIGHTS | D3DVTXPCAPS_LOCALVIEWER | D3DVTXPCAPS_TEXGEN |
                              D3DVTXPCAPS_TEXGEN_SPHEREMAP;
     c.MaxActiveLights = kMaxActiveLights;
-    c.MaxUserClipPlanes = 0;
+    c.MaxUserClipPlanes = 6; // in world space, for triangles, lines and points
     c.MaxVertexBlendMatrices = 0;
     c.MaxVertexBlendMatrixIndex = 0;
     c.MaxPointSize = 64.0f;

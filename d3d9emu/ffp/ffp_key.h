@@ -64,6 +64,8 @@ struct FfpKey {
     uint8_t fog;
     uint8_t tableFog;
     uint8_t wFog;
+    // User clip planes: bit i, plane i of FfpConstants::clipPlanes clips (never for XYZRHW).
+    uint8_t clipPlanes;
     StageKey stages[kMaxTextureStages];
 
     FfpKey() { std::memset(this, 0, sizeof *this); }
@@ -107,6 +109,8 @@ struct FfpConstants {
     // BUMPENVMAP stages: D3DTSS_BUMPENVMAT00, 01, 10, 11; BUMPENVLSCALE and LOFFSET.
     float bumpMatrix[kMaxTextureStages][4];
     float bumpLuminance[kMaxTextureStages][2];
+    // The user clip planes in clip space: a vertex stays where dot(plane, clip position) >= 0.
+    float clipPlanes[kMaxClipPlanes][4];
 };
 
 // D3D9's fog factor (1: no fog) of a distance or depth `d`: LINEAR (end - d) / (end - start),

@@ -179,6 +179,35 @@ float fogFactor(uint8_t mode, float d, const FfpConstants &c)
     return f > 0.0f ? (f < 1.0f ? f : 1.0f) : 0.0f; // NaN -> 0: all fog
 }
 
+namespace {
+
+// D3D9 gives fixed function's clip planes in world space: a vertex stays where
+// dot(plane, (x, y, z, 1)) >= 0 of its world position. With clip = viewProj * world that is
+// dot(inverse(viewProj)^T plane, clip): the planes go on in clip space, where the CPU
+// clipper and Vulkan's clip distances work. A singular view * projection (no world space to
+// go back to) clips nothing; so does a plane that is not finite there.
+void reduceClipPlanes(const DeviceState &state, const FvfLayout &layout, const glm::mat4 &viewProj, FfpKey &key,
+                      FfpConstants &c)
+{
+    // D3DRS_CLIPPING FALSE promises geometry inside the view: nothing is clipped (Wine, too).
+    const DWORD enabled = state.renderStates[D3DRS_CLIPPLANEENABLE] & ((1u << kMaxClipPlanes) - 1);
+    if (!enabled || layout.transformed || !state.renderStates[D3DRS_CLIPPING]) return;
+    const glm::dmat4 vp(viewProj);
+    const double det = glm::determinant(vp);
+    if (!(det != 0.0 && std::isfinite(det))) return;
+    const glm::dmat4 toClip = glm::transpose(glm::inverse(vp));
+    for (unsigned i = 0; i < kMaxClipPlanes; ++i) {
+        if (!(enabled & (1u << i))) continue;
+        const std::array<float, 4> &p = state.clipPlanes[i];
+        const glm::dvec4 q = toClip * glm::dvec4(p[0], p[1], p[2], p[3]);
+        if (!(std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w))) continue;
+        for (int k = 0; k < 4; ++k) c.clipPlanes[i][k] = float(q[k]);
+        key.clipPlanes |= uint8_t(1u << i);
+    }
+}
+
+} // namespace
+
 unsigned activeLights(const DeviceState &state, const LightSlot *out[kMaxActiveLights])
 {
     unsigned n = 0;
@@ -211,6 +240,7 @@ void reduceFfp(const DeviceState &state, const FvfLayout &layout, FfpKey &key, F
     reduceStages(state, layout, key, c);
     reduceFog(state, layout, key, c);
     key.alphaTest = rs[D3DRS_ALPHATESTENABLE] != 0 && rs[D3DRS_ALPHAFUNC] != D3DCMP_ALWAYS;
+    reduceClipPlanes(state, layout, proj * view, key, c);
 
     // Normals go to camera space by the inverse transpose of world*view; in GLM's
     // column-vector terms that is transpose(inverse(m3)).

@@ -4,19 +4,23 @@
 
 namespace d3d9emu::backend::cpu {
 
-constexpr unsigned kPlaneCount = 6;
-
 void Clipper::setViewport(float width, float height)
 {
     kx_ = 1.0f + 2.0f * kGuardBandPixels / std::max(width, 1.0f);
     ky_ = 1.0f + 2.0f * kGuardBandPixels / std::max(height, 1.0f);
 }
 
+void Clipper::setUserPlanes(unsigned mask, const float planes[kMaxClipPlanes][4])
+{
+    planes_ = 0x3F | (mask & ((1u << kMaxClipPlanes) - 1)) << 6;
+    std::copy(&planes[0][0], &planes[0][0] + 4 * kMaxClipPlanes, &user_[0][0]);
+}
+
 unsigned Clipper::outcode(const ClipVertex &v) const
 {
     unsigned code = 0;
-    for (unsigned p = 0; p < kPlaneCount; ++p)
-        if (!(distance(p, v) >= 0.0f)) code |= 1u << p;
+    for (unsigned p = 0; p < kClipPlanes; ++p)
+        if ((planes_ >> p & 1) && !(distance(p, v) >= 0.0f)) code |= 1u << p;
     return code;
 }
 
@@ -35,7 +39,7 @@ ClipVertex lerp(const ClipVertex &a, const ClipVertex &b, float t)
 }
 
 unsigned Clipper::clipTriangle(const ClipVertex &a, const ClipVertex &b, const ClipVertex &c,
-                               ClipVertex out[kMaxClippedVertices]) const
+                               ClipVertex out[kMaxClippedVertices], unsigned kinds) const
 {
     ClipVertex bufferA[kMaxClippedVertices], bufferB[kMaxClippedVertices];
     ClipVertex *in = bufferA, *next = bufferB;
@@ -43,8 +47,8 @@ unsigned Clipper::clipTriangle(const ClipVertex &a, const ClipVertex &b, const C
     in[1] = b;
     in[2] = c;
     unsigned count = 3;
-    const unsigned codes = outcode(a) | outcode(b) | outcode(c);
-    for (unsigned p = 0; p < kPlaneCount && count > 0; ++p) {
+    const unsigned codes = (outcode(a) | outcode(b) | outcode(c)) & kinds;
+    for (unsigned p = 0; p < kClipPlanes && count > 0; ++p) {
         if (!(codes & (1u << p))) continue;
         unsigned n = 0;
         for (unsigned i = 0; i < count; ++i) {
@@ -63,10 +67,11 @@ unsigned Clipper::clipTriangle(const ClipVertex &a, const ClipVertex &b, const C
     return count;
 }
 
-bool Clipper::clipLine(ClipVertex &a, ClipVertex &b) const
+bool Clipper::clipLine(ClipVertex &a, ClipVertex &b, unsigned kinds) const
 {
     float t0 = 0.0f, t1 = 1.0f;
-    for (unsigned p = 0; p < kPlaneCount; ++p) {
+    for (unsigned p = 0; p < kClipPlanes; ++p) {
+        if (!((planes_ & kinds) >> p & 1)) continue;
         const float da = distance(p, a), db = distance(p, b);
         if (da >= 0.0f && db >= 0.0f) continue;
         if (!(da >= 0.0f) && !(db >= 0.0f)) return false;

@@ -261,10 +261,10 @@ void CpuBackend::emitPolygon(const DrawCall &call, const ScreenVertex *screen, u
 
 // An outcode bit above the clipper's planes: the vertex has no position to draw with
 // (not finite, not rasterizable, or 1/w overflows). Every primitive with one is dropped.
-constexpr uint8_t kNotFinite = 0x80;
+constexpr uint16_t kNotFinite = 0x8000;
 // A pre-transformed vertex, finite, outside the square the rasteriser takes.
-constexpr uint8_t kOutsideBand = 0x40;
-constexpr uint8_t kPlaneBits = 0x3F;
+constexpr uint16_t kOutsideBand = 0x4000;
+constexpr uint16_t kPlaneBits = (1u << kClipPlanes) - 1;
 
 void CpuBackend::projectVertices(const DrawCall &call)
 {
@@ -281,7 +281,7 @@ void CpuBackend::projectVertices(const DrawCall &call)
             } else if (!finitePosition(v)) {
                 outcodes_[i] = kNotFinite;
             } else {
-                const uint8_t code = uint8_t(clipper_.outcode(v));
+                const uint16_t code = uint16_t(clipper_.outcode(v));
                 // A vertex inside every plane stays in any clipped polygon, so one whose
                 // projection fails ends its triangle.
                 outcodes_[i] = code == 0 && !toScreen(v, screen_[i]) ? kNotFinite : code;
@@ -293,7 +293,7 @@ void CpuBackend::projectVertices(const DrawCall &call)
 void CpuBackend::triangle(const DrawCall &call, uint32_t i0, uint32_t i1, uint32_t i2, unsigned part)
 {
     const bool flat = call.output.shade == D3DSHADE_FLAT;
-    const uint8_t c0 = outcodes_[i0], c1 = outcodes_[i1], c2 = outcodes_[i2];
+    const uint16_t c0 = outcodes_[i0], c1 = outcodes_[i1], c2 = outcodes_[i2];
     if ((c0 | c1 | c2) & kNotFinite) return;
     if ((c0 | c1 | c2) & kOutsideBand) { // pre-transformed and far out: its part on the target
         ScreenVertex polygon[kMaxClippedVertices] = {screen_[i0], screen_[i1], screen_[i2]};
@@ -322,6 +322,29 @@ void CpuBackend::triangle(const DrawCall &call, uint32_t i0, uint32_t i1, uint32
         std::memcpy(v[2].color, v[0].color, sizeof v[0].color);
     }
     ClipVertex polygon[kMaxClippedVertices];
+    if (call.output.fill != D3DFILL_SOLID && ((c0 | c1 | c2) & kUserPlanes)) {
+        // Outline and corners meet the user planes as lines and points do: the edges are cut
+        // where the planes cross them and the corners outside are left out, with no edge or
+        // corner along the cut (what Vulkan's per-pixel test gives).
+        const unsigned n = clipper_.clipTriangle(v[0], v[1], v[2], polygon, kFrustumPlanes);
+        ScreenVertex screen[kMaxClippedVertices];
+        for (unsigned k = 0; k < n; ++k)
+            if (!toScreen(polygon[k], screen[k])) return;
+        if (n < 3) return;
+        const ScreenVertex &a = screen[0], &b = screen[1], &c = screen[2];
+        const double area = double(c.x - b.x) * (a.y - b.y) - double(c.y - b.y) * (a.x - b.x);
+        if (!Rasterizer::passesCull(call.output.cull, area > 0 ? 1 : (area < 0 ? -1 : 0))) return;
+        for (unsigned k = 0; k < n; ++k) {
+            if (call.output.fill == D3DFILL_POINT) {
+                if (!(clipper_.outcode(polygon[k]) & kUserPlanes)) rasterizer_.addPoint(screen[k]);
+                continue;
+            }
+            ClipVertex from = polygon[k], to = polygon[(k + 1) % n];
+            ScreenVertex sf, st;
+            if (clipper_.clipLine(from, to, kUserPlanes) && toScreen(from, sf) && toScreen(to, st)) rasterizer_.addLine(sf, st);
+        }
+        return;
+    }
     const unsigned n = clipper_.clipTriangle(v[0], v[1], v[2], polygon);
     if (n >= 3) emitClipped(call, polygon, n, flat, part);
 }
@@ -420,6 +443,7 @@ void CpuBackend::draw(const DrawCall &call)
     // 3. Clip, set up and rasterise.
     viewport_ = call.output.viewport;
     clipper_.setViewport(float(viewport_.Width), float(viewport_.Height));
+    clipper_.setUserPlanes(call.key.clipPlanes, call.constants->clipPlanes);
     texCoords_ = call.key.stageCount > 0;
     surfaces_ = perPixel;
     const bool triangles = call.primitive == D3DPT_TRIANGLELIST || call.primitive == D3DPT_TRIANGLESTRIP ||

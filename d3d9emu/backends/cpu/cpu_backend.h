@@ -55,7 +55,7 @@ private:
     std::vector<ClipVertex> processed_;
     // Per processed vertex, worked out once per draw: its outcode (kNotFinite when its
     // position is not finite), and its screen vertex when it needs no clipping.
-    std::vector<uint8_t> outcodes_;
+    std::vector<uint16_t> outcodes_;
     std::vector<ScreenVertex> screen_;
     std::vector<uint32_t> indices_;
     D3DVIEWPORT9 viewport_{};

@@ -24,6 +24,7 @@ ShaderKey shaderKeyFor(const DrawCall &call, bool uber, bool perPixelLighting, b
         k.vertex.wFog = call.key.wFog;
         k.vertex.vertexFog = call.key.vertexFog;
         k.vertex.rangeFog = call.key.rangeFog;
+        k.vertex.clipPlanes = call.key.clipPlanes; // which clip distances the shaders have
         std::memcpy(k.vertex.stages, call.key.stages, sizeof k.vertex.stages);
         if (call.key.stageCount) {
             k.vertex.normalize = call.key.normalize; // texgen reads these
@@ -86,6 +87,7 @@ void fillUniforms(const DrawCall &call, uint32_t targetWidth, uint32_t targetHei
     copy4(c.materialSpecular, u.materialSpecular);
     copy4(c.materialEmissive, u.materialEmissive);
     copy4(c.globalAmbient, u.globalAmbient);
+    std::memcpy(u.clipPlanes, c.clipPlanes, sizeof u.clipPlanes);
     const D3DVIEWPORT9 &vp = call.output.viewport;
     u.viewport[0] = float(vp.X);
     u.viewport[1] = float(vp.Y);
@@ -160,6 +162,17 @@ std::string surfaceVaryings(const std::string &direction)
            "layout(location = 5) " + direction + " vec4 surfaceVertexSpecular;\n";
 }
 
+// The user clip distances at both ends of a line (or the point), from the geometry shader
+// to the fragment shader: planes 0-3, then 4-5.
+std::string clipVaryings(const std::string &direction)
+{
+    std::string s;
+    const char *names[4] = {"primClipLoA", "primClipHiA", "primClipLoB", "primClipHiB"};
+    for (int i = 0; i < 4; ++i)
+        s += "layout(location = " + std::to_string(22 + i) + ") flat " + direction + " vec4 " + names[i] + ";\n";
+    return s;
+}
+
 // Lines and points by D3D9's rules: both ends (or the point), from the geometry shader
 // to the fragment shader.
 std::string rasterVaryings(const std::string &direction)
@@ -186,6 +199,7 @@ layout(std140, set = 0, binding = 0) uniform Ffp {
     vec4 alphaTest;
     vec4 fog, fogColor;
     vec4 bumpMatrix[8], bumpLuminance[8];
+    vec4 clipPlanes[6];
 } u;
 float sat(float v) { return v > 0.0 ? min(v, 1.0) : 0.0; }
 vec4 sat(vec4 v) { return vec4(sat(v.x), sat(v.y), sat(v.z), sat(v.w)); }
@@ -556,6 +570,15 @@ void writeAlphaTest(Writer &w, uint8_t func)
     else w.line(std::string("if (!(alphaByte ") + ops[func] + " u.alphaTest.x)) discard;");
 }
 
+// The fragment shader's test of a line's or point's pixel against the user clip planes:
+// `lo` and `hi` hold its distances (planes 0-3, 4-5).
+void writeClipTest(Writer &w, uint8_t planes, const std::string &lo, const std::string &hi)
+{
+    static const char *kComponent[4] = {".x", ".y", ".z", ".w"};
+    for (unsigned p = 0; p < kMaxClipPlanes; ++p)
+        if (planes >> p & 1) w.line("if (!(" + (p < 4 ? lo : hi) + kComponent[p % 4] + " >= 0.0)) discard;");
+}
+
 } // namespace
 
 std::string vertexShaderGlsl(const ShaderKey &shader)
@@ -582,6 +605,11 @@ std::string vertexShaderGlsl(const ShaderKey &shader)
     s += std::string("layout(location = 1) ") + interpolation + "out vec4 outSpecular;\n";
     if (shader.perPixel) s += surfaceVaryings("out");
     if (raster) s += "layout(location = 6) out vec4 outScreen;\n";
+    // User clip planes: Vulkan's clip distances for what it rasterises, the distances at
+    // the vertex for the geometry shader's lines and points (tested per pixel).
+    const unsigned clipCount = unsigned(__builtin_popcount(key.clipPlanes));
+    if (clipCount && !raster) s += "out float gl_ClipDistance[" + std::to_string(clipCount) + "];\n";
+    if (clipCount && raster) s += "layout(location = 2) out vec4 outClipLo;\nlayout(location = 3) out vec4 outClipHi;\n";
     s += kUniformBlock;
     s += "void main() {\n";
     Writer w(shader.uber);
@@ -602,6 +630,13 @@ std::string vertexShaderGlsl(const ShaderKey &shader)
         w.line("vec4 clipPosition = u.worldViewProj * position;");
         w.line("gl_Position = d3d9ClipToVulkan(clipPosition);");
         if (raster) w.line("outScreen = d3d9Screen(clipPosition);");
+        if (clipCount && raster) {
+            w.line("outClipLo = clipPosition * mat4(u.clipPlanes[0], u.clipPlanes[1], u.clipPlanes[2], u.clipPlanes[3]);");
+            w.line("outClipHi = vec4(dot(clipPosition, u.clipPlanes[4]), dot(clipPosition, u.clipPlanes[5]), 0.0, 0.0);");
+        }
+        for (unsigned p = 0, k = 0; p < kMaxClipPlanes && !raster; ++p)
+            if (key.clipPlanes >> p & 1)
+                w.line("gl_ClipDistance[" + std::to_string(k++) + "] = dot(clipPosition, u.clipPlanes[" + std::to_string(p) + "]);");
         if (shader.perPixel) { // lit in the fragment shader, from the interpolated surface
             writeSurface(w, key);
             w.line("surfacePosition = P;");
@@ -669,6 +704,7 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
     Writer w(shader.uber);
     if (shader.raster != RasterRule::Vulkan) {
         s += rasterVaryings("in");
+        if (key.clipPlanes) s += clipVaryings("in");
         s += kUniformBlock;
         if (shader.raster == RasterRule::PointFill) {
             w.line("vec4 litDiffuse = primDiffuseA;");
@@ -677,6 +713,7 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
             w.line("float fogZ = primScreenA.z, fogW = primScreenA.w != 0.0 ? 1.0 / primScreenA.w : 0.0;");
             for (unsigned i = 0; i < key.stageCount; ++i)
                 if (key.stages[i].sampled) w.line("vec4 tex" + std::to_string(i) + " = primTexA" + std::to_string(i) + ";");
+            writeClipTest(w, key.clipPlanes, "primClipLoA", "primClipHiA");
         } else {
             // The CPU backend's line rule, with its float arithmetic: the pixels from the
             // first centre at or after the start along the major axis, to the last before
@@ -689,8 +726,28 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
             w.line("precise float len = major1 - major0;");
             w.line("if (len == 0.0 || isinf(len) || isnan(len)) discard;");
             w.line("float dir = len > 0.0 ? 1.0 : -1.0;");
-            w.line("float first = len > 0.0 ? ceil(major0 - 0.5) : floor(major0 + 0.5);");
-            w.line("float last = (len > 0.0 ? ceil(major1 - 0.5) - 1.0 : floor(major1 + 0.5) + 1.0) + (u.depth.z != 0.0 ? dir : 0.0);");
+            w.line("float start = major0, end = major1;");
+            if (key.clipPlanes) {
+                // The user clip planes cut the line where they cross it, as the CPU backend
+                // clips it: the line rule then runs on the part left (its last pixel too).
+                // The distances are linear in clip space: weighted by 1/w on the screen.
+                w.line("float t0 = 0.0, t1 = 1.0;");
+                w.line("vec4 loA = primClipLoA * a.w, loB = primClipLoB * b.w, hiA = primClipHiA * a.w, hiB = primClipHiB * b.w;");
+                static const char *kComponent[4] = {".x", ".y", ".z", ".w"};
+                for (unsigned p = 0; p < kMaxClipPlanes; ++p) {
+                    if (!(key.clipPlanes >> p & 1)) continue;
+                    const std::string eA = std::string(p < 4 ? "loA" : "hiA") + kComponent[p % 4];
+                    const std::string eB = std::string(p < 4 ? "loB" : "hiB") + kComponent[p % 4];
+                    w.line("if (!(" + eA + " >= 0.0) && !(" + eB + " >= 0.0)) discard;");
+                    w.line("if (!(" + eA + " >= 0.0)) t0 = max(t0, " + eA + " / (" + eA + " - " + eB + "));");
+                    w.line("else if (!(" + eB + " >= 0.0)) t1 = min(t1, " + eA + " / (" + eA + " - " + eB + "));");
+                }
+                w.line("if (!(t0 <= t1)) discard;");
+                w.line("if (t0 > 0.0) start = major0 + len * t0;");
+                w.line("if (t1 < 1.0) end = major0 + len * t1;");
+            }
+            w.line("float first = len > 0.0 ? ceil(start - 0.5) : floor(start + 0.5);");
+            w.line("float last = (len > 0.0 ? ceil(end - 0.5) - 1.0 : floor(end + 0.5) + 1.0) + (u.depth.z != 0.0 ? dir : 0.0);");
             w.line("float count = (last - first) * dir;");
             w.line("float m = xMajor ? pixel.x : pixel.y;");
             w.line("if (!(count >= 0.0) || count > 65536.0 || (m - first) * dir < 0.0 || (last - m) * dir < 0.0) discard;");
@@ -776,6 +833,14 @@ std::string geometryShaderGlsl(const ShaderKey &shader)
         take += " tA" + n + " = inTex" + n + "[i]; tB" + n + " = inTex" + n + "[j];";
         takePoint += " tA" + n + " = tB" + n + " = inTex" + n + "[i];";
         emit += " primTexA" + n + " = tA" + n + "; primTexB" + n + " = tB" + n + ";";
+    }
+    if (key.clipPlanes) { // the clip distances at both ends, for the fragment shader's test
+        s += "layout(location = 2) in vec4 inClipLo[];\nlayout(location = 3) in vec4 inClipHi[];\n";
+        s += clipVaryings("out");
+        s += "vec4 cLoA, cHiA, cLoB, cHiB;\n";
+        take += " cLoA = inClipLo[i]; cHiA = inClipHi[i]; cLoB = inClipLo[j]; cHiB = inClipHi[j];";
+        takePoint += " cLoA = cLoB = inClipLo[i]; cHiA = cHiB = inClipHi[i];";
+        emit += " primClipLoA = cLoA; primClipHiA = cHiA; primClipLoB = cLoB; primClipHiB = cHiB;";
     }
     s += kUniformBlock;
     s += R"(vec4 dA, sA, dB, sB, pA, pB;

@@ -63,6 +63,7 @@ struct FfpUniforms {
     float fogColor[4];
     float bumpMatrix[kMaxTextureStages][4];    // BUMPENVMAT00, 01, 10, 11 of each stage
     float bumpLuminance[kMaxTextureStages][4]; // BUMPENVLSCALE, BUMPENVLOFFSET
+    float clipPlanes[kMaxClipPlanes][4];       // in clip space (FfpConstants::clipPlanes)
 };
 
 enum : int32_t { kUberLighting = 1, kUberSpecular = 2, kUberLocalViewer = 4, kUberNormalize = 8, kUberAddSpecular = 16 };

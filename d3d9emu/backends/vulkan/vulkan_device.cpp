@@ -253,6 +253,7 @@ std::unique_ptr<VulkanDevice> VulkanDevice::create(const DeviceOptions &options,
     enabled.depthClamp = supported.depthClamp;
     enabled.largePoints = supported.largePoints;
     enabled.geometryShader = supported.geometryShader; // D3D9's line and point-fill rules
+    enabled.shaderClipDistance = supported.shaderClipDistance; // user clip planes (every desktop driver has it)
     d->geometryShaders_ = supported.geometryShader;
     VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     features13.dynamicRendering = VK_TRUE;
