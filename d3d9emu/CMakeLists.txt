@@ -46,6 +46,7 @@ add_library(d3d9emu SHARED
   d3dx/xfile_tokens.cpp
   ffp/ffp_reduce.cpp
   ffp/fvf.cpp
+  ffp/vertex_blend.cpp
   ffp/vertex_declaration.cpp
   formats/texture_formats.cpp
   present/capture.cpp

@@ -14,6 +14,7 @@
 #include "api/vertex_declaration9.h"
 #include "backends/backend.h"
 #include "ffp/ffp_key.h"
+#include "ffp/vertex_blend.h"
 #include "present/capture.h"
 #include "present/window_presenter.h"
 #include "state/device_state.h"
@@ -227,7 +228,7 @@ private:
     HRESULT sourceVertices(const backend::VertexStream *up, uint32_t first, uint32_t count, int64_t instance,
                            backend::DrawCall &call);
     void unsetStreamZero();
-    void updateFfp(const FvfLayout &layout);
+    void updateFfp(const FvfLayout &layout, bool worldInVertices);
     VertexDeclaration9 *fvfDeclaration(DWORD fvf);
 
     // state helpers (device9_state.cpp)
@@ -267,8 +268,11 @@ private:
     std::vector<uint8_t> gathered_; // a draw's vertices gathered from a declaration's streams
     std::unique_ptr<BlockContents> recording_; // between BeginStateBlock and EndStateBlock
 
+    BlendSetup blend_; // the draw's vertex blending, from prepareDraw
+
     // The FFP reduction, kept until a state it reads changes (the declaration included).
     bool ffpDirty_ = true;
+    bool ffpWorldInVertices_ = false;
     FfpKey ffpKey_;
     FfpConstants ffpConstants_{};
     uint64_t ffpReductions_ = 0;

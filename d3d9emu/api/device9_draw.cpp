@@ -53,13 +53,14 @@ backend::SamplerState samplerFor(const std::array<DWORD, kSamplerStateCount> &s,
 
 } // namespace
 
-void Device9::updateFfp(const FvfLayout &layout)
+void Device9::updateFfp(const FvfLayout &layout, bool worldInVertices)
 {
-    if (!ffpDirty_) {
+    if (!ffpDirty_ && worldInVertices == ffpWorldInVertices_) {
         ++ffpReuses_;
         return;
     }
-    reduceFfp(state_, layout, ffpKey_, ffpConstants_);
+    reduceFfp(state_, layout, ffpKey_, ffpConstants_, worldInVertices);
+    ffpWorldInVertices_ = worldInVertices;
     ffpDirty_ = false;
     ++ffpReductions_;
 }
@@ -74,7 +75,8 @@ HRESULT Device9::prepareDraw(D3DPRIMITIVETYPE type, UINT count, backend::DrawCal
     const VertexDeclaration9 *declaration = state_.vertexDeclaration;
     if (!declaration || !declaration->inputs().layout.hasPosition) return D3DERR_INVALIDCALL;
     call.layout = declaration->inputs().layout;
-    updateFfp(call.layout);
+    blend_ = blendSetupFor(state_.renderStates.data(), declaration->inputs());
+    updateFfp(call.layout, blend_.active());
     call.key = ffpKey_;
     call.constants = &ffpConstants_;
     call.primitive = type;
@@ -161,8 +163,9 @@ HRESULT Device9::checkStreams(const backend::VertexStream *up) const
 {
     const VertexDeclaration9 &declaration = *state_.vertexDeclaration;
     const VertexInputs &in = declaration.inputs();
+    const uint16_t read = in.streams | (blend_.active() ? in.blendStreams : 0);
     for (unsigned s = 0; s < kDeclarationStreams; ++s) {
-        if (!(in.streams & (1u << s))) continue;
+        if (!(read & (1u << s))) continue;
         if (up && s != 0) return D3DERR_INVALIDCALL; // a UP draw has stream 0 only
         const uint32_t stride = up ? up->stride : state_.streams[s].stride;
         if (!up && !state_.streams[s].buffer) return D3DERR_INVALIDCALL;
@@ -186,19 +189,24 @@ HRESULT Device9::sourceVertices(const backend::VertexStream *up, uint32_t first,
         return instance / std::max<UINT>(frequency & 0x3FFFFFFF, 1);
     };
     // Every stream read must hold what is read of it.
+    const bool blending = blend_.active();
+    const uint16_t read = in.streams | (blending ? in.blendStreams : 0);
     bool perVertex = true;
     for (unsigned s = 0; s < kDeclarationStreams && !up; ++s) {
-        if (!(in.streams & (1u << s))) continue;
+        if (!(read & (1u << s))) continue;
         const StreamSource &src = state_.streams[s];
         const int64_t fixed = instanceVertex(s);
         perVertex = perVertex && fixed < 0;
         const uint64_t last = fixed >= 0 ? uint64_t(fixed) : uint64_t(first) + count - 1;
-        if (uint64_t(src.offset) + last * src.stride + in.extent[s] > src.buffer->buffer().size())
+        const unsigned extent = std::max(in.extent[s], blending ? in.blendExtent[s] : uint16_t(0));
+        if (uint64_t(src.offset) + last * src.stride + extent > src.buffer->buffer().size())
             return D3DERR_INVALIDCALL;
     }
+    // Blended vertices are always gathered: blending writes their positions and normals.
     const int s0 = in.directStream;
     const uint32_t directStride = s0 < 0 ? 0 : up ? up->stride : state_.streams[s0].stride;
-    if (s0 >= 0 && perVertex && directStride != 0 && directStride >= in.layout.stride) {
+    if (s0 >= 0 && perVertex && !blending && directStride != 0 && directStride >= in.directLayout.stride) {
+        call.layout = in.directLayout;
         if (up) call.stream = *up;
         else call.stream = backend::VertexStream{&state_.streams[s0].buffer->buffer(), nullptr, state_.streams[s0].offset,
                                                  directStride};
@@ -210,7 +218,7 @@ HRESULT Device9::sourceVertices(const backend::VertexStream *up, uint32_t first,
     StreamRead reads[kDeclarationStreams];
     std::vector<backend::Buffer *> locked;
     for (unsigned s = 0; s < kDeclarationStreams; ++s) {
-        if (!(in.streams & (1u << s))) continue;
+        if (!(read & (1u << s))) continue;
         if (up) {
             reads[s] = StreamRead{up->data, up->stride, -1};
             continue;
@@ -229,7 +237,9 @@ HRESULT Device9::sourceVertices(const backend::VertexStream *up, uint32_t first,
     }
     gathered_.resize(size_t(bytes));
     gatherVertices(in, reads, first, count, gathered_.data());
+    if (blending) blendVertices(in, reads, first, count, blend_, state_.world, gathered_.data());
     for (backend::Buffer *b : locked) b->unlock();
+    call.layout = in.layout;
     call.stream = backend::VertexStream{nullptr, gathered_.data(), 0, in.layout.stride};
     call.baseVertex -= int32_t(first); // the gathered vertices start at `first`
     call.minIndex = 0;

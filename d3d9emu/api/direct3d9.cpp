@@ -223,11 +223,12 @@ void fillCaps(D3DCAPS9 &c, D3DDEVTYPE type)
     c.MaxSimultaneousTextures = 8;
     c.VertexProcessingCaps = D3DVTXPCAPS_MATERIALSOURCE7 | D3DVTXPCAPS_DIRECTIONALLIGHTS |
                              D3DVTXPCAPS_POSITIONALLIGHTS | D3DVTXPCAPS_LOCALVIEWER | D3DVTXPCAPS_TEXGEN |
-                             D3DVTXPCAPS_TEXGEN_SPHEREMAP;
+                             D3DVTXPCAPS_TEXGEN_SPHEREMAP | D3DVTXPCAPS_TWEENING;
     c.MaxActiveLights = kMaxActiveLights;
     c.MaxUserClipPlanes = 6; // in world space, for triangles, lines and points
-    c.MaxVertexBlendMatrices = 0;
-    c.MaxVertexBlendMatrixIndex = 0;
+    // Vertex blending of up to four matrices, indexed into all 256 world matrices.
+    c.MaxVertexBlendMatrices = 4;
+    c.MaxVertexBlendMatrixIndex = 255;
     c.MaxPointSize = 64.0f;
     c.MaxPrimitiveCount = 0x00FFFFFF;
     c.MaxVertexIndex = 0x00FFFFFF;

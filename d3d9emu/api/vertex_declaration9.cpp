@@ -7,6 +7,9 @@ VertexDeclaration9::VertexDeclaration9(Device9 *device, std::vector<D3DVERTEXELE
     : DeviceChild(device, fromFvf != 0, "IDirect3DVertexDeclaration9"), elements_(std::move(elements)),
       inputs_(fixedFunctionInputs(elements_)), fromFvf_(fromFvf)
 {
+    // An FVF's vertices are read as the code lays them out, whatever GetDeclaration reports.
+    std::vector<D3DVERTEXELEMENT9> drawn;
+    if (fromFvf && declarationFromFvf(fromFvf, drawn, false)) inputs_ = fixedFunctionInputs(drawn);
     std::vector<D3DVERTEXELEMENT9> ended = elements_;
     ended.push_back(D3DDECL_END());
     const D3DVERTEXELEMENT9 &first = ended[0];

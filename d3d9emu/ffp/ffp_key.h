@@ -121,6 +121,9 @@ float fogFactor(uint8_t mode, float d, const FfpConstants &c);
 // first, at most 8.
 unsigned activeLights(const DeviceState &state, const LightSlot *out[kMaxActiveLights]);
 
-void reduceFfp(const DeviceState &state, const FvfLayout &layout, FfpKey &key, FfpConstants &constants);
+// `worldInVertices`: the vertices are in world space already (vertex blending did it), so
+// the world matrix is taken as the identity.
+void reduceFfp(const DeviceState &state, const FvfLayout &layout, FfpKey &key, FfpConstants &constants,
+               bool worldInVertices = false);
 
 } // namespace d3d9emu

@@ -220,7 +220,7 @@ unsigned activeLights(const DeviceState &state, const LightSlot *out[kMaxActiveL
     return n;
 }
 
-void reduceFfp(const DeviceState &state, const FvfLayout &layout, FfpKey &key, FfpConstants &c)
+void reduceFfp(const DeviceState &state, const FvfLayout &layout, FfpKey &key, FfpConstants &c, bool worldInVertices)
 {
     const DWORD *rs = state.renderStates.data();
     key = FfpKey();
@@ -231,7 +231,7 @@ void reduceFfp(const DeviceState &state, const FvfLayout &layout, FfpKey &key, F
     key.specular = rs[D3DRS_SPECULARENABLE] != 0;
     key.lighting = !layout.transformed && layout.hasPosition && rs[D3DRS_LIGHTING] != 0;
 
-    const glm::mat4 world = toGlm(state.world[0]);
+    const glm::mat4 world = worldInVertices ? glm::mat4(1.0f) : toGlm(state.world[0]);
     const glm::mat4 view = toGlm(state.view);
     const glm::mat4 proj = toGlm(state.projection);
     const glm::mat4 worldView = view * world;

@@ -31,8 +31,9 @@ float halfToFloat(uint16_t h)
     return (h & 0x8000) ? -v : v;
 }
 
-// An element's value as D3D9 expands it to four floats; what the type lacks is (0, 0, 0, 1).
-void decode(BYTE type, const uint8_t *p, float v[4])
+} // namespace
+
+void decodeElement(BYTE type, const uint8_t *p, float v[4])
 {
     v[0] = v[1] = v[2] = 0.0f;
     v[3] = 1.0f;
@@ -100,6 +101,8 @@ void decode(BYTE type, const uint8_t *p, float v[4])
     }
 }
 
+namespace {
+
 uint32_t packColor(const float v[4])
 {
     auto byte = [](float f) { return uint32_t(std::lround(std::clamp(std::isnan(f) ? 0.0f : f, 0.0f, 1.0f) * 255.0f)); };
@@ -166,7 +169,7 @@ HRESULT readDeclaration(const D3DVERTEXELEMENT9 *elements, std::vector<D3DVERTEX
     }
 }
 
-bool declarationFromFvf(DWORD fvf, std::vector<D3DVERTEXELEMENT9> &out)
+bool declarationFromFvf(DWORD fvf, std::vector<D3DVERTEXELEMENT9> &out, bool asReported)
 {
     FvfLayout layout;
     if (!parseFvf(fvf, layout)) return false;
@@ -181,7 +184,7 @@ bool declarationFromFvf(DWORD fvf, std::vector<D3DVERTEXELEMENT9> &out)
         const bool indices = ubyte4 || color || layout.blendWeights == 5;
         const unsigned weights = layout.blendWeights - (indices ? 1 : 0);
         // Windows' recorded quirk: XYZB2 with LASTBETA_D3DCOLOR is a D3DCOLOR weight and UBYTE4 indices.
-        const bool b2Color = layout.blendWeights == 2 && color;
+        const bool b2Color = asReported && layout.blendWeights == 2 && color;
         if (weights) w.add(b2Color ? BYTE(D3DDECLTYPE_D3DCOLOR) : floatType(weights), D3DDECLUSAGE_BLENDWEIGHT, 0);
         if (indices) {
             const BYTE type = ubyte4 || b2Color ? D3DDECLTYPE_UBYTE4 : color ? D3DDECLTYPE_D3DCOLOR : D3DDECLTYPE_FLOAT1;
@@ -234,17 +237,22 @@ VertexInputs fixedFunctionInputs(const std::vector<D3DVERTEXELEMENT9> &elements)
     // The element read for each input; the first of a usage and index counts.
     const D3DVERTEXELEMENT9 *position = nullptr, *positionT = nullptr, *normal = nullptr, *pointSize = nullptr;
     const D3DVERTEXELEMENT9 *color[2] = {}, *texCoord[8] = {};
+    const D3DVERTEXELEMENT9 *weights = nullptr, *indices = nullptr, *position1 = nullptr, *normal1 = nullptr;
     auto pick = [](const D3DVERTEXELEMENT9 *&slot, const D3DVERTEXELEMENT9 &e) {
         if (!slot) slot = &e;
     };
     for (const D3DVERTEXELEMENT9 &e : elements) {
         if (e.Usage == D3DDECLUSAGE_TEXCOORD && e.UsageIndex < 8) pick(texCoord[e.UsageIndex], e);
         else if (e.Usage == D3DDECLUSAGE_COLOR && e.UsageIndex < 2) pick(color[e.UsageIndex], e);
+        else if (e.Usage == D3DDECLUSAGE_POSITION && e.UsageIndex == 1) pick(position1, e);
+        else if (e.Usage == D3DDECLUSAGE_NORMAL && e.UsageIndex == 1) pick(normal1, e);
         else if (e.UsageIndex != 0) continue;
         else if (e.Usage == D3DDECLUSAGE_POSITION) pick(position, e);
         else if (e.Usage == D3DDECLUSAGE_POSITIONT) pick(positionT, e);
         else if (e.Usage == D3DDECLUSAGE_NORMAL) pick(normal, e);
         else if (e.Usage == D3DDECLUSAGE_PSIZE) pick(pointSize, e);
+        else if (e.Usage == D3DDECLUSAGE_BLENDWEIGHT) pick(weights, e);
+        else if (e.Usage == D3DDECLUSAGE_BLENDINDICES) pick(indices, e);
     }
     if (positionT) position = positionT;
 
@@ -286,13 +294,20 @@ VertexInputs fixedFunctionInputs(const std::vector<D3DVERTEXELEMENT9> &elements)
         direct = direct && e.Stream == position->Stream && e.Type == r.directType;
     }
     for (unsigned i = 0; i < texCount; ++i) direct = direct && texCoord[i];
-    if (direct) { // the stream's own offsets
-        for (const Read &r : reads)
-            if (r.at) *r.at = int16_t(r.element->Offset);
-        in.layout.stride = in.extent[position->Stream];
-        in.directStream = position->Stream;
-        return in;
-    }
+    auto blendInput = [&](const D3DVERTEXELEMENT9 *e, GatherElement &g) {
+        if (!e) return;
+        g.stream = BYTE(e->Stream);
+        g.offset = e->Offset;
+        g.type = e->Type;
+        in.blendStreams |= uint16_t(1u << e->Stream);
+        in.blendExtent[e->Stream] =
+            uint16_t(std::max<unsigned>(in.blendExtent[e->Stream], e->Offset + kTypeSize[e->Type]));
+    };
+    blendInput(weights, in.blend.weights);
+    blendInput(indices, in.blend.indices);
+    blendInput(position1, in.blend.position1);
+    blendInput(normal1, in.blend.normal1);
+    // Always the gathering: a blended draw gathers even a declaration drawn as it is.
     for (const Read &r : reads) {
         const D3DVERTEXELEMENT9 &e = *r.element;
         GatherElement g;
@@ -302,6 +317,17 @@ VertexInputs fixedFunctionInputs(const std::vector<D3DVERTEXELEMENT9> &elements)
         g.to = uint16_t(r.at ? *r.at : 0);
         g.floats = r.directType == D3DDECLTYPE_D3DCOLOR ? 0 : uint8_t(components(r.directType));
         in.gather.push_back(g);
+    }
+    if (direct) { // the stream's own offsets
+        FvfLayout &d = in.directLayout;
+        d = in.layout;
+        if (normal) d.normal = int16_t(normal->Offset);
+        if (pointSize) d.pointSize = int16_t(pointSize->Offset);
+        if (color[0]) d.diffuse = int16_t(color[0]->Offset);
+        if (color[1]) d.specular = int16_t(color[1]->Offset);
+        for (unsigned i = 0; i < texCount; ++i) d.texCoord[i] = int16_t(texCoord[i]->Offset);
+        d.stride = in.extent[position->Stream];
+        in.directStream = position->Stream;
     }
     return in;
 }
@@ -322,7 +348,7 @@ void gatherVertices(const VertexInputs &inputs, const StreamRead streams[kDeclar
                 continue;
             }
             float value[4];
-            decode(g.type, src, value);
+            decodeElement(g.type, src, value);
             if (g.floats == 0) {
                 const uint32_t c = packColor(value);
                 std::memcpy(dst, &c, 4);

@@ -29,8 +29,10 @@ HRESULT readDeclaration(const D3DVERTEXELEMENT9 *elements, std::vector<D3DVERTEX
 
 // The elements SetFVF makes of an FVF code: FVF order, packed in stream 0. Unlike D3DX's
 // converter it takes XYZW (a FLOAT4 position) and five betas (the fifth as FLOAT1 blend
-// indices). False for codes D3D9 refuses.
-bool declarationFromFvf(DWORD fvf, std::vector<D3DVERTEXELEMENT9> &out);
+// indices). False for codes D3D9 refuses. `asReported`: with the quirk Windows' answer to
+// GetDeclaration has (XYZB2 | LASTBETA_D3DCOLOR as a D3DCOLOR weight and UBYTE4 indices);
+// without it, the elements the vertex really holds, which a draw reads.
+bool declarationFromFvf(DWORD fvf, std::vector<D3DVERTEXELEMENT9> &out, bool asReported = true);
 
 // The FVF code of a declaration that is one: FVF order, FVF types, packed from offset 0 of
 // stream 0, default method. False when no code describes it.
@@ -45,17 +47,30 @@ struct GatherElement {
     uint8_t floats = 0; // floats written there; 0: one D3DCOLOR
 };
 
-// What fixed-function processing reads of a declaration.
-struct VertexInputs {
-    FvfLayout layout;          // the vertex the backends read (gathered: packed, its own stride)
-    int directStream = -1;     // >= 0: that stream is drawn as it is, at layout's offsets
-    std::vector<GatherElement> gather; // otherwise: what to copy into each gathered vertex
-    uint16_t streams = 0;      // bit s: stream s is read
-    uint16_t extent[kDeclarationStreams] = {}; // bytes of one vertex each stream must hold
+// What vertex blending reads besides: BLENDWEIGHT 0, BLENDINDICES 0, and for tweening
+// POSITION 1 and NORMAL 1 (`floats` unused; type 0xFF where the declaration has none).
+struct BlendInputs {
+    GatherElement weights, indices, position1, normal1;
+    BlendInputs() { weights.type = indices.type = position1.type = normal1.type = 0xFF; }
 };
 
-// POSITION (or POSITIONT) 0, NORMAL 0, PSIZE 0, COLOR 0 and 1, TEXCOORD 0-7 are read; the
-// other usages (blend weights and indices, tangents, fog, ...) are not.
+// What fixed-function processing reads of a declaration.
+struct VertexInputs {
+    FvfLayout layout;          // the gathered vertex: packed in FVF order
+    std::vector<GatherElement> gather; // what to copy into each gathered vertex
+    int directStream = -1;     // >= 0: that stream can be drawn as it is, with...
+    FvfLayout directLayout;    // ...its own offsets and the extent as the vertex size
+    uint16_t streams = 0;      // bit s: stream s is read
+    uint16_t extent[kDeclarationStreams] = {}; // bytes of one vertex each stream must hold
+    // Vertex blending's elements, read only when blending is on: their streams and extents.
+    BlendInputs blend;
+    uint16_t blendStreams = 0;
+    uint16_t blendExtent[kDeclarationStreams] = {};
+};
+
+// POSITION (or POSITIONT) 0, NORMAL 0, PSIZE 0, COLOR 0 and 1, TEXCOORD 0-7 are read, and
+// for vertex blending BLENDWEIGHT, BLENDINDICES, POSITION 1 and NORMAL 1; the other usages
+// (tangents, fog, ...) are not.
 VertexInputs fixedFunctionInputs(const std::vector<D3DVERTEXELEMENT9> &elements);
 
 // One stream as a draw reads it: vertex v is at data + v * stride, or every vertex is vertex
@@ -65,6 +80,9 @@ struct StreamRead {
     uint32_t stride = 0;
     int64_t fixedVertex = -1;
 };
+
+// An element's value as D3D9 expands it to four floats; what the type lacks is (0, 0, 0, 1).
+void decodeElement(BYTE type, const uint8_t *p, float v[4]);
 
 // Writes `count` vertices of inputs.layout, from vertex `first` on, to `out`.
 void gatherVertices(const VertexInputs &inputs, const StreamRead streams[kDeclarationStreams], uint32_t first,

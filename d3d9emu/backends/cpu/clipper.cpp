@@ -19,8 +19,10 @@ void Clipper::setUserPlanes(unsigned mask, const float planes[kMaxClipPlanes][4]
 unsigned Clipper::outcode(const ClipVertex &v) const
 {
     unsigned code = 0;
-    for (unsigned p = 0; p < kClipPlanes; ++p)
-        if ((planes_ >> p & 1) && !(distance(p, v) >= 0.0f)) code |= 1u << p;
+    for (unsigned m = planes_; m; m &= m - 1) { // the enabled planes only: six without user planes
+        const unsigned p = unsigned(__builtin_ctz(m));
+        if (!(distance(p, v) >= 0.0f)) code |= 1u << p;
+    }
     return code;
 }
 
