@@ -18,6 +18,7 @@ add_executable(d3d9emu_tests
   test_lifetime.cpp
   test_lighting.cpp
   test_output_merger.cpp
+  test_points.cpp
   test_rasterizer.cpp
   test_state_block.cpp
   test_state_defaults.cpp
@@ -93,6 +94,9 @@ endmacro()
 # trilinear filtering on walls seen at a slant, where lavapipe approximates the level of detail
 # (as for the conformance suite's perspective floor): mortar lines move by up to 8/255.
 set(corpus_vulkan_tolerance_lightmap_room 10)
+# sprite_fountain (no number: the golden rule, 1 pixel in 1000 beyond 2/255): 600 scaled
+# sprites a frame, sized by a square root on each backend; a square's edge a hair from a
+# pixel centre on one backend is a hair past it on the other, and that row of glow flips.
 foreach(line ${corpus_lines})
   corpus_fields("${line}")
   foreach(prefix "" vulkan_)

@@ -107,12 +107,17 @@ HRESULT Device9::prepareDraw(D3DPRIMITIVETYPE type, UINT count, backend::DrawCal
     o.shade = rs[D3DRS_SHADEMODE] == D3DSHADE_FLAT ? D3DSHADE_FLAT : D3DSHADE_GOURAUD;
     o.specularEnable = rs[D3DRS_SPECULARENABLE] != 0;
     o.lastPixel = rs[D3DRS_LASTPIXEL] != 0;
-    float size = floatState(rs[D3DRS_POINTSIZE]);
-    const float minSize = floatState(rs[D3DRS_POINTSIZE_MIN]);
-    const float maxSize = std::min(floatState(rs[D3DRS_POINTSIZE_MAX]), 64.0f);
-    if (!(size >= minSize)) size = minSize;
-    if (!(size <= maxSize)) size = maxSize;
-    o.pointSize = std::isfinite(size) && size > 0.0f ? size : 1.0f;
+    // Point sizes: the clamp, at most the caps' MaxPointSize (64), is the backends' to apply
+    // after a vertex's own size and the scale; here each value is made finite.
+    auto finiteOr = [](float v, float fallback) { return std::isfinite(v) ? v : fallback; };
+    o.pointSizeMax = std::clamp(finiteOr(floatState(rs[D3DRS_POINTSIZE_MAX]), 64.0f), 0.0f, 64.0f);
+    o.pointSizeMin = std::clamp(finiteOr(floatState(rs[D3DRS_POINTSIZE_MIN]), 1.0f), 0.0f, o.pointSizeMax);
+    o.pointSize = std::max(finiteOr(floatState(rs[D3DRS_POINTSIZE]), 1.0f), 0.0f);
+    o.pointScale = rs[D3DRS_POINTSCALEENABLE] != 0 && !call.key.transformed;
+    o.pointScaleA = finiteOr(floatState(rs[D3DRS_POINTSCALE_A]), 1.0f);
+    o.pointScaleB = finiteOr(floatState(rs[D3DRS_POINTSCALE_B]), 0.0f);
+    o.pointScaleC = finiteOr(floatState(rs[D3DRS_POINTSCALE_C]), 0.0f);
+    o.pointSprite = rs[D3DRS_POINTSPRITEENABLE] != 0;
     o.alphaTest = call.key.alphaTest != 0;
     o.alphaFunc = enumState(rs[D3DRS_ALPHAFUNC], D3DCMP_NEVER, D3DCMP_ALWAYS, D3DCMP_ALWAYS);
     o.alphaRef = rs[D3DRS_ALPHAREF] & 0xFF;

@@ -9,6 +9,7 @@
 
 #include <d3d9.h>
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -136,7 +137,15 @@ struct OutputState {
     D3DSHADEMODE shade = D3DSHADE_GOURAUD;
     bool specularEnable = false; // add the specular colour after the texture stages
     bool lastPixel = true;
+    // Points: D3DRS_POINTSIZE (or each vertex's PSIZE, for point lists), scaled with the
+    // camera distance d by viewport height * sqrt(1 / (A + B d + C d^2)) when pointScale (not
+    // for XYZRHW), then clamped to [pointSizeMin, pointSizeMax]; pointSprite: the texture
+    // coordinates run from (0, 0) at the square's top left to (1, 1) at its bottom right.
     float pointSize = 1.0f;
+    float pointSizeMin = 1.0f, pointSizeMax = 64.0f;
+    bool pointScale = false;
+    float pointScaleA = 1.0f, pointScaleB = 0.0f, pointScaleC = 0.0f;
+    bool pointSprite = false;
     bool alphaTest = false;           // D3DRS_ALPHATESTENABLE: keep pixels whose alpha passes
     D3DCMPFUNC alphaFunc = D3DCMP_ALWAYS;
     uint32_t alphaRef = 0;            // 0-255, compared with the alpha as a byte
@@ -147,6 +156,18 @@ struct OutputState {
     float depthBias = 0.0f;           // D3DRS_DEPTHBIAS: added to filled triangles' depth...
     float slopeScaleDepthBias = 0.0f; // ...with this times their largest depth slope per pixel
 };
+
+// A point's size in pixels from `size` (the vertex's PSIZE or POINTSIZE) and its distance
+// from the camera, by the output's scale and clamp. Every backend sizes points by this.
+inline float pointSizeOf(const OutputState &o, float size, float cameraDistance)
+{
+    if (o.pointScale) {
+        const float d = cameraDistance;
+        size = float(o.viewport.Height) * size * std::sqrt(1.0f / (o.pointScaleA + o.pointScaleB * d + o.pointScaleC * d * d));
+    }
+    if (!(size >= o.pointSizeMin)) size = o.pointSizeMin; // NaN too
+    return size > o.pointSizeMax ? o.pointSizeMax : size;
+}
 
 struct DrawCall {
     FfpKey key;

@@ -381,15 +381,39 @@ void CpuBackend::line(const DrawCall &call, uint32_t i0, uint32_t i1)
     if (clipper_.clipLine(a, b) && toScreen(a, sa) && toScreen(b, sb)) rasterizer_.addLine(sa, sb);
 }
 
+// Each point's size: its vertex's PSIZE or POINTSIZE, scaled by its distance from the
+// camera (the vertex's position through world * view) when POINTSCALEENABLE says so.
+void CpuBackend::sizePoints(const DrawCall &call, const uint8_t *vertices)
+{
+    const FvfLayout &layout = call.layout;
+    const uint32_t n = uint32_t(processed_.size());
+    pointSizes_.resize(n);
+    const float(&wv)[4][4] = call.constants->worldView;
+    for (uint32_t i = 0; i < n; ++i) {
+        const uint8_t *v = vertices + size_t(i) * call.stream.stride;
+        float size = call.output.pointSize, distance = 0.0f;
+        if (layout.pointSize >= 0) std::memcpy(&size, v + layout.pointSize, sizeof size);
+        if (call.output.pointScale) {
+            float p[3], c[3];
+            std::memcpy(p, v, sizeof p);
+            for (int k = 0; k < 3; ++k) c[k] = p[0] * wv[0][k] + p[1] * wv[1][k] + p[2] * wv[2][k] + wv[3][k];
+            distance = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+        }
+        pointSizes_[i] = pointSizeOf(call.output, size, distance);
+    }
+}
+
 void CpuBackend::point(const DrawCall &call, uint32_t i0)
 {
     const ClipVertex &v = processed_[i0];
     ScreenVertex s;
+    const float size = pointSizes_[i0];
     if (call.key.transformed) {
-        if (pretransformedToScreen(v, s)) rasterizer_.addPoint(s);
+        if (pretransformedToScreen(v, s)) rasterizer_.addPoint(s, size, call.output.pointSprite);
         return;
     }
-    if (finitePosition(v) && clipper_.outcode(v) == 0 && toScreen(v, s)) rasterizer_.addPoint(s);
+    if (finitePosition(v) && clipper_.outcode(v) == 0 && toScreen(v, s))
+        rasterizer_.addPoint(s, size, call.output.pointSprite);
 }
 
 void CpuBackend::draw(const DrawCall &call)
@@ -472,6 +496,7 @@ void CpuBackend::draw(const DrawCall &call)
     }
     switch (call.primitive) {
     case D3DPT_POINTLIST:
+        sizePoints(call, base);
         for (uint32_t i = 0; i < n; ++i) point(call, ix[i]);
         break;
     case D3DPT_LINELIST:

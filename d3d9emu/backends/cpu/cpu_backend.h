@@ -39,6 +39,7 @@ private:
     void triangle(const DrawCall &call, uint32_t i0, uint32_t i1, uint32_t i2, unsigned part);
     void line(const DrawCall &call, uint32_t i0, uint32_t i1);
     void point(const DrawCall &call, uint32_t i0);
+    void sizePoints(const DrawCall &call, const uint8_t *vertices);
     // Projects a clipped polygon and hands it on to emitPolygon.
     void emitClipped(const DrawCall &call, const ClipVertex *polygon, unsigned count, bool flat, unsigned part = 0);
     // A convex screen-space polygon as a fan of triangles, or, in wireframe and point
@@ -57,6 +58,7 @@ private:
     // position is not finite), and its screen vertex when it needs no clipping.
     std::vector<uint16_t> outcodes_;
     std::vector<ScreenVertex> screen_;
+    std::vector<float> pointSizes_; // a point list's, by processed_ vertex
     std::vector<uint32_t> indices_;
     D3DVIEWPORT9 viewport_{};
     bool texCoords_ = false; // the draw's vertices carry texture coordinates to the pixels

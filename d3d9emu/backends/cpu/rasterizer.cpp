@@ -220,7 +220,15 @@ void Rasterizer::addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, con
 
 void Rasterizer::addLine(const ScreenVertex &v0, const ScreenVertex &v1) { lines_.push_back({v0, v1}); }
 
-void Rasterizer::addPoint(const ScreenVertex &v) { points_.push_back(v); }
+void Rasterizer::addPoint(const ScreenVertex &v, float size, bool sprite)
+{
+    if (size < 0.0f) { // POINTSIZE, clamped but not scaled (point fill's corners)
+        OutputState unscaled = out_;
+        unscaled.pointScale = false;
+        size = pointSizeOf(unscaled, out_.pointSize, 0.0f);
+    }
+    points_.push_back({v, size, sprite});
+}
 
 namespace {
 
@@ -592,16 +600,26 @@ void Rasterizer::end()
     lines_.clear();
 
     // Points: a screen-aligned square of POINTSIZE pixels under the same fill convention.
-    for (const ScreenVertex &p : points_) {
-        const float half = out_.pointSize * 0.5f;
+    for (const Point &point : points_) {
+        const ScreenVertex &p = point.v;
+        const float half = point.size * 0.5f;
         const int x0 = std::max(clipLeft_, int(std::ceil(p.x - half))), x1 = std::min(clipRight_, int(std::ceil(p.x + half)));
         const int y0 = std::max(clipTop_, int(std::ceil(p.y - half))), y1 = std::min(clipBottom_, int(std::ceil(p.y + half)));
         double color[8];
         std::copy(p.color, p.color + 8, color);
+        float sprite[kMaxTextureStages][4];
         for (int y = y0; y < y1; ++y)
             for (int x = x0; x < x1; ++x) {
-                if (staged_) shadeStagedPixel(x, y, p.z, p.rhw, color, p.tex, samples);
-                else shadePixel(x, y, p.z, color, samples);
+                if (staged_ && point.sprite) {
+                    // Across the square, from its top-left corner: what Vulkan's gl_PointCoord gives.
+                    const float u = (float(x) - (p.x - half)) / point.size, v = (float(y) - (p.y - half)) / point.size;
+                    for (auto &t : sprite) t[0] = u, t[1] = v, t[2] = 0.0f, t[3] = 1.0f;
+                    shadeStagedPixel(x, y, p.z, p.rhw, color, sprite, samples);
+                } else if (staged_) {
+                    shadeStagedPixel(x, y, p.z, p.rhw, color, p.tex, samples);
+                } else {
+                    shadePixel(x, y, p.z, color, samples);
+                }
             }
     }
     points_.clear();

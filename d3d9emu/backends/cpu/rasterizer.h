@@ -57,7 +57,9 @@ public:
     void addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, const ScreenVertex &v2, bool flat,
                      unsigned part = 0);
     void addLine(const ScreenVertex &v0, const ScreenVertex &v1);
-    void addPoint(const ScreenVertex &v);
+    // A square of `size` pixels (negative: the output's POINTSIZE, clamped); with `sprite`,
+    // the texture coordinates run across it from (0, 0) to (1, 1).
+    void addPoint(const ScreenVertex &v, float size = -1.0f, bool sprite = false);
     // Draws everything queued since begin().
     void end();
 
@@ -115,7 +117,12 @@ private:
     std::vector<uint64_t> tileSamples_;
     struct Line { ScreenVertex v0, v1; };
     std::vector<Line> lines_;
-    std::vector<ScreenVertex> points_;
+    struct Point {
+        ScreenVertex v;
+        float size;
+        bool sprite;
+    };
+    std::vector<Point> points_;
 };
 
 } // namespace d3d9emu::backend::cpu

@@ -46,6 +46,11 @@ ShaderKey shaderKeyFor(const DrawCall &call, bool uber, bool perPixelLighting, b
         k.vertex.lighting = 1;
     }
     if (call.output.alphaTest) k.alphaFunc = uint8_t(call.output.alphaFunc);
+    if (call.primitive == D3DPT_POINTLIST) {
+        k.pointSizeAttribute = call.layout.pointSize >= 0;
+        k.pointScale = call.output.pointScale;
+        k.pointSprite = call.output.pointSprite;
+    }
     if (d3d9Raster) {
         if (call.primitive == D3DPT_LINELIST || call.primitive == D3DPT_LINESTRIP) k.raster = RasterRule::Lines;
         else if (triangles && call.output.fill == D3DFILL_WIREFRAME) k.raster = RasterRule::Wireframe;
@@ -95,7 +100,14 @@ void fillUniforms(const DrawCall &call, uint32_t targetWidth, uint32_t targetHei
     u.viewport[3] = float(vp.Height);
     u.target[0] = 2.0f / float(targetWidth);
     u.target[1] = 2.0f / float(targetHeight);
-    u.target[2] = call.output.pointSize;
+    OutputState unscaled = call.output; // point fill's corners: POINTSIZE clamped, not scaled
+    unscaled.pointScale = false;
+    u.target[2] = pointSizeOf(unscaled, call.output.pointSize, 0.0f);
+    u.pointScale[0] = call.output.pointScaleA;
+    u.pointScale[1] = call.output.pointScaleB;
+    u.pointScale[2] = call.output.pointScaleC;
+    u.pointRange[0] = call.output.pointSizeMin;
+    u.pointRange[1] = call.output.pointSizeMax;
     u.target[3] = c.materialPower;
     // Filled triangles are snapped as the CPU backend snaps them; its lines and points are not.
     const bool triangles = call.primitive == D3DPT_TRIANGLELIST || call.primitive == D3DPT_TRIANGLESTRIP ||
@@ -200,6 +212,7 @@ layout(std140, set = 0, binding = 0) uniform Ffp {
     vec4 fog, fogColor;
     vec4 bumpMatrix[8], bumpLuminance[8];
     vec4 clipPlanes[6];
+    vec4 pointScale, pointRange;
 } u;
 float sat(float v) { return v > 0.0 ? min(v, 1.0) : 0.0; }
 vec4 sat(vec4 v) { return vec4(sat(v.x), sat(v.y), sat(v.z), sat(v.w)); }
@@ -592,6 +605,7 @@ std::string vertexShaderGlsl(const ShaderKey &shader)
     if (key.hasNormal) s += "layout(location = 1) in vec3 inNormal;\n";
     if (key.hasDiffuse) s += "layout(location = 2) in vec4 inDiffuse;\n";
     if (key.hasSpecular) s += "layout(location = 3) in vec4 inSpecular;\n";
+    if (shader.pointSizeAttribute) s += "layout(location = " + std::to_string(kPointSizeLocation) + ") in float inPointSize;\n";
     unsigned setsRead = 0; // the vertex's texture coordinate sets the stages read
     for (unsigned i = 0; i < key.stageCount; ++i)
         if (key.stages[i].sampled && key.stages[i].texGen == 0 && key.stages[i].coordSize) setsRead |= 1u << key.stages[i].coordSet;
@@ -678,7 +692,21 @@ std::string vertexShaderGlsl(const ShaderKey &shader)
         w.pop();
         w.line("}");
     }
-    w.line("gl_PointSize = u.target.z;");
+    if (shader.pointSizeAttribute || shader.pointScale) { // pointSizeOf() in backend.h, per vertex
+        w.line("{");
+        w.push();
+        w.line(shader.pointSizeAttribute ? "float size = inPointSize;" : "float size = u.target.z;");
+        if (shader.pointScale) {
+            w.line("float d = length((u.worldView * vec4(inPosition.xyz, 1.0)).xyz);");
+            w.line("size = u.viewport.w * size * sqrt(1.0 / (u.pointScale.x + u.pointScale.y * d + u.pointScale.z * d * d));");
+        }
+        w.line("if (!(size >= u.pointRange.x)) size = u.pointRange.x;");
+        w.line("gl_PointSize = size > u.pointRange.y ? u.pointRange.y : size;");
+        w.pop();
+        w.line("}");
+    } else {
+        w.line("gl_PointSize = u.target.z;");
+    }
     s += w.text();
     s += "}\n";
     return s;
@@ -784,7 +812,9 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
         w.line("vec4 litDiffuse = inDiffuse;");
         w.line("vec4 litSpecular = inSpecular;");
         for (unsigned i = 0; i < key.stageCount; ++i)
-            if (key.stages[i].sampled) w.line("vec4 tex" + std::to_string(i) + " = inTex" + std::to_string(i) + ";");
+            if (key.stages[i].sampled)
+                w.line("vec4 tex" + std::to_string(i) + " = " +
+                       (shader.pointSprite ? std::string("vec4(gl_PointCoord, 0.0, 1.0)") : "inTex" + std::to_string(i)) + ";");
     }
     if (key.stageCount) {
         w.line("vec4 diffuse = litDiffuse, specular = litSpecular;");

@@ -26,6 +26,9 @@ struct ShaderKey {
     // D3D9's rules for what Vulkan rasterises otherwise, through a geometry shader:
     RasterRule raster = RasterRule::Vulkan;
     uint8_t alphaFunc = 0;   // D3DCMPFUNC of the alpha test, 0 without one
+    // Point lists (Vulkan's own points): each vertex's PSIZE read, the distance scale, and
+    // sprite texture coordinates (gl_PointCoord) for every stage.
+    uint8_t pointSizeAttribute = 0, pointScale = 0, pointSprite = 0;
 
     ShaderKey() { std::memset(static_cast<void *>(this), 0, sizeof *this); }
     bool operator==(const ShaderKey &o) const { return std::memcmp(this, &o, sizeof *this) == 0; }
@@ -64,6 +67,8 @@ struct FfpUniforms {
     float bumpMatrix[kMaxTextureStages][4];    // BUMPENVMAT00, 01, 10, 11 of each stage
     float bumpLuminance[kMaxTextureStages][4]; // BUMPENVLSCALE, BUMPENVLOFFSET
     float clipPlanes[kMaxClipPlanes][4];       // in clip space (FfpConstants::clipPlanes)
+    float pointScale[4];                       // D3DRS_POINTSCALE_A, B, C
+    float pointRange[4];                       // D3DRS_POINTSIZE_MIN, MAX (at most 64)
 };
 
 enum : int32_t { kUberLighting = 1, kUberSpecular = 2, kUberLocalViewer = 4, kUberNormalize = 8, kUberAddSpecular = 16 };
@@ -78,7 +83,7 @@ std::string geometryShaderGlsl(const ShaderKey &key);
 // Vertex attribute locations.
 // Vertex attribute locations; texture coordinate set n is at kTexCoordLocation + n.
 enum : uint32_t { kPositionLocation = 0, kNormalLocation = 1, kDiffuseLocation = 2, kSpecularLocation = 3,
-                  kTexCoordLocation = 4 };
+                  kTexCoordLocation = 4, kPointSizeLocation = 12 };
 // Each sampled stage's texture is binding n of set 1.
 constexpr uint32_t kTextureSet = 1;
 

@@ -858,7 +858,7 @@ VkPipeline VulkanBackend::createPipeline(const PipelineKey &key, bool &cacheHit)
 
     const FfpKey &fk = key.shader.vertex;
     VkVertexInputBindingDescription binding{0, key.stride, VK_VERTEX_INPUT_RATE_VERTEX};
-    VkVertexInputAttributeDescription attributes[4 + kMaxTextureStages];
+    VkVertexInputAttributeDescription attributes[5 + kMaxTextureStages];
     uint32_t attributeCount = 0;
     for (uint32_t set = 0; set < kMaxTextureStages; ++set)
         if (key.texCoordSize[set]) {
@@ -873,6 +873,8 @@ VkPipeline VulkanBackend::createPipeline(const PipelineKey &key, bool &cacheHit)
     if (fk.hasDiffuse) attributes[attributeCount++] = {kDiffuseLocation, 0, VK_FORMAT_B8G8R8A8_UNORM, uint32_t(key.diffuse)};
     if (fk.hasSpecular)
         attributes[attributeCount++] = {kSpecularLocation, 0, VK_FORMAT_B8G8R8A8_UNORM, uint32_t(key.specular)};
+    if (key.shader.pointSizeAttribute)
+        attributes[attributeCount++] = {kPointSizeLocation, 0, VK_FORMAT_R32_SFLOAT, uint32_t(key.pointSize)};
     VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     vertexInput.vertexBindingDescriptionCount = 1;
     vertexInput.pVertexBindingDescriptions = &binding;
@@ -1035,6 +1037,7 @@ void VulkanBackend::draw(const DrawCall &call)
     key.normal = call.layout.normal;
     key.diffuse = call.layout.diffuse;
     key.specular = call.layout.specular;
+    key.pointSize = key.shader.pointSizeAttribute ? call.layout.pointSize : int16_t(-1);
     key.positionFloats = call.layout.positionFloats;
     key.topology = uint8_t(topology(call.primitive));
     key.cull = uint8_t(call.output.cull);

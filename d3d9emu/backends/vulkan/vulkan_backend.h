@@ -136,7 +136,7 @@ private:
     struct PipelineKey {
         ShaderKey shader;
         uint32_t stride;
-        int16_t normal, diffuse, specular;
+        int16_t normal, diffuse, specular, pointSize;
         uint8_t positionFloats, topology, cull, fill, zEnable, zWrite, zFunc, blendEnable, srcBlend, destBlend,
             blendOp, writeMask, targetHasAlpha;
         uint32_t depthFormat;
