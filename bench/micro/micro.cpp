@@ -1,5 +1,7 @@
 // Micro-benchmarks of the CPU backend's stages (Google Benchmark): lit vertices per second
-// for two keys, triangle setup, fill with and without blending, and clear bandwidth.
+// for two keys, triangle setup, fill with and without blending, and clear bandwidth; and
+// the API layer's vertex gathering and blending for declarations the backends do not read
+// as they are (vertices per second, to set beside the lit vertices).
 //
 //   ./build/bench/bench_micro [--benchmark_repetitions=5 --benchmark_report_aggregates_only=true]
 #include "backends/backend.h"
@@ -7,6 +9,8 @@
 #include "backends/cpu/vertex_processor.h"
 #include "ffp/ffp_key.h"
 #include "ffp/fvf.h"
+#include "ffp/vertex_blend.h"
+#include "ffp/vertex_declaration.h"
 #include "state/device_state.h"
 
 #include <benchmark/benchmark.h>
@@ -194,5 +198,48 @@ void ClearColorAndDepth(benchmark::State &bm)
 BENCHMARK(ClearColorAndDepth)->Unit(benchmark::kMillisecond);
 
 } // namespace
+
+// 65536 vertices gathered from a declaration into packed FVF vertices: `packed` reads one
+// stream of SHORT4N normals, UBYTE4N colours and FLOAT16 texture coordinates, else three
+// streams of floats and D3DCOLORs (position; normal and colour; texture coordinates).
+void gather(benchmark::State &bm, bool packed, bool blend)
+{
+    const uint32_t n = 65536;
+    std::vector<D3DVERTEXELEMENT9> e;
+    if (packed)
+        e = {{0, 0, D3DDECLTYPE_FLOAT3, 0, D3DDECLUSAGE_POSITION, 0}, {0, 12, D3DDECLTYPE_SHORT4N, 0, D3DDECLUSAGE_NORMAL, 0},
+             {0, 20, D3DDECLTYPE_UBYTE4N, 0, D3DDECLUSAGE_COLOR, 0}, {0, 24, D3DDECLTYPE_FLOAT16_2, 0, D3DDECLUSAGE_TEXCOORD, 0}};
+    else
+        e = {{0, 0, D3DDECLTYPE_FLOAT3, 0, D3DDECLUSAGE_POSITION, 0}, {1, 0, D3DDECLTYPE_FLOAT3, 0, D3DDECLUSAGE_NORMAL, 0},
+             {1, 12, D3DDECLTYPE_D3DCOLOR, 0, D3DDECLUSAGE_COLOR, 0}, {2, 0, D3DDECLTYPE_FLOAT2, 0, D3DDECLUSAGE_TEXCOORD, 0}};
+    if (blend) e.push_back({3, 0, D3DDECLTYPE_FLOAT1, 0, D3DDECLUSAGE_BLENDWEIGHT, 0});
+    const VertexInputs in = fixedFunctionInputs(e);
+    const uint32_t strides[4] = {packed ? 28u : 12u, 16, 8, 4};
+    std::vector<std::vector<uint8_t>> data(4);
+    StreamRead reads[kDeclarationStreams];
+    for (int s = 0; s < 4; ++s) {
+        data[s].resize(size_t(n) * strides[s]);
+        for (size_t i = 0; i < data[s].size(); ++i) data[s][i] = uint8_t(i * 37 % 61); // small finite values
+        reads[s] = StreamRead{data[s].data(), strides[s], -1};
+    }
+    std::vector<uint8_t> out(size_t(n) * in.layout.stride);
+    DeviceState state;
+    state.setDefaults(true);
+    DWORD *rs = state.renderStates.data();
+    rs[D3DRS_VERTEXBLEND] = D3DVBF_1WEIGHTS;
+    const BlendSetup setup = blendSetupFor(rs, in);
+    for (auto _ : bm) {
+        gatherVertices(in, reads, 0, n, out.data());
+        if (blend) blendVertices(in, reads, 0, n, setup, state.world, out.data());
+        benchmark::DoNotOptimize(out.data());
+    }
+    bm.SetItemsProcessed(int64_t(bm.iterations()) * int64_t(n));
+}
+void GatherThreeStreams(benchmark::State &bm) { gather(bm, false, false); }
+void GatherPackedTypes(benchmark::State &bm) { gather(bm, true, false); }
+void GatherAndBlendOneWeight(benchmark::State &bm) { gather(bm, false, true); }
+BENCHMARK(GatherThreeStreams);
+BENCHMARK(GatherPackedTypes);
+BENCHMARK(GatherAndBlendOneWeight);
 
 BENCHMARK_MAIN();

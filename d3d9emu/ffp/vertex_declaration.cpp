@@ -23,18 +23,24 @@ DWORD texCoordFormat(unsigned floats)
 
 float halfToFloat(uint16_t h)
 {
-    const int exponent = (h >> 10) & 0x1F, mantissa = h & 0x3FF;
-    float v;
-    if (exponent == 0) v = std::ldexp(float(mantissa), -24);
-    else if (exponent == 31) v = mantissa ? NAN : INFINITY;
-    else v = std::ldexp(float(mantissa | 0x400), exponent - 25);
-    return (h & 0x8000) ? -v : v;
+    const uint32_t sign = uint32_t(h & 0x8000) << 16, exponent = (h >> 10) & 0x1F, mantissa = h & 0x3FF;
+    if (exponent == 0) { // zero and subnormals: mantissa x 2^-24, exact in float
+        const float v = float(mantissa) * (1.0f / 16777216.0f);
+        return sign ? -v : v;
+    }
+    // Normal numbers re-biased (15 to 127); infinities and NaNs keep an all-ones exponent.
+    const uint32_t bits = sign | (exponent == 31 ? 0xFFu : exponent + 112) << 23 | mantissa << 13;
+    float f;
+    std::memcpy(&f, &bits, sizeof f);
+    return f;
 }
 
-} // namespace
-
-void decodeElement(BYTE type, const uint8_t *p, float v[4])
+// The body of decodeElement, inlined where the type is known for a whole loop.
+[[gnu::always_inline]] inline void decodeInline(BYTE type, const uint8_t *p, float v[4])
 {
+    // The normalised types' divisors (255, 32767, 65535, 511), as reciprocals: within an ulp.
+    constexpr float kByte = 1.0f / 255.0f, kShort = 1.0f / 32767.0f, kUnsignedShort = 1.0f / 65535.0f,
+                    kDec = 1.0f / 511.0f;
     v[0] = v[1] = v[2] = 0.0f;
     v[3] = 1.0f;
     auto loadU32 = [p] {
@@ -59,26 +65,26 @@ void decodeElement(BYTE type, const uint8_t *p, float v[4])
         break;
     case D3DDECLTYPE_D3DCOLOR: { // ARGB in a DWORD, read as (R, G, B, A)
         const uint32_t c = loadU32();
-        v[0] = float((c >> 16) & 0xFF) / 255.0f;
-        v[1] = float((c >> 8) & 0xFF) / 255.0f;
-        v[2] = float(c & 0xFF) / 255.0f;
-        v[3] = float(c >> 24) / 255.0f;
+        v[0] = float((c >> 16) & 0xFF) * kByte;
+        v[1] = float((c >> 8) & 0xFF) * kByte;
+        v[2] = float(c & 0xFF) * kByte;
+        v[3] = float(c >> 24) * kByte;
         break;
     }
     case D3DDECLTYPE_UBYTE4:
         for (int i = 0; i < 4; ++i) v[i] = float(p[i]);
         break;
     case D3DDECLTYPE_UBYTE4N:
-        for (int i = 0; i < 4; ++i) v[i] = float(p[i]) / 255.0f;
+        for (int i = 0; i < 4; ++i) v[i] = float(p[i]) * kByte;
         break;
     case D3DDECLTYPE_SHORT2: case D3DDECLTYPE_SHORT4:
         for (unsigned i = 0; i < n; ++i) v[i] = float(loadI16(i));
         break;
     case D3DDECLTYPE_SHORT2N: case D3DDECLTYPE_SHORT4N: // divided by 32767, as documented
-        for (unsigned i = 0; i < n; ++i) v[i] = float(loadI16(i)) / 32767.0f;
+        for (unsigned i = 0; i < n; ++i) v[i] = float(loadI16(i)) * kShort;
         break;
     case D3DDECLTYPE_USHORT2N: case D3DDECLTYPE_USHORT4N:
-        for (unsigned i = 0; i < n; ++i) v[i] = float(loadU16(i)) / 65535.0f;
+        for (unsigned i = 0; i < n; ++i) v[i] = float(loadU16(i)) * kUnsignedShort;
         break;
     case D3DDECLTYPE_UDEC3: {
         const uint32_t c = loadU32();
@@ -90,7 +96,7 @@ void decodeElement(BYTE type, const uint8_t *p, float v[4])
         for (int i = 0; i < 3; ++i) {
             int x = int((c >> (10 * i)) & 0x3FF);
             if (x & 0x200) x -= 0x400;
-            v[i] = float(x) / 511.0f;
+            v[i] = float(x) * kDec;
         }
         break;
     }
@@ -101,11 +107,16 @@ void decodeElement(BYTE type, const uint8_t *p, float v[4])
     }
 }
 
+} // namespace
+
+void decodeElement(BYTE type, const uint8_t *p, float v[4]) { decodeInline(type, p, v); }
+
 namespace {
 
-uint32_t packColor(const float v[4])
+[[gnu::always_inline]] inline uint32_t packColor(const float v[4])
 {
-    auto byte = [](float f) { return uint32_t(std::lround(std::clamp(std::isnan(f) ? 0.0f : f, 0.0f, 1.0f) * 255.0f)); };
+    // Clamped to [0, 1] (NaN to 0), then to the nearest step (halves up: the values are >= 0).
+    auto byte = [](float f) { return uint32_t((f > 0.0f ? (f < 1.0f ? f : 1.0f) : 0.0f) * 255.0f + 0.5f); };
     return byte(v[3]) << 24 | byte(v[0]) << 16 | byte(v[1]) << 8 | byte(v[2]);
 }
 
@@ -332,29 +343,84 @@ VertexInputs fixedFunctionInputs(const std::vector<D3DVERTEXELEMENT9> &elements)
     return in;
 }
 
+namespace {
+
+// N bytes from each vertex to each gathered vertex: the elements that need no conversion.
+template <size_t N>
+void copyEach(const uint8_t *src, size_t srcStep, uint8_t *dst, size_t dstStep, uint32_t count)
+{
+    for (uint32_t v = 0; v < count; ++v, src += srcStep, dst += dstStep) std::memcpy(dst, src, N);
+}
+
+// Each vertex's element of type T decoded into F floats, or a D3DCOLOR when F is 0: both
+// known to the compiler, so that the loop is straight-line code.
+template <BYTE T, unsigned F>
+void decodeEach(const uint8_t *src, size_t srcStep, uint8_t *dst, size_t dstStep, uint32_t count)
+{
+    for (uint32_t v = 0; v < count; ++v, src += srcStep, dst += dstStep) {
+        float value[4];
+        decodeInline(T, src, value);
+        if constexpr (F == 0) {
+            const uint32_t c = packColor(value);
+            std::memcpy(dst, &c, 4);
+        } else {
+            std::memcpy(dst, value, 4 * F);
+        }
+    }
+}
+
+template <BYTE T>
+void decodeEach(const uint8_t *src, size_t srcStep, uint8_t *dst, size_t dstStep, uint32_t count, uint8_t floats)
+{
+    switch (floats) {
+    case 0: decodeEach<T, 0>(src, srcStep, dst, dstStep, count); break;
+    case 1: decodeEach<T, 1>(src, srcStep, dst, dstStep, count); break;
+    case 2: decodeEach<T, 2>(src, srcStep, dst, dstStep, count); break;
+    case 3: decodeEach<T, 3>(src, srcStep, dst, dstStep, count); break;
+    default: decodeEach<T, 4>(src, srcStep, dst, dstStep, count); break;
+    }
+}
+
+} // namespace
+
 void gatherVertices(const VertexInputs &inputs, const StreamRead streams[kDeclarationStreams], uint32_t first,
                     uint32_t count, uint8_t *out)
 {
     const uint32_t stride = inputs.layout.stride;
-    std::memset(out, 0, size_t(stride) * count);
+    size_t written = 0;
+    for (const GatherElement &g : inputs.gather) written += g.floats ? 4u * g.floats : 4u;
+    if (written < stride) std::memset(out, 0, size_t(stride) * count); // sets a declaration skips
     for (const GatherElement &g : inputs.gather) {
         const StreamRead &s = streams[g.stream];
-        for (uint32_t v = 0; v < count; ++v) {
-            const uint64_t vertex = s.fixedVertex >= 0 ? uint64_t(s.fixedVertex) : uint64_t(first) + v;
-            const uint8_t *src = s.data + vertex * s.stride + g.offset;
-            uint8_t *dst = out + size_t(v) * stride + g.to;
-            if (g.floats == 0 && g.type == D3DDECLTYPE_D3DCOLOR) {
-                std::memcpy(dst, src, 4);
-                continue;
+        const uint64_t start = s.fixedVertex >= 0 ? uint64_t(s.fixedVertex) : uint64_t(first);
+        const uint8_t *src = s.data + start * s.stride + g.offset;
+        const size_t srcStep = s.fixedVertex >= 0 ? 0 : s.stride;
+        uint8_t *dst = out + g.to;
+        // FLOATn into n floats and D3DCOLOR into a colour are copies.
+        const bool same = g.floats ? g.type == floatType(g.floats) : g.type == D3DDECLTYPE_D3DCOLOR;
+        if (same) {
+            switch (g.floats) {
+            case 0: case 1: copyEach<4>(src, srcStep, dst, stride, count); break;
+            case 2: copyEach<8>(src, srcStep, dst, stride, count); break;
+            case 3: copyEach<12>(src, srcStep, dst, stride, count); break;
+            default: copyEach<16>(src, srcStep, dst, stride, count); break;
             }
-            float value[4];
-            decodeElement(g.type, src, value);
-            if (g.floats == 0) {
-                const uint32_t c = packColor(value);
-                std::memcpy(dst, &c, 4);
-            } else {
-                std::memcpy(dst, value, 4u * g.floats);
-            }
+            continue;
+        }
+        switch (g.type) { // a loop for each type, its decoding inlined
+#define D3D9EMU_DECODE_EACH(T) \
+    case T: decodeEach<T>(src, srcStep, dst, stride, count, g.floats); break;
+            D3D9EMU_DECODE_EACH(D3DDECLTYPE_FLOAT1) D3D9EMU_DECODE_EACH(D3DDECLTYPE_FLOAT2)
+            D3D9EMU_DECODE_EACH(D3DDECLTYPE_FLOAT3) D3D9EMU_DECODE_EACH(D3DDECLTYPE_FLOAT4)
+            D3D9EMU_DECODE_EACH(D3DDECLTYPE_D3DCOLOR) D3D9EMU_DECODE_EACH(D3DDECLTYPE_UBYTE4)
+            D3D9EMU_DECODE_EACH(D3DDECLTYPE_SHORT2) D3D9EMU_DECODE_EACH(D3DDECLTYPE_SHORT4)
+            D3D9EMU_DECODE_EACH(D3DDECLTYPE_UBYTE4N) D3D9EMU_DECODE_EACH(D3DDECLTYPE_SHORT2N)
+            D3D9EMU_DECODE_EACH(D3DDECLTYPE_SHORT4N) D3D9EMU_DECODE_EACH(D3DDECLTYPE_USHORT2N)
+            D3D9EMU_DECODE_EACH(D3DDECLTYPE_USHORT4N) D3D9EMU_DECODE_EACH(D3DDECLTYPE_UDEC3)
+            D3D9EMU_DECODE_EACH(D3DDECLTYPE_DEC3N) D3D9EMU_DECODE_EACH(D3DDECLTYPE_FLOAT16_2)
+            D3D9EMU_DECODE_EACH(D3DDECLTYPE_FLOAT16_4)
+#undef D3D9EMU_DECODE_EACH
+        default: break;
         }
     }
 }
