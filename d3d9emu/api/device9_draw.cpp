@@ -259,6 +259,7 @@ HRESULT Device9::submitDraw(backend::DrawCall &call)
     if (!occlusionQueries_.empty()) call.occlusionCounter = &samples;
     if (call.output.stencilEnable) state_.depthStencil->uniformStencil.reset();
     backend_->draw(call);
+    state_.renderTargets[0]->touch();
     for (Query9 *q : occlusionQueries_) q->samples += samples;
     return D3D_OK;
 }
@@ -415,6 +416,7 @@ HRESULT Device9::Clear(DWORD count, const D3DRECT *rects, DWORD flags, D3DCOLOR 
         }
     }
     backend_->clear(call);
+    if (flags & D3DCLEAR_TARGET) state_.renderTargets[0]->touch();
     return D3D_OK;
 }
 

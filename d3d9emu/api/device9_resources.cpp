@@ -122,9 +122,31 @@ HRESULT Device9::CreateTexture(UINT width, UINT height, UINT levels, DWORD usage
     *texture = nullptr;
     if (shared || !validSize(width, height) || !isValidPool(pool)) return D3DERR_INVALIDCALL;
     if (!textureFormatInfo(format).supported) return D3DERR_INVALIDCALL;
-    if (usage & (D3DUSAGE_RENDERTARGET | D3DUSAGE_DEPTHSTENCIL)) {
-        notImplementedOnce("IDirect3DDevice9::CreateTexture with D3DUSAGE_RENDERTARGET or DEPTHSTENCIL");
+    if (usage & D3DUSAGE_DEPTHSTENCIL) {
+        notImplementedOnce("IDirect3DDevice9::CreateTexture with D3DUSAGE_DEPTHSTENCIL");
         return D3DERR_INVALIDCALL;
+    }
+    if (usage & D3DUSAGE_RENDERTARGET) {
+        // Render-target textures: in the default pool, in the formats render targets take,
+        // every level drawable (AUTOGENMIPMAP of a rendered level is not made yet).
+        if (pool != D3DPOOL_DEFAULT || !backend::isRenderTargetFormat(format) ||
+            (usage & ~DWORD(D3DUSAGE_RENDERTARGET | D3DUSAGE_SOFTWAREPROCESSING)))
+            return D3DERR_INVALIDCALL;
+        const UINT count = levels == 0 ? fullMipCount(width, height) : levels;
+        if (count > fullMipCount(width, height)) return D3DERR_INVALIDCALL;
+        uint64_t bytes = 0;
+        for (UINT l = 0; l < count; ++l) bytes += uint64_t(std::max(1u, width >> l)) * std::max(1u, height >> l) * 8;
+        return createWithin(pool, bytes, [&] {
+            backend::TextureDesc desc{width, height, count};
+            desc.opaque = format == D3DFMT_X8R8G8B8;
+            auto *t = new Texture9(this, backend_->createTexture(desc), width, height, count, usage, format, pool);
+            for (UINT l = 0; l < count; ++l) {
+                const backend::SurfaceDesc level{std::max(1u, width >> l), std::max(1u, height >> l), format, false};
+                t->adoptLevelSurface(l, new Surface9(this, backend_->createSurface(level), D3DUSAGE_RENDERTARGET,
+                                                     D3DPOOL_DEFAULT, false, t));
+            }
+            *texture = t;
+        });
     }
     if (usage & ~DWORD(D3DUSAGE_AUTOGENMIPMAP | D3DUSAGE_DYNAMIC | D3DUSAGE_WRITEONLY | D3DUSAGE_SOFTWAREPROCESSING))
         return D3DERR_INVALIDCALL;
@@ -199,6 +221,7 @@ HRESULT Device9::StretchRect(IDirect3DSurface9 *srcSurface, const RECT *srcRect,
     };
     if (!inside(srcRect, a) || !inside(dstRect, b)) return D3DERR_INVALIDCALL;
     backend_->copy(src->surface(), srcRect, dst->surface(), dstRect); // point sampled (linear not yet)
+    dst->touch();
     return D3D_OK;
 }
 
@@ -220,6 +243,7 @@ HRESULT Device9::UpdateSurface(IDirect3DSurface9 *srcSurface, const RECT *srcRec
     const RECT d = {x, y, x + (s.right - s.left), y + (s.bottom - s.top)};
     if (x < 0 || y < 0 || UINT(d.right) > b.width || UINT(d.bottom) > b.height) return D3DERR_INVALIDCALL;
     backend_->copy(src->surface(), &s, dst->surface(), &d);
+    dst->touch();
     return D3D_OK;
 }
 
@@ -242,6 +266,7 @@ HRESULT Device9::ColorFill(IDirect3DSurface9 *surface, const RECT *rect, D3DCOLO
     clear.flags = D3DCLEAR_TARGET;
     clear.color = color;
     backend_->clear(clear);
+    s->touch();
     return D3D_OK;
 }
 

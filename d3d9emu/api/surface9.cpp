@@ -1,4 +1,5 @@
 #include "api/surface9.h"
+#include "api/texture9.h"
 #include "api/device9.h"
 #include "util/log.h"
 
@@ -20,6 +21,19 @@ Surface9::Surface9(Device9 *device, std::unique_ptr<backend::Surface> surface, D
 }
 
 ULONG Surface9::AddRef() { return container_ ? container_->AddRef() : Resource9::AddRef(); }
+
+void Surface9::bind()
+{
+    Resource9::bind();
+    if (container_) static_cast<Texture9 *>(container_)->bind();
+}
+
+void Surface9::unbind()
+{
+    Texture9 *texture = static_cast<Texture9 *>(container_); // may go with the texture's last reference
+    Resource9::unbind();
+    if (texture) texture->unbind();
+}
 
 ULONG Surface9::Release() { return container_ ? container_->Release() : Resource9::Release(); }
 

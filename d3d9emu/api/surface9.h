@@ -16,7 +16,8 @@ public:
     Surface9(Device9 *device, bool ownedByDevice, std::unique_ptr<backend::Surface> surface, DWORD usage,
              D3DPOOL pool, bool lockable);
     // A texture's level: its references are the texture's, as in D3D9, and the texture
-    // deletes it. Only Lock, GetDesc and GetContainer work on it: it is no render target.
+    // deletes it. A plain texture's level only locks and describes itself; a render-target
+    // texture's is a render target like any other (and bound, it keeps its texture).
     Surface9(Device9 *device, std::unique_ptr<backend::Surface> surface, DWORD usage, D3DPOOL pool, bool lockable,
              IDirect3DTexture9 *container);
 
@@ -35,7 +36,18 @@ public:
     DWORD usage() const { return usage_; }
     D3DPOOL pool() const { return pool_; }
     bool isLocked() const { return locked_; }
-    bool isTextureLevel() const { return container_ != nullptr; }
+    // A level of a texture that is no render target: no copy, fill or draw goes to it.
+    bool isTextureLevel() const { return container_ != nullptr && !(usage_ & D3DUSAGE_RENDERTARGET); }
+
+    // The device's private references; a render-target texture's level passes them on to
+    // its texture, which must outlive its level's use as a render target.
+    void bind();
+    void unbind();
+
+    // Counts the writes into the surface (draws, clears, copies): a render-target texture
+    // copies a level again only when this has moved.
+    void touch() { ++contentSerial_; }
+    uint64_t contentSerial() const { return contentSerial_; }
 
     // The stencil value every pixel of a D24S8 surface holds, while that is known: zero from
     // its creation, or a clear of the whole surface, until a draw with the stencil test on.
@@ -50,6 +62,7 @@ private:
     bool lockable_;
     bool locked_ = false;
     IDirect3DTexture9 *container_ = nullptr;
+    uint64_t contentSerial_ = 0;
     // The device's own surfaces do not count as the application's resources for Reset.
     DeviceMemory memory_;
 };

@@ -45,7 +45,8 @@ Texture9::Texture9(Device9 *device, std::unique_ptr<backend::Texture> texture, U
         level.width = std::max(1u, width >> l);
         level.height = std::max(1u, height >> l);
         level.pitch = levelPitch(format, level.width);
-        level.bytes.assign(size_t(d3d9emu::levelBytes(format, level.width, level.height)), 0);
+        if (!(usage & D3DUSAGE_RENDERTARGET)) // a render target's pixels are in its level surfaces
+            level.bytes.assign(size_t(d3d9emu::levelBytes(format, level.width, level.height)), 0);
         levels_.push_back(std::move(level));
     }
 }
@@ -197,6 +198,15 @@ void Texture9::replaceLevel(UINT level, const std::vector<uint8_t> &bytes)
 
 backend::Texture &Texture9::prepare()
 {
+    if (usage_ & D3DUSAGE_RENDERTARGET) {
+        for (UINT i = 0; i < levels_.size(); ++i) {
+            Level &l = levels_[i];
+            if (!l.surface || l.surface->contentSerial() == l.copiedSerial) continue;
+            device_->backend().copyToTexture(l.surface->surface(), *texture_, i);
+            l.copiedSerial = l.surface->contentSerial();
+        }
+        return *texture_;
+    }
     const UINT chain = texture_->desc().levels;
     for (UINT i = 0; i < levels_.size(); ++i) {
         Level &l = levels_[i];

@@ -35,8 +35,11 @@ public:
     HRESULT STDMETHODCALLTYPE UnlockRect(UINT level) override;
     HRESULT STDMETHODCALLTYPE AddDirtyRect(const RECT *rect) override;
 
-    // The backend texture with every change uploaded: what a draw samples.
+    // The backend texture with every change uploaded (a render-target texture: the levels
+    // drawn into since, copied by the backend): what a draw samples.
     backend::Texture &prepare();
+    // A render-target texture's level: a render-target surface the device made for it.
+    void adoptLevelSurface(UINT level, Surface9 *surface) { levels_[level].surface = surface; }
     D3DFORMAT format() const { return format_; }
     D3DPOOL pool() const { return pool_; }
     UINT levelCount() const { return UINT(levels_.size()); }
@@ -55,7 +58,8 @@ private:
         std::vector<uint8_t> bytes;
         bool locked = false;
         bool dirty = true;
-        Surface9 *surface = nullptr; // made by the first GetSurfaceLevel
+        Surface9 *surface = nullptr; // made by the first GetSurfaceLevel (render targets: at creation)
+        uint64_t copiedSerial = ~uint64_t(0); // render targets: the surface's serial last copied
     };
     bool validRect(const Level &l, const RECT *rect) const;
 

@@ -51,6 +51,7 @@ struct TextureDesc {
     UINT width = 0;
     UINT height = 0;
     UINT levels = 1;
+    bool opaque = false; // sampled alpha is 1 whatever the texels hold (X8R8G8B8 render targets)
 };
 
 // A sampled image: its levels held as A8R8G8B8 pixels, whatever the application's format
@@ -229,6 +230,10 @@ public:
     // Copies src (or srcRect of it) to dst (or dstRect), point-sampled when sizes differ.
     // Both surfaces have the same format, and the rectangles lie inside them.
     virtual void copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect) = 0;
+    // A render target's pixels (A8R8G8B8 or X8R8G8B8, the level's size) into a texture's
+    // level: what a render-target texture samples after being drawn into. This one reads the
+    // surface back; a backend with images of its own copies them instead.
+    virtual void copyToTexture(Surface &src, Texture &dst, unsigned level);
     // Waits until every earlier call has reached memory.
     virtual void wait() = 0;
     // Shows the back buffer in the device's window (an SDL_Window); false leaves that to

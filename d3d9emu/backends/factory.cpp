@@ -4,8 +4,25 @@
 #include "util/log.h"
 
 #include <cstring>
+#include <vector>
 
 namespace d3d9emu::backend {
+
+void Backend::copyToTexture(Surface &src, Texture &dst, unsigned level)
+{
+    const SurfaceDesc &d = src.desc();
+    INT pitch = 0;
+    const uint8_t *p = src.lock(nullptr, D3DLOCK_READONLY, &pitch);
+    if (!p) return;
+    std::vector<uint32_t> argb(size_t(d.width) * d.height);
+    const uint32_t alpha = d.format == D3DFMT_X8R8G8B8 ? 0xFF000000u : 0u;
+    for (UINT y = 0; y < d.height; ++y) {
+        std::memcpy(&argb[size_t(y) * d.width], p + size_t(y) * pitch, size_t(d.width) * 4);
+        for (UINT x = 0; x < d.width; ++x) argb[size_t(y) * d.width + x] |= alpha;
+    }
+    src.unlock();
+    dst.update(level, argb.data());
+}
 
 uint64_t verticesFor(D3DPRIMITIVETYPE type, uint64_t count)
 {

@@ -49,7 +49,7 @@ namespace d3d9emu::backend::vk {
     X(vkCmdBindVertexBuffers) X(vkCmdBindIndexBuffer) X(vkCmdBindDescriptorSets) X(vkCmdSetViewport)           \
     X(vkCmdSetScissor) X(vkCmdSetBlendConstants) X(vkCmdDraw) X(vkCmdDrawIndexed) X(vkCmdClearAttachments)     \
     X(vkCmdClearColorImage) X(vkCmdClearDepthStencilImage) X(vkCmdPipelineBarrier) X(vkCmdCopyImageToBuffer)   \
-    X(vkCmdCopyBufferToImage) X(vkCreateSampler) X(vkDestroySampler) \
+    X(vkCmdCopyBufferToImage) X(vkCmdCopyImage) X(vkCreateSampler) X(vkDestroySampler) \
     X(vkCmdSetStencilReference) X(vkCmdSetDepthBias)
 
 #define D3D9EMU_VK_DECLARE(name) extern PFN_##name name;

@@ -228,6 +228,7 @@ bool VulkanTexture::init()
     view.image = image_;
     view.viewType = VK_IMAGE_VIEW_TYPE_2D;
     view.format = kColorFormat;
+    if (desc_.opaque) view.components.a = VK_COMPONENT_SWIZZLE_ONE; // an X8 render target's
     view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, desc_.levels, 0, 1};
     vkCreateImageView(dev, &view, nullptr, &view_);
     // GENERAL, like every image here, and opaque black until the first upload (as the CPU backend).
@@ -594,6 +595,25 @@ bool VulkanBackend::ensureImage(VulkanSurface &s)
         s.newer_ = VulkanSurface::Newer::Memory;
     }
     return true;
+}
+
+// Image to image in the batch being recorded: no readback, and draws after it sample the new pixels.
+void VulkanBackend::copyToTexture(Surface &src, Texture &dst, unsigned level)
+{
+    auto &s = static_cast<VulkanSurface &>(src);
+    auto &t = static_cast<VulkanTexture &>(dst);
+    const SurfaceDesc &d = s.desc();
+    if (level >= t.desc().levels || !t.image_ || !ensureImage(s)) return;
+    syncImage(s);
+    endRendering();
+    barrier();
+    VkImageCopy region{};
+    region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+    region.extent = {d.width, d.height, 1};
+    vkCmdCopyImage(device_->commands(), s.image_, VK_IMAGE_LAYOUT_GENERAL, t.image_, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
+    barrier();
+    t.lastUse_ = device_->recordingSerial();
 }
 
 void VulkanBackend::syncImage(VulkanSurface &s)

@@ -107,6 +107,7 @@ public:
     void clear(const ClearCall &call) override;
     void draw(const DrawCall &call) override;
     void copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect) override;
+    void copyToTexture(Surface &src, Texture &dst, unsigned level) override;
     void wait() override;
     bool present(Surface &backBuffer, HWND window) override;
     Statistics statistics() const override;

@@ -1,0 +1,153 @@
+// Render-target textures: a level drawn into with SetRenderTarget, then sampled (copied to
+// the texture by the backend: image to image on Vulkan, no readback); the copy follows every
+// later draw, clear and StretchRect; X8R8G8B8 samples an alpha of 1; the texture outlives
+// its level's use as the render target; and what D3D9 refuses.
+#include "support/test_device.h"
+
+namespace {
+
+IDirect3DSurface9 *levelOf(IDirect3DTexture9 *t)
+{
+    IDirect3DSurface9 *s = nullptr;
+    EXPECT_EQ(t->GetSurfaceLevel(0, &s), D3D_OK);
+    return s;
+}
+
+// The back buffer (16 x 16) covered by a quad sampling `texture` point by point.
+std::vector<uint32_t> drawTextured(TestDevice &dev, IDirect3DTexture9 *texture)
+{
+    struct V {
+        float x, y, z, rhw, u, v;
+    } quad[4] = {{-0.5f, -0.5f, 0.5f, 1, 0, 0}, {15.5f, -0.5f, 0.5f, 1, 1, 0}, {-0.5f, 15.5f, 0.5f, 1, 0, 1},
+                 {15.5f, 15.5f, 0.5f, 1, 1, 1}};
+    dev->SetTexture(0, texture);
+    dev->SetFVF(D3DFVF_XYZRHW | D3DFVF_TEX1);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 1.0f, 0);
+    dev->BeginScene();
+    EXPECT_EQ(dev->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad, sizeof(V)), D3D_OK);
+    dev->EndScene();
+    dev->SetTexture(0, nullptr);
+    return dev.readBack();
+}
+
+} // namespace
+
+TEST(RenderTargetTexture, DrawnIntoThenSampled)
+{
+    TestDevice dev(16, 16, D3DFMT_D24S8, D3DFMT_A8R8G8B8); // the texture's format: StretchRect between them
+    ASSERT_TRUE(dev);
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    dev->SetRenderState(D3DRS_ZENABLE, FALSE);
+    dev->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+    IDirect3DTexture9 *rt = nullptr;
+    ASSERT_EQ(dev->CreateTexture(16, 16, 1, D3DUSAGE_RENDERTARGET, D3DFMT_A8R8G8B8, D3DPOOL_DEFAULT, &rt, nullptr), D3D_OK);
+    IDirect3DSurface9 *level = levelOf(rt), *back = nullptr;
+    dev->GetRenderTarget(0, &back);
+    D3DSURFACE_DESC desc;
+    level->GetDesc(&desc);
+    EXPECT_EQ(desc.Usage, DWORD(D3DUSAGE_RENDERTARGET));
+
+    // Into the texture: red, with a green triangle over its top-left half.
+    ASSERT_EQ(dev->SetRenderTarget(0, level), D3D_OK);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xffff0000, 1.0f, 0);
+    const TlVertex tri[3] = {{0, 0, 0.5f, 1, 0xff00ff00}, {16, 0, 0.5f, 1, 0xff00ff00}, {0, 16, 0.5f, 1, 0xff00ff00}};
+    dev->BeginScene();
+    dev.drawTl(D3DPT_TRIANGLELIST, 1, tri);
+    dev->EndScene();
+    ASSERT_EQ(dev->SetRenderTarget(0, back), D3D_OK);
+    std::vector<uint32_t> px = drawTextured(dev, rt);
+    EXPECT_EQ(px[2 * 16 + 2] & 0xffffff, 0x00ff00u);
+    EXPECT_EQ(px[13 * 16 + 13] & 0xffffff, 0xff0000u);
+
+    // Drawn into again (a clear): the next draw samples the new pixels.
+    dev->SetRenderTarget(0, level);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff0000ff, 1.0f, 0);
+    dev->SetRenderTarget(0, back);
+    px = drawTextured(dev, rt);
+    EXPECT_EQ(px[2 * 16 + 2] & 0xffffff, 0x0000ffu);
+    // StretchRect into the level is a write too.
+    dev->ColorFill(back, nullptr, 0xffffff00);
+    ASSERT_EQ(dev->StretchRect(back, nullptr, level, nullptr, D3DTEXF_NONE), D3D_OK);
+    px = drawTextured(dev, rt);
+    EXPECT_EQ(px[8 * 16 + 8] & 0xffffff, 0xffff00u);
+    // And the level reads back.
+    IDirect3DSurface9 *copy = nullptr;
+    ASSERT_EQ(dev->CreateOffscreenPlainSurface(16, 16, D3DFMT_A8R8G8B8, D3DPOOL_SYSTEMMEM, &copy, nullptr), D3D_OK);
+    EXPECT_EQ(dev->GetRenderTargetData(level, copy), D3D_OK);
+    D3DLOCKED_RECT lr;
+    copy->LockRect(&lr, nullptr, D3DLOCK_READONLY);
+    EXPECT_EQ(*static_cast<uint32_t *>(lr.pBits) & 0xffffff, 0xffff00u);
+    copy->UnlockRect();
+    copy->Release();
+    level->Release();
+    back->Release();
+    rt->Release();
+}
+
+TEST(RenderTargetTexture, X8SamplesOpaqueAndTheTextureOutlivesItsUse)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    dev->SetRenderState(D3DRS_ZENABLE, FALSE);
+    IDirect3DTexture9 *rt = nullptr;
+    ASSERT_EQ(dev->CreateTexture(16, 16, 1, D3DUSAGE_RENDERTARGET, D3DFMT_X8R8G8B8, D3DPOOL_DEFAULT, &rt, nullptr), D3D_OK);
+    IDirect3DSurface9 *level = levelOf(rt), *back = nullptr;
+    dev->GetRenderTarget(0, &back);
+    dev->SetRenderTarget(0, level);
+    // Released while it is the render target: the device keeps it, and draws go on.
+    level->Release();
+    EXPECT_EQ(rt->Release(), 0u);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0x00204060, 1.0f, 0); // an alpha of 0 given
+    const TlVertex tri[3] = {{0, 0, 0.5f, 1, 0x00ffffff}, {16, 0, 0.5f, 1, 0x00ffffff}, {0, 16, 0.5f, 1, 0x00ffffff}};
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    dev->BeginScene();
+    EXPECT_EQ(dev.drawTl(D3DPT_TRIANGLELIST, 1, tri), D3D_OK);
+    dev->EndScene();
+    dev->SetRenderTarget(0, back); // the texture goes now
+
+    IDirect3DTexture9 *opaque = nullptr;
+    ASSERT_EQ(dev->CreateTexture(8, 8, 1, D3DUSAGE_RENDERTARGET, D3DFMT_X8R8G8B8, D3DPOOL_DEFAULT, &opaque, nullptr),
+              D3D_OK);
+    IDirect3DSurface9 *l = levelOf(opaque);
+    dev->SetRenderTarget(0, l);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0x00000000, 1.0f, 0);
+    dev->SetRenderTarget(0, back);
+    // The texture's alpha, replicated into the colour: white where X8 reads as opaque.
+    dev->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+    dev->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TEXTURE | D3DTA_ALPHAREPLICATE);
+    const std::vector<uint32_t> px = drawTextured(dev, opaque);
+    EXPECT_EQ(px[5 * 16 + 5] & 0xffffff, 0xffffffu);
+    l->Release();
+    opaque->Release();
+    back->Release();
+}
+
+TEST(RenderTargetTexture, WhatD3D9Refuses)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    IDirect3DTexture9 *t = nullptr;
+    EXPECT_EQ(dev->CreateTexture(16, 16, 1, D3DUSAGE_RENDERTARGET, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, &t, nullptr),
+              D3DERR_INVALIDCALL);
+    EXPECT_EQ(dev->CreateTexture(16, 16, 1, D3DUSAGE_RENDERTARGET, D3DFMT_DXT1, D3DPOOL_DEFAULT, &t, nullptr),
+              D3DERR_INVALIDCALL);
+    EXPECT_EQ(dev->CreateTexture(16, 16, 0, D3DUSAGE_RENDERTARGET | D3DUSAGE_AUTOGENMIPMAP, D3DFMT_A8R8G8B8,
+                                 D3DPOOL_DEFAULT, &t, nullptr),
+              D3DERR_INVALIDCALL);
+    ASSERT_EQ(dev->CreateTexture(16, 16, 0, D3DUSAGE_RENDERTARGET, D3DFMT_A8R8G8B8, D3DPOOL_DEFAULT, &t, nullptr), D3D_OK);
+    EXPECT_EQ(t->GetLevelCount(), 5u);
+    D3DLOCKED_RECT lr;
+    EXPECT_EQ(t->LockRect(0, &lr, nullptr, 0), D3DERR_INVALIDCALL); // not lockable, as D3D9's default pool
+    IDirect3DSurface9 *level3 = nullptr;
+    ASSERT_EQ(t->GetSurfaceLevel(3, &level3), D3D_OK); // every level is a render target (2 x 2)
+    EXPECT_EQ(dev->SetRenderTarget(0, level3), D3D_OK);
+    D3DVIEWPORT9 vp;
+    dev->GetViewport(&vp);
+    EXPECT_EQ(vp.Width, 2u);
+    IDirect3DSurface9 *back = nullptr;
+    dev->GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO, &back);
+    dev->SetRenderTarget(0, back);
+    back->Release();
+    level3->Release();
+    t->Release();
+}
