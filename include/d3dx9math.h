@@ -198,6 +198,29 @@ struct D3DXQUATERNION {
     bool operator!=(const D3DXQUATERNION &q) const { return !(*this == q); }
 };
 
+/* A plane a x + b y + c z + d = 0; (a, b, c) is its normal. */
+struct D3DXPLANE {
+    D3D9EMU_ADDRESS_OF_TEMPORARY(D3DXPLANE)
+    FLOAT a, b, c, d;
+
+    D3DXPLANE() {}
+    D3DXPLANE(const FLOAT *p) : a(p[0]), b(p[1]), c(p[2]), d(p[3]) {}
+    D3DXPLANE(FLOAT fa, FLOAT fb, FLOAT fc, FLOAT fd) : a(fa), b(fb), c(fc), d(fd) {}
+
+    operator FLOAT *() { return &a; }
+    operator const FLOAT *() const { return &a; }
+
+    D3DXPLANE &operator*=(FLOAT f) { a *= f; b *= f; c *= f; d *= f; return *this; }
+    D3DXPLANE &operator/=(FLOAT f) { a /= f; b /= f; c /= f; d /= f; return *this; }
+    D3DXPLANE operator+() const { return *this; }
+    D3DXPLANE operator-() const { return D3DXPLANE(-a, -b, -c, -d); }
+    D3DXPLANE operator*(FLOAT f) const { return D3DXPLANE(a * f, b * f, c * f, d * f); }
+    D3DXPLANE operator/(FLOAT f) const { return D3DXPLANE(a / f, b / f, c / f, d / f); }
+    friend D3DXPLANE operator*(FLOAT f, const D3DXPLANE &p) { return p * f; }
+    bool operator==(const D3DXPLANE &p) const { return a == p.a && b == p.b && c == p.c && d == p.d; }
+    bool operator!=(const D3DXPLANE &p) const { return !(*this == p); }
+};
+
 struct D3DXCOLOR {
     D3D9EMU_ADDRESS_OF_TEMPORARY(D3DXCOLOR)
     FLOAT r, g, b, a;
@@ -317,6 +340,27 @@ D3DXQUATERNION *WINAPI D3DXQuaternionSlerp(D3DXQUATERNION *pOut, const D3DXQUATE
 /* Colours */
 D3DXCOLOR *WINAPI D3DXColorModulate(D3DXCOLOR *pOut, const D3DXCOLOR *pC1, const D3DXCOLOR *pC2);
 D3DXCOLOR *WINAPI D3DXColorLerp(D3DXCOLOR *pOut, const D3DXCOLOR *pC1, const D3DXCOLOR *pC2, FLOAT s);
+
+/* Planes: (a, b, c, d) . (x, y, z, w); with w = 1 (DotCoord) and w = 0 (DotNormal). */
+FLOAT WINAPI D3DXPlaneDot(const D3DXPLANE *pP, const D3DXVECTOR4 *pV);
+FLOAT WINAPI D3DXPlaneDotCoord(const D3DXPLANE *pP, const D3DXVECTOR3 *pV);
+FLOAT WINAPI D3DXPlaneDotNormal(const D3DXPLANE *pP, const D3DXVECTOR3 *pV);
+D3DXPLANE *WINAPI D3DXPlaneScale(D3DXPLANE *pOut, const D3DXPLANE *pP, FLOAT s);
+/* Divided by the length of (a, b, c); all zero when that is 0. */
+D3DXPLANE *WINAPI D3DXPlaneNormalize(D3DXPLANE *pOut, const D3DXPLANE *pP);
+D3DXPLANE *WINAPI D3DXPlaneFromPointNormal(D3DXPLANE *pOut, const D3DXVECTOR3 *pPoint, const D3DXVECTOR3 *pNormal);
+/* Through three points, its normal (v2 - v1) x (v3 - v1) normalised. */
+D3DXPLANE *WINAPI D3DXPlaneFromPoints(D3DXPLANE *pOut, const D3DXVECTOR3 *pV1, const D3DXVECTOR3 *pV2,
+                                      const D3DXVECTOR3 *pV3);
+/* The plane as a row vector times M (M: the inverse transpose of the points' transform). */
+D3DXPLANE *WINAPI D3DXPlaneTransform(D3DXPLANE *pOut, const D3DXPLANE *pP, const D3DXMATRIX *pM);
+/* Where the line through v1 and v2 meets the plane; NULL when it is parallel. */
+D3DXVECTOR3 *WINAPI D3DXPlaneIntersectLine(D3DXVECTOR3 *pOut, const D3DXPLANE *pP, const D3DXVECTOR3 *pV1,
+                                           const D3DXVECTOR3 *pV2);
+/* The reflection in the (normalised) plane. */
+D3DXMATRIX *WINAPI D3DXMatrixReflect(D3DXMATRIX *pOut, const D3DXPLANE *pPlane);
+/* Flattens geometry onto the plane as seen from the light (w = 0: a direction, 1: a point). */
+D3DXMATRIX *WINAPI D3DXMatrixShadow(D3DXMATRIX *pOut, const D3DXVECTOR4 *pLight, const D3DXPLANE *pPlane);
 
 } /* extern "C" */
 

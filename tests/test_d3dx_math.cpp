@@ -253,3 +253,54 @@ TEST(D3DXMath, TheAddressOfATemporaryAsMsvcAllows)
     D3DXVECTOR3 lvalue(1.0f, 2.0f, 3.0f);
     EXPECT_EQ(&lvalue.x, reinterpret_cast<float *>(&lvalue)); // & of an lvalue is the built-in one
 }
+
+TEST(D3dxMath, Planes)
+{
+    // y = 2, facing +y, from three points (wound so that the normal is +y).
+    D3DXPLANE p;
+    const D3DXVECTOR3 a(0, 2, 0), b(0, 2, 1), c(1, 2, 0);
+    D3DXPlaneFromPoints(&p, &a, &b, &c);
+    EXPECT_NEAR(p.b, 1.0f, 1e-6f);
+    EXPECT_NEAR(p.d, -2.0f, 1e-6f);
+    const D3DXVECTOR3 above(3, 5, -1);
+    EXPECT_NEAR(D3DXPlaneDotCoord(&p, &above), 3.0f, 1e-6f);
+    EXPECT_NEAR(D3DXPlaneDotNormal(&p, &above), 5.0f, 1e-6f);
+    D3DXPLANE scaled(0, 4, 0, -8), unit;
+    D3DXPlaneNormalize(&unit, &scaled);
+    EXPECT_EQ(unit, D3DXPLANE(0, 1, 0, -2));
+    D3DXPLANE zero(0, 0, 0, 5);
+    D3DXPlaneNormalize(&unit, &zero);
+    EXPECT_EQ(unit, D3DXPLANE(0, 0, 0, 0));
+    // Reflection: (3, 5, -1) mirrors to (3, -1, -1); the matrix is its own inverse.
+    D3DXMATRIX r, rr;
+    D3DXMatrixReflect(&r, &scaled); // normalised first
+    D3DXVECTOR3 mirrored;
+    D3DXVec3TransformCoord(&mirrored, &above, &r);
+    EXPECT_NEAR(mirrored.x, 3.0f, 1e-5f);
+    EXPECT_NEAR(mirrored.y, -1.0f, 1e-5f);
+    EXPECT_NEAR(mirrored.z, -1.0f, 1e-5f);
+    D3DXMatrixMultiply(&rr, &r, &r);
+    EXPECT_TRUE(D3DXMatrixIsIdentity(&rr));
+    // A shadow from a point light at (0, 10, 0): (3, 5, -1) lands on y = 2 on the ray from it.
+    D3DXMATRIX s;
+    const D3DXVECTOR4 light(0, 10, 0, 1);
+    D3DXMatrixShadow(&s, &light, &p);
+    D3DXVECTOR3 shadow;
+    D3DXVec3TransformCoord(&shadow, &above, &s);
+    EXPECT_NEAR(shadow.y, 2.0f, 1e-5f);
+    EXPECT_NEAR(shadow.x, 3.0f * 8.0f / 5.0f, 1e-5f); // 8 below the light where the point is 5 below
+    // The line from (1, 0, 0) to (1, 4, 0) meets it at (1, 2, 0); a parallel one never does.
+    D3DXVECTOR3 hit;
+    const D3DXVECTOR3 v1(1, 0, 0), v2(1, 4, 0), v3(5, 0, 0);
+    ASSERT_TRUE(D3DXPlaneIntersectLine(&hit, &p, &v1, &v2));
+    EXPECT_NEAR(hit.y, 2.0f, 1e-6f);
+    EXPECT_EQ(D3DXPlaneIntersectLine(&hit, &p, &v1, &v3), nullptr);
+    // Moved up by 3: the plane through the inverse transpose of the translation is y = 5.
+    D3DXMATRIX t, inverse, it;
+    D3DXMatrixTranslation(&t, 0, 3, 0);
+    D3DXMatrixInverse(&inverse, nullptr, &t);
+    D3DXMatrixTranspose(&it, &inverse);
+    D3DXPLANE moved;
+    D3DXPlaneTransform(&moved, &p, &it);
+    EXPECT_NEAR(moved.d, -5.0f, 1e-5f);
+}

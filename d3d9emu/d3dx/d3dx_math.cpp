@@ -265,4 +265,84 @@ D3DXCOLOR *WINAPI D3DXColorLerp(D3DXCOLOR *out, const D3DXCOLOR *a, const D3DXCO
     return out;
 }
 
+FLOAT WINAPI D3DXPlaneDot(const D3DXPLANE *p, const D3DXVECTOR4 *v)
+{
+    return p->a * v->x + p->b * v->y + p->c * v->z + p->d * v->w;
+}
+FLOAT WINAPI D3DXPlaneDotCoord(const D3DXPLANE *p, const D3DXVECTOR3 *v) { return p->a * v->x + p->b * v->y + p->c * v->z + p->d; }
+FLOAT WINAPI D3DXPlaneDotNormal(const D3DXPLANE *p, const D3DXVECTOR3 *v) { return p->a * v->x + p->b * v->y + p->c * v->z; }
+D3DXPLANE *WINAPI D3DXPlaneScale(D3DXPLANE *out, const D3DXPLANE *p, FLOAT s)
+{
+    *out = *p * s;
+    return out;
+}
+
+D3DXPLANE *WINAPI D3DXPlaneNormalize(D3DXPLANE *out, const D3DXPLANE *p)
+{
+    const FLOAT length = std::sqrt(p->a * p->a + p->b * p->b + p->c * p->c);
+    *out = length != 0.0f ? *p / length : D3DXPLANE(0.0f, 0.0f, 0.0f, 0.0f);
+    return out;
+}
+
+D3DXPLANE *WINAPI D3DXPlaneFromPointNormal(D3DXPLANE *out, const D3DXVECTOR3 *point, const D3DXVECTOR3 *normal)
+{
+    *out = D3DXPLANE(normal->x, normal->y, normal->z, -D3DXVec3Dot(point, normal));
+    return out;
+}
+
+D3DXPLANE *WINAPI D3DXPlaneFromPoints(D3DXPLANE *out, const D3DXVECTOR3 *v1, const D3DXVECTOR3 *v2, const D3DXVECTOR3 *v3)
+{
+    const D3DXVECTOR3 e1 = *v2 - *v1, e2 = *v3 - *v1;
+    D3DXVECTOR3 normal;
+    D3DXVec3Cross(&normal, &e1, &e2);
+    D3DXVec3Normalize(&normal, &normal);
+    return D3DXPlaneFromPointNormal(out, v1, &normal);
+}
+
+D3DXPLANE *WINAPI D3DXPlaneTransform(D3DXPLANE *out, const D3DXPLANE *p, const D3DXMATRIX *m)
+{
+    const D3DXPLANE q = *p; // out may be p
+    *out = D3DXPLANE(q.a * m->_11 + q.b * m->_21 + q.c * m->_31 + q.d * m->_41,
+                     q.a * m->_12 + q.b * m->_22 + q.c * m->_32 + q.d * m->_42,
+                     q.a * m->_13 + q.b * m->_23 + q.c * m->_33 + q.d * m->_43,
+                     q.a * m->_14 + q.b * m->_24 + q.c * m->_34 + q.d * m->_44);
+    return out;
+}
+
+D3DXVECTOR3 *WINAPI D3DXPlaneIntersectLine(D3DXVECTOR3 *out, const D3DXPLANE *p, const D3DXVECTOR3 *v1,
+                                           const D3DXVECTOR3 *v2)
+{
+    const D3DXVECTOR3 direction = *v2 - *v1;
+    const FLOAT along = D3DXPlaneDotNormal(p, &direction);
+    if (along == 0.0f) return nullptr;
+    *out = *v1 - direction * (D3DXPlaneDotCoord(p, v1) / along);
+    return out;
+}
+
+D3DXMATRIX *WINAPI D3DXMatrixReflect(D3DXMATRIX *out, const D3DXPLANE *plane)
+{
+    D3DXPLANE n;
+    D3DXPlaneNormalize(&n, plane);
+    const FLOAT p[4] = {n.a, n.b, n.c, n.d};
+    D3DXMATRIX r;
+    for (int i = 0; i < 4; ++i) // row i: the reflection of axis i (and of the origin, row 3)
+        for (int j = 0; j < 4; ++j)
+            r.m[i][j] = j == 3 ? (i == 3 ? 1.0f : 0.0f) : (i == j ? 1.0f : 0.0f) - 2.0f * p[i] * p[j];
+    *out = r;
+    return out;
+}
+
+D3DXMATRIX *WINAPI D3DXMatrixShadow(D3DXMATRIX *out, const D3DXVECTOR4 *light, const D3DXPLANE *plane)
+{
+    D3DXPLANE n;
+    D3DXPlaneNormalize(&n, plane);
+    const FLOAT dot = D3DXPlaneDot(&n, light);
+    const FLOAT p[4] = {n.a, n.b, n.c, n.d}, l[4] = {light->x, light->y, light->z, light->w};
+    D3DXMATRIX s;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) s.m[i][j] = (i == j ? dot : 0.0f) - p[i] * l[j];
+    *out = s;
+    return out;
+}
+
 } // extern "C"
