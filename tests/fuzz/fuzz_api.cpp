@@ -133,9 +133,11 @@ struct Session {
     IDirect3DQuery9 *queries[2] = {};
     IDirect3DVertexDeclaration9 *declarations[3] = {};
     IDirect3DStateBlock9 *blocks[3] = {};
+    IDirect3DTexture9 *textures[3] = {};
 
     void releaseAll()
     {
+        for (auto &o : textures) release(o);
         for (auto &o : blocks) release(o);
         for (auto &o : declarations) release(o);
         for (auto &o : vbs) release(o);
@@ -162,10 +164,11 @@ D3DPRESENT_PARAMETERS presentParams(Input &in)
 void step(Session &s, Input &in)
 {
     IDirect3DDevice9 *d = s.device;
-    // The last eight byte values are the calls added after the seeds were made (vertex
-    // declarations, stream frequencies, state blocks), so that the seeds keep their meaning.
+    // The last twelve byte values are the calls added after the seeds were made (vertex
+    // declarations, stream frequencies, state blocks; then textures), so that the seeds
+    // keep their meaning.
     const uint8_t op = in.u8();
-    switch (op < 248 ? op % 36 : 36 + (op - 248)) {
+    switch (op < 244 ? op % 36 : op < 248 ? 44 + (op - 244) : 36 + (op - 248)) {
     case 0: {
         auto &vb = slot(s.vbs, in);
         release(vb);
@@ -484,6 +487,45 @@ void step(Session &s, Input &in)
         break;
     }
     case 43: release(slot(s.blocks, in)); break;
+    case 44: { // a texture: plain, dynamic, AUTOGENMIPMAP or a render target, of any size and levels
+        auto &texture = slot(s.textures, in);
+        release(texture);
+        const DWORD usages[4] = {0, D3DUSAGE_DYNAMIC, D3DUSAGE_AUTOGENMIPMAP, D3DUSAGE_RENDERTARGET};
+        const D3DFORMAT formats[4] = {D3DFMT_A8R8G8B8, D3DFMT_X8R8G8B8, D3DFMT_R5G6B5, D3DFMT_DXT1};
+        const D3DPOOL pools[3] = {D3DPOOL_DEFAULT, D3DPOOL_MANAGED, D3DPOOL_SYSTEMMEM};
+        const UINT w = in.u8() % 40, h = in.u8() % 40, levels = in.u8() % 4;
+        const DWORD usage = usages[in.u8() % 4];
+        const D3DFORMAT format = formats[in.u8() % 4];
+        CHECK(d->CreateTexture(w, h, levels, usage, format, pools[in.u8() % 3], &texture, nullptr));
+        break;
+    }
+    case 45: { // a texture on a stage, or unset
+        IDirect3DTexture9 *texture = in.u8() & 3 ? slot(s.textures, in) : nullptr;
+        CHECK(d->SetTexture(in.u8() % 3, texture));
+        break;
+    }
+    case 46: { // a texture's level into a surface slot (SetRenderTarget and the copies take it from there)
+        IDirect3DTexture9 *texture = slot(s.textures, in);
+        auto &surface = slot(s.surfaces, in);
+        if (!texture) break;
+        release(surface);
+        CHECK(texture->GetSurfaceLevel(in.u8() % 5, &surface));
+        break;
+    }
+    case 47: { // lock a texture level and write within the rows the lock returned
+        IDirect3DTexture9 *texture = slot(s.textures, in);
+        if (!texture) break;
+        const UINT level = in.u8() % 4;
+        D3DLOCKED_RECT lr;
+        D3DSURFACE_DESC desc;
+        if (FAILED(texture->GetLevelDesc(level, &desc)) || FAILED(texture->LockRect(level, &lr, nullptr, 0))) break;
+        if (desc.Format != D3DFMT_DXT1 && lr.pBits) {
+            const UINT bytes = desc.Format == D3DFMT_R5G6B5 ? 2 : 4;
+            std::memset(lr.pBits, in.u8(), size_t(desc.Width) * bytes); // the first row
+        }
+        texture->UnlockRect(level);
+        break;
+    }
     default: { // StretchRect between any two surfaces
         IDirect3DSurface9 *src = slot(s.surfaces, in), *dst = slot(s.surfaces, in);
         RECT r = {in.u8(), in.u8(), in.u8(), in.u8()};
