@@ -201,7 +201,13 @@ TEST(Device, CapsAreHonest)
     EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, D3DRTYPE_TEXTURE, D3DFMT_DXT1), D3D_OK);
     EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_RENDERTARGET, D3DRTYPE_TEXTURE,
                                          D3DFMT_A8R8G8B8),
-              D3DERR_NOTAVAILABLE); // render-target textures are not made yet
+              D3D_OK);
+    EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_RENDERTARGET | D3DUSAGE_AUTOGENMIPMAP,
+                                         D3DRTYPE_TEXTURE, D3DFMT_A8R8G8B8),
+              D3DERR_NOTAVAILABLE); // rendered levels are not mipmapped yet
+    EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_RENDERTARGET, D3DRTYPE_TEXTURE,
+                                         D3DFMT_DXT1),
+              D3DERR_NOTAVAILABLE);
     EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, D3DRTYPE_CUBETEXTURE, D3DFMT_A8R8G8B8),
               D3DERR_NOTAVAILABLE);
     // The caps say what renders: texture stages, filters, fog, the alpha and stencil tests.

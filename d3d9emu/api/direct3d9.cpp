@@ -97,9 +97,12 @@ HRESULT Direct3D9::CheckDeviceFormat(UINT adapter, D3DDEVTYPE type, D3DFORMAT ad
     if (!isDisplayFormat(adapterFormat)) return D3DERR_NOTAVAILABLE;
     if (usage & D3DUSAGE_DEPTHSTENCIL)
         return resourceType == D3DRTYPE_SURFACE && backend::isDepthFormat(format) ? D3D_OK : D3DERR_NOTAVAILABLE;
-    if (usage & D3DUSAGE_RENDERTARGET)
-        return resourceType == D3DRTYPE_SURFACE && backend::isRenderTargetFormat(format) ? D3D_OK
-                                                                                         : D3DERR_NOTAVAILABLE;
+    if (usage & D3DUSAGE_RENDERTARGET) { // surfaces and textures (not AUTOGENMIPMAP ones yet)
+        const bool texture = resourceType == D3DRTYPE_TEXTURE && !(usage & D3DUSAGE_AUTOGENMIPMAP);
+        return (resourceType == D3DRTYPE_SURFACE || texture) && backend::isRenderTargetFormat(format)
+                   ? D3D_OK
+                   : D3DERR_NOTAVAILABLE;
+    }
     if (resourceType == D3DRTYPE_SURFACE) return backend::bytesPerPixel(format) ? D3D_OK : D3DERR_NOTAVAILABLE;
     if (resourceType == D3DRTYPE_VERTEXBUFFER) return format == D3DFMT_VERTEXDATA ? D3D_OK : D3DERR_NOTAVAILABLE;
     if (resourceType == D3DRTYPE_INDEXBUFFER)
