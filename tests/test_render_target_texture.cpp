@@ -151,3 +151,37 @@ TEST(RenderTargetTexture, WhatD3D9Refuses)
     level3->Release();
     t->Release();
 }
+
+// UpdateSurface into a default-pool texture's level (the way programs fill textures they
+// cannot lock): the rectangle lands at the point, and the next draw samples it.
+TEST(RenderTargetTexture, UpdateSurfaceIntoATextureLevel)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    dev->SetRenderState(D3DRS_ZENABLE, FALSE);
+    dev->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+    IDirect3DTexture9 *texture = nullptr;
+    ASSERT_EQ(dev->CreateTexture(16, 16, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_DEFAULT, &texture, nullptr), D3D_OK);
+    IDirect3DSurface9 *source = nullptr;
+    ASSERT_EQ(dev->CreateOffscreenPlainSurface(8, 8, D3DFMT_A8R8G8B8, D3DPOOL_SYSTEMMEM, &source, nullptr), D3D_OK);
+    D3DLOCKED_RECT lr;
+    source->LockRect(&lr, nullptr, 0);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x)
+            reinterpret_cast<uint32_t *>(static_cast<uint8_t *>(lr.pBits) + y * lr.Pitch)[x] = 0xff00ff00;
+    source->UnlockRect();
+    IDirect3DSurface9 *level = levelOf(texture);
+    const RECT part = {0, 0, 4, 4};
+    const POINT at = {8, 8};
+    ASSERT_EQ(dev->UpdateSurface(source, &part, level, &at), D3D_OK);
+    const std::vector<uint32_t> px = drawTextured(dev, texture);
+    EXPECT_EQ(px[9 * 16 + 9] & 0xffffff, 0x00ff00u);
+    EXPECT_EQ(px[2 * 16 + 2] & 0xffffff, 0x000000u); // the texture's first contents: zero
+    EXPECT_EQ(px[13 * 16 + 13] & 0xffffff, 0x000000u);
+    // Past the level's edge: refused.
+    const POINT outside = {14, 14};
+    EXPECT_EQ(dev->UpdateSurface(source, &part, level, &outside), D3DERR_INVALIDCALL);
+    level->Release();
+    source->Release();
+    texture->Release();
+}

@@ -231,7 +231,7 @@ HRESULT Device9::UpdateSurface(IDirect3DSurface9 *srcSurface, const RECT *srcRec
     const auto guard = lock();
     auto *src = static_cast<Surface9 *>(srcSurface);
     auto *dst = static_cast<Surface9 *>(dstSurface);
-    if (!src || !dst || src == dst || src->isTextureLevel() || dst->isTextureLevel()) return D3DERR_INVALIDCALL;
+    if (!src || !dst || src == dst) return D3DERR_INVALIDCALL;
     if (src->pool() != D3DPOOL_SYSTEMMEM || dst->pool() != D3DPOOL_DEFAULT) return D3DERR_INVALIDCALL;
     const backend::SurfaceDesc &a = src->desc(), &b = dst->desc();
     if (a.format != b.format || a.depthStencil || b.depthStencil) return D3DERR_INVALIDCALL;
@@ -242,6 +242,15 @@ HRESULT Device9::UpdateSurface(IDirect3DSurface9 *srcSurface, const RECT *srcRec
     const LONG x = dstPoint ? dstPoint->x : 0, y = dstPoint ? dstPoint->y : 0;
     const RECT d = {x, y, x + (s.right - s.left), y + (s.bottom - s.top)};
     if (x < 0 || y < 0 || UINT(d.right) > b.width || UINT(d.bottom) > b.height) return D3DERR_INVALIDCALL;
+    if (src->isTextureLevel() || dst->isTextureLevel()) { // a texture's memory on one side: copied here
+        if (!dst->isTextureLevel()) return D3DERR_INVALIDCALL; // (a system-memory texture into a surface: not yet)
+        D3DLOCKED_RECT from;
+        if (FAILED(src->LockRect(&from, &s, D3DLOCK_READONLY))) return D3DERR_INVALIDCALL;
+        const bool written = static_cast<Texture9 *>(dst->container())->writeLevel(dst, d, static_cast<uint8_t *>(from.pBits),
+                                                                                   from.Pitch);
+        src->UnlockRect();
+        return written ? D3D_OK : D3DERR_INVALIDCALL;
+    }
     backend_->copy(src->surface(), &s, dst->surface(), &d);
     dst->touch();
     return D3D_OK;

@@ -36,8 +36,10 @@ public:
     DWORD usage() const { return usage_; }
     D3DPOOL pool() const { return pool_; }
     bool isLocked() const { return locked_; }
-    // A level of a texture that is no render target: no copy, fill or draw goes to it.
+    // A level of a texture that is no render target: no copy, fill or draw goes to it but
+    // UpdateSurface's, which writes the texture's memory.
     bool isTextureLevel() const { return container_ != nullptr && !(usage_ & D3DUSAGE_RENDERTARGET); }
+    IDirect3DTexture9 *container() const { return container_; }
 
     // The device's private references; a render-target texture's level passes them on to
     // its texture, which must outlive its level's use as a render target.

@@ -155,6 +155,25 @@ uint8_t *Texture9::lockLevel(UINT level, const RECT *rect, DWORD flags, INT *pit
     return l.bytes.data() + y * l.pitch + x;
 }
 
+bool Texture9::writeLevel(const Surface9 *surface, const RECT &rect, const uint8_t *src, INT srcPitch)
+{
+    const TextureFormatInfo f = textureFormatInfo(format_);
+    if (f.compressed || (usage_ & D3DUSAGE_RENDERTARGET)) return false;
+    for (UINT i = 0; i < levels_.size(); ++i) {
+        Level &l = levels_[i];
+        if (l.surface != surface) continue;
+        if (l.locked || !validRect(l, &rect)) return false;
+        const size_t row = size_t(rect.right - rect.left) * f.bytes;
+        for (LONG y = rect.top; y < rect.bottom; ++y)
+            std::memcpy(l.bytes.data() + size_t(y) * l.pitch + size_t(rect.left) * f.bytes,
+                        src + size_t(y - rect.top) * srcPitch, row);
+        l.dirty = true;
+        if (i == 0 && (usage_ & D3DUSAGE_AUTOGENMIPMAP)) regenerate_ = true;
+        return true;
+    }
+    return false;
+}
+
 void Texture9::unlockLevel(UINT level)
 {
     if (level < levels_.size()) levels_[level].locked = false;

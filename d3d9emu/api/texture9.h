@@ -47,6 +47,10 @@ public:
     const std::vector<uint8_t> &levelBytes(UINT level) const { return levels_[level].bytes; }
     void replaceLevel(UINT level, const std::vector<uint8_t> &bytes);
 
+    // UpdateSurface into the level whose surface is `level`: rows of `rect`'s width from
+    // `src`. False for a compressed format, a render target or a rectangle outside the level.
+    bool writeLevel(const Surface9 *level, const RECT &rect, const uint8_t *src, INT srcPitch);
+
     // The level memory a LevelSurface's lock returns.
     uint8_t *lockLevel(UINT level, const RECT *rect, DWORD flags, INT *pitch);
     void unlockLevel(UINT level);
