@@ -71,6 +71,9 @@ std::unique_ptr<Swapchain> Swapchain::create(VulkanDevice &device, SDL_Window *w
 Swapchain::~Swapchain()
 {
     device_.waitIdle();
+    // The last present's semaphores too: the fences say nothing of the presentation engine's
+    // wait, and the validation layer (rightly) saw one still in use at exit, now and then.
+    vkDeviceWaitIdle(device_.device());
     destroyChain();
     if (acquired_) vkDestroySemaphore(device_.device(), acquired_, nullptr);
     if (surface_) vkDestroySurfaceKHR(device_.instance(), surface_, nullptr);
