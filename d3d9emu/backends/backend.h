@@ -160,14 +160,21 @@ struct OutputState {
 
 // A point's size in pixels from `size` (the vertex's PSIZE or POINTSIZE) and its distance
 // from the camera, by the output's scale and clamp. Every backend sizes points by this.
+// `size` clamped to [pointSizeMin, pointSizeMax]; NaN becomes the minimum. Unscaled, it is
+// point fill's corners' size.
+inline float clampPointSize(const OutputState &o, float size)
+{
+    if (!(size >= o.pointSizeMin)) size = o.pointSizeMin;
+    return size > o.pointSizeMax ? o.pointSizeMax : size;
+}
+
 inline float pointSizeOf(const OutputState &o, float size, float cameraDistance)
 {
     if (o.pointScale) {
         const float d = cameraDistance;
         size = float(o.viewport.Height) * size * std::sqrt(1.0f / (o.pointScaleA + o.pointScaleB * d + o.pointScaleC * d * d));
     }
-    if (!(size >= o.pointSizeMin)) size = o.pointSizeMin; // NaN too
-    return size > o.pointSizeMax ? o.pointSizeMax : size;
+    return clampPointSize(o, size);
 }
 
 struct DrawCall {

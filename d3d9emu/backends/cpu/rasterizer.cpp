@@ -222,11 +222,7 @@ void Rasterizer::addLine(const ScreenVertex &v0, const ScreenVertex &v1) { lines
 
 void Rasterizer::addPoint(const ScreenVertex &v, float size, bool sprite)
 {
-    if (size < 0.0f) { // POINTSIZE, clamped but not scaled (point fill's corners)
-        OutputState unscaled = out_;
-        unscaled.pointScale = false;
-        size = pointSizeOf(unscaled, out_.pointSize, 0.0f);
-    }
+    if (size < 0.0f) size = clampPointSize(out_, out_.pointSize); // point fill's corners
     points_.push_back({v, size, sprite});
 }
 

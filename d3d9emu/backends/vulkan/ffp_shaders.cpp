@@ -100,9 +100,7 @@ void fillUniforms(const DrawCall &call, uint32_t targetWidth, uint32_t targetHei
     u.viewport[3] = float(vp.Height);
     u.target[0] = 2.0f / float(targetWidth);
     u.target[1] = 2.0f / float(targetHeight);
-    OutputState unscaled = call.output; // point fill's corners: POINTSIZE clamped, not scaled
-    unscaled.pointScale = false;
-    u.target[2] = pointSizeOf(unscaled, call.output.pointSize, 0.0f);
+    u.target[2] = clampPointSize(call.output, call.output.pointSize); // point fill's corners: not scaled
     u.pointScale[0] = call.output.pointScaleA;
     u.pointScale[1] = call.output.pointScaleB;
     u.pointScale[2] = call.output.pointScaleC;
