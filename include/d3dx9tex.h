@@ -79,7 +79,31 @@ HRESULT WINAPI D3DXCreateTextureFromFileInMemoryEx(IDirect3DDevice9 *pDevice, co
                                                    D3DFORMAT Format, D3DPOOL Pool, DWORD Filter, DWORD MipFilter,
                                                    D3DCOLOR ColorKey, D3DXIMAGE_INFO *pSrcInfo,
                                                    PALETTEENTRY *pPalette, IDirect3DTexture9 **ppTexture);
-/* Writes a texture's top level to a file. */
+/* Cube textures from cube map files (DDS); any other image gives D3DXERR_INVALIDDATA. */
+HRESULT WINAPI D3DXCreateCubeTexture(IDirect3DDevice9 *pDevice, UINT Size, UINT MipLevels, DWORD Usage,
+                                     D3DFORMAT Format, D3DPOOL Pool, IDirect3DCubeTexture9 **ppCubeTexture);
+HRESULT WINAPI D3DXCreateCubeTextureFromFileA(IDirect3DDevice9 *pDevice, LPCSTR pSrcFile,
+                                              IDirect3DCubeTexture9 **ppCubeTexture);
+HRESULT WINAPI D3DXCreateCubeTextureFromFileW(IDirect3DDevice9 *pDevice, LPCWSTR pSrcFile,
+                                              IDirect3DCubeTexture9 **ppCubeTexture);
+HRESULT WINAPI D3DXCreateCubeTextureFromFileExA(IDirect3DDevice9 *pDevice, LPCSTR pSrcFile, UINT Size,
+                                                UINT MipLevels, DWORD Usage, D3DFORMAT Format, D3DPOOL Pool,
+                                                DWORD Filter, DWORD MipFilter, D3DCOLOR ColorKey,
+                                                D3DXIMAGE_INFO *pSrcInfo, PALETTEENTRY *pPalette,
+                                                IDirect3DCubeTexture9 **ppCubeTexture);
+HRESULT WINAPI D3DXCreateCubeTextureFromFileExW(IDirect3DDevice9 *pDevice, LPCWSTR pSrcFile, UINT Size,
+                                                UINT MipLevels, DWORD Usage, D3DFORMAT Format, D3DPOOL Pool,
+                                                DWORD Filter, DWORD MipFilter, D3DCOLOR ColorKey,
+                                                D3DXIMAGE_INFO *pSrcInfo, PALETTEENTRY *pPalette,
+                                                IDirect3DCubeTexture9 **ppCubeTexture);
+HRESULT WINAPI D3DXCreateCubeTextureFromFileInMemory(IDirect3DDevice9 *pDevice, const void *pSrcData,
+                                                     UINT SrcDataSize, IDirect3DCubeTexture9 **ppCubeTexture);
+HRESULT WINAPI D3DXCreateCubeTextureFromFileInMemoryEx(IDirect3DDevice9 *pDevice, const void *pSrcData,
+                                                       UINT SrcDataSize, UINT Size, UINT MipLevels, DWORD Usage,
+                                                       D3DFORMAT Format, D3DPOOL Pool, DWORD Filter, DWORD MipFilter,
+                                                       D3DCOLOR ColorKey, D3DXIMAGE_INFO *pSrcInfo,
+                                                       PALETTEENTRY *pPalette, IDirect3DCubeTexture9 **ppCubeTexture);
+/* Writes a texture's top level to a file (a cube texture's positive x face). */
 HRESULT WINAPI D3DXSaveTextureToFileA(LPCSTR pDestFile, D3DXIMAGE_FILEFORMAT DestFormat,
                                       IDirect3DBaseTexture9 *pSrcTexture, const PALETTEENTRY *pSrcPalette);
 HRESULT WINAPI D3DXSaveTextureToFileW(LPCWSTR pDestFile, D3DXIMAGE_FILEFORMAT DestFormat,
@@ -99,11 +123,15 @@ HRESULT WINAPI D3DXSaveSurfaceToFileW(LPCWSTR pDestFile, D3DXIMAGE_FILEFORMAT De
 #define D3DXSaveTextureToFile D3DXSaveTextureToFileW
 #define D3DXCreateTextureFromFile D3DXCreateTextureFromFileW
 #define D3DXCreateTextureFromFileEx D3DXCreateTextureFromFileExW
+#define D3DXCreateCubeTextureFromFile D3DXCreateCubeTextureFromFileW
+#define D3DXCreateCubeTextureFromFileEx D3DXCreateCubeTextureFromFileExW
 #else
 #define D3DXSaveSurfaceToFile D3DXSaveSurfaceToFileA
 #define D3DXSaveTextureToFile D3DXSaveTextureToFileA
 #define D3DXCreateTextureFromFile D3DXCreateTextureFromFileA
 #define D3DXCreateTextureFromFileEx D3DXCreateTextureFromFileExA
+#define D3DXCreateCubeTextureFromFile D3DXCreateCubeTextureFromFileA
+#define D3DXCreateCubeTextureFromFileEx D3DXCreateCubeTextureFromFileExA
 #endif
 
 #endif /* D3D9EMU_D3DX9TEX_H */

@@ -6,6 +6,7 @@ include(GoogleTest)
 add_executable(d3d9emu_tests
   test_buffers.cpp
   test_clip_planes.cpp
+  test_cube_texture.cpp
   test_d3dx_font.cpp
   test_d3dx_math.cpp
   test_d3dx_mesh.cpp

@@ -192,7 +192,7 @@ void Device9::releaseBindings()
     rebind<IndexBuffer9>(state_.indices, nullptr);
     for (Surface9 *&rt : state_.renderTargets) rebind<Surface9>(rt, nullptr);
     rebind<Surface9>(state_.depthStencil, nullptr);
-    for (Texture9 *&t : state_.textures) rebind<Texture9>(t, nullptr);
+    for (TextureImages *&t : state_.textures) rebind<TextureImages>(t, nullptr);
     rebind<VertexDeclaration9>(state_.vertexDeclaration, nullptr);
 }
 
@@ -216,10 +216,8 @@ int Device9::boundOnlyDefaultPool()
     }
     D3DINDEXBUFFER_DESC indexDesc = {};
     if (state_.indices && SUCCEEDED(state_.indices->GetDesc(&indexDesc))) count += released(state_.indices, indexDesc.Pool);
-    for (Texture9 *t : state_.textures) {
-        D3DSURFACE_DESC desc = {};
-        if (t && SUCCEEDED(t->GetLevelDesc(0, &desc))) count += released(t, desc.Pool);
-    }
+    for (TextureImages *t : state_.textures)
+        if (t) count += released(&t->tracked(), t->pool());
     for (Surface9 *rt : state_.renderTargets) {
         D3DSURFACE_DESC desc = {};
         if (rt && rt != backBuffer_ && SUCCEEDED(rt->GetDesc(&desc))) count += released(rt, desc.Pool);

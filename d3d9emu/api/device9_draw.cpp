@@ -41,6 +41,7 @@ backend::SamplerState samplerFor(const std::array<DWORD, kSamplerStateCount> &s,
     backend::SamplerState out;
     out.addressU = enumState(s[D3DSAMP_ADDRESSU], D3DTADDRESS_WRAP, D3DTADDRESS_MIRRORONCE, D3DTADDRESS_WRAP);
     out.addressV = enumState(s[D3DSAMP_ADDRESSV], D3DTADDRESS_WRAP, D3DTADDRESS_MIRRORONCE, D3DTADDRESS_WRAP);
+    out.addressW = enumState(s[D3DSAMP_ADDRESSW], D3DTADDRESS_WRAP, D3DTADDRESS_MIRRORONCE, D3DTADDRESS_WRAP);
     out.border = s[D3DSAMP_BORDERCOLOR];
     out.magFilter = filterState(s[D3DSAMP_MAGFILTER], D3DTEXF_POINT);
     out.minFilter = filterState(s[D3DSAMP_MINFILTER], D3DTEXF_POINT);
@@ -146,10 +147,10 @@ HRESULT Device9::prepareDraw(D3DPRIMITIVETYPE type, UINT count, backend::DrawCal
     // The textures the stages sample, with every change uploaded.
     for (unsigned i = 0; i < call.key.stageCount; ++i) {
         if (!call.key.stages[i].sampled) continue;
-        Texture9 *t = state_.textures[i]; // a sampled stage has one (the reduction saw to it)
+        TextureImages *t = state_.textures[i]; // a sampled stage has one (the reduction saw to it)
         backend::Texture &texture = t->prepare();
         call.textures[i].texture = &texture;
-        call.textures[i].sampler = samplerFor(state_.samplerStates[i], t->GetLOD(), texture.desc().levels);
+        call.textures[i].sampler = samplerFor(state_.samplerStates[i], t->lod(), texture.desc().levels);
     }
     return D3D_OK;
 }

@@ -114,6 +114,26 @@ HRESULT Device9::CreateOffscreenPlainSurface(UINT width, UINT height, D3DFORMAT 
     });
 }
 
+namespace {
+
+// The levels of a texture that is no render target: the count the application sees and the
+// chain the backend holds (AUTOGENMIPMAP: one, and all). False for what D3D9 refuses.
+bool plainChain(UINT width, UINT height, UINT levels, DWORD usage, D3DPOOL pool, UINT &visible, UINT &chain)
+{
+    if (usage & ~DWORD(D3DUSAGE_AUTOGENMIPMAP | D3DUSAGE_DYNAMIC | D3DUSAGE_WRITEONLY | D3DUSAGE_SOFTWAREPROCESSING))
+        return false;
+    if ((usage & D3DUSAGE_DYNAMIC) && pool == D3DPOOL_MANAGED) return false;
+    const unsigned full = fullMipCount(width, height);
+    if (levels > full) return false;
+    const bool autoGen = (usage & D3DUSAGE_AUTOGENMIPMAP) != 0;
+    if (autoGen && (levels > 1 || pool == D3DPOOL_SYSTEMMEM || pool == D3DPOOL_SCRATCH)) return false;
+    visible = autoGen ? 1 : (levels == 0 ? full : levels);
+    chain = autoGen ? full : visible;
+    return true;
+}
+
+} // namespace
+
 HRESULT Device9::CreateTexture(UINT width, UINT height, UINT levels, DWORD usage, D3DFORMAT format, D3DPOOL pool,
                                IDirect3DTexture9 **texture, HANDLE *shared)
 {
@@ -148,15 +168,8 @@ HRESULT Device9::CreateTexture(UINT width, UINT height, UINT levels, DWORD usage
             *texture = t;
         });
     }
-    if (usage & ~DWORD(D3DUSAGE_AUTOGENMIPMAP | D3DUSAGE_DYNAMIC | D3DUSAGE_WRITEONLY | D3DUSAGE_SOFTWAREPROCESSING))
-        return D3DERR_INVALIDCALL;
-    if ((usage & D3DUSAGE_DYNAMIC) && pool == D3DPOOL_MANAGED) return D3DERR_INVALIDCALL;
-    const unsigned full = fullMipCount(width, height);
-    if (levels > full) return D3DERR_INVALIDCALL;
-    const bool autoGen = (usage & D3DUSAGE_AUTOGENMIPMAP) != 0;
-    if (autoGen && (levels > 1 || pool == D3DPOOL_SYSTEMMEM || pool == D3DPOOL_SCRATCH)) return D3DERR_INVALIDCALL;
-    const UINT visible = autoGen ? 1 : (levels == 0 ? full : levels);
-    const UINT chain = autoGen ? full : visible;
+    UINT visible, chain;
+    if (!plainChain(width, height, levels, usage, pool, visible, chain)) return D3DERR_INVALIDCALL;
     uint64_t bytes = 0;
     for (UINT l = 0; l < chain; ++l) bytes += uint64_t(std::max(1u, width >> l)) * std::max(1u, height >> l) * 4;
     return createWithin(pool, bytes, [&] {
@@ -165,23 +178,47 @@ HRESULT Device9::CreateTexture(UINT width, UINT height, UINT levels, DWORD usage
     });
 }
 
+HRESULT Device9::CreateCubeTexture(UINT edge, UINT levels, DWORD usage, D3DFORMAT format, D3DPOOL pool,
+                                   IDirect3DCubeTexture9 **texture, HANDLE *shared)
+{
+    const auto guard = lock();
+    if (!texture) return D3DERR_INVALIDCALL;
+    *texture = nullptr;
+    if (shared || !validSize(edge, edge) || !isValidPool(pool)) return D3DERR_INVALIDCALL;
+    if (!textureFormatInfo(format).supported) return D3DERR_INVALIDCALL;
+    if (usage & (D3DUSAGE_RENDERTARGET | D3DUSAGE_DEPTHSTENCIL)) { // CheckDeviceFormat says so too
+        notImplementedOnce("IDirect3DDevice9::CreateCubeTexture with D3DUSAGE_RENDERTARGET or DEPTHSTENCIL");
+        return D3DERR_INVALIDCALL;
+    }
+    UINT visible, chain;
+    if (!plainChain(edge, edge, levels, usage, pool, visible, chain)) return D3DERR_INVALIDCALL;
+    uint64_t bytes = 0;
+    for (UINT l = 0; l < chain; ++l) bytes += uint64_t(std::max(1u, edge >> l)) * std::max(1u, edge >> l) * 4 * 6;
+    return createWithin(pool, bytes, [&] {
+        backend::TextureDesc desc{edge, edge, chain};
+        desc.kind = backend::TextureKind::Cube;
+        *texture = new CubeTexture9(this, backend_->createTexture(desc), edge, visible, usage, format, pool);
+    });
+}
+
 HRESULT Device9::UpdateTexture(IDirect3DBaseTexture9 *source, IDirect3DBaseTexture9 *destination)
 {
     const auto guard = lock();
-    auto *src = static_cast<Texture9 *>(source);
-    auto *dst = static_cast<Texture9 *>(destination);
-    if (!src || !dst || src == dst || src->device() != this || dst->device() != this) return D3DERR_INVALIDCALL;
-    if (src->pool() != D3DPOOL_SYSTEMMEM || dst->pool() != D3DPOOL_DEFAULT || src->format() != dst->format())
+    TextureImages *src = textureImages(source), *dst = textureImages(destination);
+    if (!src || !dst || src == dst || src->owner() != this || dst->owner() != this) return D3DERR_INVALIDCALL;
+    if (src->pool() != D3DPOOL_SYSTEMMEM || dst->pool() != D3DPOOL_DEFAULT || src->format() != dst->format() ||
+        src->kind() != dst->kind() || (dst->usage() & D3DUSAGE_RENDERTARGET))
         return D3DERR_INVALIDCALL;
     // The source level as large as the destination's top level, and as many below it.
     D3DSURFACE_DESC top;
-    dst->GetLevelDesc(0, &top);
+    dst->levelDesc(0, &top);
     for (UINT k = 0; k < src->levelCount(); ++k) {
         D3DSURFACE_DESC d;
-        src->GetLevelDesc(k, &d);
+        src->levelDesc(k, &d);
         if (d.Width != top.Width || d.Height != top.Height) continue;
         if (src->levelCount() - k < dst->levelCount()) return D3DERR_INVALIDCALL;
-        for (UINT l = 0; l < dst->levelCount(); ++l) dst->replaceLevel(l, src->levelBytes(k + l));
+        for (UINT image = 0; image < dst->imageCount(); ++image)
+            for (UINT l = 0; l < dst->levelCount(); ++l) dst->replaceLevel(image, l, src->levelBytes(image, k + l));
         return D3D_OK;
     }
     return D3DERR_INVALIDCALL;
@@ -246,8 +283,7 @@ HRESULT Device9::UpdateSurface(IDirect3DSurface9 *srcSurface, const RECT *srcRec
         if (!dst->isTextureLevel()) return D3DERR_INVALIDCALL; // (a system-memory texture into a surface: not yet)
         D3DLOCKED_RECT from;
         if (FAILED(src->LockRect(&from, &s, D3DLOCK_READONLY))) return D3DERR_INVALIDCALL;
-        const bool written = static_cast<Texture9 *>(dst->container())->writeLevel(dst, d, static_cast<uint8_t *>(from.pBits),
-                                                                                   from.Pitch);
+        const bool written = dst->container()->writeLevel(dst, d, static_cast<uint8_t *>(from.pBits), from.Pitch);
         src->UnlockRect();
         return written ? D3D_OK : D3DERR_INVALIDCALL;
     }

@@ -255,8 +255,8 @@ HRESULT Device9::GetTexture(DWORD stage, IDirect3DBaseTexture9 **texture)
     if (!texture || (stage >= kMaxTextureStages && samplerSlot(stage) < 0)) return D3DERR_INVALIDCALL;
     *texture = nullptr;
     if (stage < kMaxTextureStages && state_.textures[stage]) {
-        state_.textures[stage]->AddRef();
-        *texture = state_.textures[stage];
+        *texture = state_.textures[stage]->baseTexture();
+        (*texture)->AddRef();
     }
     return D3D_OK;
 }
@@ -270,14 +270,14 @@ HRESULT Device9::SetTexture(DWORD stage, IDirect3DBaseTexture9 *texture)
         notImplementedOnce("IDirect3DDevice9::SetTexture on samplers 8-15 and the vertex samplers");
         return D3DERR_INVALIDCALL;
     }
-    // Every texture this device makes is a Texture9; one of another device is refused.
-    auto *t = static_cast<Texture9 *>(texture);
-    if (t && (t->device() != this || t->pool() == D3DPOOL_SYSTEMMEM || t->pool() == D3DPOOL_SCRATCH))
+    // Every texture this device makes is a TextureImages; one of another device is refused.
+    TextureImages *t = textureImages(texture);
+    if (t && (t->owner() != this || t->pool() == D3DPOOL_SYSTEMMEM || t->pool() == D3DPOOL_SCRATCH))
         return D3DERR_INVALIDCALL;
-    Texture9 *&slot = setTarget().textures[stage];
+    TextureImages *&slot = setTarget().textures[stage];
     if (HeldStates *held = recordingHeld()) held->textures.set(stage);
-    else if ((slot != nullptr) != (t != nullptr)) ffpDirty_ = true;
-    rebind<Texture9>(slot, t);
+    else if ((slot != nullptr) != (t != nullptr) || (slot && slot->kind() != t->kind())) ffpDirty_ = true;
+    rebind<TextureImages>(slot, t);
     return D3D_OK;
 }
 

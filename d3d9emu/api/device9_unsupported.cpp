@@ -34,12 +34,6 @@ HRESULT Device9::CreateVolumeTexture(UINT, UINT, UINT, UINT, DWORD, D3DFORMAT, D
     return notImplemented("IDirect3DDevice9::CreateVolumeTexture");
 }
 
-HRESULT Device9::CreateCubeTexture(UINT, UINT, DWORD, D3DFORMAT, D3DPOOL, IDirect3DCubeTexture9 **texture, HANDLE *)
-{
-    if (texture) *texture = nullptr;
-    return notImplemented("IDirect3DDevice9::CreateCubeTexture");
-}
-
 HRESULT Device9::SetPaletteEntries(UINT, const PALETTEENTRY *)
 {
     return notImplemented("IDirect3DDevice9::SetPaletteEntries");

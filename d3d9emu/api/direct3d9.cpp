@@ -107,11 +107,11 @@ HRESULT Direct3D9::CheckDeviceFormat(UINT adapter, D3DDEVTYPE type, D3DFORMAT ad
     if (resourceType == D3DRTYPE_VERTEXBUFFER) return format == D3DFMT_VERTEXDATA ? D3D_OK : D3DERR_NOTAVAILABLE;
     if (resourceType == D3DRTYPE_INDEXBUFFER)
         return format == D3DFMT_INDEX16 || format == D3DFMT_INDEX32 ? D3D_OK : D3DERR_NOTAVAILABLE;
-    if (resourceType == D3DRTYPE_TEXTURE) // 2D textures in every format CreateTexture takes
+    if (resourceType == D3DRTYPE_TEXTURE || resourceType == D3DRTYPE_CUBETEXTURE) // in every format they take
         return textureFormatInfo(format).supported && !(usage & ~DWORD(D3DUSAGE_AUTOGENMIPMAP | D3DUSAGE_DYNAMIC))
                    ? D3D_OK
                    : D3DERR_NOTAVAILABLE;
-    return D3DERR_NOTAVAILABLE; // cube and volume textures are not made yet
+    return D3DERR_NOTAVAILABLE; // volume textures are not made yet
 }
 
 HRESULT Direct3D9::CheckDeviceMultiSampleType(UINT adapter, D3DDEVTYPE type, D3DFORMAT, BOOL,
@@ -202,9 +202,10 @@ void fillCaps(D3DCAPS9 &c, D3DDEVTYPE type)
     // 2D textures of any size (no cube or volume maps yet); anisotropic filters filter
     // linearly, so they are not claimed (MaxAnisotropy 1).
     c.TextureCaps = D3DPTEXTURECAPS_PERSPECTIVE | D3DPTEXTURECAPS_ALPHA | D3DPTEXTURECAPS_PROJECTED |
-                    D3DPTEXTURECAPS_MIPMAP;
+                    D3DPTEXTURECAPS_MIPMAP | D3DPTEXTURECAPS_CUBEMAP | D3DPTEXTURECAPS_MIPCUBEMAP;
     c.TextureFilterCaps = D3DPTFILTERCAPS_MINFPOINT | D3DPTFILTERCAPS_MINFLINEAR | D3DPTFILTERCAPS_MIPFPOINT |
                           D3DPTFILTERCAPS_MIPFLINEAR | D3DPTFILTERCAPS_MAGFPOINT | D3DPTFILTERCAPS_MAGFLINEAR;
+    c.CubeTextureFilterCaps = c.TextureFilterCaps;
     c.TextureAddressCaps = D3DPTADDRESSCAPS_WRAP | D3DPTADDRESSCAPS_MIRROR | D3DPTADDRESSCAPS_CLAMP |
                            D3DPTADDRESSCAPS_BORDER | D3DPTADDRESSCAPS_INDEPENDENTUV | D3DPTADDRESSCAPS_MIRRORONCE;
     // Every operation but PREMODULATE.

@@ -83,7 +83,7 @@ BlockContents::~BlockContents()
 {
     for (StreamSource &s : values.streams) rebind<VertexBuffer9>(s.buffer, nullptr);
     rebind<IndexBuffer9>(values.indices, nullptr);
-    for (Texture9 *&t : values.textures) rebind<Texture9>(t, nullptr);
+    for (TextureImages *&t : values.textures) rebind<TextureImages>(t, nullptr);
     rebind<VertexDeclaration9>(values.vertexDeclaration, nullptr);
 }
 
@@ -147,7 +147,7 @@ void StateBlock9::capture(const DeviceState &from)
         if (h.frequencies[s]) to.streams[s].frequency = from.streams[s].frequency;
     }
     for (unsigned stage = 0; stage < kMaxTextureStages; ++stage)
-        if (h.textures[stage]) rebind<Texture9>(to.textures[stage], from.textures[stage]);
+        if (h.textures[stage]) rebind<TextureImages>(to.textures[stage], from.textures[stage]);
     for (unsigned p = 0; p < kMaxClipPlanes; ++p)
         if (h.clipPlanes[p]) to.clipPlanes[p] = from.clipPlanes[p];
     if (h.material) to.material = from.material;
@@ -194,7 +194,7 @@ HRESULT StateBlock9::Apply()
         if (h.frequencies[s]) d->SetStreamSourceFreq(s, v.streams[s].frequency);
     }
     for (unsigned stage = 0; stage < kMaxTextureStages; ++stage)
-        if (h.textures[stage]) d->SetTexture(stage, v.textures[stage]);
+        if (h.textures[stage]) d->SetTexture(stage, v.textures[stage] ? v.textures[stage]->baseTexture() : nullptr);
     for (unsigned p = 0; p < kMaxClipPlanes; ++p)
         if (h.clipPlanes[p]) d->SetClipPlane(p, v.clipPlanes[p].data());
     if (h.material) d->SetMaterial(&v.material);

@@ -14,33 +14,33 @@ Surface9::Surface9(Device9 *device, bool ownedByDevice, std::unique_ptr<backend:
 }
 
 Surface9::Surface9(Device9 *device, std::unique_ptr<backend::Surface> surface, DWORD usage, D3DPOOL pool,
-                   bool lockable, IDirect3DTexture9 *container)
+                   bool lockable, TextureImages *container)
     : Resource9(device, true, IID_IDirect3DSurface9, "IDirect3DSurface9"), surface_(std::move(surface)), usage_(usage),
       pool_(pool), lockable_(lockable), container_(container), memory_(device, 0, false)
 {
 }
 
-ULONG Surface9::AddRef() { return container_ ? container_->AddRef() : Resource9::AddRef(); }
+ULONG Surface9::AddRef() { return container_ ? container_->baseTexture()->AddRef() : Resource9::AddRef(); }
 
 void Surface9::bind()
 {
     Resource9::bind();
-    if (container_) static_cast<Texture9 *>(container_)->bind();
+    if (container_) container_->bind();
 }
 
 void Surface9::unbind()
 {
-    Texture9 *texture = static_cast<Texture9 *>(container_); // may go with the texture's last reference
+    TextureImages *texture = container_; // may go with the texture's last reference
     Resource9::unbind();
     if (texture) texture->unbind();
 }
 
-ULONG Surface9::Release() { return container_ ? container_->Release() : Resource9::Release(); }
+ULONG Surface9::Release() { return container_ ? container_->baseTexture()->Release() : Resource9::Release(); }
 
 HRESULT Surface9::GetContainer(REFIID riid, void **container)
 {
     if (!container) return D3DERR_INVALIDCALL;
-    if (container_) return container_->QueryInterface(riid, container);
+    if (container_) return container_->baseTexture()->QueryInterface(riid, container);
     // Stand-alone surfaces are contained by the device.
     return deviceInterface(device_)->QueryInterface(riid, container);
 }

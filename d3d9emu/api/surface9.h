@@ -11,6 +11,8 @@
 
 namespace d3d9emu::api {
 
+class TextureImages;
+
 class Surface9 final : public Resource9<IDirect3DSurface9, D3DRTYPE_SURFACE> {
 public:
     Surface9(Device9 *device, bool ownedByDevice, std::unique_ptr<backend::Surface> surface, DWORD usage,
@@ -19,7 +21,7 @@ public:
     // deletes it. A plain texture's level only locks and describes itself; a render-target
     // texture's is a render target like any other (and bound, it keeps its texture).
     Surface9(Device9 *device, std::unique_ptr<backend::Surface> surface, DWORD usage, D3DPOOL pool, bool lockable,
-             IDirect3DTexture9 *container);
+             TextureImages *container);
 
     ULONG STDMETHODCALLTYPE AddRef() override;
     ULONG STDMETHODCALLTYPE Release() override;
@@ -39,7 +41,7 @@ public:
     // A level of a texture that is no render target: no copy, fill or draw goes to it but
     // UpdateSurface's, which writes the texture's memory.
     bool isTextureLevel() const { return container_ != nullptr && !(usage_ & D3DUSAGE_RENDERTARGET); }
-    IDirect3DTexture9 *container() const { return container_; }
+    TextureImages *container() const { return container_; }
 
     // The device's private references; a render-target texture's level passes them on to
     // its texture, which must outlive its level's use as a render target.
@@ -63,7 +65,7 @@ private:
     D3DPOOL pool_;
     bool lockable_;
     bool locked_ = false;
-    IDirect3DTexture9 *container_ = nullptr;
+    TextureImages *container_ = nullptr;
     uint64_t contentSerial_ = 0;
     // The device's own surfaces do not count as the application's resources for Reset.
     DeviceMemory memory_;

@@ -47,22 +47,34 @@ protected:
     SurfaceDesc desc_;
 };
 
+// What a texture's texels are and how coordinates reach them: one 2D image (u, v); six
+// square faces picked by the direction (u, v, w) as D3DCUBEMAP_FACES orders them; or a
+// stack of depth slices (u, v, w).
+enum class TextureKind : uint8_t { Flat = 0, Cube = 1, Volume = 2 };
+
 struct TextureDesc {
     UINT width = 0;
     UINT height = 0;
     UINT levels = 1;
     bool opaque = false; // sampled alpha is 1 whatever the texels hold (X8R8G8B8 render targets)
+    TextureKind kind = TextureKind::Flat;
+    UINT depth = 1; // a volume's slices at level 0
 };
 
+// The images a texture of this kind has: six faces for a cube, one otherwise.
+inline unsigned imagesOf(TextureKind kind) { return kind == TextureKind::Cube ? 6 : 1; }
+
 // A sampled image: its levels held as A8R8G8B8 pixels, whatever the application's format
-// (the API layer decodes on upload). Level l is max(1, width >> l) x max(1, height >> l).
+// (the API layer decodes on upload). Level l is max(1, width >> l) x max(1, height >> l)
+// (x max(1, depth >> l) slices for a volume).
 class Texture {
 public:
     virtual ~Texture() = default;
     const TextureDesc &desc() const { return desc_; }
-    // Replaces a level's pixels (tightly packed rows). Draws recorded before keep the
-    // pixels they were recorded with.
-    virtual void update(unsigned level, const uint32_t *argb) = 0;
+    // Replaces a level's pixels of one image (a cube's face; 0 otherwise) as tightly packed
+    // rows, a volume's slices one after another. Draws recorded before keep the pixels they
+    // were recorded with.
+    virtual void update(unsigned image, unsigned level, const uint32_t *argb) = 0;
 
 protected:
     explicit Texture(const TextureDesc &desc) : desc_(desc) {}
@@ -73,6 +85,7 @@ protected:
 struct SamplerState {
     D3DTEXTUREADDRESS addressU = D3DTADDRESS_WRAP;
     D3DTEXTUREADDRESS addressV = D3DTADDRESS_WRAP;
+    D3DTEXTUREADDRESS addressW = D3DTADDRESS_WRAP; // volumes only (a cube's faces join up)
     D3DCOLOR border = 0;
     D3DTEXTUREFILTERTYPE magFilter = D3DTEXF_POINT; // NONE, POINT or LINEAR after reduction
     D3DTEXTUREFILTERTYPE minFilter = D3DTEXF_POINT;
@@ -81,7 +94,7 @@ struct SamplerState {
     uint32_t maxMipLevel = 0; // the most detailed level sampled
     bool operator==(const SamplerState &o) const
     {
-        return addressU == o.addressU && addressV == o.addressV && border == o.border && magFilter == o.magFilter &&
+        return addressU == o.addressU && addressV == o.addressV && addressW == o.addressW && border == o.border && magFilter == o.magFilter &&
                minFilter == o.minFilter && mipFilter == o.mipFilter && lodBias == o.lodBias &&
                maxMipLevel == o.maxMipLevel;
     }

@@ -21,7 +21,7 @@ void Backend::copyToTexture(Surface &src, Texture &dst, unsigned level)
         for (UINT x = 0; x < d.width; ++x) argb[size_t(y) * d.width + x] |= alpha;
     }
     src.unlock();
-    dst.update(level, argb.data());
+    dst.update(0, level, argb.data());
 }
 
 uint64_t verticesFor(D3DPRIMITIVETYPE type, uint64_t count)

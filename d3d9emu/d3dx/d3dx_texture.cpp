@@ -95,16 +95,17 @@ std::vector<uint32_t> nextLevel(const std::vector<uint32_t> &src, UINT width, UI
     return d3d9emu::halveArgb(src, width, height);
 }
 
-HRESULT fillLevels(IDirect3DTexture9 *texture, std::vector<uint32_t> argb, UINT width, UINT height, D3DFORMAT format,
-                   DWORD mipFilter)
+// Writes a level chain from its top level: `lock` gives level l's memory (or fails).
+template <class Lock, class Unlock>
+HRESULT fillLevels(DWORD levels, Lock lock, Unlock unlock, std::vector<uint32_t> argb, UINT width, UINT height,
+                   D3DFORMAT format, DWORD mipFilter)
 {
-    const DWORD levels = texture->GetLevelCount();
     for (DWORD l = 0; l < levels; ++l) {
         D3DLOCKED_RECT locked;
-        if (FAILED(texture->LockRect(l, &locked, nullptr, 0))) return D3DERR_INVALIDCALL;
+        if (FAILED(lock(l, locked))) return D3DERR_INVALIDCALL;
         d3d9emu::encodeFromArgb(format, argb.data(), width, height, static_cast<uint8_t *>(locked.pBits),
                                 uint32_t(locked.Pitch));
-        texture->UnlockRect(l);
+        unlock(l);
         if (l + 1 < levels) {
             argb = nextLevel(argb, width, height, mipFilter);
             width = std::max(1u, width / 2);
@@ -114,49 +115,101 @@ HRESULT fillLevels(IDirect3DTexture9 *texture, std::vector<uint32_t> argb, UINT 
     return D3D_OK;
 }
 
-HRESULT createFromImage(IDirect3DDevice9 *device, const DecodedImage &image, UINT width, UINT height, UINT mipLevels,
-                        DWORD usage, D3DFORMAT format, D3DPOOL pool, DWORD filter, DWORD mipFilter,
-                        D3DCOLOR colorKey, D3DXIMAGE_INFO *info, IDirect3DTexture9 **out)
+HRESULT fillLevels(IDirect3DTexture9 *texture, std::vector<uint32_t> argb, UINT width, UINT height, D3DFORMAT format,
+                   DWORD mipFilter)
 {
+    return fillLevels(
+        texture->GetLevelCount(), [&](DWORD l, D3DLOCKED_RECT &r) { return texture->LockRect(l, &r, nullptr, 0); },
+        [&](DWORD l) { texture->UnlockRect(l); }, std::move(argb), width, height, format, mipFilter);
+}
+
+// A loader's sizes, levels, format and filters with D3DX's defaults resolved for `image`,
+// and what the file holds told in `info`. False for a format no texture takes.
+struct Load {
+    UINT width, height, mipLevels;
+    D3DFORMAT format;
+    DWORD filter, mipFilter;
+    D3DCOLOR colorKey;
+};
+
+UINT resolveSize(UINT requested, UINT file)
+{
+    if (requested == 0 || requested == D3DX_DEFAULT) return roundUpToPowerOfTwo(file);
+    if (requested == D3DX_DEFAULT_NONPOW2 || requested == D3DX_FROM_FILE) return file;
+    return requested;
+}
+
+bool resolve(const DecodedImage &image, D3DRESOURCETYPE type, Load &load, D3DXIMAGE_INFO *info)
+{
+    const UINT fileHeight = image.cube ? image.width : image.height;
     if (info) {
         info->Width = image.width;
-        info->Height = image.height;
+        info->Height = fileHeight;
         info->Depth = 1;
         info->MipLevels = 1;
         info->Format = formatOf(image);
-        info->ResourceType = D3DRTYPE_TEXTURE;
+        info->ResourceType = type;
         info->ImageFileFormat = fileFormatOf(image.format);
     }
-    if (width == 0 || width == D3DX_DEFAULT) width = roundUpToPowerOfTwo(image.width);
-    else if (width == D3DX_DEFAULT_NONPOW2 || width == D3DX_FROM_FILE) width = image.width;
-    if (height == 0 || height == D3DX_DEFAULT) height = roundUpToPowerOfTwo(image.height);
-    else if (height == D3DX_DEFAULT_NONPOW2 || height == D3DX_FROM_FILE) height = image.height;
-    if (mipLevels == D3DX_DEFAULT) mipLevels = 0;
-    else if (mipLevels == D3DX_FROM_FILE) mipLevels = 1;
-    if (format == D3DFMT_UNKNOWN || format == D3DFMT_FROM_FILE) format = formatOf(image);
-    if (filter == D3DX_DEFAULT) filter = D3DX_FILTER_TRIANGLE | D3DX_FILTER_DITHER;
-    if (mipFilter == D3DX_DEFAULT) mipFilter = D3DX_FILTER_BOX;
-    if (!d3d9emu::textureFormatInfo(format).supported) return D3DERR_INVALIDCALL;
+    load.width = resolveSize(load.width, image.width);
+    load.height = resolveSize(load.height, fileHeight);
+    if (load.mipLevels == D3DX_DEFAULT) load.mipLevels = 0;
+    else if (load.mipLevels == D3DX_FROM_FILE) load.mipLevels = 1;
+    if (load.format == D3DFMT_UNKNOWN || load.format == D3DFMT_FROM_FILE) load.format = formatOf(image);
+    if (load.filter == D3DX_DEFAULT) load.filter = D3DX_FILTER_TRIANGLE | D3DX_FILTER_DITHER;
+    if (load.mipFilter == D3DX_DEFAULT) load.mipFilter = D3DX_FILTER_BOX;
+    return d3d9emu::textureFormatInfo(load.format).supported;
+}
 
-    std::vector<uint32_t> argb = scaled(image, width, height, filter);
-    if (colorKey) // the key's pixels become transparent black, as D3DX does
+// `image` at the load's size, its colour key's
+// pixels made transparent black, as D3DX does.
+std::vector<uint32_t> keyed(const DecodedImage &image, const Load &load)
+{
+    std::vector<uint32_t> argb = scaled(image, load.width, load.height, load.filter);
+    if (load.colorKey)
         for (uint32_t &p : argb)
-            if (p == colorKey) p = 0;
+            if (p == load.colorKey) p = 0;
+    return argb;
+}
 
-    IDirect3DTexture9 *texture = nullptr;
-    HRESULT hr = device->CreateTexture(width, height, mipLevels, usage, format, pool, &texture, nullptr);
+// The six faces of a cube image, each through the load's filter, key and levels.
+HRESULT fillFaces(IDirect3DCubeTexture9 *cube, const DecodedImage &image, const Load &load)
+{
+    for (UINT f = 0; f < 6; ++f) {
+        DecodedImage face = image;
+        face.height = image.width;
+        face.argb.assign(image.argb.begin() + size_t(f) * image.width * image.width,
+                         image.argb.begin() + size_t(f + 1) * image.width * image.width);
+        const auto faceType = D3DCUBEMAP_FACES(f);
+        const HRESULT hr = fillLevels(
+            cube->GetLevelCount(),
+            [&](DWORD l, D3DLOCKED_RECT &r) { return cube->LockRect(faceType, l, &r, nullptr, 0); },
+            [&](DWORD l) { cube->UnlockRect(faceType, l); }, keyed(face, load), load.width, load.width, load.format,
+            load.mipFilter);
+        if (FAILED(hr)) return hr;
+    }
+    return D3D_OK;
+}
+
+// Makes a texture by `create(levels, usage, pool, &texture)` and writes its levels by
+// `fill(texture)`: directly where it locks, else through a system-memory twin and
+// UpdateTexture (D3DPOOL_DEFAULT without DYNAMIC).
+template <class T, class Create, class Fill>
+HRESULT createFilled(IDirect3DDevice9 *device, UINT levels, DWORD usage, D3DPOOL pool, Create create, Fill fill,
+                     T **out)
+{
+    T *texture = nullptr;
+    HRESULT hr = create(levels, usage, pool, &texture);
     if (FAILED(hr)) return hr;
     if (pool == D3DPOOL_DEFAULT && !(usage & D3DUSAGE_DYNAMIC)) {
-        // Not lockable: filled through a system-memory copy.
-        IDirect3DTexture9 *staging = nullptr;
+        T *staging = nullptr;
         const bool autoGen = (usage & D3DUSAGE_AUTOGENMIPMAP) != 0;
-        hr = device->CreateTexture(width, height, autoGen ? 1 : texture->GetLevelCount(), 0, format,
-                                   D3DPOOL_SYSTEMMEM, &staging, nullptr);
-        if (SUCCEEDED(hr)) hr = fillLevels(staging, argb, width, height, format, mipFilter);
+        hr = create(autoGen ? 1 : texture->GetLevelCount(), 0, D3DPOOL_SYSTEMMEM, &staging);
+        if (SUCCEEDED(hr)) hr = fill(staging);
         if (SUCCEEDED(hr)) hr = device->UpdateTexture(staging, texture);
         if (staging) staging->Release();
     } else {
-        hr = fillLevels(texture, argb, width, height, format, mipFilter);
+        hr = fill(texture);
     }
     if (FAILED(hr)) {
         texture->Release();
@@ -164,6 +217,41 @@ HRESULT createFromImage(IDirect3DDevice9 *device, const DecodedImage &image, UIN
     }
     *out = texture;
     return D3D_OK;
+}
+
+HRESULT createFromImage(IDirect3DDevice9 *device, const DecodedImage &image, Load load, DWORD usage, D3DPOOL pool,
+                        D3DXIMAGE_INFO *info, IDirect3DTexture9 **out)
+{
+    if (!resolve(image, D3DRTYPE_TEXTURE, load, info)) return D3DERR_INVALIDCALL;
+    const std::vector<uint32_t> argb = keyed(image, load);
+    return createFilled(
+        device, load.mipLevels, usage, pool,
+        [&](UINT levels, DWORD u, D3DPOOL p, IDirect3DTexture9 **t) {
+            return device->CreateTexture(load.width, load.height, levels, u, load.format, p, t, nullptr);
+        },
+        [&](IDirect3DTexture9 *t) { return fillLevels(t, argb, load.width, load.height, load.format, load.mipFilter); },
+        out);
+}
+
+HRESULT createCubeFromImage(IDirect3DDevice9 *device, const DecodedImage &image, Load load, DWORD usage,
+                            D3DPOOL pool, D3DXIMAGE_INFO *info, IDirect3DCubeTexture9 **out)
+{
+    if (!image.cube) return D3DXERR_INVALIDDATA; // a cube texture is made from a cube map file
+    if (!resolve(image, D3DRTYPE_CUBETEXTURE, load, info)) return D3DERR_INVALIDCALL;
+    return createFilled(
+        device, load.mipLevels, usage, pool,
+        [&](UINT levels, DWORD u, D3DPOOL p, IDirect3DCubeTexture9 **t) {
+            return device->CreateCubeTexture(load.width, levels, u, load.format, p, t, nullptr);
+        },
+        [&](IDirect3DCubeTexture9 *t) { return fillFaces(t, image, load); }, out);
+}
+
+// Reads a file named with either separator ("..\\sky.dds", as legacy code names them).
+bool readNamedImage(LPCSTR path, DecodedImage &image)
+{
+    std::string file(path);
+    std::replace(file.begin(), file.end(), '\\', '/');
+    return d3d9emu::readImageFile(file, image);
 }
 
 } // namespace
@@ -175,13 +263,10 @@ extern "C" HRESULT WINAPI D3DXCreateTextureFromFileExA(IDirect3DDevice9 *device,
 {
     if (out) *out = nullptr;
     if (!device || !path || !out) return D3DERR_INVALIDCALL;
-    // Legacy code names files with Windows separators: "..\\banana.bmp".
-    std::string file(path);
-    std::replace(file.begin(), file.end(), '\\', '/');
     DecodedImage image;
-    if (!d3d9emu::readImageFile(file, image)) return D3DXERR_INVALIDDATA;
-    return createFromImage(device, image, width, height, mipLevels, usage, format, pool, filter, mipFilter, colorKey,
-                           info, out);
+    if (!readNamedImage(path, image)) return D3DXERR_INVALIDDATA;
+    return createFromImage(device, image, Load{width, height, mipLevels, format, filter, mipFilter, colorKey}, usage,
+                           pool, info, out);
 }
 
 extern "C" HRESULT WINAPI D3DXCreateTextureFromFileExW(IDirect3DDevice9 *device, LPCWSTR path, UINT width, UINT height,
@@ -219,8 +304,8 @@ extern "C" HRESULT WINAPI D3DXCreateTextureFromFileInMemoryEx(IDirect3DDevice9 *
     if (!device || !data || size == 0 || !out) return D3DERR_INVALIDCALL;
     DecodedImage image;
     if (!d3d9emu::readImageMemory(data, size, image)) return D3DXERR_INVALIDDATA;
-    return createFromImage(device, image, width, height, mipLevels, usage, format, pool, filter, mipFilter, colorKey,
-                           info, out);
+    return createFromImage(device, image, Load{width, height, mipLevels, format, filter, mipFilter, colorKey}, usage,
+                           pool, info, out);
 }
 
 extern "C" HRESULT WINAPI D3DXCreateTextureFromFileInMemory(IDirect3DDevice9 *device, const void *data, UINT size,
@@ -231,13 +316,99 @@ extern "C" HRESULT WINAPI D3DXCreateTextureFromFileInMemory(IDirect3DDevice9 *de
                                                nullptr, out);
 }
 
+extern "C" HRESULT WINAPI D3DXCreateCubeTextureFromFileExA(IDirect3DDevice9 *device, LPCSTR path, UINT size,
+                                                           UINT mipLevels, DWORD usage, D3DFORMAT format, D3DPOOL pool,
+                                                           DWORD filter, DWORD mipFilter, D3DCOLOR colorKey,
+                                                           D3DXIMAGE_INFO *info, PALETTEENTRY *,
+                                                           IDirect3DCubeTexture9 **out)
+{
+    if (out) *out = nullptr;
+    if (!device || !path || !out) return D3DERR_INVALIDCALL;
+    DecodedImage image;
+    if (!readNamedImage(path, image)) return D3DXERR_INVALIDDATA;
+    return createCubeFromImage(device, image, Load{size, size, mipLevels, format, filter, mipFilter, colorKey}, usage,
+                               pool, info, out);
+}
+
+extern "C" HRESULT WINAPI D3DXCreateCubeTextureFromFileExW(IDirect3DDevice9 *device, LPCWSTR path, UINT size,
+                                                           UINT mipLevels, DWORD usage, D3DFORMAT format, D3DPOOL pool,
+                                                           DWORD filter, DWORD mipFilter, D3DCOLOR colorKey,
+                                                           D3DXIMAGE_INFO *info, PALETTEENTRY *palette,
+                                                           IDirect3DCubeTexture9 **out)
+{
+    if (out) *out = nullptr;
+    std::string narrow;
+    if (!d3d9emu::narrowPath(path, narrow)) return D3DERR_INVALIDCALL;
+    return D3DXCreateCubeTextureFromFileExA(device, narrow.c_str(), size, mipLevels, usage, format, pool, filter,
+                                            mipFilter, colorKey, info, palette, out);
+}
+
+extern "C" HRESULT WINAPI D3DXCreateCubeTextureFromFileA(IDirect3DDevice9 *device, LPCSTR path,
+                                                         IDirect3DCubeTexture9 **out)
+{
+    return D3DXCreateCubeTextureFromFileExA(device, path, D3DX_DEFAULT, D3DX_DEFAULT, 0, D3DFMT_UNKNOWN,
+                                            D3DPOOL_MANAGED, D3DX_DEFAULT, D3DX_DEFAULT, 0, nullptr, nullptr, out);
+}
+
+extern "C" HRESULT WINAPI D3DXCreateCubeTextureFromFileW(IDirect3DDevice9 *device, LPCWSTR path,
+                                                         IDirect3DCubeTexture9 **out)
+{
+    return D3DXCreateCubeTextureFromFileExW(device, path, D3DX_DEFAULT, D3DX_DEFAULT, 0, D3DFMT_UNKNOWN,
+                                            D3DPOOL_MANAGED, D3DX_DEFAULT, D3DX_DEFAULT, 0, nullptr, nullptr, out);
+}
+
+extern "C" HRESULT WINAPI D3DXCreateCubeTextureFromFileInMemoryEx(IDirect3DDevice9 *device, const void *data,
+                                                                  UINT size, UINT edge, UINT mipLevels, DWORD usage,
+                                                                  D3DFORMAT format, D3DPOOL pool, DWORD filter,
+                                                                  DWORD mipFilter, D3DCOLOR colorKey,
+                                                                  D3DXIMAGE_INFO *info, PALETTEENTRY *,
+                                                                  IDirect3DCubeTexture9 **out)
+{
+    if (out) *out = nullptr;
+    if (!device || !data || size == 0 || !out) return D3DERR_INVALIDCALL;
+    DecodedImage image;
+    if (!d3d9emu::readImageMemory(data, size, image)) return D3DXERR_INVALIDDATA;
+    return createCubeFromImage(device, image, Load{edge, edge, mipLevels, format, filter, mipFilter, colorKey}, usage,
+                               pool, info, out);
+}
+
+extern "C" HRESULT WINAPI D3DXCreateCubeTextureFromFileInMemory(IDirect3DDevice9 *device, const void *data, UINT size,
+                                                                IDirect3DCubeTexture9 **out)
+{
+    return D3DXCreateCubeTextureFromFileInMemoryEx(device, data, size, D3DX_DEFAULT, D3DX_DEFAULT, 0, D3DFMT_UNKNOWN,
+                                                   D3DPOOL_MANAGED, D3DX_DEFAULT, D3DX_DEFAULT, 0, nullptr, nullptr,
+                                                   out);
+}
+
+extern "C" HRESULT WINAPI D3DXCreateCubeTexture(IDirect3DDevice9 *device, UINT size, UINT mipLevels, DWORD usage,
+                                                D3DFORMAT format, D3DPOOL pool, IDirect3DCubeTexture9 **out)
+{
+    if (out) *out = nullptr;
+    if (!device || !out) return D3DERR_INVALIDCALL;
+    if (size == 0 || size == D3DX_DEFAULT) size = 256; // D3DX's default edge
+    if (mipLevels == D3DX_DEFAULT) mipLevels = 0;
+    if (format == D3DFMT_UNKNOWN) format = D3DFMT_A8R8G8B8;
+    return device->CreateCubeTexture(size, mipLevels, usage, format, pool, out, nullptr);
+}
+
 extern "C" HRESULT WINAPI D3DXSaveTextureToFileA(LPCSTR path, D3DXIMAGE_FILEFORMAT format, IDirect3DBaseTexture9 *base,
                                                  const PALETTEENTRY *palette)
 {
     if (!path || !base) return D3DERR_INVALIDCALL;
     IDirect3DTexture9 *texture = nullptr;
-    if (FAILED(base->QueryInterface(IID_IDirect3DTexture9, reinterpret_cast<void **>(&texture))))
-        return D3DERR_INVALIDCALL;
+    if (FAILED(base->QueryInterface(IID_IDirect3DTexture9, reinterpret_cast<void **>(&texture)))) {
+        // A cube texture: its positive x face's top level, as D3DX writes it.
+        IDirect3DCubeTexture9 *cube = nullptr;
+        if (FAILED(base->QueryInterface(IID_IDirect3DCubeTexture9, reinterpret_cast<void **>(&cube))))
+            return D3DERR_INVALIDCALL;
+        IDirect3DSurface9 *face = nullptr;
+        HRESULT hr = cube->GetCubeMapSurface(D3DCUBEMAP_FACE_POSITIVE_X, 0, &face);
+        cube->Release();
+        if (FAILED(hr)) return hr;
+        hr = D3DXSaveSurfaceToFileA(path, format, face, palette, nullptr);
+        face->Release();
+        return hr;
+    }
     // The top level, as D3DXSaveSurfaceToFile writes a surface.
     D3DSURFACE_DESC desc;
     texture->GetLevelDesc(0, &desc);

@@ -1,4 +1,5 @@
 #include "ffp/ffp_key.h"
+#include "api/texture_images.h"
 #include "util/hash.h"
 
 #include <glm/glm.hpp>
@@ -126,6 +127,7 @@ void reduceStages(const DeviceState &state, const FvfLayout &layout, FfpKey &key
             if (layout.transformed) st.texGen = 0;
             st.transformCount = uint8_t(!layout.transformed && count >= 1 && count <= 4 ? count : 0);
             st.projected = (flags & D3DTTFF_PROJECTED) != 0;
+            st.textureKind = uint8_t(state.textures[i]->kind());
             std::memcpy(c.textureMatrix[i], &state.textureTransform[i]._11, sizeof c.textureMatrix[i]);
         }
         c.stageConstant[i] = colorFromD3DColor(ts[D3DTSS_CONSTANT]);

@@ -53,7 +53,9 @@ bool readFrom(std::unique_ptr<OIIO::ImageInput> in, const std::string &name, Dec
     }
     const OIIO::ImageSpec &spec = in->spec();
     const int channels = spec.nchannels;
-    if (spec.width <= 0 || spec.height <= 0 || spec.width > 16384 || spec.height > 16384 || channels < 1) {
+    const bool cube = spec.get_string_attribute("textureformat") == "CubeFace Environment";
+    if (spec.width <= 0 || spec.height <= 0 || spec.width > 16384 || spec.height > (cube ? 6 : 1) * 16384 ||
+        channels < 1 || (cube && spec.height != 6 * spec.width)) {
         if (report) logError("cannot read %s: an image of %dx%d with %d channels", name.c_str(), spec.width, spec.height, channels);
         return false;
     }
@@ -66,6 +68,7 @@ bool readFrom(std::unique_ptr<OIIO::ImageInput> in, const std::string &name, Dec
     out.width = uint32_t(spec.width);
     out.height = uint32_t(spec.height);
     out.format = in->format_name();
+    out.cube = cube;
     out.gray = channels <= 2;
     out.alpha = channels == 2 || channels >= 4;
     out.argb.resize(size_t(out.width) * out.height);

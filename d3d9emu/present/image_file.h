@@ -24,6 +24,9 @@ struct DecodedImage {
     bool gray = false;    // one channel (and no colour)
     std::vector<uint32_t> argb; // A8R8G8B8, rows top to bottom
     std::string format;   // OpenImageIO's name for the file format ("png", "jpeg", ...)
+    // A cube map (a DDS file's): its six faces stacked top to bottom in D3DCUBEMAP_FACES
+    // order, each width x width.
+    bool cube = false;
 };
 
 // Reads the first image of a file, or of `size` bytes in memory when `data` is set (the

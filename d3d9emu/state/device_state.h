@@ -15,7 +15,7 @@ namespace api {
 class VertexBuffer9;
 class IndexBuffer9;
 class Surface9;
-class Texture9;
+class TextureImages;
 class VertexDeclaration9;
 } // namespace api
 
@@ -60,7 +60,7 @@ struct DeviceState {
     std::array<std::array<float, 4>, kMaxClipPlanes> clipPlanes{};
     std::array<api::Surface9 *, kMaxRenderTargets> renderTargets{};
     api::Surface9 *depthStencil = nullptr;
-    std::array<api::Texture9 *, kMaxTextureStages> textures{}; // pixel samplers 0-7
+    std::array<api::TextureImages *, kMaxTextureStages> textures{}; // pixel samplers 0-7
 
     // Every state at its documented default; hasAutoDepthStencil decides D3DRS_ZENABLE.
     void setDefaults(bool hasAutoDepthStencil);

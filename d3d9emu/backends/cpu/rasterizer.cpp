@@ -321,13 +321,45 @@ bool alphaPasses(D3DCMPFUNC func, uint32_t alpha, uint32_t ref) { return depthPa
 
 // A stage's sampling coordinates from its four interpolated ones: divided by the last
 // counted one when projected.
-inline void projectCoords(const StageKey &st, const double c[4], double &u, double &v, int &divisor)
+// A sampled stage's texel coordinates at pixel i of the batch, from its interpolated
+// coordinates c and their screen-space derivatives cx, cy (null for points and lines: level
+// of detail 0). D3DTTFF_PROJECTED divides by the last counted coordinate; `size` is the
+// texture's level 0 in texels.
+void texelCoordsAt(const StageKey &st, const double c[4], const double *cx, const double *cy, const float size[3],
+                   PixelBatch &b, unsigned s, unsigned i)
 {
-    divisor = st.projected && st.transformCount >= 2 ? st.transformCount - 1 : -1;
-    const double q = divisor >= 0 ? c[divisor] : 1.0;
-    const double inv = q != 0.0 ? 1.0 / q : 0.0;
-    u = c[0] * inv;
-    v = c[1] * inv;
+    const int q = st.projected && st.transformCount >= 2 ? st.transformCount - 1 : -1;
+    const double div = q >= 0 ? c[q] : 1.0;
+    const double inv = div != 0.0 ? 1.0 / div : 0.0;
+    double p[3], px[3], py[3]; // the projected coordinates and their derivatives
+    for (int k = 0; k < 3; ++k) {
+        p[k] = c[k] * inv;
+        if (cx) {
+            px[k] = q >= 0 && div != 0.0 ? (cx[k] - p[k] * cx[q]) * inv : cx[k];
+            py[k] = q >= 0 && div != 0.0 ? (cy[k] - p[k] * cy[q]) * inv : cy[k];
+        }
+    }
+    double dux = 0, dvx = 0, duy = 0, dvy = 0, dwx = 0, dwy = 0;
+    if (st.textureKind == uint8_t(TextureKind::Cube)) {
+        const CubeCoords cube = cubeCoords(p, cx ? px : nullptr, cy ? py : nullptr);
+        b.face[s][i] = uint8_t(cube.face);
+        b.u[s][i] = float(cube.u), b.v[s][i] = float(cube.v), b.w[s][i] = 0.0f;
+        dux = cube.dudx, dvx = cube.dvdx, duy = cube.dudy, dvy = cube.dvdy;
+    } else {
+        b.face[s][i] = 0;
+        b.u[s][i] = float(p[0]), b.v[s][i] = float(p[1]), b.w[s][i] = float(p[2]);
+        if (cx) {
+            dux = px[0], dvx = px[1], duy = py[0], dvy = py[1];
+            if (st.textureKind == uint8_t(TextureKind::Volume)) dwx = px[2] * size[2], dwy = py[2] * size[2];
+        }
+    }
+    if (!cx) {
+        b.lod[s][i] = 0.0f;
+        return;
+    }
+    dux *= size[0], duy *= size[0], dvx *= size[1], dvy *= size[1];
+    const double rho2 = std::max(dux * dux + dvx * dvx + dwx * dwx, duy * duy + dvy * dvy + dwy * dwy);
+    b.lod[s][i] = rho2 > 0.0 ? float(0.5 * std::log2(rho2)) : -100.0f;
 }
 
 } // namespace
@@ -371,12 +403,10 @@ void Rasterizer::shadeStagedPixel(int x, int y, double z, double rhw, const doub
         batch.specular[ch][0] = float(color[4 + ch]);
     }
     const FfpKey &key = staged_->key;
+    const float size[3] = {1, 1, 1};
     for (unsigned s = 0; s < key.stageCount; ++s) {
         const double c[4] = {tex[s][0], tex[s][1], tex[s][2], tex[s][3]};
-        double u, v;
-        int divisor;
-        projectCoords(key.stages[s], c, u, v, divisor);
-        batch.u[s][0] = float(u), batch.v[s][0] = float(v), batch.lod[s][0] = 0.0f;
+        texelCoordsAt(key.stages[s], c, nullptr, nullptr, size, batch, s, 0);
     }
     finishStaged(batch, &x, y, &z, samples);
 }
@@ -397,11 +427,11 @@ void Rasterizer::shadeStagedTriangle(const Coords *co, const Triangle &t, int x0
     const double l0y = double(t.b[0]) * t.invArea, l1y = double(t.b[1]) * t.invArea;
     const double rx = (t.rhw[0] - t.rhw[2]) * l0x + (t.rhw[1] - t.rhw[2]) * l1x;
     const double ry = (t.rhw[0] - t.rhw[2]) * l0y + (t.rhw[1] - t.rhw[2]) * l1y;
-    float sizes[kMaxTextureStages][2] = {};
+    float sizes[kMaxTextureStages][3] = {};
     for (unsigned s = 0; s < key.stageCount; ++s)
         if (key.stages[s].sampled) {
-            sizes[s][0] = float(staged_->textures[s].texture->desc().width);
-            sizes[s][1] = float(staged_->textures[s].texture->desc().height);
+            const TextureDesc &d = staged_->textures[s].texture->desc();
+            sizes[s][0] = float(d.width), sizes[s][1] = float(d.height), sizes[s][2] = float(d.depth);
         }
     auto flush = [&](int y) {
         if (batch.count) finishStaged(batch, px, y, pz, samples);
@@ -431,19 +461,7 @@ void Rasterizer::shadeStagedTriangle(const Coords *co, const Triangle &t, int x0
                 cx[k] = ((a - d) * l0x + (b - d) * l1x - c[k] * rx) * inv;
                 cy[k] = ((a - d) * l0y + (b - d) * l1y - c[k] * ry) * inv;
             }
-            double u, v;
-            int q;
-            projectCoords(key.stages[s], c, u, v, q);
-            double dux = cx[0], dvx = cx[1], duy = cy[0], dvy = cy[1];
-            if (q >= 0 && c[q] != 0.0) {
-                dux = (cx[0] - u * cx[q]) / c[q], dvx = (cx[1] - v * cx[q]) / c[q];
-                duy = (cy[0] - u * cy[q]) / c[q], dvy = (cy[1] - v * cy[q]) / c[q];
-            }
-            dux *= sizes[s][0], duy *= sizes[s][0], dvx *= sizes[s][1], dvy *= sizes[s][1];
-            const double rho2 = std::max(dux * dux + dvx * dvx, duy * duy + dvy * dvy);
-            batch.u[s][i] = float(u);
-            batch.v[s][i] = float(v);
-            batch.lod[s][i] = rho2 > 0.0 ? float(0.5 * std::log2(rho2)) : -100.0f;
+            texelCoordsAt(key.stages[s], c, cx, cy, sizes[s], batch, s, i);
         }
         px[i] = x;
         pz[i] = interpolateDepth(e, t.invArea, t.z);

@@ -5,14 +5,57 @@
 
 namespace d3d9emu::backend::cpu {
 
-CpuTexture::CpuTexture(const TextureDesc &desc) : Texture(desc), levels_(desc.levels)
+CpuTexture::CpuTexture(const TextureDesc &desc) : Texture(desc), images_(imagesOf(desc.kind) * desc.levels)
 {
-    for (unsigned l = 0; l < desc.levels; ++l) levels_[l].assign(size_t(width(l)) * height(l), 0xFF000000u);
+    for (unsigned i = 0; i < images_.size(); ++i) {
+        const unsigned l = i % desc.levels;
+        images_[i].assign(size_t(width(l)) * height(l) * depth(l), 0xFF000000u);
+    }
 }
 
-void CpuTexture::update(unsigned level, const uint32_t *argb)
+void CpuTexture::update(unsigned image, unsigned level, const uint32_t *argb)
 {
-    if (level < levels_.size()) std::copy(argb, argb + levels_[level].size(), levels_[level].begin());
+    if (image >= imagesOf(desc_.kind) || level >= desc_.levels) return;
+    std::vector<uint32_t> &dst = images_[image * desc_.levels + level];
+    std::copy(argb, argb + dst.size(), dst.begin());
+}
+
+CubeCoords cubeCoords(const double dir[3], const double *dx, const double *dy)
+{
+    const double ax = std::fabs(dir[0]), ay = std::fabs(dir[1]), az = std::fabs(dir[2]);
+    // The major axis, and the face's (s, t) axes as D3D9's (and Vulkan's) table has them.
+    int major, sAxis, tAxis;
+    double sSign, tSign;
+    unsigned face;
+    if (ax >= ay && ax >= az) {
+        major = 0, sAxis = 2, tAxis = 1, tSign = -1.0;
+        face = dir[0] >= 0.0 ? 0 : 1;
+        sSign = dir[0] >= 0.0 ? -1.0 : 1.0;
+    } else if (ay >= az) {
+        major = 1, sAxis = 0, tAxis = 2, sSign = 1.0;
+        face = dir[1] >= 0.0 ? 2 : 3;
+        tSign = dir[1] >= 0.0 ? 1.0 : -1.0;
+    } else {
+        major = 2, sAxis = 0, tAxis = 1, tSign = -1.0;
+        face = dir[2] >= 0.0 ? 4 : 5;
+        sSign = dir[2] >= 0.0 ? 1.0 : -1.0;
+    }
+    const double msign = dir[major] >= 0.0 ? 1.0 : -1.0;
+    const double m = std::fabs(dir[major]);
+    const double sc = sSign * dir[sAxis], tc = tSign * dir[tAxis];
+    CubeCoords r{face, 0.5, 0.5, 0, 0, 0, 0};
+    if (!(m > 0.0) || !std::isfinite(m)) return r; // the zero vector (or NaN): the face's centre
+    r.u = 0.5 * (sc / m + 1.0);
+    r.v = 0.5 * (tc / m + 1.0);
+    auto derive = [&](const double *d, double &du, double &dv) {
+        if (!d) return;
+        const double dm = msign * d[major];
+        du = 0.5 * (sSign * d[sAxis] * m - sc * dm) / (m * m);
+        dv = 0.5 * (tSign * d[tAxis] * m - tc * dm) / (m * m);
+    };
+    derive(dx, r.dudx, r.dvdx);
+    derive(dy, r.dudy, r.dvdy);
+    return r;
 }
 
 namespace {
@@ -44,38 +87,91 @@ struct Rgba4 {
     float c[4];
 };
 
-inline Rgba4 texel(const CpuTexture &t, unsigned level, const SamplerState &s, int64_t x, int64_t y)
+inline Rgba4 unpack(uint32_t p)
 {
-    const int32_t w = int32_t(t.width(level)), h = int32_t(t.height(level));
-    const int32_t ax = address(s.addressU, x, w), ay = address(s.addressV, y, h);
-    const uint32_t p = ax < 0 || ay < 0 ? s.border : t.pixels(level)[size_t(ay) * w + ax];
     constexpr float k = 1.0f / 255.0f;
     return {{float((p >> 16) & 0xFF) * k, float((p >> 8) & 0xFF) * k, float(p & 0xFF) * k, float(p >> 24) * k}};
 }
 
-Rgba4 filtered(const CpuTexture &t, unsigned level, const SamplerState &s, D3DTEXTUREFILTERTYPE filter, float u,
-               float v)
+// A cube face's texel (x, y), which may lie one texel beyond the face's edge: then the
+// nearest texel of the face that direction reaches.
+uint32_t cubeTexel(const CpuTexture &t, unsigned level, unsigned face, int64_t x, int64_t y)
 {
+    const int32_t n = int32_t(t.width(level));
+    if (x < 0 || y < 0 || x >= n || y >= n) {
+        const double s = (double(x) + 0.5) / n * 2.0 - 1.0, q = (double(y) + 0.5) / n * 2.0 - 1.0;
+        static constexpr double kFace[6][3][3] = { // (s, t, 1) to the direction, by face
+            {{0, 0, -1}, {0, -1, 0}, {1, 0, 0}}, {{0, 0, 1}, {0, -1, 0}, {-1, 0, 0}},
+            {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}},   {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}},
+            {{1, 0, 0}, {0, -1, 0}, {0, 0, 1}},  {{-1, 0, 0}, {0, -1, 0}, {0, 0, -1}}};
+        const double(*f)[3] = kFace[face];
+        double dir[3];
+        for (int k = 0; k < 3; ++k) dir[k] = f[0][k] * s + f[1][k] * q + f[2][k];
+        const CubeCoords c = cubeCoords(dir, nullptr, nullptr);
+        face = c.face;
+        x = std::clamp<int64_t>(int64_t(std::floor(c.u * n)), 0, n - 1);
+        y = std::clamp<int64_t>(int64_t(std::floor(c.v * n)), 0, n - 1);
+    }
+    return t.pixels(face, level)[size_t(y) * n + size_t(x)];
+}
+
+inline Rgba4 texel(const CpuTexture &t, unsigned level, const SamplerState &s, unsigned face, int64_t x, int64_t y,
+                   int64_t z)
+{
+    if (t.desc().kind == TextureKind::Cube) return unpack(cubeTexel(t, level, face, x, y));
+    const int32_t w = int32_t(t.width(level)), h = int32_t(t.height(level)), d = int32_t(t.depth(level));
+    const int32_t ax = address(s.addressU, x, w), ay = address(s.addressV, y, h);
+    const int32_t az = d > 1 || t.desc().kind == TextureKind::Volume ? address(s.addressW, z, d) : 0;
+    if (ax < 0 || ay < 0 || az < 0) return unpack(s.border);
+    return unpack(t.pixels(0, level)[(size_t(az) * h + size_t(ay)) * w + size_t(ax)]);
+}
+
+// A coordinate's texel below the sample point and the weight of the one above it.
+inline void linearTaps(float x, int64_t &i0, float &a)
+{
+    const float f = x - 0.5f;
+    i0 = floorIndex(f);
+    a = std::isfinite(f) ? f - std::floor(f) : 0.0f;
+}
+
+Rgba4 filtered(const CpuTexture &t, unsigned level, const SamplerState &s, D3DTEXTUREFILTERTYPE filter, unsigned face,
+               float u, float v, float w)
+{
+    const bool volume = t.desc().kind == TextureKind::Volume;
     const float x = u * float(t.width(level)), y = v * float(t.height(level));
-    if (filter != D3DTEXF_LINEAR) return texel(t, level, s, floorIndex(x), floorIndex(y));
-    const float fx = x - 0.5f, fy = y - 0.5f;
-    const int64_t x0 = floorIndex(fx), y0 = floorIndex(fy);
-    const float ax = std::isfinite(fx) ? fx - std::floor(fx) : 0.0f, ay = std::isfinite(fy) ? fy - std::floor(fy) : 0.0f;
-    const Rgba4 a = texel(t, level, s, x0, y0), b = texel(t, level, s, x0 + 1, y0);
-    const Rgba4 c = texel(t, level, s, x0, y0 + 1), d = texel(t, level, s, x0 + 1, y0 + 1);
-    Rgba4 r;
-    for (int ch = 0; ch < 4; ++ch) {
-        const float top = a.c[ch] + (b.c[ch] - a.c[ch]) * ax;
-        const float bottom = c.c[ch] + (d.c[ch] - c.c[ch]) * ax;
-        r.c[ch] = top + (bottom - top) * ay;
+    const float z = volume ? w * float(t.depth(level)) : 0.0f;
+    if (filter != D3DTEXF_LINEAR) {
+        if (t.desc().kind == TextureKind::Cube) { // the face's own texel, even at u or v = 1
+            const int64_t last = int64_t(t.width(level)) - 1;
+            return texel(t, level, s, face, std::clamp<int64_t>(floorIndex(x), 0, last),
+                         std::clamp<int64_t>(floorIndex(y), 0, last), 0);
+        }
+        return texel(t, level, s, face, floorIndex(x), floorIndex(y), floorIndex(z));
+    }
+    int64_t x0, y0, z0 = 0;
+    float ax, ay, az = 0.0f;
+    linearTaps(x, x0, ax);
+    linearTaps(y, y0, ay);
+    if (volume) linearTaps(z, z0, az);
+    Rgba4 r{};
+    for (int dz = 0; dz < (volume ? 2 : 1); ++dz) {
+        const Rgba4 a = texel(t, level, s, face, x0, y0, z0 + dz), b = texel(t, level, s, face, x0 + 1, y0, z0 + dz);
+        const Rgba4 c = texel(t, level, s, face, x0, y0 + 1, z0 + dz);
+        const Rgba4 d = texel(t, level, s, face, x0 + 1, y0 + 1, z0 + dz);
+        const float wz = volume ? (dz ? az : 1.0f - az) : 1.0f;
+        for (int ch = 0; ch < 4; ++ch) {
+            const float top = a.c[ch] + (b.c[ch] - a.c[ch]) * ax;
+            const float bottom = c.c[ch] + (d.c[ch] - c.c[ch]) * ax;
+            r.c[ch] += (top + (bottom - top) * ay) * wz;
+        }
     }
     return r;
 }
 
 } // namespace
 
-void sampleTexture(const CpuTexture &t, const SamplerState &s, const float *u, const float *v, const float *lod,
-                   unsigned n, float out[4][kPixelBatch])
+void sampleTexture(const CpuTexture &t, const SamplerState &s, const TexelCoords &at, unsigned n,
+                   float out[4][kPixelBatch])
 {
     const unsigned last = t.desc().levels - 1;
     const float base = float(std::min(s.maxMipLevel, last));
@@ -83,22 +179,24 @@ void sampleTexture(const CpuTexture &t, const SamplerState &s, const float *u, c
     for (unsigned i = 0; i < n; ++i) {
         // The level of detail after bias, clamped as a Vulkan sampler clamps it (without
         // mip filtering: to the base level, a quarter level above deciding magnification).
-        float l = lod[i] + s.lodBias;
+        float l = at.lod[i] + s.lodBias;
         if (!(l == l)) l = 0.0f;
         l = std::clamp(l, base, mips ? float(last) : base + 0.25f);
         const D3DTEXTUREFILTERTYPE filter = l <= 0.0f ? s.magFilter : s.minFilter;
+        const unsigned face = at.face ? at.face[i] : 0;
+        const float u = at.u[i], v = at.v[i], w = at.w ? at.w[i] : 0.0f;
         Rgba4 r;
         if (!mips) {
-            r = filtered(t, unsigned(base), s, filter, u[i], v[i]);
+            r = filtered(t, unsigned(base), s, filter, face, u, v, w);
         } else if (s.mipFilter == D3DTEXF_POINT) {
             const unsigned level = std::min(last, unsigned(std::max(0.0f, std::ceil(l + 0.5f) - 1.0f)));
-            r = filtered(t, level, s, filter, u[i], v[i]);
+            r = filtered(t, level, s, filter, face, u, v, w);
         } else {
             const unsigned d = std::min(last, unsigned(std::floor(l)));
             const float f = l - float(d);
-            r = filtered(t, d, s, filter, u[i], v[i]);
+            r = filtered(t, d, s, filter, face, u, v, w);
             if (d < last && f > 0.0f) {
-                const Rgba4 r2 = filtered(t, d + 1, s, filter, u[i], v[i]);
+                const Rgba4 r2 = filtered(t, d + 1, s, filter, face, u, v, w);
                 for (int ch = 0; ch < 4; ++ch) r.c[ch] += (r2.c[ch] - r.c[ch]) * f;
             }
         }

@@ -130,8 +130,8 @@ void runStages(const FfpKey &key, const FfpConstants &c, const TextureBinding *t
     for (unsigned s = 0; s < key.stageCount; ++s) {
         const StageKey &st = key.stages[s];
         if (st.sampled)
-            sampleTexture(static_cast<const CpuTexture &>(*textures[s].texture), textures[s].sampler, b.u[s], b.v[s],
-                          b.lod[s], n, r.texture);
+            sampleTexture(static_cast<const CpuTexture &>(*textures[s].texture), textures[s].sampler,
+                          TexelCoords{b.u[s], b.v[s], b.w[s], b.face[s], b.lod[s]}, n, r.texture);
         if (scaleByLuminance)
             for (int ch = 0; ch < 3; ++ch)
                 for (unsigned i = 0; i < n; ++i) r.texture[ch][i] *= luminance[i];
@@ -140,7 +140,8 @@ void runStages(const FfpKey &key, const FfpConstants &c, const TextureBinding *t
             // The texel's (du, dv) through the stage's matrix moves the next stage's coordinates
             // (its level of detail stays the unmoved one's); the colour passes CURRENT on.
             const float *m = c.bumpMatrix[s];
-            if (s + 1 < key.stageCount && key.stages[s + 1].sampled)
+            if (s + 1 < key.stageCount && key.stages[s + 1].sampled &&
+                key.stages[s + 1].textureKind == uint8_t(TextureKind::Flat)) // a 2D texture's only
                 for (unsigned i = 0; i < n; ++i) {
                     const float du = signedFromBiased(r.texture[0][i]), dv = signedFromBiased(r.texture[1][i]);
                     b.u[s + 1][i] += du * m[0] + dv * m[2];

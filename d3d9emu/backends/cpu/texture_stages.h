@@ -14,8 +14,10 @@ struct PixelBatch {
     bool ccw = false; // the pixels' triangle is counter-clockwise (two-sided stencil)
     float diffuse[4][kPixelBatch];  // interpolated vertex colours, RGBA
     float specular[4][kPixelBatch];
-    float u[kMaxTextureStages][kPixelBatch]; // each sampled stage's coordinates and
-    float v[kMaxTextureStages][kPixelBatch]; // level of detail
+    float u[kMaxTextureStages][kPixelBatch]; // each sampled stage's coordinates (a cube's:
+    float v[kMaxTextureStages][kPixelBatch]; // on `face`; a volume's: with w) and level
+    float w[kMaxTextureStages][kPixelBatch]; // of detail
+    uint8_t face[kMaxTextureStages][kPixelBatch];
     float lod[kMaxTextureStages][kPixelBatch];
     float fogDepth[kPixelBatch]; // table fog: the depth, or the eye distance w
     float out[4][kPixelBatch]; // the cascade's result

@@ -504,8 +504,10 @@ void writeStages(Writer &w, const FfpKey &key, bool explicitLod)
     for (unsigned s = 0; s < key.stageCount; ++s) {
         const StageKey &st = key.stages[s];
         const std::string n = std::to_string(s);
-        const bool bumped = s > 0 && (key.stages[s - 1].colorOp == D3DTOP_BUMPENVMAP ||
-                                      key.stages[s - 1].colorOp == D3DTOP_BUMPENVMAPLUMINANCE);
+        // (Bump mapping moves a 2D texture's coordinates only.)
+        const bool flat = st.textureKind == uint8_t(TextureKind::Flat);
+        const bool bumped = s > 0 && flat && (key.stages[s - 1].colorOp == D3DTOP_BUMPENVMAP ||
+                                              key.stages[s - 1].colorOp == D3DTOP_BUMPENVMAPLUMINANCE);
         if (st.sampled) {
             w.line("{");
             w.push();
@@ -514,7 +516,7 @@ void writeStages(Writer &w, const FfpKey &key, bool explicitLod)
                 w.line(std::string("float q = c.") + kComponents[st.transformCount - 1] + ";");
             else
                 w.line("float q = 1.0;");
-            w.line("vec2 uv = c.xy * (q != 0.0 ? 1.0 / q : 0.0);");
+            w.line(flat ? "vec2 uv = c.xy * (q != 0.0 ? 1.0 / q : 0.0);" : "vec3 uv = c.xyz * (q != 0.0 ? 1.0 / q : 0.0);");
             if (explicitLod)
                 w.line("texel = textureLod(sampler" + n + ", uv" + (bumped ? " + bump" : "") + ", 0.0);");
             else if (bumped) // the level of detail of the coordinates before the move, as the CPU backend
@@ -720,7 +722,10 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
     for (unsigned i = 0; i < key.stageCount; ++i) {
         if (!key.stages[i].sampled) continue;
         const std::string n = std::to_string(i);
-        s += "layout(set = 1, binding = " + n + ") uniform sampler2D sampler" + n + ";\n";
+        const char *type = key.stages[i].textureKind == uint8_t(TextureKind::Cube)     ? "samplerCube"
+                           : key.stages[i].textureKind == uint8_t(TextureKind::Volume) ? "sampler3D"
+                                                                                       : "sampler2D";
+        s += "layout(set = 1, binding = " + n + ") uniform " + type + " sampler" + n + ";\n";
         if (raster) // both ends of the line (the point), from the geometry shader
             s += "layout(location = " + std::to_string(6 + 2 * i) + ") flat in vec4 primTexA" + n + ";\n" +
                  "layout(location = " + std::to_string(7 + 2 * i) + ") flat in vec4 primTexB" + n + ";\n";

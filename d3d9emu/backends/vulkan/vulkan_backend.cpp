@@ -204,12 +204,14 @@ bool VulkanTexture::init()
 {
     VulkanDevice &device = owner_.device();
     VkDevice dev = device.device();
+    const bool cube = desc_.kind == TextureKind::Cube, volume = desc_.kind == TextureKind::Volume;
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-    info.imageType = VK_IMAGE_TYPE_2D;
+    info.flags = cube ? VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT : 0;
+    info.imageType = volume ? VK_IMAGE_TYPE_3D : VK_IMAGE_TYPE_2D;
     info.format = kColorFormat;
-    info.extent = {desc_.width, desc_.height, 1};
+    info.extent = {desc_.width, desc_.height, volume ? desc_.depth : 1};
     info.mipLevels = desc_.levels;
-    info.arrayLayers = 1;
+    info.arrayLayers = imagesOf(desc_.kind);
     info.samples = VK_SAMPLE_COUNT_1_BIT;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
@@ -226,10 +228,10 @@ bool VulkanTexture::init()
     vkBindImageMemory(dev, image_, memory_.memory, memory_.offset);
     VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view.image = image_;
-    view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    view.viewType = cube ? VK_IMAGE_VIEW_TYPE_CUBE : volume ? VK_IMAGE_VIEW_TYPE_3D : VK_IMAGE_VIEW_TYPE_2D;
     view.format = kColorFormat;
     if (desc_.opaque) view.components.a = VK_COMPONENT_SWIZZLE_ONE; // an X8 render target's
-    view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, desc_.levels, 0, 1};
+    view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, desc_.levels, 0, info.arrayLayers};
     vkCreateImageView(dev, &view, nullptr, &view_);
     // GENERAL, like every image here, and opaque black until the first upload (as the CPU backend).
     owner_.endRendering();
@@ -250,11 +252,12 @@ bool VulkanTexture::init()
     return true;
 }
 
-void VulkanTexture::update(unsigned level, const uint32_t *argb)
+void VulkanTexture::update(unsigned image, unsigned level, const uint32_t *argb)
 {
-    if (level >= desc_.levels) return;
+    if (level >= desc_.levels || image >= imagesOf(desc_.kind)) return;
     const uint32_t w = std::max(1u, desc_.width >> level), h = std::max(1u, desc_.height >> level);
-    const VkDeviceSize bytes = VkDeviceSize(w) * h * 4;
+    const uint32_t d = std::max(1u, desc_.depth >> level);
+    const VkDeviceSize bytes = VkDeviceSize(w) * h * d * 4;
     owner_.endRendering();
     const VulkanBackend::Upload staging = owner_.upload(bytes, 16);
     std::memcpy(staging.data, argb, bytes);
@@ -262,8 +265,8 @@ void VulkanTexture::update(unsigned level, const uint32_t *argb)
     owner_.barrier();
     VkBufferImageCopy region{};
     region.bufferOffset = staging.offset;
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
-    region.imageExtent = {w, h, 1};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, image, 1};
+    region.imageExtent = {w, h, d};
     vkCmdCopyBufferToImage(cmd, staging.chunk->buffer, image_, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
     owner_.barrier();
     lastUse_ = owner_.device().recordingSerial();
@@ -830,7 +833,7 @@ VkSampler VulkanBackend::samplerFor(const SamplerState &s)
     info.mipmapMode = s.mipFilter == D3DTEXF_LINEAR ? VK_SAMPLER_MIPMAP_MODE_LINEAR : VK_SAMPLER_MIPMAP_MODE_NEAREST;
     info.addressModeU = addressMode(s.addressU, device_->mirrorOnce());
     info.addressModeV = addressMode(s.addressV, device_->mirrorOnce());
-    info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    info.addressModeW = addressMode(s.addressW, device_->mirrorOnce());
     info.mipLodBias = s.lodBias;
     // MAXMIPLEVEL as the least level of detail; without mip filtering, that level only,
     // a quarter level above deciding magnification (the CPU backend does the same).

@@ -83,7 +83,7 @@ public:
     VulkanTexture(VulkanBackend &owner, const TextureDesc &desc) : Texture(desc), owner_(owner) {}
     ~VulkanTexture() override;
     bool init();
-    void update(unsigned level, const uint32_t *argb) override;
+    void update(unsigned image, unsigned level, const uint32_t *argb) override;
 
 private:
     friend class VulkanBackend;

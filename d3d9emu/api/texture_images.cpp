@@ -1,0 +1,256 @@
+#include "api/texture_images.h"
+#include "api/device9.h"
+#include "api/surface9.h"
+#include "api/texture9.h"
+#include "formats/texture_formats.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace d3d9emu::api {
+
+namespace {
+
+// A texture level as a surface: its lock is the level's lock.
+class LevelSurface final : public backend::Surface {
+public:
+    LevelSurface(TextureImages &texture, UINT image, UINT level, const backend::SurfaceDesc &desc)
+        : backend::Surface(desc), texture_(texture), image_(image), level_(level) {}
+    uint8_t *lock(const RECT *rect, DWORD flags, INT *pitch) override
+    {
+        return texture_.lockLevel(image_, level_, rect, flags, pitch);
+    }
+    void unlock() override { texture_.unlockLevel(image_, level_); }
+
+private:
+    TextureImages &texture_;
+    UINT image_, level_;
+};
+
+uint64_t chainBytes(D3DFORMAT format, UINT width, UINT height, UINT levels, UINT images)
+{
+    uint64_t bytes = 0;
+    for (UINT l = 0; l < levels; ++l) bytes += d3d9emu::levelBytes(format, std::max(1u, width >> l), std::max(1u, height >> l));
+    return bytes * images;
+}
+
+} // namespace
+
+TextureImages *textureImages(IDirect3DBaseTexture9 *texture)
+{
+    if (!texture) return nullptr;
+    switch (texture->GetType()) {
+    case D3DRTYPE_CUBETEXTURE: return static_cast<CubeTexture9 *>(texture);
+    default: return static_cast<Texture9 *>(texture);
+    }
+}
+
+TextureImages::TextureImages(Device9 *device, std::unique_ptr<backend::Texture> texture, UINT width, UINT height,
+                             UINT levels, DWORD usage, D3DFORMAT format, D3DPOOL pool)
+    : owner_(device), texture_(std::move(texture)), levels_(levels), usage_(usage), format_(format), pool_(pool),
+      regenerate_((usage & D3DUSAGE_AUTOGENMIPMAP) != 0),
+      memory_(device, chainBytes(format, width, height, levels, backend::imagesOf(texture_->desc().kind)),
+              pool == D3DPOOL_DEFAULT)
+{
+    for (UINT i = 0; i < backend::imagesOf(texture_->desc().kind); ++i)
+        for (UINT l = 0; l < levels; ++l) {
+            Level level;
+            level.width = std::max(1u, width >> l);
+            level.height = std::max(1u, height >> l);
+            level.pitch = levelPitch(format, level.width);
+            if (!(usage & D3DUSAGE_RENDERTARGET)) // a render target's pixels are in its level surfaces
+                level.bytes.assign(size_t(d3d9emu::levelBytes(format, level.width, level.height)), 0);
+            images_.push_back(std::move(level));
+        }
+}
+
+TextureImages::~TextureImages()
+{
+    for (Level &l : images_) delete l.surface;
+}
+
+DWORD TextureImages::setLod(DWORD lod)
+{
+    const DWORD old = lod_;
+    if (pool_ == D3DPOOL_MANAGED) lod_ = std::min<DWORD>(lod, levels_ - 1); // managed only, as D3D9
+    return pool_ == D3DPOOL_MANAGED ? old : 0;
+}
+
+HRESULT TextureImages::setAutoGenFilterType(D3DTEXTUREFILTERTYPE filter)
+{
+    if (filter == D3DTEXF_NONE || filter > D3DTEXF_ANISOTROPIC) return D3DERR_INVALIDCALL;
+    autoGenFilter_ = filter; // sublevels are box-filtered whichever filter is named
+    if (usage_ & D3DUSAGE_AUTOGENMIPMAP) regenerate_ = true;
+    return D3D_OK;
+}
+
+void TextureImages::generateMipSubLevels()
+{
+    if (usage_ & D3DUSAGE_AUTOGENMIPMAP) regenerate_ = true;
+}
+
+void TextureImages::changed(UINT level)
+{
+    if (level == 0 && (usage_ & D3DUSAGE_AUTOGENMIPMAP)) regenerate_ = true;
+}
+
+HRESULT TextureImages::levelDesc(UINT level, D3DSURFACE_DESC *desc) const
+{
+    if (!desc || level >= levels_) return D3DERR_INVALIDCALL;
+    desc->Format = format_;
+    desc->Type = D3DRTYPE_SURFACE;
+    desc->Usage = usage_;
+    desc->Pool = pool_;
+    desc->MultiSampleType = D3DMULTISAMPLE_NONE;
+    desc->MultiSampleQuality = 0;
+    desc->Width = images_[level].width;
+    desc->Height = images_[level].height;
+    return D3D_OK;
+}
+
+HRESULT TextureImages::surfaceLevel(UINT image, UINT level, IDirect3DSurface9 **surface)
+{
+    const auto guard = lockDevice(owner_);
+    if (!surface) return D3DERR_INVALIDCALL;
+    *surface = nullptr;
+    if (image >= imageCount() || level >= levels_) return D3DERR_INVALIDCALL;
+    Level &l = at(image, level);
+    if (!l.surface) {
+        const backend::SurfaceDesc desc{l.width, l.height, format_, false};
+        const bool lockable = pool_ != D3DPOOL_DEFAULT || (usage_ & D3DUSAGE_DYNAMIC);
+        l.surface = new Surface9(owner_, std::make_unique<LevelSurface>(*this, image, level, desc), usage_, pool_,
+                                 lockable, this);
+    }
+    l.surface->AddRef();
+    *surface = l.surface;
+    return D3D_OK;
+}
+
+bool TextureImages::validRect(const Level &l, const RECT *rect) const
+{
+    if (!rect) return true;
+    if (rect->left < 0 || rect->top < 0 || rect->left >= rect->right || rect->top >= rect->bottom ||
+        UINT(rect->right) > l.width || UINT(rect->bottom) > l.height)
+        return false;
+    if (textureFormatInfo(format_).compressed) // whole blocks only (a level's edge may end a block)
+        return rect->left % 4 == 0 && rect->top % 4 == 0 && (rect->right % 4 == 0 || UINT(rect->right) == l.width) &&
+               (rect->bottom % 4 == 0 || UINT(rect->bottom) == l.height);
+    return true;
+}
+
+uint8_t *TextureImages::lockLevel(UINT image, UINT level, const RECT *rect, DWORD flags, INT *pitch)
+{
+    if (image >= imageCount() || level >= levels_) return nullptr;
+    Level &l = at(image, level);
+    if (l.locked || !validRect(l, rect)) return nullptr;
+    if (pool_ == D3DPOOL_DEFAULT && !(usage_ & D3DUSAGE_DYNAMIC)) return nullptr; // D3D9: not lockable
+    l.locked = true;
+    if (!(flags & D3DLOCK_READONLY)) {
+        l.dirty = true;
+        changed(level);
+    }
+    *pitch = INT(l.pitch);
+    if (!rect) return l.bytes.data();
+    const TextureFormatInfo f = textureFormatInfo(format_);
+    const size_t x = f.compressed ? size_t(rect->left / 4) * f.bytes : size_t(rect->left) * f.bytes;
+    const size_t y = f.compressed ? size_t(rect->top / 4) : size_t(rect->top);
+    return l.bytes.data() + y * l.pitch + x;
+}
+
+void TextureImages::unlockLevel(UINT image, UINT level)
+{
+    if (image < imageCount() && level < levels_) at(image, level).locked = false;
+}
+
+bool TextureImages::writeLevel(const Surface9 *surface, const RECT &rect, const uint8_t *src, INT srcPitch)
+{
+    const TextureFormatInfo f = textureFormatInfo(format_);
+    if (f.compressed || (usage_ & D3DUSAGE_RENDERTARGET)) return false;
+    for (UINT i = 0; i < images_.size(); ++i) {
+        Level &l = images_[i];
+        if (l.surface != surface) continue;
+        if (l.locked || !validRect(l, &rect)) return false;
+        const size_t row = size_t(rect.right - rect.left) * f.bytes;
+        for (LONG y = rect.top; y < rect.bottom; ++y)
+            std::memcpy(l.bytes.data() + size_t(y) * l.pitch + size_t(rect.left) * f.bytes,
+                        src + size_t(y - rect.top) * srcPitch, row);
+        l.dirty = true;
+        changed(i % levels_);
+        return true;
+    }
+    return false;
+}
+
+HRESULT TextureImages::lockRect(UINT image, UINT level, D3DLOCKED_RECT *locked, const RECT *rect, DWORD flags)
+{
+    const auto guard = lockDevice(owner_);
+    if (!locked) return D3DERR_INVALIDCALL;
+    locked->pBits = nullptr;
+    locked->Pitch = 0;
+    INT pitch = 0;
+    uint8_t *bits = lockLevel(image, level, rect, flags, &pitch);
+    if (!bits) return D3DERR_INVALIDCALL;
+    locked->pBits = bits;
+    locked->Pitch = pitch;
+    return D3D_OK;
+}
+
+HRESULT TextureImages::unlockRect(UINT image, UINT level)
+{
+    const auto guard = lockDevice(owner_);
+    if (image >= imageCount() || level >= levels_ || !at(image, level).locked) return D3DERR_INVALIDCALL;
+    at(image, level).locked = false;
+    return D3D_OK;
+}
+
+HRESULT TextureImages::addDirtyRect(UINT image, const RECT *rect)
+{
+    if (image >= imageCount() || (rect && !validRect(at(image, 0), rect))) return D3DERR_INVALIDCALL;
+    at(image, 0).dirty = true;
+    return D3D_OK;
+}
+
+void TextureImages::replaceLevel(UINT image, UINT level, const std::vector<uint8_t> &bytes)
+{
+    Level &l = at(image, level);
+    l.bytes = bytes;
+    l.dirty = true;
+    changed(level);
+}
+
+backend::Texture &TextureImages::prepare()
+{
+    if (usage_ & D3DUSAGE_RENDERTARGET) {
+        for (UINT i = 0; i < levels_; ++i) {
+            Level &l = at(0, i);
+            if (!l.surface || l.surface->contentSerial() == l.copiedSerial) continue;
+            owner_->backend().copyToTexture(l.surface->surface(), *texture_, i);
+            l.copiedSerial = l.surface->contentSerial();
+        }
+        return *texture_;
+    }
+    const UINT chain = texture_->desc().levels;
+    for (UINT image = 0; image < imageCount(); ++image)
+        for (UINT i = 0; i < levels_; ++i) {
+            Level &l = at(image, i);
+            const bool regenerate = i == 0 && regenerate_;
+            if (!l.dirty && !regenerate) continue;
+            std::vector<uint32_t> argb(size_t(l.width) * l.height);
+            decodeToArgb(format_, l.bytes.data(), l.pitch, l.width, l.height, argb.data());
+            texture_->update(image, i, argb.data());
+            l.dirty = false;
+            if (regenerate) { // the sublevels only the backend holds
+                UINT w = l.width, h = l.height;
+                for (UINT s = 1; s < chain; ++s) {
+                    argb = halveArgb(argb, w, h);
+                    w = std::max(1u, w / 2);
+                    h = std::max(1u, h / 2);
+                    texture_->update(image, s, argb.data());
+                }
+            }
+        }
+    regenerate_ = false;
+    return *texture_;
+}
+
+} // namespace d3d9emu::api
