@@ -1,6 +1,6 @@
 // Cube textures: six faces of levels, locked and described per face; sampled by the
-// direction (u, v, w) as D3D9's face table has it, point and linear (the linear filter
-// reaching across a face's edge), by level; fed by texgen for environment mapping (the
+// direction (u, v, w) as D3D9's face table has it, point and linear (within the face, by
+// the address modes, as D3D9's cube maps are not seamless), by level; fed by texgen for environment mapping (the
 // reflection vector, the camera-space normal, through a texture transform); D3DX's cube
 // map loaders read DDS cube maps; and what D3D9 refuses.
 #include "support/test_device.h"
@@ -190,21 +190,31 @@ TEST(CubeTexture, TheDirectionPicksTheFace)
     EXPECT_EQ(cube->Release(), 0u);
 }
 
-TEST(CubeTexture, LinearFilteringJoinsTheFaces)
+TEST(CubeTexture, LinearFilteringStaysOnTheFace)
 {
+    // D3D9's cube maps are not seamless: next to a face's edge the filter reads that face
+    // only, by the address modes.
     TestDevice dev(16, 16);
     ASSERT_TRUE(dev);
     selectTexture(dev);
     IDirect3DCubeTexture9 *cube = faceColoredCube(dev, 2, 1);
     ASSERT_NE(cube, nullptr);
+    D3DLOCKED_RECT lr; // +X: a red left column (towards +z) and a blue right one
+    ASSERT_EQ(cube->LockRect(D3DCUBEMAP_FACE_POSITIVE_X, 0, &lr, nullptr, 0), D3D_OK);
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 2; ++x)
+            reinterpret_cast<uint32_t *>(static_cast<uint8_t *>(lr.pBits) + y * lr.Pitch)[x] = x ? 0xff0000ff : 0xffff0000;
+    cube->UnlockRect(D3DCUBEMAP_FACE_POSITIVE_X, 0);
     dev->SetTexture(0, cube);
     dev->SetSamplerState(0, D3DSAMP_MAGFILTER, D3DTEXF_LINEAR);
     dev->SetSamplerState(0, D3DSAMP_MINFILTER, D3DTEXF_LINEAR);
-    // On the edge between +X (red) and +Z (magenta): half of each, whichever face is picked.
-    EXPECT_TRUE(nearColor(sampleDirection(dev, 1, 0.1f, 1), 0xffff0080, 2));
-    // Between +Y (blue) and -Z (cyan); in a face's middle, the face alone.
-    EXPECT_TRUE(nearColor(sampleDirection(dev, 0.1f, 1, -1), 0xff0080ff, 2));
-    EXPECT_TRUE(nearColor(sampleDirection(dev, 0, -1, 0), kFaceColor[3], 1));
+    // At +X's edge with +Z (u = 0.005), clamped as cube maps are: the near column, never
+    // +Z's magenta. (WRAP here reads half the far column on the CPU backend, as D3D9's
+    // address modes say; lavapipe clamps every cube map: README's "Known differences".)
+    dev->SetSamplerState(0, D3DSAMP_ADDRESSU, D3DTADDRESS_CLAMP);
+    dev->SetSamplerState(0, D3DSAMP_ADDRESSV, D3DTADDRESS_CLAMP);
+    EXPECT_TRUE(nearColor(sampleDirection(dev, 1, 0.1f, 0.99f), 0xffff0000, 1));
+    EXPECT_TRUE(nearColor(sampleDirection(dev, 1, 0.1f, 0), 0xff800080, 2)); // the face's middle: both columns
     dev->SetTexture(0, nullptr);
     EXPECT_EQ(cube->Release(), 0u);
 }

@@ -322,6 +322,7 @@ struct Fragment {
     double z = 0, w = 1;   // depth, and the eye distance 1/rhw (table fog)
     double color[8] = {0}; // interpolated diffuse and specular
     double u[kStages] = {0}, v[kStages] = {0}, lod[kStages] = {0};
+    int face[kStages] = {0}; // a cube texture's face, (u, v) on it
     bool ccw = false;      // of a counter-clockwise triangle
 };
 
@@ -338,13 +339,31 @@ int64_t addressTexel(uint32_t mode, int64_t i, int64_t n)
     }
 }
 
-Rgba texelAt(const Scene &s, const Texture &t, int level, int64_t x, int64_t y)
+// A cube map's face and coordinates in [0, 1] for a direction, by D3D9's face table: the
+// largest component picks the face (x, then y, then z on ties).
+struct CubeAt {
+    int face;
+    double u, v;
+};
+
+CubeAt cubeAt(double x, double y, double z)
+{
+    const double ax = std::fabs(x), ay = std::fabs(y), az = std::fabs(z);
+    if (!(std::max({ax, ay, az}) > 0) || !std::isfinite(ax + ay + az)) return {ax >= ay && ax >= az ? 0 : ay >= az ? 2 : 4, 0.5, 0.5};
+    auto at = [](int face, double sc, double tc, double ma) { return CubeAt{face, (sc / ma + 1) / 2, (tc / ma + 1) / 2}; };
+    if (ax >= ay && ax >= az) return x >= 0 ? at(0, -z, -y, ax) : at(1, z, -y, ax);
+    if (ay >= az) return y >= 0 ? at(2, x, z, ay) : at(3, x, -z, ay);
+    return z >= 0 ? at(4, x, -y, az) : at(5, -x, -y, az);
+}
+
+Rgba texelAt(const Scene &s, const Texture &t, int level, int64_t x, int64_t y, int face = 0)
 {
     const int64_t w = std::max(1, t.width >> level), h = std::max(1, t.height >> level);
+    // (A cube's face is addressed as a 2D texture: D3D9 filters within the face.)
     const int64_t ax = addressTexel(s.samplerState(size_t(t.stage), "ADDRESSU", 1), x, w);
     const int64_t ay = addressTexel(s.samplerState(size_t(t.stage), "ADDRESSV", 1), y, h);
     if (ax < 0 || ay < 0) return unpack(s.samplerState(size_t(t.stage), "BORDERCOLOR", 0));
-    const uint32_t v = t.levels[size_t(level)][size_t(ay * w + ax)];
+    const uint32_t v = t.levels[size_t(face) * t.levelCount() + size_t(level)][size_t(ay * w + ax)];
     if (t.format == "V8U8" || t.format == "X8L8V8U8") { // signed du, dv (-128 reads as -1) and luminance
         auto snorm = [](uint32_t byte) { return std::max(-1.0, double(int8_t(uint8_t(byte))) / 127.0); };
         return {snorm(v & 0xFF), snorm((v >> 8) & 0xFF), t.format == "V8U8" ? 1.0 : ((v >> 16) & 0xFF) / 255.0, 1.0};
@@ -354,23 +373,24 @@ Rgba texelAt(const Scene &s, const Texture &t, int level, int64_t x, int64_t y)
 
 int64_t floorIndex(double x) { return std::isfinite(x) ? int64_t(std::floor(std::clamp(x, -1e9, 1e9))) : 0; }
 
-Rgba filterLevel(const Scene &s, const Texture &t, int level, bool linear, double u, double v)
+Rgba filterLevel(const Scene &s, const Texture &t, int level, bool linear, double u, double v, int face)
 {
-    const double x = u * std::max(1, t.width >> level), y = v * std::max(1, t.height >> level);
-    if (!linear) return texelAt(s, t, level, floorIndex(x), floorIndex(y));
+    const int64_t w = std::max(1, t.width >> level), h = std::max(1, t.height >> level);
+    const double x = u * w, y = v * h;
+    if (!linear) return texelAt(s, t, level, floorIndex(x), floorIndex(y), face);
     const double fx = x - 0.5, fy = y - 0.5;
     const int64_t x0 = floorIndex(fx), y0 = floorIndex(fy);
     const double ax = std::isfinite(fx) ? fx - std::floor(fx) : 0, ay = std::isfinite(fy) ? fy - std::floor(fy) : 0;
-    const Rgba a = texelAt(s, t, level, x0, y0), b = texelAt(s, t, level, x0 + 1, y0);
-    const Rgba c = texelAt(s, t, level, x0, y0 + 1), d = texelAt(s, t, level, x0 + 1, y0 + 1);
+    const Rgba a = texelAt(s, t, level, x0, y0, face), b = texelAt(s, t, level, x0 + 1, y0, face);
+    const Rgba c = texelAt(s, t, level, x0, y0 + 1, face), d = texelAt(s, t, level, x0 + 1, y0 + 1, face);
     auto mix = [&](double p, double q, double r, double z) { return (p * (1 - ax) + q * ax) * (1 - ay) + (r * (1 - ax) + z * ax) * ay; };
     return {mix(a.r, b.r, c.r, d.r), mix(a.g, b.g, c.g, d.g), mix(a.b, b.b, c.b, d.b), mix(a.a, b.a, c.a, d.a)};
 }
 
-Rgba sample(const Scene &s, const Texture &t, double u, double v, double lod)
+Rgba sample(const Scene &s, const Texture &t, double u, double v, double lod, int face)
 {
     const size_t st = size_t(t.stage);
-    const int last = int(t.levels.size()) - 1;
+    const int last = int(t.levelCount()) - 1;
     const uint32_t mip = s.samplerState(st, "MIPFILTER", 0);
     const double base = std::min<double>(s.samplerState(st, "MAXMIPLEVEL", 0), last);
     const bool mips = mip != 0 && last > 0;
@@ -379,16 +399,25 @@ Rgba sample(const Scene &s, const Texture &t, double u, double v, double lod)
     l = std::clamp(l, base, mips ? double(last) : base + 0.25);
     const uint32_t filter = s.samplerState(st, l <= 0 ? "MAGFILTER" : "MINFILTER", 1);
     const bool linear = filter >= 2; // LINEAR and ANISOTROPIC (and the rest) filter linearly
-    if (!mips) return filterLevel(s, t, int(base), linear, u, v);
-    if (mip == 1) return filterLevel(s, t, std::min(last, int(std::max(0.0, std::ceil(l + 0.5) - 1))), linear, u, v);
+    if (!mips) return filterLevel(s, t, int(base), linear, u, v, face);
+    if (mip == 1) return filterLevel(s, t, std::min(last, int(std::max(0.0, std::ceil(l + 0.5) - 1))), linear, u, v, face);
     const int d = std::min(last, int(std::floor(l)));
     const double f = l - d;
-    Rgba a = filterLevel(s, t, d, linear, u, v);
+    Rgba a = filterLevel(s, t, d, linear, u, v, face);
     if (d < last && f > 0) {
-        const Rgba b = filterLevel(s, t, d + 1, linear, u, v);
+        const Rgba b = filterLevel(s, t, d + 1, linear, u, v, face);
         a = {a.r + (b.r - a.r) * f, a.g + (b.g - a.g) * f, a.b + (b.b - a.b) * f, a.a + (b.a - a.a) * f};
     }
     return a;
+}
+
+// The texture bound to a stage, or null.
+const Texture *stageTexture(const Scene &s, int stage)
+{
+    const Texture *texture = nullptr;
+    for (const Texture &t : s.textures)
+        if (t.stage == stage) texture = &t;
+    return texture;
 }
 
 // --- The texture stages ---------------------------------------------------------------------
@@ -444,9 +473,7 @@ Color4d runStages(const Scene &s, Fragment f)
     const Color4d factor = toColor(unpack(s.state("TEXTUREFACTOR", 0xFFFFFFFF)));
     Color4d current = diffuse, temp;
     for (int st = 0; st < kStages; ++st) {
-        const Texture *texture = nullptr;
-        for (const Texture &t : s.textures)
-            if (t.stage == st) texture = &t;
+        const Texture *texture = stageTexture(s, st);
         uint32_t colorOp = s.stageState(size_t(st), "COLOROP", st == 0 ? 4 : 1);
         uint32_t alphaOp = s.stageState(size_t(st), "ALPHAOP", st == 0 ? 2 : 1);
         if (colorOp == 1 || colorOp > 26) break; // DISABLE ends the cascade
@@ -465,7 +492,7 @@ Color4d runStages(const Scene &s, Fragment f)
             if (*op == 17 || (bump && (alpha || !texture)) || (!texture && reads(*op, args, 2))) *op = 2, args[0] = 1;
         }
         Color4d texel;
-        if (texture) texel = toColor(sample(s, *texture, f.u[st], f.v[st], f.lod[st]));
+        if (texture) texel = toColor(sample(s, *texture, f.u[st], f.v[st], f.lod[st], f.face[st]));
         if (scaleNext)
             for (int ch = 0; ch < 3; ++ch) texel.c[ch] *= luminance;
         scaleNext = false;
@@ -625,6 +652,53 @@ void project(const Scene &s, int stage, const double c[4], double &u, double &v,
     v = d != 0 ? c[1] / d : 0;
 }
 
+// A stage's sampling coordinates (and level of detail) at a pixel from its interpolated
+// four and their derivatives along x and y (null: lines and points, level 0). A cube
+// texture's three, divided as `project` divides, name a direction: its face and (u, v) on
+// it, the derivatives of (u, v) by a small step along each screen direction.
+void stageCoords(const Scene &s, int st, const double c[4], const double *cx, const double *cy, Fragment &f)
+{
+    int q;
+    project(s, st, c, f.u[st], f.v[st], q);
+    double width, height;
+    stageSize(s, st, width, height);
+    const Texture *texture = stageTexture(s, st);
+    double ux = 0, vx = 0, uy = 0, vy = 0;
+    if (texture && texture->cube) {
+        const double d = q >= 0 ? c[q] : 1;
+        auto dir = [&](const double *step, double e, double out[3]) {
+            for (int k = 0; k < 3; ++k) out[k] = d != 0 ? (c[k] + (step ? step[k] * e : 0)) / (d + (step && q >= 0 ? step[q] * e : 0)) : 0;
+        };
+        double p[3];
+        dir(nullptr, 0, p);
+        const CubeAt at = cubeAt(p[0], p[1], p[2]);
+        f.face[st] = at.face, f.u[st] = at.u, f.v[st] = at.v;
+        if (!cx) return;
+        auto derivative = [&](const double *step, double &du, double &dv) {
+            for (double e : {1e-4, -1e-4}) { // a step that stays on the face
+                double n[3];
+                dir(step, e, n);
+                const CubeAt b = cubeAt(n[0], n[1], n[2]);
+                if (b.face != at.face) continue;
+                du = (b.u - at.u) / e, dv = (b.v - at.v) / e;
+                return;
+            }
+        };
+        derivative(cx, ux, vx);
+        derivative(cy, uy, vy);
+    } else {
+        if (!cx) return;
+        ux = cx[0], vx = cx[1], uy = cy[0], vy = cy[1];
+        if (q >= 0 && c[q] != 0) {
+            ux = (cx[0] - f.u[st] * cx[q]) / c[q], vx = (cx[1] - f.v[st] * cx[q]) / c[q];
+            uy = (cy[0] - f.u[st] * cy[q]) / c[q], vy = (cy[1] - f.v[st] * cy[q]) / c[q];
+        }
+    }
+    const double rho2 = std::max(ux * ux * width * width + vx * vx * height * height,
+                                 uy * uy * width * width + vy * vy * height * height);
+    f.lod[st] = rho2 > 0 ? 0.5 * std::log2(rho2) : -100;
+}
+
 bool toScreen(const Scene &s, const Lit &v, Screen &out)
 {
     if (s.transformed) {
@@ -779,16 +853,7 @@ void fillTriangle(Target &t, const Screen &a, const Screen &b, const Screen &c)
                     cx[comp] = w != 0 ? (nx - c[comp] * wx) / w : 0;
                     cy[comp] = w != 0 ? (ny - c[comp] * wy) / w : 0;
                 }
-                int q;
-                project(t.s, st, c, f.u[st], f.v[st], q);
-                double ux = cx[0], vx = cx[1], uy = cy[0], vy = cy[1];
-                if (q >= 0 && c[q] != 0) {
-                    ux = (cx[0] - f.u[st] * cx[q]) / c[q], vx = (cx[1] - f.v[st] * cx[q]) / c[q];
-                    uy = (cy[0] - f.u[st] * cy[q]) / c[q], vy = (cy[1] - f.v[st] * cy[q]) / c[q];
-                }
-                const double rho2 = std::max(ux * ux * width * width + vx * vx * height * height,
-                                             uy * uy * width * width + vy * vy * height * height);
-                f.lod[st] = rho2 > 0 ? 0.5 * std::log2(rho2) : -100;
+                stageCoords(t.s, st, c, cx, cy, f);
             }
             t.write(int(px), int(py), f);
         }
@@ -819,8 +884,7 @@ void drawLine(Target &t, const Screen &a, const Screen &b, bool lastPixel)
             double c[4];
             for (int k = 0; k < 4; ++k)
                 c[k] = r != 0 ? (a.tex[st][k] * a.rhw + (b.tex[st][k] * b.rhw - a.tex[st][k] * a.rhw) * s) / r : 0;
-            int q;
-            project(t.s, st, c, f.u[st], f.v[st], q); // level of detail 0 on lines
+            stageCoords(t.s, st, c, nullptr, nullptr, f); // level of detail 0 on lines
         }
         f.z = a.z + (b.z - a.z) * s;
         f.w = r != 0 ? 1 / r : 0;
@@ -833,10 +897,7 @@ void drawPoint(Target &t, const Screen &p)
 {
     Fragment f;
     std::copy(p.color, p.color + 8, f.color);
-    for (int st = 0; st < kStages; ++st) {
-        int q;
-        project(t.s, st, p.tex[st], f.u[st], f.v[st], q);
-    }
+    for (int st = 0; st < kStages; ++st) stageCoords(t.s, st, p.tex[st], nullptr, nullptr, f);
     f.z = p.z;
     f.w = p.rhw != 0 ? 1 / p.rhw : 0;
     for (int y = int(std::ceil(p.fy - 0.5)); y < int(std::ceil(p.fy + 0.5)); ++y)

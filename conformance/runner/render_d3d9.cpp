@@ -118,7 +118,7 @@ struct D3D9Renderer::Impl {
     IDirect3DSurface9 *readback = nullptr;
     ID3DXMesh *mesh = nullptr; // a D3DX shape scene's
     std::vector<ID3DXFont *> fonts; // one a text
-    std::vector<IDirect3DTexture9 *> textures;
+    std::vector<IDirect3DBaseTexture9 *> textures;
     DWORD fvf = 0;
     UINT stride = 0, primitiveCount = 0;
     D3DPRIMITIVETYPE primitive = D3DPT_TRIANGLELIST;
@@ -126,7 +126,7 @@ struct D3D9Renderer::Impl {
 
     ~Impl()
     {
-        for (IDirect3DTexture9 *&t : textures) release(t);
+        for (IDirect3DBaseTexture9 *&t : textures) release(t);
         release(mesh);
         for (ID3DXFont *&f : fonts) release(f);
         release(vb);
@@ -254,23 +254,31 @@ D3D9Renderer::D3D9Renderer(const std::string &method, const Scene &scene) : impl
         put(t, size_t(scene.texCoords) * 4);
     }
     for (const Texture &t : scene.textures) {
-        IDirect3DTexture9 *texture = nullptr;
         const D3DFORMAT format = t.format == "V8U8" ? D3DFMT_V8U8 : t.format == "X8L8V8U8" ? D3DFMT_X8L8V8U8 : D3DFMT_A8R8G8B8;
         const size_t texelBytes = format == D3DFMT_V8U8 ? 2 : 4;
-        if (FAILED(m.device->CreateTexture(UINT(t.width), UINT(t.height), UINT(t.levels.size()), 0, format,
-                                           D3DPOOL_MANAGED, &texture, nullptr)))
-            throw std::runtime_error("cannot make a texture of " + scene.name);
-        m.textures.push_back(texture);
-        for (size_t l = 0; l < t.levels.size(); ++l) {
+        const UINT levels = UINT(t.levelCount());
+        IDirect3DTexture9 *flat = nullptr;
+        IDirect3DCubeTexture9 *cube = nullptr;
+        const HRESULT made =
+            t.cube ? m.device->CreateCubeTexture(UINT(t.width), levels, 0, format, D3DPOOL_MANAGED, &cube, nullptr)
+                   : m.device->CreateTexture(UINT(t.width), UINT(t.height), levels, 0, format, D3DPOOL_MANAGED, &flat,
+                                             nullptr);
+        if (FAILED(made)) throw std::runtime_error("cannot make a texture of " + scene.name);
+        m.textures.push_back(t.cube ? static_cast<IDirect3DBaseTexture9 *>(cube) : flat);
+        for (size_t i = 0; i < t.levels.size(); ++i) { // a cube's faces one after another
+            const UINT face = UINT(i / levels), l = UINT(i % levels);
             D3DLOCKED_RECT r;
-            if (FAILED(texture->LockRect(UINT(l), &r, nullptr, 0))) throw std::runtime_error("cannot lock a texture");
+            const HRESULT locked = cube ? cube->LockRect(D3DCUBEMAP_FACES(face), l, &r, nullptr, 0)
+                                        : flat->LockRect(l, &r, nullptr, 0);
+            if (FAILED(locked)) throw std::runtime_error("cannot lock a texture");
             const int w = std::max(1, t.width >> l), h = std::max(1, t.height >> l);
-            if (t.levels[l].size() != size_t(w) * h) throw std::runtime_error(scene.name + ": a texture level's size");
+            if (t.levels[i].size() != size_t(w) * h) throw std::runtime_error(scene.name + ": a texture level's size");
             for (int y = 0; y < h; ++y)
                 for (int x = 0; x < w; ++x) // the word's low bytes (little-endian, as D3D9 lays texels out)
                     std::memcpy(static_cast<uint8_t *>(r.pBits) + size_t(y) * r.Pitch + size_t(x) * texelBytes,
-                                &t.levels[l][size_t(y) * w + x], texelBytes);
-            texture->UnlockRect(UINT(l));
+                                &t.levels[i][size_t(y) * w + x], texelBytes);
+            if (cube) cube->UnlockRect(D3DCUBEMAP_FACES(face), l);
+            else flat->UnlockRect(l);
         }
     }
     m.stride = UINT(bytes.size() / std::max<size_t>(scene.vertices.size(), 1));

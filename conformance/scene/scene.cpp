@@ -158,6 +158,7 @@ Scene loadScene(const std::string &path)
                 x.format = t.value("format", "A8R8G8B8");
                 x.width = t.at("size").at(0).get<int>();
                 x.height = t.at("size").at(1).get<int>();
+                x.cube = t.value("cube", false);
                 for (const json &level : t.at("levels")) x.levels.push_back(level.get<std::vector<uint32_t>>());
                 s.textures.push_back(x);
             }

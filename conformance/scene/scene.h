@@ -40,11 +40,15 @@ struct Vertex {
 
 // A texture bound to a stage: its levels, largest first, rows top to bottom, one word a
 // texel in `format` (A8R8G8B8, or the bump formats V8U8 and X8L8V8U8 in their low bytes).
+// A cube texture ("cube": true) has six faces of levels, the faces in D3DCUBEMAP_FACES order
+// one after another in `levels` (each face's chain largest first), and is square.
 struct Texture {
     int stage = 0;
     std::string format = "A8R8G8B8";
     int width = 0, height = 0;
+    bool cube = false;
     std::vector<std::vector<uint32_t>> levels;
+    size_t levelCount() const { return cube ? levels.size() / 6 : levels.size(); }
 };
 
 // A line of text drawn with ID3DXFont::DrawText (DT_LEFT | DT_TOP | DT_SINGLELINE | DT_NOCLIP)

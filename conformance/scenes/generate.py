@@ -715,6 +715,78 @@ def clip_planes():
     return out
 
 
+def cube_texture(size=8, levels=4, stage=0, smooth=False):
+    """A cube texture: six faces of `levels` levels, faces in D3DCUBEMAP_FACES order. Its
+    texels all differ (face, level and place), or with `smooth` vary gently across each face
+    (a tint of its own), so that a level of detail a little off moves little."""
+    faces = []
+    for f in range(6):
+        for l in range(levels):
+            n = max(1, size >> l)
+            lv = []
+            for y in range(n):
+                for x in range(n):
+                    if smooth:
+                        r = (40 * f + 160 * x // n + 30 * l) % 256
+                        g = (255 - 35 * f - 120 * y // n) % 256
+                        b = (90 + 25 * f + 60 * (x + y) // n + 20 * l) % 256
+                    else:
+                        r = (37 * x + 91 * y + 60 * l + 43 * f) % 256
+                        g = (255 - 29 * x + 53 * y + 90 * l + 71 * f) % 256
+                        b = (17 * x * y + 40 + 70 * l + 113 * f) % 256
+                    lv.append(0xFF << 24 | r << 16 | g << 8 | b)
+            faces.append(lv)
+    return {"stage": stage, "size": [size, size], "cube": True, "levels": faces}
+
+
+def cube_maps():
+    """Cube textures: directions across every face (point and linear, the linear filter
+    reaching over the faces' edges), and environment mapping by texgen on a sphere and on
+    D3DX's teapot: the reflection vector (with and without a local viewer, through a COUNT3
+    turn), the camera-space normal, mipmapped and modulated with lighting."""
+    out = []
+    sel = lambda a: {"COLOROP": TOP["selectarg1"], "COLORARG1": a}
+    # Clamped, as cube maps are drawn (lavapipe clamps them whatever the address modes).
+    CLAMP = {"ADDRESSU": ADDRESS["clamp"], "ADDRESSV": ADDRESS["clamp"]}
+    # A window onto the cube: looking along +z (or back along -z), the corners' directions
+    # reach the four side faces; pre-transformed, so the directions interpolate linearly.
+    corners = [(4, 4), (60, 4), (4, 60), (60, 60)]  # TL, TR, BL, BR
+    for view, z in (("front", 1.0), ("back", -1.0)):
+        dirs = [[-2.5 * z, 1.7, z], [2.5 * z, 1.7, z], [-2.5 * z, -1.7, z], [2.5 * z, -1.7, z]]
+        quad_v = [{"p": [x - 0.5, y - 0.5, 0.5, 1.0], "d": 0xFFFFFFFF, "t": d} for (x, y), d in zip(corners, dirs)]
+        quad = [quad_v[0], quad_v[1], quad_v[2], quad_v[2], quad_v[1], quad_v[3]]
+        for fname, filt in (("point", TEXF_POINT), ("linear", TEXF_LINEAR)):
+            out.append(scene(f"cube_directions_{view}_{fname}", category="cube", vertices=quad,
+                             fvf={"xyzrhw": True, "diffuse": True, "tex": 3}, states={"CULLMODE": CULL_NONE},
+                             textures=[cube_texture(8, 1)], stages=[sel(TA_TEXTURE)],
+                             samplers=[dict(CLAMP, MINFILTER=filt, MAGFILTER=filt)]))
+    sv, si = sphere(16, 32)
+    env = {"LIGHTING": 0, "NORMALIZENORMALS": 1}
+    bilinear = dict(CLAMP, MINFILTER=TEXF_LINEAR, MAGFILTER=TEXF_LINEAR)
+    trilinear = dict(bilinear, MIPFILTER=TEXF_LINEAR)
+    turn = rotation_y(0.8)
+    for name, gen, lv, flags, matrix in (("reflection", 3, 0, 0, identity()), ("reflection_localviewer", 3, 1, 0, identity()),
+                                         ("reflection_turned", 3, 1, 3, turn), ("normal", 1, 0, 0, identity())):
+        out.append(scene(f"cube_{name}_sphere", category="cube", vertices=sv, indices=si, fvf={"normal": True},
+                         states=dict(env, LOCALVIEWER=lv), textures=[cube_texture(16, 5, smooth=True)],
+                         stages=[{"COLOROP": TOP["selectarg1"], "COLORARG1": TA_TEXTURE,
+                                  "TEXCOORDINDEX": gen << 16, "TEXTURETRANSFORMFLAGS": flags}],
+                         samplers=[bilinear], texture_matrix=matrix, tolerance=3))
+    # The environment-mapped teapot: lit, the reflection modulated with the lit colour.
+    world = mul(scaling(1.1, 1.1, 1.1), mul(rotation_x(0.5), rotation_y(0.7)))
+    out.append(scene("cube_teapot_lit_reflection", category="cube", size=(96, 96), vertices=[], world=world,
+                     lights=[light(DIRECTIONAL)], d3dx={"shape": "teapot", "args": []},
+                     states={"AMBIENT": 0xFF202020, "NORMALIZENORMALS": 1, "LOCALVIEWER": 1},
+                     textures=[cube_texture(16, 5, smooth=True)],
+                     stages=[{"COLOROP": TOP["modulate"], "COLORARG1": TA_TEXTURE, "COLORARG2": TA_DIFFUSE,
+                              "TEXCOORDINDEX": 3 << 16}],
+                     samplers=[trilinear], tolerance=24,
+                     note="mipmapped: lavapipe takes one level of detail per 2x2 quad from its own cube "
+                          "derivatives (the CPU backend matches the reference within 3/255); where the teapot's "
+                          "curvature changes fast the level differs by up to half a level"))
+    return out
+
+
 def streams(scenes):
     """Scenes of the other categories drawn again through vertex declarations: over three
     streams, and packed in declaration types (SHORT4N normals, UBYTE4N diffuse, FLOAT4
@@ -742,7 +814,7 @@ def main():
         if old.endswith(".json"):
             os.remove(os.path.join(outdir, old))
     scenes = (ffp_cross() + one_at_a_time() + raster() + stability() + series() + pixel_pipeline() + d3dx_shapes()
-              + d3dx_text() + clip_planes())
+              + d3dx_text() + clip_planes() + cube_maps())
     scenes += streams(scenes)
     names = set()
     for s in scenes:

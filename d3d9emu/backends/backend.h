@@ -85,7 +85,7 @@ protected:
 struct SamplerState {
     D3DTEXTUREADDRESS addressU = D3DTADDRESS_WRAP;
     D3DTEXTUREADDRESS addressV = D3DTADDRESS_WRAP;
-    D3DTEXTUREADDRESS addressW = D3DTADDRESS_WRAP; // volumes only (a cube's faces join up)
+    D3DTEXTUREADDRESS addressW = D3DTADDRESS_WRAP; // volumes only (a cube's faces each take U and V)
     D3DCOLOR border = 0;
     D3DTEXTUREFILTERTYPE magFilter = D3DTEXF_POINT; // NONE, POINT or LINEAR after reduction
     D3DTEXTUREFILTERTYPE minFilter = D3DTEXF_POINT;

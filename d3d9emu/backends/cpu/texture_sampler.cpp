@@ -93,37 +93,14 @@ inline Rgba4 unpack(uint32_t p)
     return {{float((p >> 16) & 0xFF) * k, float((p >> 8) & 0xFF) * k, float(p & 0xFF) * k, float(p >> 24) * k}};
 }
 
-// A cube face's texel (x, y), which may lie one texel beyond the face's edge: then the
-// nearest texel of the face that direction reaches.
-uint32_t cubeTexel(const CpuTexture &t, unsigned level, unsigned face, int64_t x, int64_t y)
-{
-    const int32_t n = int32_t(t.width(level));
-    if (x < 0 || y < 0 || x >= n || y >= n) {
-        const double s = (double(x) + 0.5) / n * 2.0 - 1.0, q = (double(y) + 0.5) / n * 2.0 - 1.0;
-        static constexpr double kFace[6][3][3] = { // (s, t, 1) to the direction, by face
-            {{0, 0, -1}, {0, -1, 0}, {1, 0, 0}}, {{0, 0, 1}, {0, -1, 0}, {-1, 0, 0}},
-            {{1, 0, 0}, {0, 0, 1}, {0, 1, 0}},   {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}},
-            {{1, 0, 0}, {0, -1, 0}, {0, 0, 1}},  {{-1, 0, 0}, {0, -1, 0}, {0, 0, -1}}};
-        const double(*f)[3] = kFace[face];
-        double dir[3];
-        for (int k = 0; k < 3; ++k) dir[k] = f[0][k] * s + f[1][k] * q + f[2][k];
-        const CubeCoords c = cubeCoords(dir, nullptr, nullptr);
-        face = c.face;
-        x = std::clamp<int64_t>(int64_t(std::floor(c.u * n)), 0, n - 1);
-        y = std::clamp<int64_t>(int64_t(std::floor(c.v * n)), 0, n - 1);
-    }
-    return t.pixels(face, level)[size_t(y) * n + size_t(x)];
-}
-
 inline Rgba4 texel(const CpuTexture &t, unsigned level, const SamplerState &s, unsigned face, int64_t x, int64_t y,
                    int64_t z)
 {
-    if (t.desc().kind == TextureKind::Cube) return unpack(cubeTexel(t, level, face, x, y));
     const int32_t w = int32_t(t.width(level)), h = int32_t(t.height(level)), d = int32_t(t.depth(level));
     const int32_t ax = address(s.addressU, x, w), ay = address(s.addressV, y, h);
-    const int32_t az = d > 1 || t.desc().kind == TextureKind::Volume ? address(s.addressW, z, d) : 0;
+    const int32_t az = t.desc().kind == TextureKind::Volume ? address(s.addressW, z, d) : 0;
     if (ax < 0 || ay < 0 || az < 0) return unpack(s.border);
-    return unpack(t.pixels(0, level)[(size_t(az) * h + size_t(ay)) * w + size_t(ax)]);
+    return unpack(t.pixels(face, level)[(size_t(az) * h + size_t(ay)) * w + size_t(ax)]);
 }
 
 // A coordinate's texel below the sample point and the weight of the one above it.
@@ -140,14 +117,7 @@ Rgba4 filtered(const CpuTexture &t, unsigned level, const SamplerState &s, D3DTE
     const bool volume = t.desc().kind == TextureKind::Volume;
     const float x = u * float(t.width(level)), y = v * float(t.height(level));
     const float z = volume ? w * float(t.depth(level)) : 0.0f;
-    if (filter != D3DTEXF_LINEAR) {
-        if (t.desc().kind == TextureKind::Cube) { // the face's own texel, even at u or v = 1
-            const int64_t last = int64_t(t.width(level)) - 1;
-            return texel(t, level, s, face, std::clamp<int64_t>(floorIndex(x), 0, last),
-                         std::clamp<int64_t>(floorIndex(y), 0, last), 0);
-        }
-        return texel(t, level, s, face, floorIndex(x), floorIndex(y), floorIndex(z));
-    }
+    if (filter != D3DTEXF_LINEAR) return texel(t, level, s, face, floorIndex(x), floorIndex(y), floorIndex(z));
     int64_t x0, y0, z0 = 0;
     float ax, ay, az = 0.0f;
     linearTaps(x, x0, ax);

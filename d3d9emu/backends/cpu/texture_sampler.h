@@ -1,7 +1,8 @@
 // Textures of the CPU backend and D3D9's sampling of them: texel centres at half-texel
 // offsets (texel i covers [i, i+1) / size), the five address modes, point and linear
 // filters, and mip selection from the level of detail the rasteriser works out. A cube's
-// linear filter reaches across a face's edge into the next face, as Vulkan's does.
+// faces are sampled each as a 2D texture, by the address modes: D3D9's filter stays on the
+// face the direction picks (it is not seamless).
 #pragma once
 
 #include "backends/backend.h"

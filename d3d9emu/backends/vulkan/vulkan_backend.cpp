@@ -828,6 +828,9 @@ VkSampler VulkanBackend::samplerFor(const SamplerState &s)
     auto it = samplers_.find(s);
     if (it != samplers_.end()) return it->second;
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    // A cube's faces are sampled apart, each by the address modes, as D3D9 does (without the
+    // extension, Vulkan's seamless filter joins them at the edges).
+    if (device_->nonSeamlessCubes()) info.flags = VK_SAMPLER_CREATE_NON_SEAMLESS_CUBE_MAP_BIT_EXT;
     info.magFilter = filterOf(s.magFilter);
     info.minFilter = filterOf(s.minFilter);
     info.mipmapMode = s.mipFilter == D3DTEXF_LINEAR ? VK_SAMPLER_MIPMAP_MODE_LINEAR : VK_SAMPLER_MIPMAP_MODE_NEAREST;

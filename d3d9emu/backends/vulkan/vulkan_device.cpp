@@ -306,6 +306,23 @@ std::unique_ptr<VulkanDevice> VulkanDevice::create(const DeviceOptions &options,
             d->customBorderColors_ = true;
         }
     }
+    // D3D9's cube maps filter within a face, by the sampler's address modes; Vulkan's join
+    // the faces unless a sampler asks otherwise through this.
+    VkPhysicalDeviceNonSeamlessCubeMapFeaturesEXT nonSeamless{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_NON_SEAMLESS_CUBE_MAP_FEATURES_EXT};
+    if (hasDeviceExtension(d->physical_, VK_EXT_NON_SEAMLESS_CUBE_MAP_EXTENSION_NAME)) {
+        VkPhysicalDeviceNonSeamlessCubeMapFeaturesEXT query{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_NON_SEAMLESS_CUBE_MAP_FEATURES_EXT};
+        VkPhysicalDeviceFeatures2 features2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+        features2.pNext = &query;
+        vkGetPhysicalDeviceFeatures2(d->physical_, &features2);
+        if (query.nonSeamlessCubeMap) {
+            nonSeamless.nonSeamlessCubeMap = VK_TRUE;
+            nonSeamless.pNext = features12.pNext;
+            features12.pNext = &nonSeamless;
+            deviceExtensions.push_back(VK_EXT_NON_SEAMLESS_CUBE_MAP_EXTENSION_NAME);
+            d->nonSeamlessCubes_ = true;
+        }
+    }
     d->mirrorOnce_ = features12.samplerMirrorClampToEdge;
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

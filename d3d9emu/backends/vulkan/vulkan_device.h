@@ -79,6 +79,7 @@ public:
     // VK_EXT_custom_border_color: D3DSAMP_BORDERCOLOR as it is (else the nearest of Vulkan's three).
     bool customBorderColors() const { return customBorderColors_; }
     bool mirrorOnce() const { return mirrorOnce_; } // samplerMirrorClampToEdge
+    bool nonSeamlessCubes() const { return nonSeamlessCubes_; } // VK_EXT_non_seamless_cube_map
     MemoryAllocator &memory() { return memory_; }
     bool formatSupports(VkFormat format, VkFormatFeatureFlags features) const;
 
@@ -123,6 +124,7 @@ private:
     bool pushDescriptors_ = false;
     bool customBorderColors_ = false;
     bool mirrorOnce_ = false;
+    bool nonSeamlessCubes_ = false;
     MemoryAllocator memory_;
 
     Batch recording_;
