@@ -12,3 +12,6 @@ foreach(line ${corpus_lines})
     target_compile_definitions(corpus_${name} PRIVATE UNICODE _UNICODE)
   endif()
 endforeach()
+# env_teapot's cube map (made by media/make_sky_cube.py, ours to ship), where the tests run
+# the programs: beside the tutorials.
+configure_file(media/sky_cube.dds ${PROJECT_BINARY_DIR}/samples/tutorials/sky_cube.dds COPYONLY)
