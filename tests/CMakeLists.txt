@@ -27,6 +27,7 @@ add_executable(d3d9emu_tests
   test_textures.cpp
   test_threads.cpp
   test_validation.cpp
+  test_volume_texture.cpp
   test_vertex_blend.cpp
   test_vertex_declaration.cpp
   test_vulkan.cpp

@@ -39,33 +39,6 @@ IDirect3DCubeTexture9 *faceColoredCube(TestDevice &dev, UINT edge, UINT levels)
     return cube;
 }
 
-struct DirVertex { // D3DFVF_XYZRHW | D3DFVF_TEX1 | D3DFVF_TEXCOORDSIZE3(0)
-    float x, y, z, rhw, u, v, w;
-};
-constexpr DWORD kDirFvf = D3DFVF_XYZRHW | D3DFVF_TEX1 | D3DFVF_TEXCOORDSIZE3(0);
-
-// Fills the 16 x 16 back buffer with a quad whose every vertex has the direction d.
-uint32_t sampleDirection(TestDevice &dev, float dx, float dy, float dz)
-{
-    const DirVertex quad[4] = {{-0.5f, -0.5f, 0.5f, 1, dx, dy, dz}, {15.5f, -0.5f, 0.5f, 1, dx, dy, dz},
-                               {-0.5f, 15.5f, 0.5f, 1, dx, dy, dz}, {15.5f, 15.5f, 0.5f, 1, dx, dy, dz}};
-    dev->SetFVF(kDirFvf);
-    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 1.0f, 0);
-    dev->BeginScene();
-    EXPECT_EQ(dev->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad, sizeof(DirVertex)), D3D_OK);
-    dev->EndScene();
-    return dev.readBack()[8 * 16 + 8] | 0xff000000u;
-}
-
-void selectTexture(TestDevice &dev)
-{
-    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
-    dev->SetRenderState(D3DRS_ZENABLE, FALSE);
-    dev->SetRenderState(D3DRS_LIGHTING, FALSE);
-    dev->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
-    dev->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TEXTURE);
-}
-
 // A DDS file of a 4 x 4 A8R8G8B8 cube map, one level, face f filled with kFaceColor[f].
 std::vector<uint8_t> ddsCubeMap()
 {
@@ -148,7 +121,7 @@ TEST(CubeTexture, TheDirectionPicksTheFace)
 {
     TestDevice dev(16, 16);
     ASSERT_TRUE(dev);
-    selectTexture(dev);
+    showTextureOnly(dev);
     IDirect3DCubeTexture9 *cube = faceColoredCube(dev, 4, 1);
     ASSERT_NE(cube, nullptr);
     // A 2D texture first: switching to the cube on the same stage makes the stage read three
@@ -160,14 +133,14 @@ TEST(CubeTexture, TheDirectionPicksTheFace)
     *static_cast<uint32_t *>(lr.pBits) = 0xff808080;
     flat->UnlockRect(0);
     dev->SetTexture(0, flat);
-    EXPECT_EQ(sampleDirection(dev, 0.2f, 0.3f, 1.0f), 0xff808080u);
+    EXPECT_EQ(sampleUvw(dev, 0.2f, 0.3f, 1.0f), 0xff808080u);
     dev->SetTexture(0, cube);
     const float dirs[6][3] = {{1, 0.2f, -0.3f}, {-1, 0.3f, 0.2f}, {0.2f, 1, -0.3f},
                               {-0.3f, -1, 0.2f}, {0.3f, -0.2f, 1}, {-0.2f, 0.3f, -1}};
     for (int f = 0; f < 6; ++f)
-        EXPECT_EQ(sampleDirection(dev, dirs[f][0], dirs[f][1], dirs[f][2]), kFaceColor[f]) << "face " << f;
+        EXPECT_EQ(sampleUvw(dev, dirs[f][0], dirs[f][1], dirs[f][2]), kFaceColor[f]) << "face " << f;
     // The length does not matter, only the direction.
-    EXPECT_EQ(sampleDirection(dev, 40.0f, 8.0f, -12.0f), kFaceColor[0]);
+    EXPECT_EQ(sampleUvw(dev, 40.0f, 8.0f, -12.0f), kFaceColor[0]);
 
     // Within a face, as D3D9's table lays it: +X runs u along -z and v along -y; +Y runs u
     // along +x and v along +z. Quadrants of four colours tell them apart.
@@ -180,11 +153,11 @@ TEST(CubeTexture, TheDirectionPicksTheFace)
                     quadrant[(y / 2) * 2 + x / 2];
         cube->UnlockRect(f, 0);
     }
-    EXPECT_EQ(sampleDirection(dev, 1, 0.5f, 0.5f), quadrant[0]);   // u, v < 1/2
-    EXPECT_EQ(sampleDirection(dev, 1, 0.5f, -0.5f), quadrant[1]);  // -z: u > 1/2
-    EXPECT_EQ(sampleDirection(dev, 1, -0.5f, 0.5f), quadrant[2]);  // -y: v > 1/2
-    EXPECT_EQ(sampleDirection(dev, 0.5f, 1, 0.5f), quadrant[3]);   // +x, +z: u, v > 1/2
-    EXPECT_EQ(sampleDirection(dev, -0.5f, 1, -0.5f), quadrant[0]);
+    EXPECT_EQ(sampleUvw(dev, 1, 0.5f, 0.5f), quadrant[0]);   // u, v < 1/2
+    EXPECT_EQ(sampleUvw(dev, 1, 0.5f, -0.5f), quadrant[1]);  // -z: u > 1/2
+    EXPECT_EQ(sampleUvw(dev, 1, -0.5f, 0.5f), quadrant[2]);  // -y: v > 1/2
+    EXPECT_EQ(sampleUvw(dev, 0.5f, 1, 0.5f), quadrant[3]);   // +x, +z: u, v > 1/2
+    EXPECT_EQ(sampleUvw(dev, -0.5f, 1, -0.5f), quadrant[0]);
     dev->SetTexture(0, nullptr);
     flat->Release();
     EXPECT_EQ(cube->Release(), 0u);
@@ -196,7 +169,7 @@ TEST(CubeTexture, LinearFilteringStaysOnTheFace)
     // only, by the address modes.
     TestDevice dev(16, 16);
     ASSERT_TRUE(dev);
-    selectTexture(dev);
+    showTextureOnly(dev);
     IDirect3DCubeTexture9 *cube = faceColoredCube(dev, 2, 1);
     ASSERT_NE(cube, nullptr);
     D3DLOCKED_RECT lr; // +X: a red left column (towards +z) and a blue right one
@@ -213,8 +186,8 @@ TEST(CubeTexture, LinearFilteringStaysOnTheFace)
     // address modes say; lavapipe clamps every cube map: README's "Known differences".)
     dev->SetSamplerState(0, D3DSAMP_ADDRESSU, D3DTADDRESS_CLAMP);
     dev->SetSamplerState(0, D3DSAMP_ADDRESSV, D3DTADDRESS_CLAMP);
-    EXPECT_TRUE(nearColor(sampleDirection(dev, 1, 0.1f, 0.99f), 0xffff0000, 1));
-    EXPECT_TRUE(nearColor(sampleDirection(dev, 1, 0.1f, 0), 0xff800080, 2)); // the face's middle: both columns
+    EXPECT_TRUE(nearColor(sampleUvw(dev, 1, 0.1f, 0.99f), 0xffff0000, 1));
+    EXPECT_TRUE(nearColor(sampleUvw(dev, 1, 0.1f, 0), 0xff800080, 2)); // the face's middle: both columns
     dev->SetTexture(0, nullptr);
     EXPECT_EQ(cube->Release(), 0u);
 }
@@ -223,14 +196,14 @@ TEST(CubeTexture, LevelsAreSampledByMaxMipLevel)
 {
     TestDevice dev(16, 16);
     ASSERT_TRUE(dev);
-    selectTexture(dev);
+    showTextureOnly(dev);
     IDirect3DCubeTexture9 *cube = faceColoredCube(dev, 8, 0);
     ASSERT_NE(cube, nullptr);
     dev->SetTexture(0, cube);
     dev->SetSamplerState(0, D3DSAMP_MIPFILTER, D3DTEXF_POINT);
-    EXPECT_EQ(sampleDirection(dev, 0, 0, 1), kFaceColor[4]); // magnified: level 0
+    EXPECT_EQ(sampleUvw(dev, 0, 0, 1), kFaceColor[4]); // magnified: level 0
     dev->SetSamplerState(0, D3DSAMP_MAXMIPLEVEL, 2);
-    EXPECT_EQ(sampleDirection(dev, 0, 0, 1), 0xff004000u);
+    EXPECT_EQ(sampleUvw(dev, 0, 0, 1), 0xff004000u);
     dev->SetTexture(0, nullptr);
     EXPECT_EQ(cube->Release(), 0u);
 }
@@ -239,7 +212,7 @@ TEST(CubeTexture, EnvironmentMappingByTexgen)
 {
     TestDevice dev(16, 16);
     ASSERT_TRUE(dev);
-    selectTexture(dev);
+    showTextureOnly(dev);
     IDirect3DCubeTexture9 *cube = faceColoredCube(dev, 4, 1);
     ASSERT_NE(cube, nullptr);
     dev->SetTexture(0, cube);
@@ -285,15 +258,15 @@ TEST(CubeTexture, UpdateTextureCopiesEveryFace)
 {
     TestDevice dev(16, 16);
     ASSERT_TRUE(dev);
-    selectTexture(dev);
+    showTextureOnly(dev);
     IDirect3DCubeTexture9 *staging = nullptr, *cube = nullptr, *wrong = nullptr;
     ASSERT_EQ(dev->CreateCubeTexture(4, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_SYSTEMMEM, &staging, nullptr), D3D_OK);
     ASSERT_EQ(dev->CreateCubeTexture(4, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_DEFAULT, &cube, nullptr), D3D_OK);
     for (UINT f = 0; f < 6; ++f) fillFace(staging, f, 0, kFaceColor[f]);
     ASSERT_EQ(dev->UpdateTexture(staging, cube), D3D_OK);
     dev->SetTexture(0, cube);
-    EXPECT_EQ(sampleDirection(dev, 0, 0, -1), kFaceColor[5]);
-    EXPECT_EQ(sampleDirection(dev, 0, 1, 0), kFaceColor[2]);
+    EXPECT_EQ(sampleUvw(dev, 0, 0, -1), kFaceColor[5]);
+    EXPECT_EQ(sampleUvw(dev, 0, 1, 0), kFaceColor[2]);
     // A cube into a 2D texture is refused.
     IDirect3DTexture9 *flat = nullptr;
     ASSERT_EQ(dev->CreateTexture(4, 4, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_DEFAULT, &flat, nullptr), D3D_OK);
@@ -330,9 +303,9 @@ TEST(CubeTexture, D3dxLoadsDdsCubeMaps)
             cube->UnlockRect(D3DCUBEMAP_FACES(f), l);
         }
     // Drawn with: the direction's face.
-    selectTexture(dev);
+    showTextureOnly(dev);
     dev->SetTexture(0, cube);
-    EXPECT_EQ(sampleDirection(dev, -1, 0, 0), kFaceColor[1]);
+    EXPECT_EQ(sampleUvw(dev, -1, 0, 0), kFaceColor[1]);
     dev->SetTexture(0, nullptr);
 
     // D3DXSaveTextureToFile writes the +X face; a file path loads as memory does.
@@ -359,7 +332,7 @@ TEST(CubeTexture, D3dxLoadsDdsCubeMaps)
               D3D_OK);
     EXPECT_EQ(cube->GetLevelCount(), 1u);
     dev->SetTexture(0, cube);
-    EXPECT_EQ(sampleDirection(dev, 0, -1, 0), kFaceColor[3]);
+    EXPECT_EQ(sampleUvw(dev, 0, -1, 0), kFaceColor[3]);
     dev->SetTexture(0, nullptr);
     EXPECT_EQ(cube->Release(), 0u);
     std::remove(png.c_str());

@@ -213,11 +213,13 @@ TEST(Device, CapsAreHonest)
     EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_RENDERTARGET, D3DRTYPE_CUBETEXTURE,
                                          D3DFMT_A8R8G8B8),
               D3DERR_NOTAVAILABLE); // faces are not drawn into yet
-    EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, D3DRTYPE_VOLUMETEXTURE, D3DFMT_A8R8G8B8),
+    EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_AUTOGENMIPMAP,
+                                         D3DRTYPE_VOLUMETEXTURE, D3DFMT_A8R8G8B8),
               D3DERR_NOTAVAILABLE);
     EXPECT_TRUE(caps.TextureCaps & D3DPTEXTURECAPS_CUBEMAP);
     EXPECT_FALSE(caps.TextureCaps & D3DPTEXTURECAPS_CUBEMAP_POW2);
-    EXPECT_FALSE(caps.TextureCaps & D3DPTEXTURECAPS_VOLUMEMAP);
+    EXPECT_TRUE(caps.TextureCaps & D3DPTEXTURECAPS_VOLUMEMAP);
+    EXPECT_FALSE(caps.TextureCaps & D3DPTEXTURECAPS_VOLUMEMAP_POW2);
     // The caps say what renders: texture stages, filters, fog, the alpha and stencil tests.
     EXPECT_TRUE(caps.TextureOpCaps & D3DTEXOPCAPS_LERP);
     EXPECT_TRUE(caps.TextureOpCaps & D3DTEXOPCAPS_BUMPENVMAPLUMINANCE);

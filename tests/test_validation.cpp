@@ -834,10 +834,6 @@ TEST(Validation, UnimplementedEntryPointsFailLoudlyNotSilently)
 {
     TestDevice dev;
     ASSERT_TRUE(dev);
-    IDirect3DVolumeTexture9 *volume = reinterpret_cast<IDirect3DVolumeTexture9 *>(1);
-    EXPECT_EQ(dev->CreateVolumeTexture(16, 16, 4, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, &volume, nullptr),
-              D3DERR_INVALIDCALL);
-    EXPECT_EQ(volume, nullptr);
     IDirect3DVertexShader9 *vs = reinterpret_cast<IDirect3DVertexShader9 *>(1);
     const DWORD function[] = {0xFFFE0101, 0x0000FFFF}; // vs_1_1, end
     EXPECT_EQ(dev->CreateVertexShader(function, &vs), D3DERR_INVALIDCALL);

@@ -323,6 +323,7 @@ struct Fragment {
     double color[8] = {0}; // interpolated diffuse and specular
     double u[kStages] = {0}, v[kStages] = {0}, lod[kStages] = {0};
     int face[kStages] = {0}; // a cube texture's face, (u, v) on it
+    double r[kStages] = {0}; // a volume's third coordinate
     bool ccw = false;      // of a counter-clockwise triangle
 };
 
@@ -356,14 +357,15 @@ CubeAt cubeAt(double x, double y, double z)
     return z >= 0 ? at(4, x, -y, az) : at(5, -x, -y, az);
 }
 
-Rgba texelAt(const Scene &s, const Texture &t, int level, int64_t x, int64_t y, int face = 0)
+Rgba texelAt(const Scene &s, const Texture &t, int level, int64_t x, int64_t y, int face = 0, int64_t z = 0)
 {
     const int64_t w = std::max(1, t.width >> level), h = std::max(1, t.height >> level);
     // (A cube's face is addressed as a 2D texture: D3D9 filters within the face.)
     const int64_t ax = addressTexel(s.samplerState(size_t(t.stage), "ADDRESSU", 1), x, w);
     const int64_t ay = addressTexel(s.samplerState(size_t(t.stage), "ADDRESSV", 1), y, h);
-    if (ax < 0 || ay < 0) return unpack(s.samplerState(size_t(t.stage), "BORDERCOLOR", 0));
-    const uint32_t v = t.levels[size_t(face) * t.levelCount() + size_t(level)][size_t(ay * w + ax)];
+    const int64_t az = t.depth ? addressTexel(s.samplerState(size_t(t.stage), "ADDRESSW", 1), z, std::max(1, t.depth >> level)) : 0;
+    if (ax < 0 || ay < 0 || az < 0) return unpack(s.samplerState(size_t(t.stage), "BORDERCOLOR", 0));
+    const uint32_t v = t.levels[size_t(face) * t.levelCount() + size_t(level)][size_t((az * h + ay) * w + ax)];
     if (t.format == "V8U8" || t.format == "X8L8V8U8") { // signed du, dv (-128 reads as -1) and luminance
         auto snorm = [](uint32_t byte) { return std::max(-1.0, double(int8_t(uint8_t(byte))) / 127.0); };
         return {snorm(v & 0xFF), snorm((v >> 8) & 0xFF), t.format == "V8U8" ? 1.0 : ((v >> 16) & 0xFF) / 255.0, 1.0};
@@ -373,10 +375,31 @@ Rgba texelAt(const Scene &s, const Texture &t, int level, int64_t x, int64_t y, 
 
 int64_t floorIndex(double x) { return std::isfinite(x) ? int64_t(std::floor(std::clamp(x, -1e9, 1e9))) : 0; }
 
-Rgba filterLevel(const Scene &s, const Texture &t, int level, bool linear, double u, double v, int face)
+Rgba filterLevel(const Scene &s, const Texture &t, int level, bool linear, double u, double v, int face, double r)
 {
     const int64_t w = std::max(1, t.width >> level), h = std::max(1, t.height >> level);
     const double x = u * w, y = v * h;
+    if (t.depth) { // a volume: the nearest texel, or the eight around the point
+        const double z = r * std::max(1, t.depth >> level);
+        if (!linear) return texelAt(s, t, level, floorIndex(x), floorIndex(y), 0, floorIndex(z));
+        const double f[3] = {x - 0.5, y - 0.5, z - 0.5};
+        int64_t i0[3];
+        double a[3];
+        for (int k = 0; k < 3; ++k) i0[k] = floorIndex(f[k]), a[k] = std::isfinite(f[k]) ? f[k] - std::floor(f[k]) : 0;
+        Rgba sum;
+        for (int corner = 0; corner < 8; ++corner) {
+            double weight = 1;
+            int64_t at[3];
+            for (int k = 0; k < 3; ++k) {
+                const bool up = (corner >> k) & 1;
+                at[k] = i0[k] + up;
+                weight *= up ? a[k] : 1 - a[k];
+            }
+            const Rgba c = texelAt(s, t, level, at[0], at[1], 0, at[2]);
+            sum = {sum.r + c.r * weight, sum.g + c.g * weight, sum.b + c.b * weight, sum.a + c.a * weight};
+        }
+        return sum;
+    }
     if (!linear) return texelAt(s, t, level, floorIndex(x), floorIndex(y), face);
     const double fx = x - 0.5, fy = y - 0.5;
     const int64_t x0 = floorIndex(fx), y0 = floorIndex(fy);
@@ -387,7 +410,7 @@ Rgba filterLevel(const Scene &s, const Texture &t, int level, bool linear, doubl
     return {mix(a.r, b.r, c.r, d.r), mix(a.g, b.g, c.g, d.g), mix(a.b, b.b, c.b, d.b), mix(a.a, b.a, c.a, d.a)};
 }
 
-Rgba sample(const Scene &s, const Texture &t, double u, double v, double lod, int face)
+Rgba sample(const Scene &s, const Texture &t, double u, double v, double lod, int face, double r)
 {
     const size_t st = size_t(t.stage);
     const int last = int(t.levelCount()) - 1;
@@ -399,13 +422,13 @@ Rgba sample(const Scene &s, const Texture &t, double u, double v, double lod, in
     l = std::clamp(l, base, mips ? double(last) : base + 0.25);
     const uint32_t filter = s.samplerState(st, l <= 0 ? "MAGFILTER" : "MINFILTER", 1);
     const bool linear = filter >= 2; // LINEAR and ANISOTROPIC (and the rest) filter linearly
-    if (!mips) return filterLevel(s, t, int(base), linear, u, v, face);
-    if (mip == 1) return filterLevel(s, t, std::min(last, int(std::max(0.0, std::ceil(l + 0.5) - 1))), linear, u, v, face);
+    if (!mips) return filterLevel(s, t, int(base), linear, u, v, face, r);
+    if (mip == 1) return filterLevel(s, t, std::min(last, int(std::max(0.0, std::ceil(l + 0.5) - 1))), linear, u, v, face, r);
     const int d = std::min(last, int(std::floor(l)));
     const double f = l - d;
-    Rgba a = filterLevel(s, t, d, linear, u, v, face);
+    Rgba a = filterLevel(s, t, d, linear, u, v, face, r);
     if (d < last && f > 0) {
-        const Rgba b = filterLevel(s, t, d + 1, linear, u, v, face);
+        const Rgba b = filterLevel(s, t, d + 1, linear, u, v, face, r);
         a = {a.r + (b.r - a.r) * f, a.g + (b.g - a.g) * f, a.b + (b.b - a.b) * f, a.a + (b.a - a.a) * f};
     }
     return a;
@@ -492,7 +515,7 @@ Color4d runStages(const Scene &s, Fragment f)
             if (*op == 17 || (bump && (alpha || !texture)) || (!texture && reads(*op, args, 2))) *op = 2, args[0] = 1;
         }
         Color4d texel;
-        if (texture) texel = toColor(sample(s, *texture, f.u[st], f.v[st], f.lod[st], f.face[st]));
+        if (texture) texel = toColor(sample(s, *texture, f.u[st], f.v[st], f.lod[st], f.face[st], f.r[st]));
         if (scaleNext)
             for (int ch = 0; ch < 3; ++ch) texel.c[ch] *= luminance;
         scaleNext = false;
@@ -663,7 +686,7 @@ void stageCoords(const Scene &s, int st, const double c[4], const double *cx, co
     double width, height;
     stageSize(s, st, width, height);
     const Texture *texture = stageTexture(s, st);
-    double ux = 0, vx = 0, uy = 0, vy = 0;
+    double ux = 0, vx = 0, uy = 0, vy = 0, rx = 0, ry = 0;
     if (texture && texture->cube) {
         const double d = q >= 0 ? c[q] : 1;
         auto dir = [&](const double *step, double e, double out[3]) {
@@ -687,15 +710,20 @@ void stageCoords(const Scene &s, int st, const double c[4], const double *cx, co
         derivative(cx, ux, vx);
         derivative(cy, uy, vy);
     } else {
+        const double d = q >= 0 ? c[q] : 1;
+        f.r[st] = d != 0 ? c[2] / d : 0;
         if (!cx) return;
-        ux = cx[0], vx = cx[1], uy = cy[0], vy = cy[1];
+        ux = cx[0], vx = cx[1], uy = cy[0], vy = cy[1], rx = cx[2], ry = cy[2];
         if (q >= 0 && c[q] != 0) {
             ux = (cx[0] - f.u[st] * cx[q]) / c[q], vx = (cx[1] - f.v[st] * cx[q]) / c[q];
             uy = (cy[0] - f.u[st] * cy[q]) / c[q], vy = (cy[1] - f.v[st] * cy[q]) / c[q];
+            rx = (cx[2] - f.r[st] * cx[q]) / c[q], ry = (cy[2] - f.r[st] * cy[q]) / c[q];
         }
+        if (!texture || !texture->depth) rx = ry = 0;
     }
-    const double rho2 = std::max(ux * ux * width * width + vx * vx * height * height,
-                                 uy * uy * width * width + vy * vy * height * height);
+    const double depth = texture && texture->depth ? texture->depth : 0;
+    const double rho2 = std::max(ux * ux * width * width + vx * vx * height * height + rx * rx * depth * depth,
+                                 uy * uy * width * width + vy * vy * height * height + ry * ry * depth * depth);
     f.lod[st] = rho2 > 0 ? 0.5 * std::log2(rho2) : -100;
 }
 

@@ -74,7 +74,8 @@ const std::map<std::string, D3DTEXTURESTAGESTATETYPE> kStageStates = {
 };
 
 const std::map<std::string, D3DSAMPLERSTATETYPE> kSamplerStates = {
-    {"ADDRESSU", D3DSAMP_ADDRESSU}, {"ADDRESSV", D3DSAMP_ADDRESSV}, {"BORDERCOLOR", D3DSAMP_BORDERCOLOR},
+    {"ADDRESSU", D3DSAMP_ADDRESSU}, {"ADDRESSV", D3DSAMP_ADDRESSV}, {"ADDRESSW", D3DSAMP_ADDRESSW},
+    {"BORDERCOLOR", D3DSAMP_BORDERCOLOR},
     {"MAGFILTER", D3DSAMP_MAGFILTER}, {"MINFILTER", D3DSAMP_MINFILTER}, {"MIPFILTER", D3DSAMP_MIPFILTER},
     {"MIPMAPLODBIAS", D3DSAMP_MIPMAPLODBIAS}, {"MAXMIPLEVEL", D3DSAMP_MAXMIPLEVEL},
 };
@@ -259,25 +260,37 @@ D3D9Renderer::D3D9Renderer(const std::string &method, const Scene &scene) : impl
         const UINT levels = UINT(t.levelCount());
         IDirect3DTexture9 *flat = nullptr;
         IDirect3DCubeTexture9 *cube = nullptr;
+        IDirect3DVolumeTexture9 *volume = nullptr;
         const HRESULT made =
-            t.cube ? m.device->CreateCubeTexture(UINT(t.width), levels, 0, format, D3DPOOL_MANAGED, &cube, nullptr)
-                   : m.device->CreateTexture(UINT(t.width), UINT(t.height), levels, 0, format, D3DPOOL_MANAGED, &flat,
-                                             nullptr);
+            t.cube    ? m.device->CreateCubeTexture(UINT(t.width), levels, 0, format, D3DPOOL_MANAGED, &cube, nullptr)
+            : t.depth ? m.device->CreateVolumeTexture(UINT(t.width), UINT(t.height), UINT(t.depth), levels, 0, format,
+                                                      D3DPOOL_MANAGED, &volume, nullptr)
+                      : m.device->CreateTexture(UINT(t.width), UINT(t.height), levels, 0, format, D3DPOOL_MANAGED,
+                                                &flat, nullptr);
         if (FAILED(made)) throw std::runtime_error("cannot make a texture of " + scene.name);
-        m.textures.push_back(t.cube ? static_cast<IDirect3DBaseTexture9 *>(cube) : flat);
+        m.textures.push_back(cube ? static_cast<IDirect3DBaseTexture9 *>(cube)
+                             : volume ? static_cast<IDirect3DBaseTexture9 *>(volume)
+                                      : flat);
         for (size_t i = 0; i < t.levels.size(); ++i) { // a cube's faces one after another
             const UINT face = UINT(i / levels), l = UINT(i % levels);
-            D3DLOCKED_RECT r;
-            const HRESULT locked = cube ? cube->LockRect(D3DCUBEMAP_FACES(face), l, &r, nullptr, 0)
-                                        : flat->LockRect(l, &r, nullptr, 0);
+            D3DLOCKED_BOX r;
+            D3DLOCKED_RECT rect;
+            const HRESULT locked = cube     ? cube->LockRect(D3DCUBEMAP_FACES(face), l, &rect, nullptr, 0)
+                                   : volume ? volume->LockBox(l, &r, nullptr, 0)
+                                            : flat->LockRect(l, &rect, nullptr, 0);
             if (FAILED(locked)) throw std::runtime_error("cannot lock a texture");
+            if (!volume) r = {rect.Pitch, 0, rect.pBits};
             const int w = std::max(1, t.width >> l), h = std::max(1, t.height >> l);
-            if (t.levels[i].size() != size_t(w) * h) throw std::runtime_error(scene.name + ": a texture level's size");
-            for (int y = 0; y < h; ++y)
-                for (int x = 0; x < w; ++x) // the word's low bytes (little-endian, as D3D9 lays texels out)
-                    std::memcpy(static_cast<uint8_t *>(r.pBits) + size_t(y) * r.Pitch + size_t(x) * texelBytes,
-                                &t.levels[i][size_t(y) * w + x], texelBytes);
+            const int d = t.depth ? std::max(1, t.depth >> l) : 1;
+            if (t.levels[i].size() != size_t(w) * h * d) throw std::runtime_error(scene.name + ": a texture level's size");
+            for (int z = 0; z < d; ++z)
+                for (int y = 0; y < h; ++y)
+                    for (int x = 0; x < w; ++x) // the word's low bytes (little-endian, as D3D9 lays texels out)
+                        std::memcpy(static_cast<uint8_t *>(r.pBits) + size_t(z) * r.SlicePitch + size_t(y) * r.RowPitch +
+                                        size_t(x) * texelBytes,
+                                    &t.levels[i][(size_t(z) * h + y) * w + x], texelBytes);
             if (cube) cube->UnlockRect(D3DCUBEMAP_FACES(face), l);
+            else if (volume) volume->UnlockBox(l);
             else flat->UnlockRect(l);
         }
     }

@@ -159,6 +159,7 @@ Scene loadScene(const std::string &path)
                 x.width = t.at("size").at(0).get<int>();
                 x.height = t.at("size").at(1).get<int>();
                 x.cube = t.value("cube", false);
+                if (t.at("size").size() > 2) x.depth = t.at("size").at(2).get<int>();
                 for (const json &level : t.at("levels")) x.levels.push_back(level.get<std::vector<uint32_t>>());
                 s.textures.push_back(x);
             }

@@ -41,11 +41,12 @@ struct Vertex {
 // A texture bound to a stage: its levels, largest first, rows top to bottom, one word a
 // texel in `format` (A8R8G8B8, or the bump formats V8U8 and X8L8V8U8 in their low bytes).
 // A cube texture ("cube": true) has six faces of levels, the faces in D3DCUBEMAP_FACES order
-// one after another in `levels` (each face's chain largest first), and is square.
+// one after another in `levels` (each face's chain largest first), and is square. A volume
+// ("size" [w, h, depth]) has levels of max(1, depth >> l) slices one after another.
 struct Texture {
     int stage = 0;
     std::string format = "A8R8G8B8";
-    int width = 0, height = 0;
+    int width = 0, height = 0, depth = 0; // depth 0: no volume
     bool cube = false;
     std::vector<std::vector<uint32_t>> levels;
     size_t levelCount() const { return cube ? levels.size() / 6 : levels.size(); }

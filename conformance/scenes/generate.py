@@ -787,6 +787,57 @@ def cube_maps():
     return out
 
 
+def volume_texture(size=4, depth=4, levels=1, stage=0):
+    """A volume texture whose texels all differ: `levels` levels of max(1, depth >> l) slices."""
+    out = []
+    for l in range(levels):
+        n, d = max(1, size >> l), max(1, depth >> l)
+        lv = []
+        for z in range(d):
+            for y in range(n):
+                for x in range(n):
+                    r = (61 * x + 23 * y + 97 * z + 50 * l) % 256
+                    g = (255 - 47 * x + 71 * z + 80 * l) % 256
+                    b = (29 * y + 89 * z + 40 + 60 * l) % 256
+                    lv.append(0xFF << 24 | r << 16 | g << 8 | b)
+        out.append(lv)
+    return {"stage": stage, "size": [size, size, depth], "levels": out}
+
+
+def volume_maps():
+    """Volume textures: a quad whose third coordinate runs through the slices, point and
+    linear, under each ADDRESSW; mip levels by MAXMIPLEVEL; and a sphere whose camera-space
+    positions, through a COUNT3 transform into [0, 1], sample the volume (a solid texture)."""
+    out = []
+    sel = {"COLOROP": TOP["selectarg1"], "COLORARG1": TA_TEXTURE}
+    # (Values that put no pixel centre on a texel's edge, where float and double could part.)
+    corners = [(4, 4, 0.1131, 0.2173, -0.3917), (60, 4, 0.9071, 0.0937, 0.3231), (4, 60, 0.1713, 0.8291, 0.6871),
+               (60, 60, 0.8537, 0.9113, 1.4173)]
+    qv = [{"p": [x - 0.5, y - 0.5, 0.5, 1.0], "d": 0xFFFFFFFF, "t": [u, v, w]} for x, y, u, v, w in corners]
+    quad = [qv[0], qv[1], qv[2], qv[2], qv[1], qv[3]]
+    fvf = {"xyzrhw": True, "diffuse": True, "tex": 3}
+    for fname, filt in (("point", TEXF_POINT), ("linear", TEXF_LINEAR)):
+        for aname in ("wrap", "clamp", "mirror"):
+            # Trilinear within a level: three lerps in a row, each rounded on lavapipe.
+            out.append(scene(f"volume_slices_{fname}_{aname}", category="volume", vertices=quad, fvf=fvf,
+                             states={"CULLMODE": CULL_NONE}, textures=[volume_texture()], stages=[sel],
+                             samplers=[{"MINFILTER": filt, "MAGFILTER": filt, "ADDRESSW": ADDRESS[aname]}],
+                             tolerance=2 if filt == TEXF_LINEAR else 1))
+    out.append(scene("volume_maxmiplevel", category="volume", vertices=quad, fvf=fvf, states={"CULLMODE": CULL_NONE},
+                     textures=[volume_texture(8, 8, 3)], stages=[sel],
+                     samplers=[{"MIPFILTER": TEXF_POINT, "MAXMIPLEVEL": 1}]))
+    sv, si = sphere(16, 32)
+    to_unit = [0.4, 0, 0, 0, 0, 0.4, 0, 0, 0, 0, 0.4, 0, 0.5, 0.5, -5.83 * 0.4 + 0.5, 1]
+    # Linear only, as the 2D texgen scenes: point sampling of transformed positions flips
+    # texels where float and double round a position across a texel's edge.
+    out.append(scene("volume_solid_sphere", category="volume", vertices=sv, indices=si,
+                     fvf={"normal": True}, states={"LIGHTING": 0}, textures=[volume_texture(8, 8)],
+                     stages=[dict(sel, TEXCOORDINDEX=2 << 16, TEXTURETRANSFORMFLAGS=3)],
+                     samplers=[{"MINFILTER": TEXF_LINEAR, "MAGFILTER": TEXF_LINEAR}], texture_matrix=to_unit,
+                     tolerance=3))
+    return out
+
+
 def streams(scenes):
     """Scenes of the other categories drawn again through vertex declarations: over three
     streams, and packed in declaration types (SHORT4N normals, UBYTE4N diffuse, FLOAT4
@@ -814,7 +865,7 @@ def main():
         if old.endswith(".json"):
             os.remove(os.path.join(outdir, old))
     scenes = (ffp_cross() + one_at_a_time() + raster() + stability() + series() + pixel_pipeline() + d3dx_shapes()
-              + d3dx_text() + clip_planes() + cube_maps())
+              + d3dx_text() + clip_planes() + cube_maps() + volume_maps())
     scenes += streams(scenes)
     names = set()
     for s in scenes:

@@ -201,6 +201,33 @@ HRESULT Device9::CreateCubeTexture(UINT edge, UINT levels, DWORD usage, D3DFORMA
     });
 }
 
+HRESULT Device9::CreateVolumeTexture(UINT width, UINT height, UINT depth, UINT levels, DWORD usage, D3DFORMAT format,
+                                     D3DPOOL pool, IDirect3DVolumeTexture9 **texture, HANDLE *shared)
+{
+    const auto guard = lock();
+    if (!texture) return D3DERR_INVALIDCALL;
+    *texture = nullptr;
+    // Uncompressed formats, no mipmap generation, at most kMaxVolumeExtent a side (the caps').
+    const TextureFormatInfo info = textureFormatInfo(format);
+    if (shared || !isValidPool(pool) || !info.supported || info.compressed) return D3DERR_INVALIDCALL;
+    if (width == 0 || height == 0 || depth == 0 || std::max({width, height, depth}) > kMaxVolumeExtent)
+        return D3DERR_INVALIDCALL;
+    if (usage & (D3DUSAGE_RENDERTARGET | D3DUSAGE_DEPTHSTENCIL | D3DUSAGE_AUTOGENMIPMAP)) return D3DERR_INVALIDCALL;
+    UINT visible, chain;
+    if (!plainChain(std::max(width, depth), std::max(height, depth), levels, usage, pool, visible, chain))
+        return D3DERR_INVALIDCALL;
+    uint64_t bytes = 0;
+    for (UINT l = 0; l < chain; ++l)
+        bytes += uint64_t(std::max(1u, width >> l)) * std::max(1u, height >> l) * std::max(1u, depth >> l) * 4;
+    return createWithin(pool, bytes, [&] {
+        backend::TextureDesc desc{width, height, chain};
+        desc.kind = backend::TextureKind::Volume;
+        desc.depth = depth;
+        *texture = new VolumeTexture9(this, backend_->createTexture(desc), width, height, depth, visible, usage, format,
+                                      pool);
+    });
+}
+
 HRESULT Device9::UpdateTexture(IDirect3DBaseTexture9 *source, IDirect3DBaseTexture9 *destination)
 {
     const auto guard = lock();

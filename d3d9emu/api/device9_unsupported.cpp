@@ -27,13 +27,6 @@ HRESULT Device9::GetSwapChain(UINT, IDirect3DSwapChain9 **swapChain)
     return notImplemented("IDirect3DDevice9::GetSwapChain");
 }
 
-HRESULT Device9::CreateVolumeTexture(UINT, UINT, UINT, UINT, DWORD, D3DFORMAT, D3DPOOL,
-                                     IDirect3DVolumeTexture9 **texture, HANDLE *)
-{
-    if (texture) *texture = nullptr;
-    return notImplemented("IDirect3DDevice9::CreateVolumeTexture");
-}
-
 HRESULT Device9::SetPaletteEntries(UINT, const PALETTEENTRY *)
 {
     return notImplemented("IDirect3DDevice9::SetPaletteEntries");

@@ -111,7 +111,12 @@ HRESULT Direct3D9::CheckDeviceFormat(UINT adapter, D3DDEVTYPE type, D3DFORMAT ad
         return textureFormatInfo(format).supported && !(usage & ~DWORD(D3DUSAGE_AUTOGENMIPMAP | D3DUSAGE_DYNAMIC))
                    ? D3D_OK
                    : D3DERR_NOTAVAILABLE;
-    return D3DERR_NOTAVAILABLE; // volume textures are not made yet
+    if (resourceType == D3DRTYPE_VOLUMETEXTURE) // uncompressed, without mipmap generation
+        return textureFormatInfo(format).supported && !textureFormatInfo(format).compressed &&
+                       !(usage & ~DWORD(D3DUSAGE_DYNAMIC))
+                   ? D3D_OK
+                   : D3DERR_NOTAVAILABLE;
+    return D3DERR_NOTAVAILABLE;
 }
 
 HRESULT Direct3D9::CheckDeviceMultiSampleType(UINT adapter, D3DDEVTYPE type, D3DFORMAT, BOOL,
@@ -202,12 +207,15 @@ void fillCaps(D3DCAPS9 &c, D3DDEVTYPE type)
     // 2D textures of any size (no cube or volume maps yet); anisotropic filters filter
     // linearly, so they are not claimed (MaxAnisotropy 1).
     c.TextureCaps = D3DPTEXTURECAPS_PERSPECTIVE | D3DPTEXTURECAPS_ALPHA | D3DPTEXTURECAPS_PROJECTED |
-                    D3DPTEXTURECAPS_MIPMAP | D3DPTEXTURECAPS_CUBEMAP | D3DPTEXTURECAPS_MIPCUBEMAP;
+                    D3DPTEXTURECAPS_MIPMAP | D3DPTEXTURECAPS_CUBEMAP | D3DPTEXTURECAPS_MIPCUBEMAP |
+                    D3DPTEXTURECAPS_VOLUMEMAP | D3DPTEXTURECAPS_MIPVOLUMEMAP;
     c.TextureFilterCaps = D3DPTFILTERCAPS_MINFPOINT | D3DPTFILTERCAPS_MINFLINEAR | D3DPTFILTERCAPS_MIPFPOINT |
                           D3DPTFILTERCAPS_MIPFLINEAR | D3DPTFILTERCAPS_MAGFPOINT | D3DPTFILTERCAPS_MAGFLINEAR;
-    c.CubeTextureFilterCaps = c.TextureFilterCaps;
+    c.CubeTextureFilterCaps = c.VolumeTextureFilterCaps = c.TextureFilterCaps;
     c.TextureAddressCaps = D3DPTADDRESSCAPS_WRAP | D3DPTADDRESSCAPS_MIRROR | D3DPTADDRESSCAPS_CLAMP |
                            D3DPTADDRESSCAPS_BORDER | D3DPTADDRESSCAPS_INDEPENDENTUV | D3DPTADDRESSCAPS_MIRRORONCE;
+    c.VolumeTextureAddressCaps = c.TextureAddressCaps;
+    c.MaxVolumeExtent = kMaxVolumeExtent;
     // Every operation but PREMODULATE.
     c.TextureOpCaps = 0x03FFFFFF & ~DWORD(D3DTEXOPCAPS_PREMODULATE);
     c.ShadeCaps = D3DPSHADECAPS_COLORGOURAUDRGB | D3DPSHADECAPS_SPECULARGOURAUDRGB | D3DPSHADECAPS_ALPHAGOURAUDBLEND;

@@ -31,6 +31,37 @@ struct GuidLess {
     bool operator()(const GUID &a, const GUID &b) const { return std::memcmp(&a, &b, sizeof(GUID)) < 0; }
 };
 
+// SetPrivateData, GetPrivateData and FreePrivateData's store, for resources and volumes.
+class PrivateData {
+public:
+    HRESULT set(REFGUID guid, const void *data, DWORD size, DWORD flags)
+    {
+        if (!data && size) return D3DERR_INVALIDCALL;
+        if (flags & D3DSPD_IUNKNOWN) return D3DERR_INVALIDCALL; // IUnknown private data is not kept
+        const uint8_t *bytes = static_cast<const uint8_t *>(data);
+        entries_[guid].assign(bytes, bytes + size);
+        return D3D_OK;
+    }
+    HRESULT get(REFGUID guid, void *data, DWORD *size) const
+    {
+        if (!size) return D3DERR_INVALIDCALL;
+        auto it = entries_.find(guid);
+        if (it == entries_.end()) return D3DERR_NOTFOUND;
+        const DWORD have = DWORD(it->second.size());
+        if (!data || *size < have) {
+            *size = have;
+            return data ? D3DERR_MOREDATA : D3D_OK;
+        }
+        std::memcpy(data, it->second.data(), have);
+        *size = have;
+        return D3D_OK;
+    }
+    HRESULT free(REFGUID guid) { return entries_.erase(guid) ? D3D_OK : D3DERR_NOTFOUND; }
+
+private:
+    std::map<GUID, std::vector<uint8_t>, GuidLess> entries_;
+};
+
 template <class Interface, D3DRESOURCETYPE Type>
 class Resource9 : public DeviceChild<Interface> {
 public:
@@ -60,33 +91,17 @@ public:
     HRESULT STDMETHODCALLTYPE SetPrivateData(REFGUID guid, const void *data, DWORD size, DWORD flags) override
     {
         const auto guard = lockDevice(this->device_);
-        if (!data && size) return D3DERR_INVALIDCALL;
-        if (flags & D3DSPD_IUNKNOWN) return D3DERR_INVALIDCALL; // IUnknown private data is not kept
-        const uint8_t *bytes = static_cast<const uint8_t *>(data);
-        privateData_[guid].assign(bytes, bytes + size);
-        return D3D_OK;
+        return privateData_.set(guid, data, size, flags);
     }
-
     HRESULT STDMETHODCALLTYPE GetPrivateData(REFGUID guid, void *data, DWORD *size) override
     {
         const auto guard = lockDevice(this->device_);
-        if (!size) return D3DERR_INVALIDCALL;
-        auto it = privateData_.find(guid);
-        if (it == privateData_.end()) return D3DERR_NOTFOUND;
-        const DWORD have = DWORD(it->second.size());
-        if (!data || *size < have) {
-            *size = have;
-            return data ? D3DERR_MOREDATA : D3D_OK;
-        }
-        std::memcpy(data, it->second.data(), have);
-        *size = have;
-        return D3D_OK;
+        return privateData_.get(guid, data, size);
     }
-
     HRESULT STDMETHODCALLTYPE FreePrivateData(REFGUID guid) override
     {
         const auto guard = lockDevice(this->device_);
-        return privateData_.erase(guid) ? D3D_OK : D3DERR_NOTFOUND;
+        return privateData_.free(guid);
     }
 
     DWORD STDMETHODCALLTYPE SetPriority(DWORD priority) override
@@ -102,7 +117,7 @@ public:
 private:
     GUID iid_;
     DWORD priority_ = 0;
-    std::map<GUID, std::vector<uint8_t>, GuidLess> privateData_;
+    PrivateData privateData_;
 };
 
 } // namespace d3d9emu::api

@@ -27,10 +27,11 @@ private:
     UINT image_, level_;
 };
 
-uint64_t chainBytes(D3DFORMAT format, UINT width, UINT height, UINT levels, UINT images)
+uint64_t chainBytes(D3DFORMAT format, UINT width, UINT height, UINT depth, UINT levels, UINT images)
 {
     uint64_t bytes = 0;
-    for (UINT l = 0; l < levels; ++l) bytes += d3d9emu::levelBytes(format, std::max(1u, width >> l), std::max(1u, height >> l));
+    for (UINT l = 0; l < levels; ++l)
+        bytes += d3d9emu::levelBytes(format, std::max(1u, width >> l), std::max(1u, height >> l)) * std::max(1u, depth >> l);
     return bytes * images;
 }
 
@@ -41,15 +42,16 @@ TextureImages *textureImages(IDirect3DBaseTexture9 *texture)
     if (!texture) return nullptr;
     switch (texture->GetType()) {
     case D3DRTYPE_CUBETEXTURE: return static_cast<CubeTexture9 *>(texture);
+    case D3DRTYPE_VOLUMETEXTURE: return static_cast<VolumeTexture9 *>(texture);
     default: return static_cast<Texture9 *>(texture);
     }
 }
 
 TextureImages::TextureImages(Device9 *device, std::unique_ptr<backend::Texture> texture, UINT width, UINT height,
-                             UINT levels, DWORD usage, D3DFORMAT format, D3DPOOL pool)
+                             UINT levels, DWORD usage, D3DFORMAT format, D3DPOOL pool, UINT depth)
     : owner_(device), texture_(std::move(texture)), levels_(levels), usage_(usage), format_(format), pool_(pool),
       regenerate_((usage & D3DUSAGE_AUTOGENMIPMAP) != 0),
-      memory_(device, chainBytes(format, width, height, levels, backend::imagesOf(texture_->desc().kind)),
+      memory_(device, chainBytes(format, width, height, depth, levels, backend::imagesOf(texture_->desc().kind)),
               pool == D3DPOOL_DEFAULT)
 {
     for (UINT i = 0; i < backend::imagesOf(texture_->desc().kind); ++i)
@@ -57,16 +59,21 @@ TextureImages::TextureImages(Device9 *device, std::unique_ptr<backend::Texture> 
             Level level;
             level.width = std::max(1u, width >> l);
             level.height = std::max(1u, height >> l);
+            level.depth = std::max(1u, depth >> l);
             level.pitch = levelPitch(format, level.width);
+            level.slicePitch = uint32_t(d3d9emu::levelBytes(format, level.width, level.height));
             if (!(usage & D3DUSAGE_RENDERTARGET)) // a render target's pixels are in its level surfaces
-                level.bytes.assign(size_t(d3d9emu::levelBytes(format, level.width, level.height)), 0);
+                level.bytes.assign(size_t(level.slicePitch) * level.depth, 0);
             images_.push_back(std::move(level));
         }
 }
 
 TextureImages::~TextureImages()
 {
-    for (Level &l : images_) delete l.surface;
+    for (Level &l : images_) {
+        delete l.surface;
+        delete l.volume;
+    }
 }
 
 DWORD TextureImages::setLod(DWORD lod)
@@ -117,9 +124,8 @@ HRESULT TextureImages::surfaceLevel(UINT image, UINT level, IDirect3DSurface9 **
     Level &l = at(image, level);
     if (!l.surface) {
         const backend::SurfaceDesc desc{l.width, l.height, format_, false};
-        const bool lockable = pool_ != D3DPOOL_DEFAULT || (usage_ & D3DUSAGE_DYNAMIC);
         l.surface = new Surface9(owner_, std::make_unique<LevelSurface>(*this, image, level, desc), usage_, pool_,
-                                 lockable, this);
+                                 lockable(), this);
     }
     l.surface->AddRef();
     *surface = l.surface;
@@ -142,8 +148,7 @@ uint8_t *TextureImages::lockLevel(UINT image, UINT level, const RECT *rect, DWOR
 {
     if (image >= imageCount() || level >= levels_) return nullptr;
     Level &l = at(image, level);
-    if (l.locked || !validRect(l, rect)) return nullptr;
-    if (pool_ == D3DPOOL_DEFAULT && !(usage_ & D3DUSAGE_DYNAMIC)) return nullptr; // D3D9: not lockable
+    if (l.locked || !validRect(l, rect) || !lockable()) return nullptr; // (D3D9 locks no default-pool texture)
     l.locked = true;
     if (!(flags & D3DLOCK_READONLY)) {
         l.dirty = true;
@@ -155,6 +160,73 @@ uint8_t *TextureImages::lockLevel(UINT image, UINT level, const RECT *rect, DWOR
     const size_t x = f.compressed ? size_t(rect->left / 4) * f.bytes : size_t(rect->left) * f.bytes;
     const size_t y = f.compressed ? size_t(rect->top / 4) : size_t(rect->top);
     return l.bytes.data() + y * l.pitch + x;
+}
+
+bool TextureImages::validBox(const Level &l, const D3DBOX *box) const
+{
+    return !box || (box->Left < box->Right && box->Top < box->Bottom && box->Front < box->Back &&
+                    box->Right <= l.width && box->Bottom <= l.height && box->Back <= l.depth);
+}
+
+uint8_t *TextureImages::lockLevelBox(UINT level, const D3DBOX *box, DWORD flags, INT *rowPitch, INT *slicePitch)
+{
+    if (level >= levels_) return nullptr;
+    Level &l = at(0, level);
+    if (l.locked || !validBox(l, box) || !lockable()) return nullptr;
+    l.locked = true;
+    if (!(flags & D3DLOCK_READONLY)) l.dirty = true;
+    *rowPitch = INT(l.pitch);
+    *slicePitch = INT(l.slicePitch);
+    if (!box) return l.bytes.data();
+    return l.bytes.data() + size_t(box->Front) * l.slicePitch + size_t(box->Top) * l.pitch +
+           size_t(box->Left) * textureFormatInfo(format_).bytes;
+}
+
+HRESULT TextureImages::volumeDesc(UINT level, D3DVOLUME_DESC *desc) const
+{
+    if (!desc || level >= levels_) return D3DERR_INVALIDCALL;
+    desc->Format = format_;
+    desc->Type = D3DRTYPE_VOLUME;
+    desc->Usage = usage_;
+    desc->Pool = pool_;
+    desc->Width = images_[level].width;
+    desc->Height = images_[level].height;
+    desc->Depth = images_[level].depth;
+    return D3D_OK;
+}
+
+HRESULT TextureImages::volumeLevel(UINT level, IDirect3DVolume9 **volume)
+{
+    const auto guard = lockDevice(owner_);
+    if (!volume) return D3DERR_INVALIDCALL;
+    *volume = nullptr;
+    if (level >= levels_) return D3DERR_INVALIDCALL;
+    Level &l = at(0, level);
+    if (!l.volume) l.volume = new Volume9(*this, level);
+    l.volume->AddRef();
+    *volume = l.volume;
+    return D3D_OK;
+}
+
+HRESULT TextureImages::lockBox(UINT level, D3DLOCKED_BOX *locked, const D3DBOX *box, DWORD flags)
+{
+    const auto guard = lockDevice(owner_);
+    if (!locked) return D3DERR_INVALIDCALL;
+    *locked = {};
+    INT row = 0, slice = 0;
+    uint8_t *bits = lockLevelBox(level, box, flags, &row, &slice);
+    if (!bits) return D3DERR_INVALIDCALL;
+    locked->pBits = bits;
+    locked->RowPitch = row;
+    locked->SlicePitch = slice;
+    return D3D_OK;
+}
+
+HRESULT TextureImages::addDirtyBox(const D3DBOX *box)
+{
+    if (box && !validBox(at(0, 0), box)) return D3DERR_INVALIDCALL;
+    at(0, 0).dirty = true;
+    return D3D_OK;
 }
 
 void TextureImages::unlockLevel(UINT image, UINT level)
@@ -235,8 +307,11 @@ backend::Texture &TextureImages::prepare()
             Level &l = at(image, i);
             const bool regenerate = i == 0 && regenerate_;
             if (!l.dirty && !regenerate) continue;
-            std::vector<uint32_t> argb(size_t(l.width) * l.height);
-            decodeToArgb(format_, l.bytes.data(), l.pitch, l.width, l.height, argb.data());
+            const size_t slice = size_t(l.width) * l.height;
+            std::vector<uint32_t> argb(slice * l.depth);
+            for (UINT z = 0; z < l.depth; ++z)
+                decodeToArgb(format_, l.bytes.data() + size_t(z) * l.slicePitch, l.pitch, l.width, l.height,
+                             argb.data() + z * slice);
             texture_->update(image, i, argb.data());
             l.dirty = false;
             if (regenerate) { // the sublevels only the backend holds

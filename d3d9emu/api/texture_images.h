@@ -1,6 +1,6 @@
 // TextureImages: what every kind of texture holds, whichever COM interface it answers to.
-// Its images (one, or a cube's six faces) each have a chain of levels in the application's
-// format, kept in memory the API layer owns (so a lock is plain memory on every backend),
+// Its images (one, or a cube's six faces) each have a chain of levels (a volume's levels:
+// slices one after another) in the application's format, kept in memory the API layer owns (so a lock is plain memory on every backend),
 // decoded to A8R8G8B8 and handed to the backend's texture when a draw first reads it after a
 // change. The device and its state hold textures as TextureImages.
 #pragma once
@@ -15,13 +15,17 @@
 namespace d3d9emu::api {
 
 class Surface9;
+class Volume9;
+
+// A volume texture's largest side: the caps' MaxVolumeExtent, what every Vulkan device takes.
+constexpr UINT kMaxVolumeExtent = 256;
 
 class TextureImages {
 public:
     // levels: the count the application sees (1 for AUTOGENMIPMAP, whose sublevels the
     // backend texture alone holds). The backend texture's desc gives the kind and the faces.
     TextureImages(Device9 *device, std::unique_ptr<backend::Texture> texture, UINT width, UINT height, UINT levels,
-                  DWORD usage, D3DFORMAT format, D3DPOOL pool);
+                  DWORD usage, D3DFORMAT format, D3DPOOL pool, UINT depth = 1);
     virtual ~TextureImages();
     TextureImages(const TextureImages &) = delete;
     TextureImages &operator=(const TextureImages &) = delete;
@@ -55,6 +59,12 @@ public:
     HRESULT lockRect(UINT image, UINT level, D3DLOCKED_RECT *locked, const RECT *rect, DWORD flags);
     HRESULT unlockRect(UINT image, UINT level);
     HRESULT addDirtyRect(UINT image, const RECT *rect);
+    // A volume's: its levels' description and boxes of texels.
+    HRESULT volumeDesc(UINT level, D3DVOLUME_DESC *desc) const;
+    HRESULT volumeLevel(UINT level, IDirect3DVolume9 **volume);
+    HRESULT lockBox(UINT level, D3DLOCKED_BOX *locked, const D3DBOX *box, DWORD flags);
+    HRESULT unlockBox(UINT level) { return unlockRect(0, level); }
+    HRESULT addDirtyBox(const D3DBOX *box);
 
     // A render-target texture's level: a render-target surface the device made for it.
     void adoptLevelSurface(UINT level, Surface9 *surface) { at(0, level).surface = surface; }
@@ -68,20 +78,25 @@ public:
 
     // The level memory a level surface's lock returns (null where D3D9 refuses the lock).
     uint8_t *lockLevel(UINT image, UINT level, const RECT *rect, DWORD flags, INT *pitch);
+    // A volume's level memory of `box` (all when null), its row and slice pitches.
+    uint8_t *lockLevelBox(UINT level, const D3DBOX *box, DWORD flags, INT *rowPitch, INT *slicePitch);
     void unlockLevel(UINT image, UINT level);
 
 private:
     struct Level {
-        UINT width, height;
-        uint32_t pitch;
+        UINT width, height, depth;
+        uint32_t pitch, slicePitch;
         std::vector<uint8_t> bytes;
         bool locked = false;
         bool dirty = true;
         Surface9 *surface = nullptr; // made by the first GetSurfaceLevel (render targets: at creation)
+        Volume9 *volume = nullptr; // a volume's, made by the first GetVolumeLevel
         uint64_t copiedSerial = ~uint64_t(0); // render targets: the surface's serial last copied
     };
     Level &at(UINT image, UINT level) { return images_[size_t(image) * levels_ + level]; }
     bool validRect(const Level &l, const RECT *rect) const;
+    bool validBox(const Level &l, const D3DBOX *box) const;
+    bool lockable() const { return pool_ != D3DPOOL_DEFAULT || (usage_ & D3DUSAGE_DYNAMIC); }
     void changed(UINT level); // a write: an AUTOGENMIPMAP texture's sublevels follow level 0
 
     Device9 *owner_;
@@ -105,9 +120,9 @@ template <class Interface, D3DRESOURCETYPE Type>
 class BaseTexture9 : public Resource9<Interface, Type>, public TextureImages {
 public:
     BaseTexture9(Device9 *device, const GUID &iid, const char *kind, std::unique_ptr<backend::Texture> texture,
-                 UINT width, UINT height, UINT levels, DWORD usage, D3DFORMAT format, D3DPOOL pool)
+                 UINT width, UINT height, UINT levels, DWORD usage, D3DFORMAT format, D3DPOOL pool, UINT depth = 1)
         : Resource9<Interface, Type>(device, false, iid, kind),
-          TextureImages(device, std::move(texture), width, height, levels, usage, format, pool)
+          TextureImages(device, std::move(texture), width, height, levels, usage, format, pool, depth)
     {
     }
 

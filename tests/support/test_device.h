@@ -116,6 +116,35 @@ public:
     UINT width = 0, height = 0;
 };
 
+// Stage 0 shows its texture alone: unlit, no culling, no depth test.
+inline void showTextureOnly(TestDevice &dev)
+{
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    dev->SetRenderState(D3DRS_ZENABLE, FALSE);
+    dev->SetRenderState(D3DRS_LIGHTING, FALSE);
+    dev->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+    dev->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TEXTURE);
+}
+
+// The back buffer filled by a pre-transformed quad whose every vertex has the three texture
+// coordinates (u, v, w): a cube's direction or a volume's point. Returns the centre pixel
+// (opaque).
+inline uint32_t sampleUvw(TestDevice &dev, float u, float v, float w)
+{
+    struct V {
+        float x, y, z, rhw, u, v, w;
+    };
+    const float right = float(dev.width) - 0.5f, bottom = float(dev.height) - 0.5f;
+    const V quad[4] = {{-0.5f, -0.5f, 0.5f, 1, u, v, w}, {right, -0.5f, 0.5f, 1, u, v, w},
+                       {-0.5f, bottom, 0.5f, 1, u, v, w}, {right, bottom, 0.5f, 1, u, v, w}};
+    dev->SetFVF(D3DFVF_XYZRHW | D3DFVF_TEX1 | D3DFVF_TEXCOORDSIZE3(0));
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 1.0f, 0);
+    dev->BeginScene();
+    EXPECT_EQ(dev->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad, sizeof(V)), D3D_OK);
+    dev->EndScene();
+    return dev.readBack()[(dev.height / 2) * dev.width + dev.width / 2] | 0xff000000u;
+}
+
 inline int channel(uint32_t c, int shift) { return int((c >> shift) & 0xff); }
 inline int red(uint32_t c) { return channel(c, 16); }
 inline int green(uint32_t c) { return channel(c, 8); }
