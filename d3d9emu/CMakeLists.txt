@@ -13,6 +13,7 @@ add_library(d3d9emu SHARED
   api/query9.cpp
   api/state_block9.cpp
   api/surface9.cpp
+  api/swap_chain9.cpp
   api/texture_images.cpp
   api/vertex_declaration9.cpp
   backends/factory.cpp

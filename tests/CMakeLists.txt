@@ -24,6 +24,7 @@ add_executable(d3d9emu_tests
   test_rasterizer.cpp
   test_state_block.cpp
   test_state_defaults.cpp
+  test_swap_chain.cpp
   test_textures.cpp
   test_threads.cpp
   test_validation.cpp
@@ -126,6 +127,10 @@ add_test(NAME tutorials_compile_against_windows_headers
 foreach(prefix "" vulkan_)
   add_test(NAME ${prefix}tutorial_lights_in_a_window_on_xvfb
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/test_xvfb.sh $<TARGET_FILE:tutorial_lights>)
+  # Two windows, one device: the top view's yellow teapot is in the second window only
+  # (an additional swap chain), and on Vulkan both windows have swap chains (60 + 60).
+  add_test(NAME ${prefix}corpus_two_views_in_two_windows_on_xvfb
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/test_xvfb.sh $<TARGET_FILE:corpus_two_views> 120)
 endforeach()
 
 # Every value the headers declare, printed by a program generated from the headers
@@ -206,7 +211,8 @@ add_test(NAME vulkan_unit_tests COMMAND d3d9emu_tests)
 add_test(NAME vulkan_uber_shader_unit_tests COMMAND d3d9emu_tests)
 # (Not the statistics line's exact pipeline reuse count: with a compiler thread it depends on timing.)
 add_test(NAME vulkan_async_shader_unit_tests COMMAND d3d9emu_tests --gtest_filter=-Device.StatisticsLineAtRelease)
-set_tests_properties(vulkan_unit_tests vulkan_tutorial_lights_in_a_window_on_xvfb PROPERTIES ENVIRONMENT "${vulkan_env}")
+set_tests_properties(vulkan_unit_tests vulkan_tutorial_lights_in_a_window_on_xvfb
+  vulkan_corpus_two_views_in_two_windows_on_xvfb PROPERTIES ENVIRONMENT "${vulkan_env}")
 set_tests_properties(vulkan_async_shader_unit_tests PROPERTIES ENVIRONMENT "${vulkan_env};D3D9EMU_VK_SHADERS=async")
 set_tests_properties(vulkan_uber_shader_unit_tests PROPERTIES ENVIRONMENT "${vulkan_env};D3D9EMU_VK_SHADERS=uber")
 add_test(NAME vulkan_stress_load COMMAND d3d9emu_stress)

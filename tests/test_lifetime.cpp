@@ -140,7 +140,8 @@ TEST(Lifetime, DebugReportNamesLeakedObjectsAndWhereTheyWereMade)
     d->Release();
     const std::string report = testing::internal::GetCapturedStderr();
     EXPECT_NE(report.find("2 object(s) still referenced"), std::string::npos) << report;
-    EXPECT_NE(report.find("IDirect3DVertexBuffer9 #2 refs=1 created at"), std::string::npos) << report;
+    // (#1 is the back buffer, #2 the implicit swap chain: the device made them first.)
+    EXPECT_NE(report.find("IDirect3DVertexBuffer9 #3 refs=1 created at"), std::string::npos) << report;
     EXPECT_NE(report.find("IDirect3DSurface9 #1 refs=1 created at"), std::string::npos) << report;
     // The creation site is this test program, as module+offset for addr2line.
     EXPECT_NE(report.find("d3d9emu_tests+0x"), std::string::npos) << report;

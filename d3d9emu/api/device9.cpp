@@ -104,12 +104,12 @@ HRESULT Device9::create(Direct3D9 *parent, const Config &config, D3DDEVTYPE type
     if (!backend) return D3DERR_NOTAVAILABLE;
     Device9 *device = new Device9(parent, config, std::move(backend), type, focusWindow, behaviorFlags);
     device->window_ = deviceWindow(p, focusWindow);
-    if (device->window_ && !config.headless) device->presenter_ = std::make_unique<WindowPresenter>(device->window_);
     hr = device->createSwapChainSurfaces(p);
     if (FAILED(hr)) {
         device->Release();
         return hr;
     }
+    device->implicitChain_ = new SwapChain9(device, true, p, device->window_, nullptr);
     *params = p;
     *out = device;
     return D3D_OK;
@@ -132,6 +132,8 @@ Device9::Device9(Direct3D9 *parent, const Config &config, std::unique_ptr<backen
 Device9::~Device9()
 {
     if (config_.stats) printStatistics();
+    delete implicitChain_;
+    outputs_.clear(); // (their surfaces are the backend's)
     delete backBuffer_;
     delete autoDepthStencil_;
     for (auto &[fvf, declaration] : fvfDeclarations_) delete declaration;
@@ -360,7 +362,55 @@ HRESULT Device9::GetCreationParameters(D3DDEVICE_CREATION_PARAMETERS *params)
     return D3D_OK;
 }
 
+// The implicit swap chains: one (additional chains are not counted, nor given by GetSwapChain,
+// as Wine's tests record of Windows).
 UINT Device9::GetNumberOfSwapChains() { return 1; }
+
+HRESULT Device9::GetSwapChain(UINT index, IDirect3DSwapChain9 **swapChain)
+{
+    const auto guard = lock();
+    if (!swapChain) return D3DERR_INVALIDCALL;
+    *swapChain = nullptr;
+    if (index != 0) return D3DERR_INVALIDCALL;
+    implicitChain_->AddRef();
+    *swapChain = implicitChain_;
+    return D3D_OK;
+}
+
+HRESULT Device9::frontBufferData(SwapChain9 &chain, IDirect3DSurface9 *dst)
+{
+    const auto guard = lock();
+    // The front buffer: what the chain's window shows. That is the back buffer as last
+    // presented, or the picture Presents with rectangles composed.
+    auto *out = static_cast<Surface9 *>(dst);
+    if (!out || out->isTextureLevel() || out->pool() != D3DPOOL_SYSTEMMEM || out->desc().format != D3DFMT_A8R8G8B8)
+        return D3DERR_INVALIDCALL;
+    auto it = outputs_.find(config_.headless ? nullptr : chain.window());
+    backend::Surface &front = it != outputs_.end() && it->second.frontValid ? *it->second.front
+                                                                              : chain.backBuffer()->surface();
+    const backend::SurfaceDesc &a = front.desc(), &b = out->desc();
+    if (a.width != b.width || a.height != b.height) return D3DERR_INVALIDCALL;
+    backend_->wait();
+    if (a.format == b.format) {
+        backend_->copy(front, nullptr, out->surface(), nullptr);
+        return D3D_OK;
+    }
+    // An X8R8G8B8 picture into the A8R8G8B8 surface: opaque.
+    INT fromPitch = 0, toPitch = 0;
+    const uint8_t *from = front.lock(nullptr, D3DLOCK_READONLY, &fromPitch);
+    uint8_t *to = out->surface().lock(nullptr, 0, &toPitch);
+    if (from && to)
+        for (UINT y = 0; y < a.height; ++y)
+            for (UINT x = 0; x < a.width; ++x) {
+                uint32_t p;
+                std::memcpy(&p, from + size_t(y) * fromPitch + 4 * x, 4);
+                p |= 0xff000000u;
+                std::memcpy(to + size_t(y) * toPitch + 4 * x, &p, 4);
+            }
+    if (from) front.unlock();
+    if (to) out->surface().unlock();
+    return D3D_OK;
+}
 
 HRESULT Device9::Reset(D3DPRESENT_PARAMETERS *params)
 {
@@ -384,6 +434,7 @@ HRESULT Device9::Reset(D3DPRESENT_PARAMETERS *params)
         return hr;
     }
     releaseBindings();
+    outputs_.clear(); // the composed pictures are of the old size
     delete backBuffer_;
     delete autoDepthStencil_;
     backBuffer_ = nullptr;
@@ -394,14 +445,15 @@ HRESULT Device9::Reset(D3DPRESENT_PARAMETERS *params)
     return hr;
 }
 
-HRESULT Device9::Present(const RECT *, const RECT *, HWND, const RGNDATA *)
+HRESULT Device9::Present(const RECT *src, const RECT *dst, HWND window, const RGNDATA *)
 {
     const auto guard = lock();
     if (window_ && !windowAlive(window_)) return D3DERR_INVALIDCALL; // the window was closed
+    if (window && !windowAlive(window)) return D3DERR_INVALIDCALL;
     if (lost_) return D3DERR_DEVICELOST;
     backend_->wait();
-    if (capture_) capture_->write(backBuffer_->surface(), presents_);
-    if (presenter_ && !backend_->present(backBuffer_->surface(), window_)) presenter_->present(backBuffer_->surface());
+    if (capture_) capture_->write(backBuffer_->surface(), presents_); // the frame as drawn
+    show(*backBuffer_, window ? window : window_, src, dst);
     ++presents_;
     advanceFrameClock();
     // D3D9EMU_FRAMES=N: after N frames the window is closed as if by its user, so that an
@@ -410,17 +462,75 @@ HRESULT Device9::Present(const RECT *, const RECT *, HWND, const RGNDATA *)
     return D3D_OK;
 }
 
-HRESULT Device9::GetBackBuffer(UINT swapChain, UINT index, D3DBACKBUFFER_TYPE type, IDirect3DSurface9 **surface)
+HRESULT Device9::GetBackBuffer(UINT swapChain, UINT index, D3DBACKBUFFER_TYPE, IDirect3DSurface9 **surface)
 {
+    // The type is not looked at (Wine's tests: LEFT, RIGHT and any value give the back buffer).
     const auto guard = lock();
     if (!surface) return D3DERR_INVALIDCALL;
     *surface = nullptr;
-    if (swapChain != 0 || index >= presentParams_.BackBufferCount || type != D3DBACKBUFFER_TYPE_MONO)
-        return D3DERR_INVALIDCALL;
+    if (swapChain != 0 || index >= presentParams_.BackBufferCount) return D3DERR_INVALIDCALL;
     // Every back buffer of the chain is the same surface: frames are rendered in place.
     backBuffer_->AddRef();
     *surface = backBuffer_;
     return D3D_OK;
+}
+
+HRESULT Device9::presentChain(SwapChain9 &chain, const RECT *src, const RECT *dst, HWND window)
+{
+    if (chain.implicit()) return Present(src, dst, window, nullptr);
+    const auto guard = lock();
+    const HWND target = window ? window : chain.window();
+    if (target && !windowAlive(target)) return D3DERR_INVALIDCALL;
+    if (lost_) return D3DERR_DEVICELOST;
+    backend_->wait();
+    show(*chain.backBuffer(), target, src, dst);
+    return D3D_OK;
+}
+
+void Device9::showSurface(backend::Surface &surface, HWND window, WindowOutput &out)
+{
+    if (!window || config_.headless || backend_->present(surface, window)) return;
+    if (!out.presenter) out.presenter = std::make_unique<WindowPresenter>(window);
+    out.presenter->present(surface);
+}
+
+void Device9::show(Surface9 &backBuffer, HWND window, const RECT *src, const RECT *dst)
+{
+    WindowOutput &out = outputs_[config_.headless ? nullptr : window];
+    if (!src && !dst) {
+        out.frontValid = false;
+        showSurface(backBuffer.surface(), window, out);
+        return;
+    }
+    // The window's picture: its client size (headless: the back buffer's), black at first.
+    const backend::SurfaceDesc &b = backBuffer.desc();
+    UINT width = b.width, height = b.height;
+    if (window && !config_.headless) windowClientSize(window, width, height);
+    if (!out.front || out.front->desc().width != width || out.front->desc().height != height ||
+        out.front->desc().format != b.format) {
+        out.front = backend_->createSurface(backend::SurfaceDesc{width, height, b.format, false});
+        out.frontValid = false;
+    }
+    if (!out.frontValid) {
+        backend::ClearCall clear;
+        clear.renderTarget = out.front.get();
+        clear.flags = D3DCLEAR_TARGET;
+        clear.color = 0xff000000;
+        backend_->clear(clear);
+        out.frontValid = true;
+    }
+    // Each rectangle clipped to its surface; the clipped source stretched into the clipped
+    // destination (point sampled, as the copies are).
+    auto clipped = [](const RECT *r, UINT w, UINT h) {
+        RECT c = r ? *r : RECT{0, 0, LONG(w), LONG(h)};
+        c.left = std::max<LONG>(c.left, 0), c.top = std::max<LONG>(c.top, 0);
+        c.right = std::min<LONG>(c.right, LONG(w)), c.bottom = std::min<LONG>(c.bottom, LONG(h));
+        return c;
+    };
+    const RECT s = clipped(src, b.width, b.height), d = clipped(dst, width, height);
+    if (s.left < s.right && s.top < s.bottom && d.left < d.right && d.top < d.bottom)
+        backend_->copy(backBuffer.surface(), &s, *out.front, &d);
+    showSurface(*out.front, window, out);
 }
 
 HRESULT Device9::GetRasterStatus(UINT swapChain, D3DRASTER_STATUS *status)

@@ -10,6 +10,7 @@
 #include "api/query9.h"
 #include "api/state_block9.h"
 #include "api/surface9.h"
+#include "api/swap_chain9.h"
 #include "api/texture9.h"
 #include "api/vertex_declaration9.h"
 #include "backends/backend.h"
@@ -41,6 +42,11 @@ public:
                           DWORD behaviorFlags, D3DPRESENT_PARAMETERS *params, Device9 **out);
 
     backend::Backend &backend() { return *backend_; }
+    Surface9 *implicitBackBuffer() const { return backBuffer_; }
+    const D3DPRESENT_PARAMETERS &presentParameters() const { return presentParams_; }
+    // A swap chain's Present and GetFrontBufferData (the implicit chain's are the device's).
+    HRESULT presentChain(SwapChain9 &chain, const RECT *src, const RECT *dst, HWND window);
+    HRESULT frontBufferData(SwapChain9 &chain, IDirect3DSurface9 *dst);
     void beginOcclusionQuery(Query9 *query);
     void endOcclusionQuery(Query9 *query);
     // A child's reference on the device, counted apart so that the leak report can tell
@@ -214,6 +220,18 @@ private:
     ~Device9();
 
     HRESULT createSwapChainSurfaces(const D3DPRESENT_PARAMETERS &params);
+    // What a window shows: through the backend (a Vulkan swap chain) or an SDL presenter,
+    // and, after a Present with rectangles, the picture those composed (black before any),
+    // which the next such Present draws into and GetFrontBufferData reads.
+    struct WindowOutput {
+        std::unique_ptr<WindowPresenter> presenter;
+        std::unique_ptr<backend::Surface> front;
+        bool frontValid = false;
+    };
+    // Shows `backBuffer` in `window` (null when headless): whole, stretched to the window, or
+    // `src` of it (all when null) into `dst` of the window (all when null).
+    void show(Surface9 &backBuffer, HWND window, const RECT *src, const RECT *dst);
+    void showSurface(backend::Surface &surface, HWND window, WindowOutput &out);
     template <class Make>
     HRESULT createWithin(D3DPOOL pool, uint64_t bytes, Make make);
     void releaseBindings();
@@ -257,7 +275,8 @@ private:
     bool inScene_ = false;
     std::unique_ptr<FrameCapture> capture_;
     HWND window_ = nullptr; // the device window (an SDL_Window*), null when headless by design
-    std::unique_ptr<WindowPresenter> presenter_;
+    SwapChain9 *implicitChain_ = nullptr;
+    std::map<HWND, WindowOutput> outputs_; // by window: the device's, additional chains', overrides
     uint64_t presents_ = 0;
     std::atomic<int> defaultPoolResources_{0};
     std::vector<Query9 *> occlusionQueries_;

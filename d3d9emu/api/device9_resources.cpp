@@ -342,18 +342,41 @@ HRESULT Device9::ColorFill(IDirect3DSurface9 *surface, const RECT *rect, D3DCOLO
     return D3D_OK;
 }
 
-HRESULT Device9::GetFrontBufferData(UINT swapChain, IDirect3DSurface9 *dst)
+HRESULT Device9::CreateAdditionalSwapChain(D3DPRESENT_PARAMETERS *params, IDirect3DSwapChain9 **swapChain)
 {
     const auto guard = lock();
-    // The front buffer is the last presented frame, which is the back buffer's content.
+    if (!swapChain) return D3DERR_INVALIDCALL;
+    *swapChain = nullptr;
+    if (!params) return D3DERR_INVALIDCALL;
+    // Windowed chains of a windowed device only (Windows refuses the others).
+    if (!params->Windowed || !presentParams_.Windowed) return D3DERR_INVALIDCALL;
+    if (params->BackBufferCount > D3DPRESENT_BACK_BUFFERS_MAX) return D3DERR_INVALIDCALL;
+    if (params->BackBufferCount == 0) params->BackBufferCount = 1; // written back, as Windows does
+    D3DPRESENT_PARAMETERS p = *params;
+    const HWND window = p.hDeviceWindow ? p.hDeviceWindow : creation_.hFocusWindow;
+    if (window && !windowAlive(window)) return D3DERR_INVALIDCALL;
+    if (p.BackBufferWidth == 0 || p.BackBufferHeight == 0) {
+        UINT w = 0, h = 0;
+        if (!window || !windowClientSize(window, w, h)) return D3DERR_INVALIDCALL;
+        if (p.BackBufferWidth == 0) p.BackBufferWidth = w;
+        if (p.BackBufferHeight == 0) p.BackBufferHeight = h;
+    }
+    if (p.BackBufferFormat == D3DFMT_UNKNOWN) p.BackBufferFormat = D3DFMT_X8R8G8B8; // the display's
+    if (!backend::isRenderTargetFormat(p.BackBufferFormat) || p.BackBufferWidth > 16384 || p.BackBufferHeight > 16384 ||
+        p.MultiSampleType != D3DMULTISAMPLE_NONE || p.EnableAutoDepthStencil)
+        return D3DERR_INVALIDCALL; // (its own depth buffer: CreateDepthStencilSurface)
+    const backend::SurfaceDesc color{p.BackBufferWidth, p.BackBufferHeight, p.BackBufferFormat, false};
+    return createWithin(D3DPOOL_DEFAULT, backend::surfaceBytes(color), [&] {
+        auto *back = new Surface9(this, false, backend_->createSurface(color), D3DUSAGE_RENDERTARGET, D3DPOOL_DEFAULT,
+                                  (p.Flags & D3DPRESENTFLAG_LOCKABLE_BACKBUFFER) != 0);
+        *swapChain = new SwapChain9(this, false, p, window, back);
+    });
+}
+
+HRESULT Device9::GetFrontBufferData(UINT swapChain, IDirect3DSurface9 *dst)
+{
     if (swapChain != 0) return D3DERR_INVALIDCALL;
-    auto *out = static_cast<Surface9 *>(dst);
-    if (!out || out->isTextureLevel() || out->pool() != D3DPOOL_SYSTEMMEM || out->desc().format != D3DFMT_A8R8G8B8) return D3DERR_INVALIDCALL;
-    const backend::SurfaceDesc &a = backBuffer_->desc(), &b = out->desc();
-    if (a.width != b.width || a.height != b.height) return D3DERR_INVALIDCALL;
-    backend_->wait();
-    backend_->copy(backBuffer_->surface(), nullptr, out->surface(), nullptr);
-    return D3D_OK;
+    return frontBufferData(*implicitChain_, dst);
 }
 
 } // namespace d3d9emu::api

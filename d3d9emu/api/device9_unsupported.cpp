@@ -15,18 +15,6 @@ HRESULT notImplemented(const char *what)
 }
 } // namespace
 
-HRESULT Device9::CreateAdditionalSwapChain(D3DPRESENT_PARAMETERS *, IDirect3DSwapChain9 **swapChain)
-{
-    if (swapChain) *swapChain = nullptr;
-    return notImplemented("IDirect3DDevice9::CreateAdditionalSwapChain");
-}
-
-HRESULT Device9::GetSwapChain(UINT, IDirect3DSwapChain9 **swapChain)
-{
-    if (swapChain) *swapChain = nullptr;
-    return notImplemented("IDirect3DDevice9::GetSwapChain");
-}
-
 HRESULT Device9::SetPaletteEntries(UINT, const PALETTEENTRY *)
 {
     return notImplemented("IDirect3DDevice9::SetPaletteEntries");

@@ -2,8 +2,11 @@
 # Runs a tutorial in a real window on a private Xvfb server: it must present its frames
 # there (captured on the side), show them on the screen (a screenshot taken while it runs
 # has the tutorial's yellow cylinder) and end through its own message loop with exit code 0.
+# The second argument: the frames shown through Vulkan swap chains (60, one window; a
+# program with more windows presents more).
 set -euo pipefail
 program=$1
+swapchain_presents=${2:-60}
 out=$(mktemp -d)
 # Xvfb picks a free display itself and writes its number once it accepts clients: the CPU
 # and Vulkan runs of this test start side by side, and a number of our own choosing could
@@ -35,4 +38,4 @@ echo "test_xvfb: $frames frames presented in a window on $display"
 cat "$out.stderr" >&2
 python3 "$(dirname "$0")/screen_has_picture.py" "$out.xwd" 1000
 # The Vulkan backend shows its frames through its own swap chain, not through SDL.
-if [ "${D3D9EMU_BACKEND:-cpu}" = vulkan ]; then grep -q "swapchain-presents=60" "$out.stderr"; fi
+if [ "${D3D9EMU_BACKEND:-cpu}" = vulkan ]; then grep -q "swapchain-presents=$swapchain_presents" "$out.stderr"; fi

@@ -350,7 +350,7 @@ VulkanBackend::~VulkanBackend()
     }
     for (auto &entry : compiled_)
         if (entry.second) vkDestroyPipeline(device_->device(), entry.second, nullptr);
-    swapchain_.reset();
+    swapchains_.clear();
     endRendering();
     device_->waitIdle();
     savePipelineCache();
@@ -429,7 +429,8 @@ Statistics VulkanBackend::statistics() const
         const std::lock_guard<std::mutex> guard(compileMutex_);
         s.pipelineCacheHits = pipelineCacheHits_;
     }
-    s.swapchainPresents = swapchain_ ? swapchain_->presents() : 0;
+    s.swapchainPresents = 0;
+    for (const auto &[window, chain] : swapchains_) s.swapchainPresents += chain->presents();
     return s;
 }
 
@@ -1236,23 +1237,23 @@ void VulkanBackend::copy(Surface &src, const RECT *srcRect, Surface &dst, const 
 bool VulkanBackend::present(Surface &backBuffer, HWND window)
 {
     if (swapchainFailed_ || !window) return false;
-    if (!swapchain_ || swapchainWindow_ != window) {
-        swapchain_.reset();
+    std::unique_ptr<Swapchain> &swapchain = swapchains_[window];
+    if (!swapchain) {
         std::string error;
-        swapchain_ = Swapchain::create(*device_, reinterpret_cast<SDL_Window *>(window), error);
-        if (!swapchain_) {
+        swapchain = Swapchain::create(*device_, reinterpret_cast<SDL_Window *>(window), error);
+        if (!swapchain) {
             logWarning("presenting through SDL, not a Vulkan swap chain: %s", error.c_str());
+            swapchains_.erase(window);
             swapchainFailed_ = true;
             return false;
         }
-        swapchainWindow_ = window;
     }
     auto &s = static_cast<VulkanSurface &>(backBuffer);
     syncImage(s);
     if (!s.image_) return false;
     endRendering();
     barrier();
-    return swapchain_->present(s.image_, s.desc().width, s.desc().height);
+    return swapchain->present(s.image_, s.desc().width, s.desc().height);
 }
 
 void VulkanBackend::wait()

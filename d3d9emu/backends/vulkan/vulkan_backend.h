@@ -14,6 +14,7 @@
 
 #include <condition_variable>
 #include <deque>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -207,8 +208,7 @@ private:
     bool stopping_ = false;
     uint64_t pipelineCacheHits_ = 0; // guarded by compileMutex_: both threads make pipelines
     VkQueryPool occlusion_ = VK_NULL_HANDLE;
-    std::unique_ptr<Swapchain> swapchain_;
-    HWND swapchainWindow_ = nullptr;
+    std::map<HWND, std::unique_ptr<Swapchain>> swapchains_; // one a window presented to
     bool swapchainFailed_ = false; // said once why, then the device presents through SDL
 
     std::unordered_set<FfpKey, FfpKeyHash> keys_;
