@@ -355,3 +355,53 @@ TEST(CubeTexture, D3dxLoadsDdsCubeMaps)
     EXPECT_EQ(desc.Format, D3DFMT_A8R8G8B8);
     EXPECT_EQ(cube->Release(), 0u);
 }
+
+TEST(CubeTexture, FacesAreRenderTargets)
+{
+    // A dynamic environment map: each face drawn into (a clear of its own colour, a
+    // triangle on +Z), then the cube sampled by direction; the faces' sublevels follow
+    // with AUTOGENMIPMAP.
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    IDirect3DCubeTexture9 *cube = nullptr;
+    ASSERT_EQ(dev->CreateCubeTexture(8, 0, D3DUSAGE_RENDERTARGET | D3DUSAGE_AUTOGENMIPMAP, D3DFMT_X8R8G8B8,
+                                     D3DPOOL_DEFAULT, &cube, nullptr),
+              D3D_OK);
+    EXPECT_EQ(cube->GetLevelCount(), 1u);
+    IDirect3DSurface9 *back = nullptr;
+    dev->GetRenderTarget(0, &back);
+    for (UINT f = 0; f < 6; ++f) {
+        IDirect3DSurface9 *face = nullptr;
+        ASSERT_EQ(cube->GetCubeMapSurface(D3DCUBEMAP_FACES(f), 0, &face), D3D_OK);
+        D3DSURFACE_DESC desc;
+        face->GetDesc(&desc);
+        EXPECT_EQ(desc.Usage, DWORD(D3DUSAGE_RENDERTARGET));
+        ASSERT_EQ(dev->SetRenderTarget(0, face), D3D_OK);
+        dev->Clear(0, nullptr, D3DCLEAR_TARGET, kFaceColor[f], 1.0f, 0);
+        if (f == D3DCUBEMAP_FACE_POSITIVE_Z) { // white on the left half of +Z
+            const D3DRECT left = {0, 0, 4, 8};
+            dev->Clear(1, &left, D3DCLEAR_TARGET, 0xffffffff, 1.0f, 0);
+        }
+        face->Release();
+    }
+    dev->SetRenderTarget(0, back);
+    back->Release();
+    showTextureOnly(dev);
+    dev->SetTexture(0, cube);
+    for (int f = 0; f < 4; ++f) {
+        const float d[4][3] = {{1, 0.1f, 0.2f}, {-1, 0.2f, 0.1f}, {0.1f, 1, 0.2f}, {0.2f, -1, 0.1f}};
+        EXPECT_EQ(sampleUvw(dev, d[f][0], d[f][1], d[f][2]), kFaceColor[f]) << f;
+    }
+    EXPECT_EQ(sampleUvw(dev, -0.5f, 0, 1), 0xffffffffu); // +Z's left half (u < 1/2: x < 0)
+    EXPECT_EQ(sampleUvw(dev, 0.5f, 0, 1), kFaceColor[4]);
+    // Its 1 x 1 level: +Z's average of white and magenta.
+    dev->SetSamplerState(0, D3DSAMP_MIPFILTER, D3DTEXF_POINT);
+    dev->SetSamplerState(0, D3DSAMP_MAXMIPLEVEL, 3);
+    EXPECT_TRUE(nearColor(sampleUvw(dev, 0, 0, 1), 0xffff80ff, 1));
+    EXPECT_EQ(sampleUvw(dev, 0, 0, -1), kFaceColor[5]);
+    dev->SetTexture(0, nullptr);
+    EXPECT_EQ(cube->Release(), 0u);
+    // Render targets are in the default pool only.
+    EXPECT_EQ(dev->CreateCubeTexture(8, 1, D3DUSAGE_RENDERTARGET, D3DFMT_X8R8G8B8, D3DPOOL_MANAGED, &cube, nullptr),
+              D3DERR_INVALIDCALL);
+}

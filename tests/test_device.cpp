@@ -204,7 +204,7 @@ TEST(Device, CapsAreHonest)
               D3D_OK);
     EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_RENDERTARGET | D3DUSAGE_AUTOGENMIPMAP,
                                          D3DRTYPE_TEXTURE, D3DFMT_A8R8G8B8),
-              D3DERR_NOTAVAILABLE); // rendered levels are not mipmapped yet
+              D3D_OK); // the sublevels follow the rendered level
     EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_RENDERTARGET, D3DRTYPE_TEXTURE,
                                          D3DFMT_DXT1),
               D3DERR_NOTAVAILABLE);
@@ -212,7 +212,7 @@ TEST(Device, CapsAreHonest)
               D3D_OK);
     EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_RENDERTARGET, D3DRTYPE_CUBETEXTURE,
                                          D3DFMT_A8R8G8B8),
-              D3DERR_NOTAVAILABLE); // faces are not drawn into yet
+              D3D_OK); // each face's levels are render targets
     EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, D3DUSAGE_AUTOGENMIPMAP,
                                          D3DRTYPE_VOLUMETEXTURE, D3DFMT_A8R8G8B8),
               D3DERR_NOTAVAILABLE);

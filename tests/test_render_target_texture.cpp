@@ -131,8 +131,10 @@ TEST(RenderTargetTexture, WhatD3D9Refuses)
               D3DERR_INVALIDCALL);
     EXPECT_EQ(dev->CreateTexture(16, 16, 1, D3DUSAGE_RENDERTARGET, D3DFMT_DXT1, D3DPOOL_DEFAULT, &t, nullptr),
               D3DERR_INVALIDCALL);
-    EXPECT_EQ(dev->CreateTexture(16, 16, 0, D3DUSAGE_RENDERTARGET | D3DUSAGE_AUTOGENMIPMAP, D3DFMT_A8R8G8B8,
+    EXPECT_EQ(dev->CreateTexture(16, 16, 2, D3DUSAGE_RENDERTARGET | D3DUSAGE_AUTOGENMIPMAP, D3DFMT_A8R8G8B8,
                                  D3DPOOL_DEFAULT, &t, nullptr),
+              D3DERR_INVALIDCALL); // AUTOGENMIPMAP: one level the application sees
+    EXPECT_EQ(dev->CreateTexture(16, 16, 6, D3DUSAGE_RENDERTARGET, D3DFMT_A8R8G8B8, D3DPOOL_DEFAULT, &t, nullptr),
               D3DERR_INVALIDCALL);
     ASSERT_EQ(dev->CreateTexture(16, 16, 0, D3DUSAGE_RENDERTARGET, D3DFMT_A8R8G8B8, D3DPOOL_DEFAULT, &t, nullptr), D3D_OK);
     EXPECT_EQ(t->GetLevelCount(), 5u);
@@ -184,4 +186,46 @@ TEST(RenderTargetTexture, UpdateSurfaceIntoATextureLevel)
     level->Release();
     source->Release();
     texture->Release();
+}
+
+TEST(RenderTargetTexture, AutoGenMipMapFollowsTheRenderedLevel)
+{
+    // The top level drawn into, the texture sampled through its smallest levels: they are
+    // the rendered picture averaged down (a half red, half blue picture gives purple).
+    TestDevice dev(16, 16, D3DFMT_D24S8);
+    ASSERT_TRUE(dev);
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    dev->SetRenderState(D3DRS_ZENABLE, FALSE);
+    dev->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+    IDirect3DTexture9 *rt = nullptr;
+    ASSERT_EQ(dev->CreateTexture(16, 16, 0, D3DUSAGE_RENDERTARGET | D3DUSAGE_AUTOGENMIPMAP, D3DFMT_X8R8G8B8,
+                                 D3DPOOL_DEFAULT, &rt, nullptr),
+              D3D_OK);
+    EXPECT_EQ(rt->GetLevelCount(), 1u);
+    IDirect3DSurface9 *level = levelOf(rt), *back = nullptr, *none = nullptr;
+    EXPECT_EQ(rt->GetSurfaceLevel(1, &none), D3DERR_INVALIDCALL);
+    dev->GetRenderTarget(0, &back);
+    ASSERT_EQ(dev->SetRenderTarget(0, level), D3D_OK);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xffff0000, 1.0f, 0);
+    const D3DRECT right = {8, 0, 16, 16};
+    dev->Clear(1, &right, D3DCLEAR_TARGET, 0xff0000ff, 1.0f, 0);
+    dev->SetRenderTarget(0, back);
+    dev->SetSamplerState(0, D3DSAMP_MIPFILTER, D3DTEXF_POINT);
+    dev->SetSamplerState(0, D3DSAMP_MAXMIPLEVEL, 4); // the 1 x 1 level
+    std::vector<uint32_t> px = drawTextured(dev, rt);
+    EXPECT_TRUE(nearColor(px[8 * 16 + 8], 0xff800080, 1));
+    dev->SetSamplerState(0, D3DSAMP_MAXMIPLEVEL, 1); // 8 x 8: still half and half
+    px = drawTextured(dev, rt);
+    EXPECT_TRUE(nearColor(px[8 * 16 + 2], 0xffff0000, 0));
+    EXPECT_TRUE(nearColor(px[8 * 16 + 13], 0xff0000ff, 0));
+    // Drawn into again: the sublevels follow.
+    dev->SetRenderTarget(0, level);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff00ff00, 1.0f, 0);
+    dev->SetRenderTarget(0, back);
+    dev->SetSamplerState(0, D3DSAMP_MAXMIPLEVEL, 4);
+    px = drawTextured(dev, rt);
+    EXPECT_TRUE(nearColor(px[8 * 16 + 8], 0xff00ff00, 0));
+    level->Release();
+    back->Release();
+    rt->Release();
 }

@@ -132,7 +132,36 @@ bool plainChain(UINT width, UINT height, UINT levels, DWORD usage, D3DPOOL pool,
     return true;
 }
 
+// A render-target texture's levels: in the default pool, in the formats render targets take;
+// every level drawable, or with AUTOGENMIPMAP level 0 only and the sublevels made from it.
+bool renderTargetChain(UINT width, UINT height, UINT levels, DWORD usage, D3DPOOL pool, D3DFORMAT format, UINT &visible,
+                       UINT &chain)
+{
+    if (pool != D3DPOOL_DEFAULT || !backend::isRenderTargetFormat(format) ||
+        (usage & ~DWORD(D3DUSAGE_RENDERTARGET | D3DUSAGE_AUTOGENMIPMAP | D3DUSAGE_SOFTWAREPROCESSING)))
+        return false;
+    const UINT full = fullMipCount(width, height);
+    if (levels > full) return false;
+    const bool autoGen = (usage & D3DUSAGE_AUTOGENMIPMAP) != 0;
+    if (autoGen && levels > 1) return false;
+    visible = autoGen ? 1 : (levels == 0 ? full : levels);
+    chain = autoGen ? full : visible;
+    return true;
+}
+
 } // namespace
+
+void Device9::adoptRenderTargetLevels(TextureImages &texture)
+{
+    for (UINT image = 0; image < texture.imageCount(); ++image)
+        for (UINT l = 0; l < texture.levelCount(); ++l) {
+            D3DSURFACE_DESC d;
+            texture.levelDesc(l, &d);
+            const backend::SurfaceDesc level{d.Width, d.Height, d.Format, false};
+            texture.adoptLevelSurface(image, l, new Surface9(this, backend_->createSurface(level), D3DUSAGE_RENDERTARGET,
+                                                             D3DPOOL_DEFAULT, false, &texture));
+        }
+}
 
 HRESULT Device9::CreateTexture(UINT width, UINT height, UINT levels, DWORD usage, D3DFORMAT format, D3DPOOL pool,
                                IDirect3DTexture9 **texture, HANDLE *shared)
@@ -147,24 +176,15 @@ HRESULT Device9::CreateTexture(UINT width, UINT height, UINT levels, DWORD usage
         return D3DERR_INVALIDCALL;
     }
     if (usage & D3DUSAGE_RENDERTARGET) {
-        // Render-target textures: in the default pool, in the formats render targets take,
-        // every level drawable (AUTOGENMIPMAP of a rendered level is not made yet).
-        if (pool != D3DPOOL_DEFAULT || !backend::isRenderTargetFormat(format) ||
-            (usage & ~DWORD(D3DUSAGE_RENDERTARGET | D3DUSAGE_SOFTWAREPROCESSING)))
-            return D3DERR_INVALIDCALL;
-        const UINT count = levels == 0 ? fullMipCount(width, height) : levels;
-        if (count > fullMipCount(width, height)) return D3DERR_INVALIDCALL;
+        UINT visible, chain;
+        if (!renderTargetChain(width, height, levels, usage, pool, format, visible, chain)) return D3DERR_INVALIDCALL;
         uint64_t bytes = 0;
-        for (UINT l = 0; l < count; ++l) bytes += uint64_t(std::max(1u, width >> l)) * std::max(1u, height >> l) * 8;
+        for (UINT l = 0; l < chain; ++l) bytes += uint64_t(std::max(1u, width >> l)) * std::max(1u, height >> l) * 8;
         return createWithin(pool, bytes, [&] {
-            backend::TextureDesc desc{width, height, count};
+            backend::TextureDesc desc{width, height, chain};
             desc.opaque = format == D3DFMT_X8R8G8B8;
-            auto *t = new Texture9(this, backend_->createTexture(desc), width, height, count, usage, format, pool);
-            for (UINT l = 0; l < count; ++l) {
-                const backend::SurfaceDesc level{std::max(1u, width >> l), std::max(1u, height >> l), format, false};
-                t->adoptLevelSurface(l, new Surface9(this, backend_->createSurface(level), D3DUSAGE_RENDERTARGET,
-                                                     D3DPOOL_DEFAULT, false, t));
-            }
+            auto *t = new Texture9(this, backend_->createTexture(desc), width, height, visible, usage, format, pool);
+            adoptRenderTargetLevels(*t);
             *texture = t;
         });
     }
@@ -186,9 +206,23 @@ HRESULT Device9::CreateCubeTexture(UINT edge, UINT levels, DWORD usage, D3DFORMA
     *texture = nullptr;
     if (shared || !validSize(edge, edge) || !isValidPool(pool)) return D3DERR_INVALIDCALL;
     if (!textureFormatInfo(format).supported) return D3DERR_INVALIDCALL;
-    if (usage & (D3DUSAGE_RENDERTARGET | D3DUSAGE_DEPTHSTENCIL)) { // CheckDeviceFormat says so too
-        notImplementedOnce("IDirect3DDevice9::CreateCubeTexture with D3DUSAGE_RENDERTARGET or DEPTHSTENCIL");
+    if (usage & D3DUSAGE_DEPTHSTENCIL) { // CheckDeviceFormat says so too
+        notImplementedOnce("IDirect3DDevice9::CreateCubeTexture with D3DUSAGE_DEPTHSTENCIL");
         return D3DERR_INVALIDCALL;
+    }
+    if (usage & D3DUSAGE_RENDERTARGET) { // each face's levels drawable, as a 2D one's
+        UINT visible, chain;
+        if (!renderTargetChain(edge, edge, levels, usage, pool, format, visible, chain)) return D3DERR_INVALIDCALL;
+        uint64_t bytes = 0;
+        for (UINT l = 0; l < chain; ++l) bytes += uint64_t(std::max(1u, edge >> l)) * std::max(1u, edge >> l) * 8 * 6;
+        return createWithin(pool, bytes, [&] {
+            backend::TextureDesc desc{edge, edge, chain};
+            desc.kind = backend::TextureKind::Cube;
+            desc.opaque = format == D3DFMT_X8R8G8B8;
+            auto *t = new CubeTexture9(this, backend_->createTexture(desc), edge, visible, usage, format, pool);
+            adoptRenderTargetLevels(*t);
+            *texture = t;
+        });
     }
     UINT visible, chain;
     if (!plainChain(edge, edge, levels, usage, pool, visible, chain)) return D3DERR_INVALIDCALL;

@@ -97,8 +97,8 @@ HRESULT Direct3D9::CheckDeviceFormat(UINT adapter, D3DDEVTYPE type, D3DFORMAT ad
     if (!isDisplayFormat(adapterFormat)) return D3DERR_NOTAVAILABLE;
     if (usage & D3DUSAGE_DEPTHSTENCIL)
         return resourceType == D3DRTYPE_SURFACE && backend::isDepthFormat(format) ? D3D_OK : D3DERR_NOTAVAILABLE;
-    if (usage & D3DUSAGE_RENDERTARGET) { // surfaces and textures (not AUTOGENMIPMAP ones yet)
-        const bool texture = resourceType == D3DRTYPE_TEXTURE && !(usage & D3DUSAGE_AUTOGENMIPMAP);
+    if (usage & D3DUSAGE_RENDERTARGET) { // surfaces, 2D and cube textures (AUTOGENMIPMAP too)
+        const bool texture = resourceType == D3DRTYPE_TEXTURE || resourceType == D3DRTYPE_CUBETEXTURE;
         return (resourceType == D3DRTYPE_SURFACE || texture) && backend::isRenderTargetFormat(format)
                    ? D3D_OK
                    : D3DERR_NOTAVAILABLE;

@@ -293,12 +293,15 @@ void TextureImages::replaceLevel(UINT image, UINT level, const std::vector<uint8
 backend::Texture &TextureImages::prepare()
 {
     if (usage_ & D3DUSAGE_RENDERTARGET) {
-        for (UINT i = 0; i < levels_; ++i) {
-            Level &l = at(0, i);
-            if (!l.surface || l.surface->contentSerial() == l.copiedSerial) continue;
-            owner_->backend().copyToTexture(l.surface->surface(), *texture_, i);
-            l.copiedSerial = l.surface->contentSerial();
-        }
+        for (UINT image = 0; image < imageCount(); ++image)
+            for (UINT i = 0; i < levels_; ++i) {
+                Level &l = at(image, i);
+                if (!l.surface || l.surface->contentSerial() == l.copiedSerial) continue;
+                owner_->backend().copyToTexture(l.surface->surface(), *texture_, image, i);
+                l.copiedSerial = l.surface->contentSerial();
+                // AUTOGENMIPMAP: the sublevels follow the level drawn into.
+                if (i == 0 && (usage_ & D3DUSAGE_AUTOGENMIPMAP)) texture_->generateSublevels(image);
+            }
         return *texture_;
     }
     const UINT chain = texture_->desc().levels;

@@ -67,7 +67,7 @@ public:
     HRESULT addDirtyBox(const D3DBOX *box);
 
     // A render-target texture's level: a render-target surface the device made for it.
-    void adoptLevelSurface(UINT level, Surface9 *surface) { at(0, level).surface = surface; }
+    void adoptLevelSurface(UINT image, UINT level, Surface9 *surface) { at(image, level).surface = surface; }
     // The bytes of a level (UpdateTexture copies them).
     const std::vector<uint8_t> &levelBytes(UINT image, UINT level) { return at(image, level).bytes; }
     void replaceLevel(UINT image, UINT level, const std::vector<uint8_t> &bytes);

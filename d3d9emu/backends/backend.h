@@ -75,6 +75,9 @@ public:
     // rows, a volume's slices one after another. Draws recorded before keep the pixels they
     // were recorded with.
     virtual void update(unsigned image, unsigned level, const uint32_t *argb) = 0;
+    // Makes levels 1 and up of an image from its level 0, each the 2x2 average of the one
+    // above (AUTOGENMIPMAP of a render-target texture, whose level 0 only the backend has).
+    virtual void generateSublevels(unsigned image) = 0;
 
 protected:
     explicit Texture(const TextureDesc &desc) : desc_(desc) {}
@@ -251,9 +254,10 @@ public:
     // Both surfaces have the same format, and the rectangles lie inside them.
     virtual void copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect) = 0;
     // A render target's pixels (A8R8G8B8 or X8R8G8B8, the level's size) into a texture's
-    // level: what a render-target texture samples after being drawn into. This one reads the
-    // surface back; a backend with images of its own copies them instead.
-    virtual void copyToTexture(Surface &src, Texture &dst, unsigned level);
+    // level of an image (a cube's face): what a render-target texture samples after being
+    // drawn into. This one reads the surface back; a backend with images of its own copies
+    // them instead.
+    virtual void copyToTexture(Surface &src, Texture &dst, unsigned image, unsigned level);
     // Waits until every earlier call has reached memory.
     virtual void wait() = 0;
     // Shows the back buffer in the device's window (an SDL_Window); false leaves that to

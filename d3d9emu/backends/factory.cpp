@@ -8,7 +8,7 @@
 
 namespace d3d9emu::backend {
 
-void Backend::copyToTexture(Surface &src, Texture &dst, unsigned level)
+void Backend::copyToTexture(Surface &src, Texture &dst, unsigned image, unsigned level)
 {
     const SurfaceDesc &d = src.desc();
     INT pitch = 0;
@@ -21,7 +21,7 @@ void Backend::copyToTexture(Surface &src, Texture &dst, unsigned level)
         for (UINT x = 0; x < d.width; ++x) argb[size_t(y) * d.width + x] |= alpha;
     }
     src.unlock();
-    dst.update(0, level, argb.data());
+    dst.update(image, level, argb.data());
 }
 
 uint64_t verticesFor(D3DPRIMITIVETYPE type, uint64_t count)

@@ -1,4 +1,5 @@
 #include "backends/cpu/texture_sampler.h"
+#include "formats/texture_formats.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +19,13 @@ void CpuTexture::update(unsigned image, unsigned level, const uint32_t *argb)
     if (image >= imagesOf(desc_.kind) || level >= desc_.levels) return;
     std::vector<uint32_t> &dst = images_[image * desc_.levels + level];
     std::copy(argb, argb + dst.size(), dst.begin());
+}
+
+void CpuTexture::generateSublevels(unsigned image)
+{
+    if (image >= imagesOf(desc_.kind) || desc_.kind == TextureKind::Volume) return;
+    for (unsigned l = 1; l < desc_.levels; ++l)
+        images_[image * desc_.levels + l] = halveArgb(images_[image * desc_.levels + l - 1], width(l - 1), height(l - 1));
 }
 
 CubeCoords cubeCoords(const double dir[3], const double *dx, const double *dy)

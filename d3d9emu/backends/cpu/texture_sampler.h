@@ -16,6 +16,7 @@ class CpuTexture final : public Texture {
 public:
     explicit CpuTexture(const TextureDesc &desc);
     void update(unsigned image, unsigned level, const uint32_t *argb) override;
+    void generateSublevels(unsigned image) override;
 
     uint32_t width(unsigned level) const { return std::max(1u, desc_.width >> level); }
     uint32_t height(unsigned level) const { return std::max(1u, desc_.height >> level); }

@@ -214,7 +214,8 @@ bool VulkanTexture::init()
     info.arrayLayers = imagesOf(desc_.kind);
     info.samples = VK_SAMPLE_COUNT_1_BIT;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
-    info.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    // (A source too: AUTOGENMIPMAP render targets blit their levels from level 0.)
+    info.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
     if (vkCreateImage(dev, &info, nullptr, &image_) != VK_SUCCESS) return false;
     VkMemoryRequirements req;
@@ -268,6 +269,26 @@ void VulkanTexture::update(unsigned image, unsigned level, const uint32_t *argb)
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, image, 1};
     region.imageExtent = {w, h, d};
     vkCmdCopyBufferToImage(cmd, staging.chunk->buffer, image_, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
+    owner_.barrier();
+    lastUse_ = owner_.device().recordingSerial();
+}
+
+void VulkanTexture::generateSublevels(unsigned image)
+{
+    if (image >= imagesOf(desc_.kind) || desc_.kind == TextureKind::Volume) return;
+    owner_.endRendering();
+    VkCommandBuffer cmd = owner_.device().commands();
+    for (unsigned l = 1; l < desc_.levels; ++l) {
+        owner_.barrier(); // the level above is written
+        VkImageBlit blit{};
+        blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, l - 1, image, 1};
+        blit.srcOffsets[1] = {int32_t(std::max(1u, desc_.width >> (l - 1))), int32_t(std::max(1u, desc_.height >> (l - 1))), 1};
+        blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, l, image, 1};
+        blit.dstOffsets[1] = {int32_t(std::max(1u, desc_.width >> l)), int32_t(std::max(1u, desc_.height >> l)), 1};
+        // Halving with a linear filter samples between each 2x2 block's texels: their average.
+        vkCmdBlitImage(cmd, image_, VK_IMAGE_LAYOUT_GENERAL, image_, VK_IMAGE_LAYOUT_GENERAL, 1, &blit,
+                       VK_FILTER_LINEAR);
+    }
     owner_.barrier();
     lastUse_ = owner_.device().recordingSerial();
 }
@@ -602,7 +623,7 @@ bool VulkanBackend::ensureImage(VulkanSurface &s)
 }
 
 // Image to image in the batch being recorded: no readback, and draws after it sample the new pixels.
-void VulkanBackend::copyToTexture(Surface &src, Texture &dst, unsigned level)
+void VulkanBackend::copyToTexture(Surface &src, Texture &dst, unsigned image, unsigned level)
 {
     auto &s = static_cast<VulkanSurface &>(src);
     auto &t = static_cast<VulkanTexture &>(dst);
@@ -613,7 +634,7 @@ void VulkanBackend::copyToTexture(Surface &src, Texture &dst, unsigned level)
     barrier();
     VkImageCopy region{};
     region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+    region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, image, 1};
     region.extent = {d.width, d.height, 1};
     vkCmdCopyImage(device_->commands(), s.image_, VK_IMAGE_LAYOUT_GENERAL, t.image_, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
     barrier();

@@ -85,6 +85,7 @@ public:
     ~VulkanTexture() override;
     bool init();
     void update(unsigned image, unsigned level, const uint32_t *argb) override;
+    void generateSublevels(unsigned image) override;
 
 private:
     friend class VulkanBackend;
@@ -108,7 +109,7 @@ public:
     void clear(const ClearCall &call) override;
     void draw(const DrawCall &call) override;
     void copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect) override;
-    void copyToTexture(Surface &src, Texture &dst, unsigned level) override;
+    void copyToTexture(Surface &src, Texture &dst, unsigned image, unsigned level) override;
     void wait() override;
     bool present(Surface &backBuffer, HWND window) override;
     Statistics statistics() const override;
