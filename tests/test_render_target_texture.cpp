@@ -188,6 +188,69 @@ TEST(RenderTargetTexture, UpdateSurfaceIntoATextureLevel)
     texture->Release();
 }
 
+// UpdateSurface of compressed levels (whole 4x4 blocks, copied as they are), and out of a
+// system-memory texture's level into a render target.
+TEST(RenderTargetTexture, UpdateSurfaceOfCompressedLevelsAndIntoSurfaces)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    dev->SetRenderState(D3DRS_ZENABLE, FALSE);
+    dev->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+    IDirect3DTexture9 *staging = nullptr, *texture = nullptr;
+    ASSERT_EQ(dev->CreateTexture(16, 16, 1, 0, D3DFMT_DXT1, D3DPOOL_SYSTEMMEM, &staging, nullptr), D3D_OK);
+    ASSERT_EQ(dev->CreateTexture(16, 16, 1, 0, D3DFMT_DXT1, D3DPOOL_DEFAULT, &texture, nullptr), D3D_OK);
+    // Every block of the staging texture a solid colour: color0 = color1, indices 0.
+    D3DLOCKED_RECT lr;
+    ASSERT_EQ(staging->LockRect(0, &lr, nullptr, 0), D3D_OK);
+    for (int by = 0; by < 4; ++by)
+        for (int bx = 0; bx < 4; ++bx) {
+            uint8_t *block = static_cast<uint8_t *>(lr.pBits) + by * lr.Pitch + bx * 8;
+            const uint16_t c = bx == 1 && by == 2 ? 0xF800 : 0x07E0; // block (1, 2) red, the rest green
+            std::memcpy(block, &c, 2);
+            std::memcpy(block + 2, &c, 2);
+            std::memset(block + 4, 0, 4);
+        }
+    staging->UnlockRect(0);
+    IDirect3DSurface9 *from = levelOf(staging), *to = levelOf(texture);
+    const RECT blocks = {4, 8, 8, 12}; // block (1, 2)
+    const POINT corner = {0, 0};
+    ASSERT_EQ(dev->UpdateSurface(from, &blocks, to, &corner), D3D_OK);
+    std::vector<uint32_t> px = drawTextured(dev, texture);
+    EXPECT_EQ(px[1 * 16 + 1] & 0xffffff, 0xff0000u); // the red block, at the corner
+    EXPECT_EQ(px[1 * 16 + 6] & 0xffffff, 0x000000u); // the rest as it was: zero blocks
+    const RECT unaligned = {2, 0, 6, 4};
+    EXPECT_EQ(dev->UpdateSurface(from, &unaligned, to, &corner), D3DERR_INVALIDCALL);
+    ASSERT_EQ(dev->UpdateSurface(from, nullptr, to, nullptr), D3D_OK);
+    px = drawTextured(dev, texture);
+    EXPECT_EQ(px[9 * 16 + 5] & 0xffffff, 0xff0000u);
+    EXPECT_EQ(px[1 * 16 + 1] & 0xffffff, 0x00ff00u);
+    from->Release();
+    to->Release();
+
+    // An uncompressed system-memory texture's level into a render target.
+    IDirect3DTexture9 *plain = nullptr;
+    ASSERT_EQ(dev->CreateTexture(8, 8, 1, 0, D3DFMT_X8R8G8B8, D3DPOOL_SYSTEMMEM, &plain, nullptr), D3D_OK);
+    plain->LockRect(0, &lr, nullptr, 0);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x)
+            reinterpret_cast<uint32_t *>(static_cast<uint8_t *>(lr.pBits) + y * lr.Pitch)[x] = 0xff2040c0;
+    plain->UnlockRect(0);
+    IDirect3DSurface9 *level = levelOf(plain), *back = nullptr;
+    dev->GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO, &back);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 1.0f, 0);
+    const RECT part = {0, 0, 4, 4};
+    const POINT at = {10, 10};
+    ASSERT_EQ(dev->UpdateSurface(level, &part, back, &at), D3D_OK);
+    px = dev.readBack();
+    EXPECT_EQ(px[11 * 16 + 11] & 0xffffff, 0x2040c0u);
+    EXPECT_EQ(px[9 * 16 + 9] & 0xffffff, 0x000000u);
+    level->Release();
+    back->Release();
+    plain->Release();
+    staging->Release();
+    texture->Release();
+}
+
 TEST(RenderTargetTexture, AutoGenMipMapFollowsTheRenderedLevel)
 {
     // The top level drawn into, the texture sampled through its smallest levels: they are

@@ -340,13 +340,30 @@ HRESULT Device9::UpdateSurface(IDirect3DSurface9 *srcSurface, const RECT *srcRec
     const LONG x = dstPoint ? dstPoint->x : 0, y = dstPoint ? dstPoint->y : 0;
     const RECT d = {x, y, x + (s.right - s.left), y + (s.bottom - s.top)};
     if (x < 0 || y < 0 || UINT(d.right) > b.width || UINT(d.bottom) > b.height) return D3DERR_INVALIDCALL;
-    if (src->isTextureLevel() || dst->isTextureLevel()) { // a texture's memory on one side: copied here
-        if (!dst->isTextureLevel()) return D3DERR_INVALIDCALL; // (a system-memory texture into a surface: not yet)
+    if (dst->isTextureLevel()) { // into a texture's memory: copied here, in its format's rows
         D3DLOCKED_RECT from;
         if (FAILED(src->LockRect(&from, &s, D3DLOCK_READONLY))) return D3DERR_INVALIDCALL;
         const bool written = dst->container()->writeLevel(dst, d, static_cast<uint8_t *>(from.pBits), from.Pitch);
         src->UnlockRect();
         return written ? D3D_OK : D3DERR_INVALIDCALL;
+    }
+    if (src->isTextureLevel()) { // a system-memory texture's level into a surface: through a surface of the backend
+        if (textureFormatInfo(a.format).compressed || !backend::bytesPerPixel(a.format)) return D3DERR_INVALIDCALL;
+        D3DLOCKED_RECT from;
+        if (FAILED(src->LockRect(&from, &s, D3DLOCK_READONLY))) return D3DERR_INVALIDCALL;
+        const UINT w = UINT(s.right - s.left), h = UINT(s.bottom - s.top);
+        std::unique_ptr<backend::Surface> staging = backend_->createSurface(backend::SurfaceDesc{w, h, a.format, false});
+        INT pitch = 0;
+        if (uint8_t *to = staging->lock(nullptr, 0, &pitch)) {
+            for (UINT y = 0; y < h; ++y)
+                std::memcpy(to + size_t(y) * pitch, static_cast<uint8_t *>(from.pBits) + size_t(y) * from.Pitch,
+                            size_t(w) * backend::bytesPerPixel(a.format));
+            staging->unlock();
+        }
+        src->UnlockRect();
+        backend_->copy(*staging, nullptr, dst->surface(), &d);
+        dst->touch();
+        return D3D_OK;
     }
     backend_->copy(src->surface(), &s, dst->surface(), &d);
     dst->touch();

@@ -237,15 +237,17 @@ void TextureImages::unlockLevel(UINT image, UINT level)
 bool TextureImages::writeLevel(const Surface9 *surface, const RECT &rect, const uint8_t *src, INT srcPitch)
 {
     const TextureFormatInfo f = textureFormatInfo(format_);
-    if (f.compressed || (usage_ & D3DUSAGE_RENDERTARGET)) return false;
+    if (usage_ & D3DUSAGE_RENDERTARGET) return false;
     for (UINT i = 0; i < images_.size(); ++i) {
         Level &l = images_[i];
         if (l.surface != surface) continue;
-        if (l.locked || !validRect(l, &rect)) return false;
-        const size_t row = size_t(rect.right - rect.left) * f.bytes;
-        for (LONG y = rect.top; y < rect.bottom; ++y)
-            std::memcpy(l.bytes.data() + size_t(y) * l.pitch + size_t(rect.left) * f.bytes,
-                        src + size_t(y - rect.top) * srcPitch, row);
+        if (l.locked || !validRect(l, &rect)) return false; // (compressed: whole blocks)
+        // Rows of texels, or of 4x4 blocks for the compressed formats (f.bytes a block's).
+        const LONG unit = f.compressed ? 4 : 1;
+        const size_t row = size_t((rect.right - rect.left + unit - 1) / unit) * f.bytes;
+        for (LONG y = rect.top / unit; y < (rect.bottom + unit - 1) / unit; ++y)
+            std::memcpy(l.bytes.data() + size_t(y) * l.pitch + size_t(rect.left / unit) * f.bytes,
+                        src + size_t(y - rect.top / unit) * srcPitch, row);
         l.dirty = true;
         changed(i % levels_);
         return true;

@@ -73,7 +73,8 @@ public:
     void replaceLevel(UINT image, UINT level, const std::vector<uint8_t> &bytes);
 
     // UpdateSurface into the level whose surface is `level`: rows of `rect`'s width from
-    // `src`. False for a compressed format, a render target or a rectangle outside the level.
+    // `src` (compressed formats: rows of 4x4 blocks). False for a render target, or a
+    // rectangle outside the level or not of whole blocks.
     bool writeLevel(const Surface9 *level, const RECT &rect, const uint8_t *src, INT srcPitch);
 
     // The level memory a level surface's lock returns (null where D3D9 refuses the lock).
