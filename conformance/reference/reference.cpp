@@ -1040,8 +1040,42 @@ Image renderIdealCylinder(const Scene &s, size_t frame)
     return image;
 }
 
-Image renderReference(const Scene &s, size_t frame)
+// Vertex blending as D3D9 defines it for fixed function: a vertex's position and normal
+// through each of its world matrices (the normal through the matrix's inverse transpose),
+// weighted (the last weight 1 minus the others) and summed, in world space; the scene then
+// drawn with an identity world matrix.
+Scene blendedInWorld(const Scene &in)
 {
+    Scene s = in;
+    const size_t n = in.blendMatrices.size();
+    std::vector<std::array<double, 9>> normals(n);
+    for (size_t k = 0; k < n; ++k) normalMatrix(in.blendMatrices[k].data(), normals[k].data());
+    for (Vertex &v : s.vertices) {
+        double weight[4] = {0, 0, 0, 0}, rest = 1;
+        for (size_t k = 0; k + 1 < n; ++k) weight[k] = v.weights[k], rest -= v.weights[k];
+        weight[n - 1] = rest;
+        const double p[4] = {v.position[0], v.position[1], v.position[2], 1};
+        double position[4] = {0, 0, 0, 0}, normal[3] = {0, 0, 0};
+        for (size_t k = 0; k < n; ++k) {
+            double q[4];
+            transform(p, in.blendMatrices[k].data(), q);
+            for (int c = 0; c < 4; ++c) position[c] += weight[k] * q[c];
+            const double *m = normals[k].data();
+            for (int c = 0; c < 3; ++c)
+                normal[c] += weight[k] * (v.normal[0] * m[c] + v.normal[1] * m[3 + c] + v.normal[2] * m[6 + c]);
+        }
+        for (int c = 0; c < 3; ++c) v.position[c] = position[c] / position[3], v.normal[c] = normal[c];
+    }
+    static const double identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    std::copy(identity, identity + 16, s.world);
+    s.blendMatrices.clear();
+    return s;
+}
+
+Image renderReference(const Scene &scene, size_t frame)
+{
+    if (!scene.blendMatrices.empty()) return renderReference(blendedInWorld(scene), frame);
+    const Scene &s = scene;
     Image image = blankImage(s);
     Target target(s, image);
     const Pipeline pipeline(s, s.lightsOf(frame));

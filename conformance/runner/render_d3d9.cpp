@@ -228,7 +228,9 @@ D3D9Renderer::D3D9Renderer(const std::string &method, const Scene &scene) : impl
                                              &m.device)))
         throw std::runtime_error("no device on backend " + backend);
 
-    m.fvf = scene.transformed ? D3DFVF_XYZRHW : D3DFVF_XYZ;
+    const size_t weights = scene.blendMatrices.empty() ? 0 : scene.blendMatrices.size() - 1;
+    const DWORD blendFvf[4] = {D3DFVF_XYZ, D3DFVF_XYZB1, D3DFVF_XYZB2, D3DFVF_XYZB3};
+    m.fvf = scene.transformed ? D3DFVF_XYZRHW : blendFvf[weights];
     if (scene.hasNormal && !scene.transformed) m.fvf |= D3DFVF_NORMAL;
     if (scene.hasDiffuse) m.fvf |= D3DFVF_DIFFUSE;
     if (scene.hasSpecular) m.fvf |= D3DFVF_SPECULAR;
@@ -245,6 +247,10 @@ D3D9Renderer::D3D9Renderer(const std::string &method, const Scene &scene) : impl
         };
         const float p[4] = {float(v.position[0]), float(v.position[1]), float(v.position[2]), float(v.position[3])};
         put(p, scene.transformed ? 16 : 12);
+        for (size_t i = 0; i < weights; ++i) {
+            const float w = float(v.weights[i]);
+            put(&w, 4);
+        }
         if (m.fvf & D3DFVF_NORMAL) {
             const float n[3] = {float(v.normal[0]), float(v.normal[1]), float(v.normal[2])};
             put(n, 12);
@@ -411,6 +417,9 @@ void D3D9Renderer::draw(size_t frame, uint32_t clearColor)
     Impl &m = *impl_;
     const Scene &s = *m.scene;
     IDirect3DDevice9 *d = m.device;
+    IDirect3DStateBlock9 *block = nullptr;
+    if (s.stateBlock == "recorded" && FAILED(d->BeginStateBlock()))
+        throw std::runtime_error(s.name + ": BeginStateBlock failed");
     for (const auto &[name, value] : s.renderStates) {
         auto it = kStates.find(name);
         if (it == kStates.end()) throw std::runtime_error(s.name + ": unknown render state " + name);
@@ -433,6 +442,11 @@ void D3D9Renderer::draw(size_t frame, uint32_t clearColor)
     d->SetTransform(D3DTS_TEXTURE0, &textureMatrix);
     const D3DMATRIX world = matrixOf(s.world), view = matrixOf(s.view), projection = matrixOf(s.projection);
     d->SetTransform(D3DTS_WORLD, &world);
+    for (size_t i = 0; i < s.blendMatrices.size(); ++i) { // WORLDMATRIX(0) is the world matrix
+        const D3DMATRIX blend = matrixOf(s.blendMatrices[i].data());
+        d->SetTransform(D3DTS_WORLDMATRIX(i), &blend);
+    }
+    if (!s.blendMatrices.empty()) d->SetRenderState(D3DRS_VERTEXBLEND, DWORD(s.blendMatrices.size() - 1));
     d->SetTransform(D3DTS_VIEW, &view);
     d->SetTransform(D3DTS_PROJECTION, &projection);
     D3DMATERIAL9 mat = {colorValue(s.material.diffuse), colorValue(s.material.ambient), colorValue(s.material.specular),
@@ -460,6 +474,30 @@ void D3D9Renderer::draw(size_t frame, uint32_t clearColor)
         const float plane[4] = {float(s.clipPlanes[i][0]), float(s.clipPlanes[i][1]), float(s.clipPlanes[i][2]),
                                 float(s.clipPlanes[i][3])};
         d->SetClipPlane(DWORD(i), plane);
+    }
+    if (s.stateBlock == "recorded") {
+        if (FAILED(d->EndStateBlock(&block))) throw std::runtime_error(s.name + ": EndStateBlock failed");
+    } else if (s.stateBlock == "captured") {
+        if (FAILED(d->CreateStateBlock(D3DSBT_ALL, &block))) throw std::runtime_error(s.name + ": CreateStateBlock failed");
+        // Spoiled: what the block must put back.
+        const D3DMATRIX spoiled = {{{2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 1, 1, 1, 1}}};
+        d->SetTransform(D3DTS_WORLD, &spoiled);
+        d->SetTransform(D3DTS_VIEW, &spoiled);
+        d->SetTransform(D3DTS_TEXTURE0, &spoiled);
+        d->SetRenderState(D3DRS_LIGHTING, !s.state("LIGHTING", TRUE));
+        d->SetRenderState(D3DRS_CULLMODE, D3DCULL_CW);
+        d->SetRenderState(D3DRS_FOGENABLE, TRUE);
+        const D3DMATERIAL9 black = {};
+        d->SetMaterial(&black);
+        for (const Light &l : s.lightsOf(frame)) d->LightEnable(l.index, !l.enabled);
+        for (DWORD st = 0; st < 8; ++st) d->SetTexture(st, nullptr);
+        d->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_DISABLE);
+    } else if (!s.stateBlock.empty()) {
+        throw std::runtime_error(s.name + ": unknown state_block " + s.stateBlock);
+    }
+    if (block) {
+        block->Apply();
+        block->Release();
     }
     d->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL, clearColor, 1.0f, 0);
     d->BeginScene();

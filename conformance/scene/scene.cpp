@@ -104,10 +104,19 @@ Scene loadScene(const std::string &path)
             x.specular = v.value("s", 0u);
             if (v.contains("t"))
                 for (size_t i = 0; i < v["t"].size() && i < 4; ++i) x.tex[i] = number(v["t"][i]);
+            if (v.contains("b"))
+                for (size_t i = 0; i < v["b"].size() && i < 3; ++i) x.weights[i] = number(v["b"][i]);
             s.vertices.push_back(x);
         }
         if (j.contains("indices")) s.indices = j["indices"].get<std::vector<uint32_t>>();
         s.streams = j.value("streams", "");
+        s.stateBlock = j.value("state_block", "");
+        if (j.contains("blend_matrices"))
+            for (const json &m : j["blend_matrices"]) {
+                std::array<double, 16> x{};
+                for (size_t i = 0; i < 16; ++i) x[i] = number(m.at(i));
+                s.blendMatrices.push_back(x);
+            }
         if (j.contains("clipPlanes"))
             for (const json &p : j["clipPlanes"]) {
                 std::array<double, 4> plane{};

@@ -36,6 +36,7 @@ struct Vertex {
     double normal[3] = {0, 0, 0};
     uint32_t diffuse = 0xFFFFFFFFu, specular = 0; // D3DCOLOR
     double tex[4] = {0, 0, 0, 0}; // texture coordinate set 0
+    double weights[3] = {0, 0, 0}; // vertex blending: one fewer than Scene::blendMatrices
 };
 
 // A texture bound to a stage: its levels, largest first, rows top to bottom, one word a
@@ -88,8 +89,15 @@ struct Scene {
     // coordinates); "packed" one stream of declaration types (SHORT4N normal, UBYTE4N
     // diffuse, FLOAT4 specular). The reference reads the same vertices as doubles.
     std::string streams;
+    // How the runner sets the states: "" directly; "recorded" between BeginStateBlock and
+    // EndStateBlock, then Apply; "captured" directly, then CreateStateBlock(D3DSBT_ALL),
+    // then states spoiled, then Apply. The reference reads the states as they are.
+    std::string stateBlock;
     // User clip planes (SetClipPlane, world space), enabled by the CLIPPLANEENABLE state.
     std::vector<std::array<double, 4>> clipPlanes;
+    // Vertex blending: D3DTS_WORLDMATRIX(0..n-1), n - 1 weights a vertex (D3DFVF_XYZBn,
+    // D3DRS_VERTEXBLEND = n - 1); empty: none, and `world` is the world matrix.
+    std::vector<std::array<double, 16>> blendMatrices;
     std::vector<double> d3dxArgs;
     std::vector<Text> texts; // drawn after the primitives
     double world[16], view[16], projection[16];

@@ -858,6 +858,80 @@ def streams(scenes):
     return out
 
 
+def vertex_blending():
+    """Vertex blending: a lit sphere whose vertices are weighted between two, three and four
+    world matrices (rotations, a scale, a translation; the weights vary over the sphere), the
+    normals blended with them (lighting and camera-space-normal texgen show them), and a
+    tube bent at its middle by two bones, the textbook skinned arm."""
+    out = []
+    sv, si = sphere(16, 32)
+    def rot_z(a):
+        c, s_ = math.cos(a), math.sin(a)
+        return [c, s_, 0, 0, -s_, c, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]
+    mats = [rotation_y(0.4), mul(rot_z(0.5), [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0.3, 0.1, 0, 1]),
+            scaling(0.6, 1.3, 0.8), mul(rotation_x(-0.6), [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -0.2, -0.2, 0.1, 1])]
+    lit = {"AMBIENT": 0xFF202020, "SPECULARENABLE": 1, "NORMALIZENORMALS": 1}
+    for n in (2, 3, 4):
+        verts = json.loads(json.dumps(sv))
+        for v in verts:
+            x, y, z = v["p"]
+            w = [0.5 + 0.5 * x, 0.25 + 0.25 * y, 0.2 + 0.1 * z][:n - 1]  # the last matrix gets the rest
+            v["b"] = w
+        out.append(scene(f"blend_{n - 1}_weights_lit", category="blend", vertices=verts, indices=si,
+                         fvf={"normal": True}, lights=[light(DIRECTIONAL), light(POINT, 1)], states=lit,
+                         blend_matrices=mats[:n]))
+    verts = json.loads(json.dumps(sv))
+    for v in verts:
+        v["b"] = [0.5 + 0.5 * v["p"][1]]
+    to_unit = [0.4, 0, 0, 0, 0, -0.4, 0, 0, 0, 0, 1, 0, 0.5, 0.5, 0, 1]
+    out.append(scene("blend_1_weight_normal_texgen", category="blend", vertices=verts, indices=si,
+                     fvf={"normal": True}, states={"LIGHTING": 0, "NORMALIZENORMALS": 1}, textures=[texture()],
+                     stages=[{"COLOROP": TOP["selectarg1"], "COLORARG1": TA_TEXTURE, "TEXCOORDINDEX": 1 << 16,
+                              "TEXTURETRANSFORMFLAGS": 2}],
+                     samplers=[{"MINFILTER": TEXF_LINEAR, "MAGFILTER": TEXF_LINEAR}], texture_matrix=to_unit,
+                     blend_matrices=mats[:2], tolerance=3))
+    # The arm: a tube along x from -1.5 to 1.5, weighted from the shoulder bone (x < 0) to
+    # the elbow bone, bent 50 degrees at x = 0.
+    rings, seg = 12, 16
+    arm, ai = [], []
+    for i in range(rings + 1):
+        x = -1.5 + 3.0 * i / rings
+        for j in range(seg + 1):
+            th = 2 * math.pi * j / seg
+            n = [0.0, math.cos(th), math.sin(th)]
+            w = min(1.0, max(0.0, 0.5 - x / 1.0))  # 1 at the shoulder, 0 past the elbow
+            arm.append({"p": [x, 0.35 * n[1], 0.35 * n[2]], "n": n, "b": [w]})
+    for i in range(rings):
+        for j in range(seg):
+            a, b = i * (seg + 1) + j, (i + 1) * (seg + 1) + j
+            ai += [a, b, a + 1, a + 1, b, b + 1]
+    bend = rot_z(0.87)
+    out.append(scene("blend_skinned_arm", category="blend", vertices=arm, indices=ai, fvf={"normal": True},
+                     lights=[light(DIRECTIONAL)], states=lit, blend_matrices=[identity(), bend]))
+    return out
+
+
+def state_blocks(scenes):
+    """Scenes of the other categories with their states set through state blocks: recorded
+    between BeginStateBlock and EndStateBlock then applied, and captured (D3DSBT_ALL) then
+    applied over spoiled states. The reference reads the states as they are."""
+    chosen = ["ffp_spot_lv1_spec1_specular-color2_norm1", "lights_8_mixed_sparse_indices", "fog_from_specular_alpha",
+              "stage_op_modulate", "texgen_cameraspacereflectionvector_localviewer1", "clip_two_planes",
+              "cube_reflection_turned_sphere", "volume_solid_sphere", "raster_depth_bias"]
+    by_name = {s["name"]: s for s in scenes}
+    out = []
+    for name in chosen:
+        if name not in by_name:
+            continue
+        for how in ("recorded", "captured"):
+            s = json.loads(json.dumps(by_name[name]))
+            s["name"] = f"stateblock_{how}_{name}"
+            s["category"] = "stateblock"
+            s["state_block"] = how
+            out.append(s)
+    return out
+
+
 def main():
     outdir = sys.argv[1]
     os.makedirs(outdir, exist_ok=True)
@@ -865,8 +939,8 @@ def main():
         if old.endswith(".json"):
             os.remove(os.path.join(outdir, old))
     scenes = (ffp_cross() + one_at_a_time() + raster() + stability() + series() + pixel_pipeline() + d3dx_shapes()
-              + d3dx_text() + clip_planes() + cube_maps() + volume_maps())
-    scenes += streams(scenes)
+              + d3dx_text() + clip_planes() + cube_maps() + volume_maps() + vertex_blending())
+    scenes += streams(scenes) + state_blocks(scenes)
     names = set()
     for s in scenes:
         assert s["name"] not in names, s["name"]
