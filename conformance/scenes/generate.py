@@ -838,24 +838,29 @@ def volume_maps():
     return out
 
 
+def variants(scenes, chosen, category, field, values):
+    """Copies of the chosen scenes, one for each value of `field`, named category_value_name."""
+    by_name = {s["name"]: s for s in scenes}
+    out = []
+    for name in chosen:
+        for value in values:
+            s = json.loads(json.dumps(by_name[name]))
+            s["name"] = f"{category}_{value}_{name}"
+            s["category"] = category
+            s[field] = value
+            out.append(s)
+    return out
+
+
 def streams(scenes):
     """Scenes of the other categories drawn again through vertex declarations: over three
     streams, and packed in declaration types (SHORT4N normals, UBYTE4N diffuse, FLOAT4
     specular). The reference reads the vertices as it always does."""
-    chosen = ["ffp_spot_lv1_spec1_specular-color2_norm1", "ffp_point_lv0_spec1_diffuse-color1_norm0",
-              "lights_8_mixed_sparse_indices", "lighting_off_vertex_colors", "fog_from_specular_alpha",
-              "stage_op_modulate", "stage_arg_specular", "texgen_cameraspacereflectionvector_localviewer1",
-              "sampler_trilinear_perspective_floor"]
-    by_name = {s["name"]: s for s in scenes}
-    out = []
-    for name in chosen:
-        for layout in ("three", "packed"):
-            s = json.loads(json.dumps(by_name[name]))
-            s["name"] = f"streams_{layout}_{name}"
-            s["category"] = "streams"
-            s["streams"] = layout
-            out.append(s)
-    return out
+    return variants(scenes, ["ffp_spot_lv1_spec1_specular-color2_norm1", "ffp_point_lv0_spec1_diffuse-color1_norm0",
+                             "lights_8_mixed_sparse_indices", "lighting_off_vertex_colors", "fog_from_specular_alpha",
+                             "stage_op_modulate", "stage_arg_specular",
+                             "texgen_cameraspacereflectionvector_localviewer1", "sampler_trilinear_perspective_floor"],
+                    "streams", "streams", ("three", "packed"))
 
 
 def vertex_blending():
@@ -915,21 +920,11 @@ def state_blocks(scenes):
     """Scenes of the other categories with their states set through state blocks: recorded
     between BeginStateBlock and EndStateBlock then applied, and captured (D3DSBT_ALL) then
     applied over spoiled states. The reference reads the states as they are."""
-    chosen = ["ffp_spot_lv1_spec1_specular-color2_norm1", "lights_8_mixed_sparse_indices", "fog_from_specular_alpha",
-              "stage_op_modulate", "texgen_cameraspacereflectionvector_localviewer1", "clip_two_planes",
-              "cube_reflection_turned_sphere", "volume_solid_sphere", "raster_depth_bias"]
-    by_name = {s["name"]: s for s in scenes}
-    out = []
-    for name in chosen:
-        if name not in by_name:
-            continue
-        for how in ("recorded", "captured"):
-            s = json.loads(json.dumps(by_name[name]))
-            s["name"] = f"stateblock_{how}_{name}"
-            s["category"] = "stateblock"
-            s["state_block"] = how
-            out.append(s)
-    return out
+    return variants(scenes, ["ffp_spot_lv1_spec1_specular-color2_norm1", "lights_8_mixed_sparse_indices",
+                             "fog_from_specular_alpha", "stage_op_modulate",
+                             "texgen_cameraspacereflectionvector_localviewer1", "clip_two_planes",
+                             "cube_reflection_turned_sphere", "volume_solid_sphere"],
+                    "stateblock", "state_block", ("recorded", "captured"))
 
 
 def main():
