@@ -112,7 +112,12 @@ TEST(Points, ScaledByDistance)
     const V far = {0.6f, 0.4f, 16.0f, 0xffffffff};
     const Box f = litBox(drawPoints(dev, &far, 1, sizeof far), 64);
     EXPECT_NEAR(f.x1 - f.x0 + 1, expected / 2, 1.0f);
-    // Scale off: POINTSIZE as it is, one pixel.
+    // A POINTSIZE below POINTSIZE_MIN is scaled as it is, and only the result clamped:
+    // 0.5 at the near point is half as wide (not the minimum's 1 scaled).
+    dev->SetRenderState(D3DRS_POINTSIZE, bits(0.5f));
+    const Box h = litBox(drawPoints(dev, &near, 1, sizeof near), 64);
+    EXPECT_NEAR(h.x1 - h.x0 + 1, expected / 2, 1.0f);
+    // Scale off: POINTSIZE clamped to the minimum, one pixel.
     dev->SetRenderState(D3DRS_POINTSCALEENABLE, FALSE);
     EXPECT_EQ(litBox(drawPoints(dev, &near, 1, sizeof near), 64).count, 1);
 }

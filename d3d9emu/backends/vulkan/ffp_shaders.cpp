@@ -106,6 +106,7 @@ void fillUniforms(const DrawCall &call, uint32_t targetWidth, uint32_t targetHei
     u.pointScale[2] = call.output.pointScaleC;
     u.pointRange[0] = call.output.pointSizeMin;
     u.pointRange[1] = call.output.pointSizeMax;
+    u.pointRange[2] = call.output.pointSize; // scaled before the clamp: a size below the minimum counts
     u.target[3] = c.materialPower;
     // Filled triangles are snapped as the CPU backend snaps them; its lines and points are not.
     const bool triangles = call.primitive == D3DPT_TRIANGLELIST || call.primitive == D3DPT_TRIANGLESTRIP ||
@@ -695,7 +696,7 @@ std::string vertexShaderGlsl(const ShaderKey &shader)
     if (shader.pointSizeAttribute || shader.pointScale) { // pointSizeOf() in backend.h, per vertex
         w.line("{");
         w.push();
-        w.line(shader.pointSizeAttribute ? "float size = inPointSize;" : "float size = u.target.z;");
+        w.line(shader.pointSizeAttribute ? "float size = inPointSize;" : "float size = u.pointRange.z;");
         if (shader.pointScale) {
             w.line("float d = length((u.worldView * vec4(inPosition.xyz, 1.0)).xyz);");
             w.line("size = u.viewport.w * size * sqrt(1.0 / (u.pointScale.x + u.pointScale.y * d + u.pointScale.z * d * d));");

@@ -68,7 +68,7 @@ struct FfpUniforms {
     float bumpLuminance[kMaxTextureStages][4]; // BUMPENVLSCALE, BUMPENVLOFFSET
     float clipPlanes[kMaxClipPlanes][4];       // in clip space (FfpConstants::clipPlanes)
     float pointScale[4];                       // D3DRS_POINTSCALE_A, B, C
-    float pointRange[4];                       // D3DRS_POINTSIZE_MIN, MAX (at most 64)
+    float pointRange[4];                       // D3DRS_POINTSIZE_MIN, MAX (at most 64), POINTSIZE
 };
 
 enum : int32_t { kUberLighting = 1, kUberSpecular = 2, kUberLocalViewer = 4, kUberNormalize = 8, kUberAddSpecular = 16 };
