@@ -113,7 +113,17 @@ struct Lit {
     double color[8]; // diffuse rgba, specular rgba
     double tex[kStages][4];
     double planeDistance[6]; // to each user clip plane, in world space (>= 0: kept)
+    double pointSize;        // a point's side in pixels
 };
+
+// A point size clamped to [POINTSIZE_MIN, POINTSIZE_MAX] and the caps' 64; NaN: the minimum.
+double clampedPointSize(const Scene &s, double size)
+{
+    const double lo = bitsToFloat(s.state("POINTSIZE_MIN", 0x3F800000));
+    const double hi = std::min(64.0, bitsToFloat(s.state("POINTSIZE_MAX", 0x42800000)));
+    if (!(size >= lo)) size = lo;
+    return size > hi ? hi : size;
+}
 
 struct Pipeline {
     const Scene &s;
@@ -145,6 +155,7 @@ struct Pipeline {
     {
         Lit out = light(v);
         clipDistances(v, out.planeDistance);
+        out.pointSize = pointSize(v);
         for (int st = 0; st < kStages; ++st) coordinates(v, st, out.tex[st]);
         const uint32_t vertexFog = s.state("FOGVERTEXMODE", 0), tableFog = s.state("FOGTABLEMODE", 0);
         if (!s.transformed && s.state("FOGENABLE", 0) && tableFog == 0 && vertexFog >= 1 && vertexFog <= 3) {
@@ -155,6 +166,22 @@ struct Pipeline {
             out.color[7] = fogFactor(s, vertexFog, d);
         }
         return out;
+    }
+
+    // D3D9's point size: the vertex's PSIZE or D3DRS_POINTSIZE; with POINTSCALEENABLE (not for
+    // pre-transformed vertices) times the viewport height and sqrt(1 / (A + B d + C d^2)), d the
+    // eye distance; clamped to [POINTSIZE_MIN, POINTSIZE_MAX] and the caps' 64, NaN to the minimum.
+    double pointSize(const Vertex &v) const
+    {
+        double size = s.hasPointSize ? v.pointSize : bitsToFloat(s.state("POINTSIZE", 0x3F800000));
+        if (s.state("POINTSCALEENABLE", 0) && !s.transformed) {
+            const V3 c = cameraPosition(v);
+            const double d = std::sqrt(dot(c, c));
+            const double a = bitsToFloat(s.state("POINTSCALE_A", 0x3F800000)), b = bitsToFloat(s.state("POINTSCALE_B", 0)),
+                         cc = bitsToFloat(s.state("POINTSCALE_C", 0));
+            size = s.height * size * std::sqrt(1 / (a + b * d + cc * d * d));
+        }
+        return clampedPointSize(s, size);
     }
 
     V3 cameraPosition(const Vertex &v) const
@@ -921,15 +948,27 @@ void drawLine(Target &t, const Screen &a, const Screen &b, bool lastPixel)
     }
 }
 
-void drawPoint(Target &t, const Screen &p)
+// A point: the pixels whose centres lie in the square of side `size` around it (left and
+// top edges in, right and bottom out); with POINTSPRITEENABLE every stage's coordinates are
+// the pixel centre's place across the square, (0, 0) at its top left to (1, 1).
+void drawPoint(Target &t, const Screen &p, double size, bool sprite)
 {
     Fragment f;
     std::copy(p.color, p.color + 8, f.color);
-    for (int st = 0; st < kStages; ++st) stageCoords(t.s, st, p.tex[st], nullptr, nullptr, f);
+    if (!sprite)
+        for (int st = 0; st < kStages; ++st) stageCoords(t.s, st, p.tex[st], nullptr, nullptr, f);
     f.z = p.z;
     f.w = p.rhw != 0 ? 1 / p.rhw : 0;
-    for (int y = int(std::ceil(p.fy - 0.5)); y < int(std::ceil(p.fy + 0.5)); ++y)
-        for (int x = int(std::ceil(p.fx - 0.5)); x < int(std::ceil(p.fx + 0.5)); ++x) t.write(x, y, f);
+    const double half = size / 2, left = p.fx - half, top = p.fy - half;
+    for (int y = int(std::ceil(top)); y < int(std::ceil(p.fy + half)); ++y)
+        for (int x = int(std::ceil(left)); x < int(std::ceil(p.fx + half)); ++x) {
+            if (sprite)
+                for (int st = 0; st < kStages; ++st) {
+                    const double c[4] = {(x - left) / size, (y - top) / size, 0, 1};
+                    stageCoords(t.s, st, c, nullptr, nullptr, f);
+                }
+            t.write(x, y, f);
+        }
 }
 
 void drawTriangle(Target &t, const Scene &s, Lit a, Lit b, Lit c)
@@ -962,7 +1001,8 @@ void drawTriangle(Target &t, const Scene &s, Lit a, Lit b, Lit c)
         }
     } else {
         for (size_t i = 0; i < poly.size(); ++i)
-            if (insideUserPlanes(poly[i])) drawPoint(t, screen[i]);
+            if (insideUserPlanes(poly[i])) // point fill: POINTSIZE clamped, unscaled, no sprite
+                drawPoint(t, screen[i], clampedPointSize(s, bitsToFloat(s.state("POINTSIZE", 0x3F800000))), false);
     }
 }
 
@@ -1104,7 +1144,7 @@ Image renderReference(const Scene &scene, size_t frame)
     } else if (s.primitive == "pointlist") {
         for (size_t i = 0; i < n; ++i) {
             Screen p;
-            if (finite(at(i)) && insideUserPlanes(at(i)) && toScreen(s, at(i), p)) drawPoint(target, p);
+            if (finite(at(i)) && insideUserPlanes(at(i)) && toScreen(s, at(i), p)) drawPoint(target, p, at(i).pointSize, s.state("POINTSPRITEENABLE", 0) != 0);
         }
     }
     drawTexts(s, image);

@@ -40,6 +40,10 @@ const std::map<std::string, D3DRENDERSTATETYPE> kStates = {
     {"FOGCOLOR", D3DRS_FOGCOLOR},
     {"FOGTABLEMODE", D3DRS_FOGTABLEMODE},
     {"FOGVERTEXMODE", D3DRS_FOGVERTEXMODE},
+    {"POINTSIZE", D3DRS_POINTSIZE}, {"POINTSIZE_MIN", D3DRS_POINTSIZE_MIN}, {"POINTSIZE_MAX", D3DRS_POINTSIZE_MAX},
+    {"POINTSCALEENABLE", D3DRS_POINTSCALEENABLE}, {"POINTSCALE_A", D3DRS_POINTSCALE_A},
+    {"POINTSCALE_B", D3DRS_POINTSCALE_B}, {"POINTSCALE_C", D3DRS_POINTSCALE_C},
+    {"POINTSPRITEENABLE", D3DRS_POINTSPRITEENABLE},
     {"FOGSTART", D3DRS_FOGSTART},
     {"FOGEND", D3DRS_FOGEND},
     {"FOGDENSITY", D3DRS_FOGDENSITY},
@@ -232,6 +236,7 @@ D3D9Renderer::D3D9Renderer(const std::string &method, const Scene &scene) : impl
     const DWORD blendFvf[4] = {D3DFVF_XYZ, D3DFVF_XYZB1, D3DFVF_XYZB2, D3DFVF_XYZB3};
     m.fvf = scene.transformed ? D3DFVF_XYZRHW : blendFvf[weights];
     if (scene.hasNormal && !scene.transformed) m.fvf |= D3DFVF_NORMAL;
+    if (scene.hasPointSize) m.fvf |= D3DFVF_PSIZE;
     if (scene.hasDiffuse) m.fvf |= D3DFVF_DIFFUSE;
     if (scene.hasSpecular) m.fvf |= D3DFVF_SPECULAR;
     if (scene.texCoords > 0) {
@@ -254,6 +259,10 @@ D3D9Renderer::D3D9Renderer(const std::string &method, const Scene &scene) : impl
         if (m.fvf & D3DFVF_NORMAL) {
             const float n[3] = {float(v.normal[0]), float(v.normal[1]), float(v.normal[2])};
             put(n, 12);
+        }
+        if (scene.hasPointSize) {
+            const float size = float(v.pointSize);
+            put(&size, 4);
         }
         if (scene.hasDiffuse) put(&v.diffuse, 4);
         if (scene.hasSpecular) put(&v.specular, 4);

@@ -92,6 +92,7 @@ Scene loadScene(const std::string &path)
         s.hasNormal = f.value("normal", false);
         s.hasDiffuse = f.value("diffuse", false);
         s.hasSpecular = f.value("specular", false);
+        s.hasPointSize = f.value("psize", false);
         s.texCoords = f.value("tex", 0);
         s.primitive = j.value("primitive", "trianglelist");
         for (const json &v : j.at("vertices")) {
@@ -104,6 +105,7 @@ Scene loadScene(const std::string &path)
             x.specular = v.value("s", 0u);
             if (v.contains("t"))
                 for (size_t i = 0; i < v["t"].size() && i < 4; ++i) x.tex[i] = number(v["t"][i]);
+            x.pointSize = v.value("ps", 1.0);
             if (v.contains("b"))
                 for (size_t i = 0; i < v["b"].size() && i < 3; ++i) x.weights[i] = number(v["b"][i]);
             s.vertices.push_back(x);

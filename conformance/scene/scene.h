@@ -37,6 +37,7 @@ struct Vertex {
     uint32_t diffuse = 0xFFFFFFFFu, specular = 0; // D3DCOLOR
     double tex[4] = {0, 0, 0, 0}; // texture coordinate set 0
     double weights[3] = {0, 0, 0}; // vertex blending: one fewer than Scene::blendMatrices
+    double pointSize = 1;          // D3DFVF_PSIZE, when the scene's vertices have it
 };
 
 // A texture bound to a stage: its levels, largest first, rows top to bottom, one word a
@@ -75,7 +76,7 @@ struct Scene {
     int width = 64, height = 64;
     uint32_t clearColor = 0xFF000000u;
     bool transformed = false; // D3DFVF_XYZRHW
-    bool hasNormal = true, hasDiffuse = false, hasSpecular = false;
+    bool hasNormal = true, hasDiffuse = false, hasSpecular = false, hasPointSize = false;
     int texCoords = 0; // floats in texture coordinate set 0, 0 when the vertices have none
     std::string primitive = "trianglelist"; // trianglelist, trianglestrip, trianglefan, linelist, pointlist
     std::vector<Vertex> vertices;

@@ -838,6 +838,56 @@ def volume_maps():
     return out
 
 
+def points():
+    """Points: D3DRS_POINTSIZE, each vertex's PSIZE clamped by POINTSIZE_MIN/MAX,
+    POINTSCALEENABLE by the eye distance, point sprites with a texture across each square,
+    pre-transformed points with PSIZE. (Centres and squares' edges lie at least 1/100 pixel
+    from pixel centres: lavapipe snaps points to 1/256 pixel, and an edge on a centre falls
+    either way.)"""
+    out = []
+    grid_pts = []
+    for i in range(5):
+        for j in range(5):
+            x, y = -0.7933 + 0.4 * j + 0.013 * i, -0.7948 + 0.4 * i + 0.021 * j
+            grid_pts.append({"p": [x, y, 0.3 + 0.1 * i], "d": 0xFF000000 | (50 * j + 30) << 16 | (50 * i + 30) << 8 | 0xA0,
+                             "ps": 1.0 + 3.7 * (i + j)})
+    flat = {"LIGHTING": 0, "CULLMODE": CULL_NONE}
+    ident = identity()
+    for name, states, psize in (("size_state_5", {"POINTSIZE": f32(5.0)}, False),
+                                ("size_state_4", {"POINTSIZE": f32(4.0)}, False),
+                                ("psize_clamped", {"POINTSIZE_MIN": f32(3.0), "POINTSIZE_MAX": f32(12.0)}, True),
+                                ("psize_past_caps", {}, True)):
+        out.append(scene(f"points_{name}", category="points", vertices=grid_pts, primitive="pointlist",
+                         fvf={"diffuse": True, "psize": psize}, world=ident, view=ident, projection=ident,
+                         states=dict(flat, **states)))
+    # Scaled by distance: C = 1, so the size is height x size / d, under a perspective camera.
+    depth_pts = []
+    for k in range(12):
+        depth_pts.append({"p": [-1.6 + 0.29 * k, 0.2 * math.sin(k), 1.0 + 0.7 * k], "d": 0xFFFFC040 - 0x1500 * k})
+    persp = perspective(math.pi / 3, 1.0, 0.25, 50.0)
+    out.append(scene("points_scaled_by_distance", category="points", vertices=depth_pts, primitive="pointlist",
+                     fvf={"diffuse": True}, world=ident, view=ident, projection=persp,
+                     states=dict(flat, POINTSIZE=f32(0.7), POINTSCALEENABLE=1, POINTSCALE_A=0, POINTSCALE_B=0,
+                                 POINTSCALE_C=f32(1.0))))
+    # Sprites: the texture across each square (point sampled), sizes from PSIZE.
+    out.append(scene("points_sprites_textured", category="points", vertices=grid_pts, primitive="pointlist",
+                     fvf={"diffuse": True, "psize": True}, world=ident, view=ident, projection=ident,
+                     states=dict(flat, POINTSPRITEENABLE=1), textures=[texture(8, 1)],
+                     stages=[{"COLOROP": TOP["modulate"], "COLORARG1": TA_TEXTURE, "COLORARG2": TA_DIFFUSE}],
+                     samplers=[{}]))
+    out.append(scene("points_sprites_scaled", category="points", vertices=depth_pts, primitive="pointlist",
+                     fvf={"diffuse": True}, world=ident, view=ident, projection=persp, textures=[texture(8, 1)],
+                     stages=[{"COLOROP": TOP["selectarg1"], "COLORARG1": TA_TEXTURE}], samplers=[{}],
+                     states=dict(flat, POINTSIZE=f32(0.9), POINTSCALEENABLE=1, POINTSCALE_A=0, POINTSCALE_B=0,
+                                 POINTSCALE_C=f32(1.0), POINTSPRITEENABLE=1)))
+    # Pre-transformed, with PSIZE (no scaling for XYZRHW).
+    tl_pts = [{"p": [6.37 + 7.1 * k, 9.41 + 4.3 * k, 0.5, 1.0], "d": 0xFF20E0A0, "ps": 2.0 + k} for k in range(8)]
+    out.append(scene("points_pretransformed_psize", category="points", vertices=tl_pts, primitive="pointlist",
+                     fvf={"xyzrhw": True, "diffuse": True, "psize": True},
+                     states=dict(flat, POINTSCALEENABLE=1)))
+    return out
+
+
 def variants(scenes, chosen, category, field, values):
     """Copies of the chosen scenes, one for each value of `field`, named category_value_name."""
     by_name = {s["name"]: s for s in scenes}
@@ -934,7 +984,7 @@ def main():
         if old.endswith(".json"):
             os.remove(os.path.join(outdir, old))
     scenes = (ffp_cross() + one_at_a_time() + raster() + stability() + series() + pixel_pipeline() + d3dx_shapes()
-              + d3dx_text() + clip_planes() + cube_maps() + volume_maps() + vertex_blending())
+              + d3dx_text() + clip_planes() + cube_maps() + volume_maps() + vertex_blending() + points())
     scenes += streams(scenes) + state_blocks(scenes)
     names = set()
     for s in scenes:
