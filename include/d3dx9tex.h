@@ -3,6 +3,7 @@
 #define D3D9EMU_D3DX9TEX_H
 
 #include "d3d9.h"
+#include "d3dx9math.h"
 
 #define _FACDD 0x876
 #define MAKE_DDHRESULT(code) MAKE_HRESULT(1, _FACDD, code)
@@ -79,6 +80,25 @@ HRESULT WINAPI D3DXCreateTextureFromFileInMemoryEx(IDirect3DDevice9 *pDevice, co
                                                    D3DFORMAT Format, D3DPOOL Pool, DWORD Filter, DWORD MipFilter,
                                                    D3DCOLOR ColorKey, D3DXIMAGE_INFO *pSrcInfo,
                                                    PALETTEENTRY *pPalette, IDirect3DTexture9 **ppTexture);
+/* Procedural textures: the function is called once a texel of every level (and face) with
+   the texel centre's coordinates ((u, v) in [0, 1]; a cube's direction through the texel on
+   the unit cube; a volume's (u, v, w)) and the texel's size, and gives its colour (x, y, z,
+   w = r, g, b, a in [0, 1]), written in the texture's format. */
+typedef VOID(WINAPI *LPD3DXFILL2D)(D3DXVECTOR4 *pOut, const D3DXVECTOR2 *pTexCoord, const D3DXVECTOR2 *pTexelSize,
+                                   LPVOID pData);
+typedef VOID(WINAPI *LPD3DXFILL3D)(D3DXVECTOR4 *pOut, const D3DXVECTOR3 *pTexCoord, const D3DXVECTOR3 *pTexelSize,
+                                   LPVOID pData);
+HRESULT WINAPI D3DXFillTexture(IDirect3DTexture9 *pTexture, LPD3DXFILL2D pFunction, LPVOID pData);
+HRESULT WINAPI D3DXFillCubeTexture(IDirect3DCubeTexture9 *pCubeTexture, LPD3DXFILL3D pFunction, LPVOID pData);
+HRESULT WINAPI D3DXFillVolumeTexture(IDirect3DVolumeTexture9 *pVolumeTexture, LPD3DXFILL3D pFunction, LPVOID pData);
+/* CreateTexture, CreateVolumeTexture with D3DX's defaults (0 or D3DX_DEFAULT: 256 a side,
+   the whole chain; D3DFMT_UNKNOWN: A8R8G8B8). */
+HRESULT WINAPI D3DXCreateTexture(IDirect3DDevice9 *pDevice, UINT Width, UINT Height, UINT MipLevels, DWORD Usage,
+                                 D3DFORMAT Format, D3DPOOL Pool, IDirect3DTexture9 **ppTexture);
+HRESULT WINAPI D3DXCreateVolumeTexture(IDirect3DDevice9 *pDevice, UINT Width, UINT Height, UINT Depth, UINT MipLevels,
+                                       DWORD Usage, D3DFORMAT Format, D3DPOOL Pool,
+                                       IDirect3DVolumeTexture9 **ppVolumeTexture);
+
 /* Cube textures from cube map files (DDS); any other image gives D3DXERR_INVALIDDATA. */
 HRESULT WINAPI D3DXCreateCubeTexture(IDirect3DDevice9 *pDevice, UINT Size, UINT MipLevels, DWORD Usage,
                                      D3DFORMAT Format, D3DPOOL Pool, IDirect3DCubeTexture9 **ppCubeTexture);

@@ -209,3 +209,74 @@ TEST(VolumeTexture, UpdateTextureAndMipLevels)
     staging->Release();
     EXPECT_EQ(volume->Release(), 0u);
 }
+
+namespace {
+
+// Colours from the coordinates: r = u, g = v, b = w (the texel size in alpha, times 4).
+VOID WINAPI fillFrom2d(D3DXVECTOR4 *out, const D3DXVECTOR2 *at, const D3DXVECTOR2 *size, LPVOID data)
+{
+    *static_cast<int *>(data) += 1;
+    *out = D3DXVECTOR4(at->x, at->y, 0.0f, size->x * 4);
+}
+
+VOID WINAPI fillFrom3d(D3DXVECTOR4 *out, const D3DXVECTOR3 *at, const D3DXVECTOR3 *, LPVOID data)
+{
+    *static_cast<int *>(data) += 1;
+    *out = D3DXVECTOR4(at->x, at->y, at->z, 1.0f);
+}
+
+// The positive x face: 1 where the direction's largest component is +x (Wine's test's fill).
+VOID WINAPI fillPositiveX(D3DXVECTOR4 *out, const D3DXVECTOR3 *at, const D3DXVECTOR3 *, LPVOID)
+{
+    const bool x = at->x > 0 && std::fabs(at->x) > std::fabs(at->y) && std::fabs(at->x) > std::fabs(at->z);
+    *out = D3DXVECTOR4(x ? 1.0f : 0.0f, 0, 0, 1);
+}
+
+uint32_t firstTexel(const D3DLOCKED_RECT &r) { return *static_cast<const uint32_t *>(r.pBits); }
+
+} // namespace
+
+TEST(D3dxFill, TexturesCubesAndVolumes)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    IDirect3DTexture9 *flat = nullptr;
+    ASSERT_EQ(D3DXCreateTexture(dev.device, 4, 4, D3DX_DEFAULT, 0, D3DFMT_UNKNOWN, D3DPOOL_MANAGED, &flat), D3D_OK);
+    EXPECT_EQ(flat->GetLevelCount(), 3u);
+    int calls = 0;
+    ASSERT_EQ(D3DXFillTexture(flat, fillFrom2d, &calls), D3D_OK);
+    EXPECT_EQ(calls, 16 + 4 + 1); // every texel of every level
+    D3DLOCKED_RECT r;
+    flat->LockRect(0, &r, nullptr, D3DLOCK_READONLY);
+    EXPECT_EQ(firstTexel(r), 0xff202000u); // (1/8, 1/8): 32 of 255; size 1/4 x 4: alpha 1
+    flat->UnlockRect(0);
+    flat->LockRect(2, &r, nullptr, D3DLOCK_READONLY);
+    EXPECT_EQ(firstTexel(r), 0xff808000u); // the 1 x 1 level's centre (1/2, 1/2); size 1 x 4: 1
+    flat->UnlockRect(0);
+    EXPECT_EQ(D3DXFillTexture(flat, nullptr, nullptr), D3DERR_INVALIDCALL);
+    flat->Release();
+
+    IDirect3DCubeTexture9 *cube = nullptr;
+    ASSERT_EQ(D3DXCreateCubeTexture(dev.device, 8, 1, 0, D3DFMT_X8R8G8B8, D3DPOOL_MANAGED, &cube), D3D_OK);
+    ASSERT_EQ(D3DXFillCubeTexture(cube, fillPositiveX, nullptr), D3D_OK);
+    for (UINT f = 0; f < 6; ++f) {
+        cube->LockRect(D3DCUBEMAP_FACES(f), 0, &r, nullptr, D3DLOCK_READONLY);
+        const uint32_t middle = reinterpret_cast<const uint32_t *>(static_cast<uint8_t *>(r.pBits) + 3 * r.Pitch)[3];
+        EXPECT_EQ(middle & 0xffffff, f == 0 ? 0xff0000u : 0u) << f;
+        cube->UnlockRect(D3DCUBEMAP_FACES(f), 0);
+    }
+    cube->Release();
+
+    IDirect3DVolumeTexture9 *volume = nullptr;
+    ASSERT_EQ(D3DXCreateVolumeTexture(dev.device, 2, 2, 4, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, &volume), D3D_OK);
+    calls = 0;
+    ASSERT_EQ(D3DXFillVolumeTexture(volume, fillFrom3d, &calls), D3D_OK);
+    EXPECT_EQ(calls, 16);
+    D3DLOCKED_BOX box;
+    volume->LockBox(0, &box, nullptr, D3DLOCK_READONLY);
+    const uint32_t last = reinterpret_cast<const uint32_t *>(static_cast<uint8_t *>(box.pBits) + 3 * box.SlicePitch +
+                                                             box.RowPitch)[1];
+    EXPECT_EQ(last, 0xffbfbfdfu); // (3/4, 3/4, 7/8): 191, 191, 223
+    volume->UnlockBox(0);
+    volume->Release();
+}

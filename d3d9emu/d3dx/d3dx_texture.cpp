@@ -380,6 +380,135 @@ extern "C" HRESULT WINAPI D3DXCreateCubeTextureFromFileInMemory(IDirect3DDevice9
                                                    out);
 }
 
+namespace {
+
+// A colour from a fill function, [0, 1] a channel, as A8R8G8B8 (NaN: 0).
+uint32_t argbOf(const D3DXVECTOR4 &c)
+{
+    auto byte = [](float v) { return uint32_t(v > 0 ? (v < 1 ? std::lround(v * 255.0f) : 255) : 0); };
+    return byte(c.w) << 24 | byte(c.x) << 16 | byte(c.y) << 8 | byte(c.z);
+}
+
+// Writes every level of a texture by `texel(level, x, y, z, width, height, depth)`, through
+// `lock(level) -> (bits, row pitch, slice pitch)`.
+template <class Lock, class Unlock, class Texel>
+HRESULT fillEach(DWORD levels, D3DFORMAT format, UINT width, UINT height, UINT depth, Lock lock, Unlock unlock,
+                 Texel texel)
+{
+    if (!d3d9emu::textureFormatInfo(format).supported) return D3DERR_INVALIDCALL;
+    for (DWORD l = 0; l < levels; ++l) {
+        const UINT w = std::max(1u, width >> l), h = std::max(1u, height >> l), d = std::max(1u, depth >> l);
+        D3DLOCKED_BOX box;
+        if (FAILED(lock(l, box))) return D3DERR_INVALIDCALL;
+        std::vector<uint32_t> argb(size_t(w) * h);
+        for (UINT z = 0; z < d; ++z) {
+            for (UINT y = 0; y < h; ++y)
+                for (UINT x = 0; x < w; ++x) argb[size_t(y) * w + x] = texel(l, x, y, z, w, h, d);
+            d3d9emu::encodeFromArgb(format, argb.data(), w, h, static_cast<uint8_t *>(box.pBits) + size_t(z) * box.SlicePitch,
+                                    uint32_t(box.RowPitch));
+        }
+        unlock(l);
+    }
+    return D3D_OK;
+}
+
+} // namespace
+
+extern "C" HRESULT WINAPI D3DXFillTexture(IDirect3DTexture9 *texture, LPD3DXFILL2D function, LPVOID data)
+{
+    if (!texture || !function) return D3DERR_INVALIDCALL;
+    D3DSURFACE_DESC desc;
+    texture->GetLevelDesc(0, &desc);
+    return fillEach(
+        texture->GetLevelCount(), desc.Format, desc.Width, desc.Height, 1,
+        [&](DWORD l, D3DLOCKED_BOX &box) {
+            D3DLOCKED_RECT r;
+            const HRESULT hr = texture->LockRect(l, &r, nullptr, 0);
+            box = {r.Pitch, 0, r.pBits};
+            return hr;
+        },
+        [&](DWORD l) { texture->UnlockRect(l); },
+        [&](DWORD, UINT x, UINT y, UINT, UINT w, UINT h, UINT) {
+            const D3DXVECTOR2 at((x + 0.5f) / w, (y + 0.5f) / h), size(1.0f / w, 1.0f / h);
+            D3DXVECTOR4 out(0, 0, 0, 0);
+            function(&out, &at, &size, data);
+            return argbOf(out);
+        });
+}
+
+extern "C" HRESULT WINAPI D3DXFillCubeTexture(IDirect3DCubeTexture9 *cube, LPD3DXFILL3D function, LPVOID data)
+{
+    if (!cube || !function) return D3DERR_INVALIDCALL;
+    D3DSURFACE_DESC desc;
+    cube->GetLevelDesc(0, &desc);
+    for (UINT f = 0; f < 6; ++f) {
+        const auto face = D3DCUBEMAP_FACES(f);
+        const HRESULT hr = fillEach(
+            cube->GetLevelCount(), desc.Format, desc.Width, desc.Height, 1,
+            [&](DWORD l, D3DLOCKED_BOX &box) {
+                D3DLOCKED_RECT r;
+                const HRESULT locked = cube->LockRect(face, l, &r, nullptr, 0);
+                box = {r.Pitch, 0, r.pBits};
+                return locked;
+            },
+            [&](DWORD l) { cube->UnlockRect(face, l); },
+            [&](DWORD, UINT x, UINT y, UINT, UINT w, UINT h, UINT) {
+                // The texel centre on the face of the unit cube, by D3D9's face table.
+                const float s = 2.0f * (x + 0.5f) / w - 1.0f, t = 2.0f * (y + 0.5f) / h - 1.0f;
+                const D3DXVECTOR3 dirs[6] = {{1, -t, -s}, {-1, -t, s}, {s, 1, t}, {s, -1, -t}, {s, -t, 1}, {-s, -t, -1}};
+                const D3DXVECTOR3 size(2.0f / w, 2.0f / h, 0.0f);
+                D3DXVECTOR4 out(0, 0, 0, 0);
+                function(&out, &dirs[f], &size, data);
+                return argbOf(out);
+            });
+        if (FAILED(hr)) return hr;
+    }
+    return D3D_OK;
+}
+
+extern "C" HRESULT WINAPI D3DXFillVolumeTexture(IDirect3DVolumeTexture9 *volume, LPD3DXFILL3D function, LPVOID data)
+{
+    if (!volume || !function) return D3DERR_INVALIDCALL;
+    D3DVOLUME_DESC desc;
+    volume->GetLevelDesc(0, &desc);
+    return fillEach(
+        volume->GetLevelCount(), desc.Format, desc.Width, desc.Height, desc.Depth,
+        [&](DWORD l, D3DLOCKED_BOX &box) { return volume->LockBox(l, &box, nullptr, 0); },
+        [&](DWORD l) { volume->UnlockBox(l); },
+        [&](DWORD, UINT x, UINT y, UINT z, UINT w, UINT h, UINT d) {
+            const D3DXVECTOR3 at((x + 0.5f) / w, (y + 0.5f) / h, (z + 0.5f) / d), size(1.0f / w, 1.0f / h, 1.0f / d);
+            D3DXVECTOR4 out(0, 0, 0, 0);
+            function(&out, &at, &size, data);
+            return argbOf(out);
+        });
+}
+
+extern "C" HRESULT WINAPI D3DXCreateTexture(IDirect3DDevice9 *device, UINT width, UINT height, UINT mipLevels,
+                                            DWORD usage, D3DFORMAT format, D3DPOOL pool, IDirect3DTexture9 **out)
+{
+    if (out) *out = nullptr;
+    if (!device || !out) return D3DERR_INVALIDCALL;
+    if (width == 0 || width == D3DX_DEFAULT) width = 256;
+    if (height == 0 || height == D3DX_DEFAULT) height = 256;
+    if (mipLevels == D3DX_DEFAULT) mipLevels = 0;
+    if (format == D3DFMT_UNKNOWN) format = D3DFMT_A8R8G8B8;
+    return device->CreateTexture(width, height, mipLevels, usage, format, pool, out, nullptr);
+}
+
+extern "C" HRESULT WINAPI D3DXCreateVolumeTexture(IDirect3DDevice9 *device, UINT width, UINT height, UINT depth,
+                                                  UINT mipLevels, DWORD usage, D3DFORMAT format, D3DPOOL pool,
+                                                  IDirect3DVolumeTexture9 **out)
+{
+    if (out) *out = nullptr;
+    if (!device || !out) return D3DERR_INVALIDCALL;
+    if (width == 0 || width == D3DX_DEFAULT) width = 256;
+    if (height == 0 || height == D3DX_DEFAULT) height = 256;
+    if (depth == 0 || depth == D3DX_DEFAULT) depth = 256;
+    if (mipLevels == D3DX_DEFAULT) mipLevels = 0;
+    if (format == D3DFMT_UNKNOWN) format = D3DFMT_A8R8G8B8;
+    return device->CreateVolumeTexture(width, height, depth, mipLevels, usage, format, pool, out, nullptr);
+}
+
 extern "C" HRESULT WINAPI D3DXCreateCubeTexture(IDirect3DDevice9 *device, UINT size, UINT mipLevels, DWORD usage,
                                                 D3DFORMAT format, D3DPOOL pool, IDirect3DCubeTexture9 **out)
 {
