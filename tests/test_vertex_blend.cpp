@@ -125,22 +125,6 @@ public:
     TestDevice dev;
 };
 
-int maxDifference(const std::vector<uint32_t> &a, const std::vector<uint32_t> &b)
-{
-    if (a.size() != b.size() || a.empty()) return 256;
-    int worst = 0;
-    for (size_t i = 0; i < a.size(); ++i)
-        for (int s = 0; s < 24; s += 8) worst = std::max(worst, std::abs(channel(a[i], s) - channel(b[i], s)));
-    return worst;
-}
-
-int lit(const std::vector<uint32_t> &px)
-{
-    int n = 0;
-    for (uint32_t p : px) n += (p & 0xffffff) != 0;
-    return n;
-}
-
 } // namespace
 
 TEST(VertexBlend, Caps)
@@ -169,14 +153,14 @@ TEST(VertexBlend, OneWeightBendsTheArm)
     const std::vector<uint32_t> expected = s.expected(a, [&](size_t v, auto &parts) {
         parts = {{upper, a[v].weight}, {fore, 1.0 - a[v].weight}};
     });
-    ASSERT_GT(lit(expected), 200);
-    EXPECT_LE(maxDifference(blended, expected), 1);
+    ASSERT_GT(litPixels(expected), 200);
+    EXPECT_LE(maxDifference(blended, expected, false), 1);
     // Blending off: the weights are ignored and WORLDMATRIX(0) places every vertex.
     s.dev->SetRenderState(D3DRS_VERTEXBLEND, D3DVBF_DISABLE);
     const std::vector<uint32_t> straight = s.draw(a.data(), UINT(a.size() / 3), sizeof(ArmVertex),
                                                   D3DFVF_XYZB1 | D3DFVF_NORMAL);
-    EXPECT_LE(maxDifference(straight, s.expected(a, [&](size_t, auto &parts) { parts = {{upper, 1.0}}; })), 1);
-    EXPECT_GT(maxDifference(straight, blended), 16);
+    EXPECT_LE(maxDifference(straight, s.expected(a, [&](size_t, auto &parts) { parts = {{upper, 1.0}}; }), false), 1);
+    EXPECT_GT(maxDifference(straight, blended, false), 16);
 }
 
 // Three weights for four matrices, the last weight what is left of 1.
@@ -200,7 +184,7 @@ TEST(VertexBlend, ThreeWeightsBlendFourMatrices)
     EXPECT_LE(maxDifference(blended, s.expected(a, [&](size_t i, auto &parts) {
                   const float *w = v[i].w;
                   parts = {{m[0], w[0]}, {m[1], w[1]}, {m[2], w[2]}, {m[3], 1.0 - w[0] - w[1] - w[2]}};
-              })),
+              }), false),
               1);
 }
 
@@ -235,17 +219,17 @@ TEST(VertexBlend, IndexedBlendingPicksWorldMatricesByIndex)
     const std::vector<uint32_t> want = s.expected(a, expectedOf);
     EXPECT_LE(maxDifference(s.draw(ub.data(), UINT(ub.size() / 3), sizeof(V),
                                    D3DFVF_XYZB2 | D3DFVF_LASTBETA_UBYTE4 | D3DFVF_NORMAL),
-                            want),
+                            want, false),
               1);
     EXPECT_LE(maxDifference(s.draw(color.data(), UINT(color.size() / 3), sizeof(V),
                                    D3DFVF_XYZB2 | D3DFVF_LASTBETA_D3DCOLOR | D3DFVF_NORMAL),
-                            want),
+                            want, false),
               1);
     // 0WEIGHTS: each vertex wholly in the matrix of its first index.
     s.dev->SetRenderState(D3DRS_VERTEXBLEND, D3DVBF_0WEIGHTS);
     EXPECT_LE(maxDifference(s.draw(ub.data(), UINT(ub.size() / 3), sizeof(V),
                                    D3DFVF_XYZB2 | D3DFVF_LASTBETA_UBYTE4 | D3DFVF_NORMAL),
-                            s.expected(a, [&](size_t i, auto &parts) { parts = {{a[i].x > 0.3f ? m200 : m5, 1.0}}; })),
+                            s.expected(a, [&](size_t i, auto &parts) { parts = {{a[i].x > 0.3f ? m200 : m5, 1.0}}; }), false),
               1);
 }
 
@@ -285,6 +269,6 @@ TEST(VertexBlend, TweeningBetweenTwoPositions)
     s.dev->SetRenderState(D3DRS_TWEENFACTOR, bits);
     s.dev->SetVertexDeclaration(d);
     const std::vector<uint32_t> tweened = s.draw(v.data(), UINT(v.size() / 3), sizeof(V), 0);
-    EXPECT_LE(maxDifference(tweened, s.expected(mid, [&](size_t, auto &parts) { parts = {{world, 1.0}}; })), 1);
+    EXPECT_LE(maxDifference(tweened, s.expected(mid, [&](size_t, auto &parts) { parts = {{world, 1.0}}; }), false), 1);
     d->Release();
 }

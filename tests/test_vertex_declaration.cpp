@@ -293,23 +293,6 @@ public:
     std::vector<IDirect3DVertexBuffer9 *> buffers;
 };
 
-// The largest difference of any channel of any pixel.
-int maxDifference(const std::vector<uint32_t> &a, const std::vector<uint32_t> &b)
-{
-    if (a.size() != b.size() || a.empty()) return 256;
-    int worst = 0;
-    for (size_t i = 0; i < a.size(); ++i)
-        for (int s = 0; s < 32; s += 8) worst = std::max(worst, std::abs(channel(a[i], s) - channel(b[i], s)));
-    return worst;
-}
-
-int lit(const std::vector<uint32_t> &px)
-{
-    int n = 0;
-    for (uint32_t p : px) n += (p & 0xffffff) != 0;
-    return n;
-}
-
 template <typename T>
 void put(std::vector<uint8_t> &bytes, size_t at, const T &value)
 {
@@ -336,7 +319,7 @@ TEST(VertexDeclaration, OneStreamOfFvfTypesDrawsAsTheFvf)
     DeclarationScene s;
     ASSERT_TRUE(s.dev);
     const std::vector<uint32_t> reference = s.drawFvf();
-    ASSERT_GT(lit(reference), 300);
+    ASSERT_GT(litPixels(reference), 300);
     const D3DVERTEXELEMENT9 elements[] = {{0, 0, D3DDECLTYPE_FLOAT3, 0, D3DDECLUSAGE_POSITION, 0},
                                           {0, 12, D3DDECLTYPE_FLOAT3, 0, D3DDECLUSAGE_NORMAL, 0},
                                           {0, 24, D3DDECLTYPE_D3DCOLOR, 0, D3DDECLUSAGE_COLOR, 0},

@@ -6,6 +6,7 @@
 #include <d3dx9.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -115,6 +116,26 @@ public:
     IDirect3DDevice9 *device = nullptr;
     UINT width = 0, height = 0;
 };
+
+// The largest difference of any colour channel (and alpha, with `alpha`) of any pixel;
+// 256 when the images differ in size or are empty.
+inline int maxDifference(const std::vector<uint32_t> &a, const std::vector<uint32_t> &b, bool alpha = true)
+{
+    if (a.size() != b.size() || a.empty()) return 256;
+    int worst = 0;
+    for (size_t i = 0; i < a.size(); ++i)
+        for (int s = 0; s < (alpha ? 32 : 24); s += 8)
+            worst = std::max(worst, std::abs(int((a[i] >> s) & 0xff) - int((b[i] >> s) & 0xff)));
+    return worst;
+}
+
+// The pixels with any colour.
+inline int litPixels(const std::vector<uint32_t> &px)
+{
+    int n = 0;
+    for (uint32_t p : px) n += (p & 0xffffff) != 0;
+    return n;
+}
 
 // Stage 0 shows its texture alone: unlit, no culling, no depth test.
 inline void showTextureOnly(TestDevice &dev)
