@@ -116,37 +116,47 @@ HRESULT Device9::CreateOffscreenPlainSurface(UINT width, UINT height, D3DFORMAT 
 
 namespace {
 
-// The levels of a texture that is no render target: the count the application sees and the
-// chain the backend holds (AUTOGENMIPMAP: one, and all). False for what D3D9 refuses.
-bool plainChain(UINT width, UINT height, UINT levels, DWORD usage, D3DPOOL pool, UINT &visible, UINT &chain)
+// A texture's levels: the count the application sees and the chain the backend holds
+// (AUTOGENMIPMAP: one, and all). False for more than the chain, or AUTOGENMIPMAP with levels.
+bool levelChain(UINT width, UINT height, UINT levels, DWORD usage, UINT &visible, UINT &chain)
 {
-    if (usage & ~DWORD(D3DUSAGE_AUTOGENMIPMAP | D3DUSAGE_DYNAMIC | D3DUSAGE_WRITEONLY | D3DUSAGE_SOFTWAREPROCESSING))
-        return false;
-    if ((usage & D3DUSAGE_DYNAMIC) && pool == D3DPOOL_MANAGED) return false;
-    const unsigned full = fullMipCount(width, height);
-    if (levels > full) return false;
+    const UINT full = fullMipCount(width, height);
     const bool autoGen = (usage & D3DUSAGE_AUTOGENMIPMAP) != 0;
-    if (autoGen && (levels > 1 || pool == D3DPOOL_SYSTEMMEM || pool == D3DPOOL_SCRATCH)) return false;
+    if (levels > full || (autoGen && levels > 1)) return false;
     visible = autoGen ? 1 : (levels == 0 ? full : levels);
     chain = autoGen ? full : visible;
     return true;
 }
 
-// A render-target texture's levels: in the default pool, in the formats render targets take;
-// every level drawable, or with AUTOGENMIPMAP level 0 only and the sublevels made from it.
+// A texture that is no render target. False for what D3D9 refuses.
+bool plainChain(UINT width, UINT height, UINT levels, DWORD usage, D3DPOOL pool, UINT &visible, UINT &chain)
+{
+    if (usage & ~DWORD(D3DUSAGE_AUTOGENMIPMAP | D3DUSAGE_DYNAMIC | D3DUSAGE_WRITEONLY | D3DUSAGE_SOFTWAREPROCESSING))
+        return false;
+    if ((usage & D3DUSAGE_DYNAMIC) && pool == D3DPOOL_MANAGED) return false;
+    if ((usage & D3DUSAGE_AUTOGENMIPMAP) && (pool == D3DPOOL_SYSTEMMEM || pool == D3DPOOL_SCRATCH)) return false;
+    return levelChain(width, height, levels, usage, visible, chain);
+}
+
+// A render-target texture: in the default pool, in the formats render targets take; every
+// level drawable, or with AUTOGENMIPMAP level 0 only and the sublevels made from it.
 bool renderTargetChain(UINT width, UINT height, UINT levels, DWORD usage, D3DPOOL pool, D3DFORMAT format, UINT &visible,
                        UINT &chain)
 {
     if (pool != D3DPOOL_DEFAULT || !backend::isRenderTargetFormat(format) ||
         (usage & ~DWORD(D3DUSAGE_RENDERTARGET | D3DUSAGE_AUTOGENMIPMAP | D3DUSAGE_SOFTWAREPROCESSING)))
         return false;
-    const UINT full = fullMipCount(width, height);
-    if (levels > full) return false;
-    const bool autoGen = (usage & D3DUSAGE_AUTOGENMIPMAP) != 0;
-    if (autoGen && levels > 1) return false;
-    visible = autoGen ? 1 : (levels == 0 ? full : levels);
-    chain = autoGen ? full : visible;
-    return true;
+    return levelChain(width, height, levels, usage, visible, chain);
+}
+
+// The device memory a texture's chain takes: `perTexel` bytes a texel of every level and
+// slice (a cube's six faces counted in `perTexel`).
+uint64_t chainMemory(UINT width, UINT height, UINT depth, UINT chain, uint64_t perTexel)
+{
+    uint64_t bytes = 0;
+    for (UINT l = 0; l < chain; ++l)
+        bytes += uint64_t(std::max(1u, width >> l)) * std::max(1u, height >> l) * std::max(1u, depth >> l);
+    return bytes * perTexel;
 }
 
 } // namespace
@@ -178,9 +188,7 @@ HRESULT Device9::CreateTexture(UINT width, UINT height, UINT levels, DWORD usage
     if (usage & D3DUSAGE_RENDERTARGET) {
         UINT visible, chain;
         if (!renderTargetChain(width, height, levels, usage, pool, format, visible, chain)) return D3DERR_INVALIDCALL;
-        uint64_t bytes = 0;
-        for (UINT l = 0; l < chain; ++l) bytes += uint64_t(std::max(1u, width >> l)) * std::max(1u, height >> l) * 8;
-        return createWithin(pool, bytes, [&] {
+        return createWithin(pool, chainMemory(width, height, 1, chain, 8), [&] {
             backend::TextureDesc desc{width, height, chain};
             desc.opaque = format == D3DFMT_X8R8G8B8;
             auto *t = new Texture9(this, backend_->createTexture(desc), width, height, visible, usage, format, pool);
@@ -190,9 +198,7 @@ HRESULT Device9::CreateTexture(UINT width, UINT height, UINT levels, DWORD usage
     }
     UINT visible, chain;
     if (!plainChain(width, height, levels, usage, pool, visible, chain)) return D3DERR_INVALIDCALL;
-    uint64_t bytes = 0;
-    for (UINT l = 0; l < chain; ++l) bytes += uint64_t(std::max(1u, width >> l)) * std::max(1u, height >> l) * 4;
-    return createWithin(pool, bytes, [&] {
+    return createWithin(pool, chainMemory(width, height, 1, chain, 4), [&] {
         *texture = new Texture9(this, backend_->createTexture(backend::TextureDesc{width, height, chain}), width,
                                 height, visible, usage, format, pool);
     });
@@ -213,9 +219,7 @@ HRESULT Device9::CreateCubeTexture(UINT edge, UINT levels, DWORD usage, D3DFORMA
     if (usage & D3DUSAGE_RENDERTARGET) { // each face's levels drawable, as a 2D one's
         UINT visible, chain;
         if (!renderTargetChain(edge, edge, levels, usage, pool, format, visible, chain)) return D3DERR_INVALIDCALL;
-        uint64_t bytes = 0;
-        for (UINT l = 0; l < chain; ++l) bytes += uint64_t(std::max(1u, edge >> l)) * std::max(1u, edge >> l) * 8 * 6;
-        return createWithin(pool, bytes, [&] {
+        return createWithin(pool, chainMemory(edge, edge, 1, chain, 8 * 6), [&] {
             backend::TextureDesc desc{edge, edge, chain};
             desc.kind = backend::TextureKind::Cube;
             desc.opaque = format == D3DFMT_X8R8G8B8;
@@ -226,9 +230,7 @@ HRESULT Device9::CreateCubeTexture(UINT edge, UINT levels, DWORD usage, D3DFORMA
     }
     UINT visible, chain;
     if (!plainChain(edge, edge, levels, usage, pool, visible, chain)) return D3DERR_INVALIDCALL;
-    uint64_t bytes = 0;
-    for (UINT l = 0; l < chain; ++l) bytes += uint64_t(std::max(1u, edge >> l)) * std::max(1u, edge >> l) * 4 * 6;
-    return createWithin(pool, bytes, [&] {
+    return createWithin(pool, chainMemory(edge, edge, 1, chain, 4 * 6), [&] {
         backend::TextureDesc desc{edge, edge, chain};
         desc.kind = backend::TextureKind::Cube;
         *texture = new CubeTexture9(this, backend_->createTexture(desc), edge, visible, usage, format, pool);
@@ -250,10 +252,7 @@ HRESULT Device9::CreateVolumeTexture(UINT width, UINT height, UINT depth, UINT l
     UINT visible, chain;
     if (!plainChain(std::max(width, depth), std::max(height, depth), levels, usage, pool, visible, chain))
         return D3DERR_INVALIDCALL;
-    uint64_t bytes = 0;
-    for (UINT l = 0; l < chain; ++l)
-        bytes += uint64_t(std::max(1u, width >> l)) * std::max(1u, height >> l) * std::max(1u, depth >> l) * 4;
-    return createWithin(pool, bytes, [&] {
+    return createWithin(pool, chainMemory(width, height, depth, chain, 4), [&] {
         backend::TextureDesc desc{width, height, chain};
         desc.kind = backend::TextureKind::Volume;
         desc.depth = depth;
