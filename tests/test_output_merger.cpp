@@ -135,7 +135,15 @@ TEST(DepthBias, ConstantAndSlopeScaled)
     dev->SetRenderState(D3DRS_DEPTHBIAS, bits(-0.001f));
     quad(dev, 0xff00ff00, 0.5f);
     EXPECT_EQ(pixel(dev), 0xff00ff00u); // pulled in front
+    // By the bias in depth units: 0.5 + 0.01 lies between 0.505 and 0.515.
+    dev->Clear(0, nullptr, D3DCLEAR_ZBUFFER, 0, 1, 0);
+    dev->SetRenderState(D3DRS_DEPTHBIAS, bits(0.01f));
+    quad(dev, 0xffff0000, 0.5f);
     dev->SetRenderState(D3DRS_DEPTHBIAS, bits(0.0f));
+    quad(dev, 0xff0000ff, 0.515f);
+    EXPECT_EQ(pixel(dev), 0xffff0000u);
+    quad(dev, 0xff00ff00, 0.505f);
+    EXPECT_EQ(pixel(dev), 0xff00ff00u);
     // A quad whose depth rises 0.01 a pixel: -1 times the slope pulls it in front...
     dev->Clear(0, nullptr, D3DCLEAR_ZBUFFER, 0, 1, 0);
     dev->SetRenderState(D3DRS_ZFUNC, D3DCMP_LESSEQUAL);

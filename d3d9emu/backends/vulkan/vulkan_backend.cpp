@@ -1215,7 +1215,7 @@ void VulkanBackend::draw(const DrawCall &call)
     if (key.depthBias) {
         // D3D9's bias is in depth units; Vulkan's constant is in steps of the format's
         // resolution (2^-bits of a fixed-point depth buffer).
-        const double steps = ds->format_ == VK_FORMAT_D16_UNORM ? 65536.0 : 16777216.0;
+        const double steps = (ds->format_ == VK_FORMAT_D16_UNORM ? 65536.0 : 16777216.0) * device_->depthBiasStep();
         vkCmdSetDepthBias(cmd, float(call.output.depthBias * steps), 0.0f, call.output.slopeScaleDepthBias);
     }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);

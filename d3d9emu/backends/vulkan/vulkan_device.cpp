@@ -227,6 +227,12 @@ std::unique_ptr<VulkanDevice> VulkanDevice::create(const DeviceOptions &options,
     d->physical_ = choosePhysicalDevice(devices, options.select, error);
     if (!d->physical_) return nullptr;
     vkGetPhysicalDeviceProperties(d->physical_, &d->properties_);
+    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
+    vkGetPhysicalDeviceProperties2(d->physical_, &properties2);
+    // lavapipe (Mesa 22) offsets a 24-bit depth by twice the constant factor's steps of 2^-24
+    // (measured: DepthBias.ConstantAndSlopeScaled); every other driver by the steps.
+    if (driver.driverID == VK_DRIVER_ID_MESA_LLVMPIPE) d->depthBiasStep_ = 0.5;
     if (d->properties_.apiVersion < VK_API_VERSION_1_3) {
         error = std::string("Vulkan device ") + d->properties_.deviceName + " lacks Vulkan 1.3 (dynamic rendering)";
         return nullptr;

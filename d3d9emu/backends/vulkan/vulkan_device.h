@@ -80,6 +80,9 @@ public:
     bool customBorderColors() const { return customBorderColors_; }
     bool mirrorOnce() const { return mirrorOnce_; } // samplerMirrorClampToEdge
     bool nonSeamlessCubes() const { return nonSeamlessCubes_; } // VK_EXT_non_seamless_cube_map
+    // What vkCmdSetDepthBias's constant factor is multiplied by to be in steps of a
+    // fixed-point depth format's resolution (1 but on a driver that offsets by more).
+    double depthBiasStep() const { return depthBiasStep_; }
     MemoryAllocator &memory() { return memory_; }
     bool formatSupports(VkFormat format, VkFormatFeatureFlags features) const;
 
@@ -125,6 +128,7 @@ private:
     bool customBorderColors_ = false;
     bool mirrorOnce_ = false;
     bool nonSeamlessCubes_ = false;
+    double depthBiasStep_ = 1.0;
     MemoryAllocator memory_;
 
     Batch recording_;
