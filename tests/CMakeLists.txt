@@ -7,6 +7,7 @@ add_executable(d3d9emu_tests
   test_buffers.cpp
   test_clip_planes.cpp
   test_cube_texture.cpp
+  test_depth_texture.cpp
   test_d3dx_font.cpp
   test_d3dx_math.cpp
   test_d3dx_mesh.cpp

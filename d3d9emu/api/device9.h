@@ -220,8 +220,8 @@ private:
     ~Device9();
 
     HRESULT createSwapChainSurfaces(const D3DPRESENT_PARAMETERS &params);
-    // A render-target texture's level surfaces, made with it.
-    void adoptRenderTargetLevels(TextureImages &texture);
+    // A render-target or depth-stencil texture's level surfaces, made with it.
+    void adoptDrawnLevels(TextureImages &texture);
     // What a window shows: through the backend (a Vulkan swap chain) or an SDL presenter,
     // and, after a Present with rectangles, the picture those composed (black before any),
     // which the next such Present draws into and GetFrontBufferData reads.

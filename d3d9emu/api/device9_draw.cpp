@@ -261,6 +261,8 @@ HRESULT Device9::submitDraw(backend::DrawCall &call)
     if (call.output.stencilEnable) state_.depthStencil->uniformStencil.reset();
     backend_->draw(call);
     state_.renderTargets[0]->touch();
+    const backend::OutputState &o = call.output;
+    if (o.depthStencil && ((o.zEnable && o.zWriteEnable) || o.stencilEnable)) state_.depthStencil->touch();
     for (Query9 *q : occlusionQueries_) q->samples += samples;
     return D3D_OK;
 }
@@ -418,6 +420,7 @@ HRESULT Device9::Clear(DWORD count, const D3DRECT *rects, DWORD flags, D3DCOLOR 
     }
     backend_->clear(call);
     if (flags & D3DCLEAR_TARGET) state_.renderTargets[0]->touch();
+    if (ds && (flags & (D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL))) ds->touch();
     return D3D_OK;
 }
 

@@ -149,6 +149,17 @@ bool renderTargetChain(UINT width, UINT height, UINT levels, DWORD usage, D3DPOO
     return levelChain(width, height, levels, usage, visible, chain);
 }
 
+// A depth-stencil texture: in the default pool, in the depth formats that have no lockable
+// variant; drawn into as a depth buffer, sampled as a shadow map.
+bool depthChain(UINT width, UINT height, UINT levels, DWORD usage, D3DPOOL pool, D3DFORMAT format, UINT &visible,
+                UINT &chain)
+{
+    if (pool != D3DPOOL_DEFAULT || !backend::isDepthFormat(format) ||
+        (usage & ~DWORD(D3DUSAGE_DEPTHSTENCIL | D3DUSAGE_SOFTWAREPROCESSING)))
+        return false;
+    return levelChain(width, height, levels, usage, visible, chain);
+}
+
 // The device memory a texture's chain takes: `perTexel` bytes a texel of every level and
 // slice (a cube's six faces counted in `perTexel`).
 uint64_t chainMemory(UINT width, UINT height, UINT depth, UINT chain, uint64_t perTexel)
@@ -161,15 +172,16 @@ uint64_t chainMemory(UINT width, UINT height, UINT depth, UINT chain, uint64_t p
 
 } // namespace
 
-void Device9::adoptRenderTargetLevels(TextureImages &texture)
+void Device9::adoptDrawnLevels(TextureImages &texture)
 {
+    const DWORD usage = texture.usage() & (D3DUSAGE_RENDERTARGET | D3DUSAGE_DEPTHSTENCIL);
     for (UINT image = 0; image < texture.imageCount(); ++image)
         for (UINT l = 0; l < texture.levelCount(); ++l) {
             D3DSURFACE_DESC d;
             texture.levelDesc(l, &d);
-            const backend::SurfaceDesc level{d.Width, d.Height, d.Format, false};
-            texture.adoptLevelSurface(image, l, new Surface9(this, backend_->createSurface(level), D3DUSAGE_RENDERTARGET,
-                                                             D3DPOOL_DEFAULT, false, &texture));
+            const backend::SurfaceDesc level{d.Width, d.Height, d.Format, usage == D3DUSAGE_DEPTHSTENCIL};
+            texture.adoptLevelSurface(
+                image, l, new Surface9(this, backend_->createSurface(level), usage, D3DPOOL_DEFAULT, false, &texture));
         }
 }
 
@@ -180,11 +192,19 @@ HRESULT Device9::CreateTexture(UINT width, UINT height, UINT levels, DWORD usage
     if (!texture) return D3DERR_INVALIDCALL;
     *texture = nullptr;
     if (shared || !validSize(width, height) || !isValidPool(pool)) return D3DERR_INVALIDCALL;
-    if (!textureFormatInfo(format).supported) return D3DERR_INVALIDCALL;
-    if (usage & D3DUSAGE_DEPTHSTENCIL) {
-        notImplementedOnce("IDirect3DDevice9::CreateTexture with D3DUSAGE_DEPTHSTENCIL");
-        return D3DERR_INVALIDCALL;
+    if (usage & D3DUSAGE_DEPTHSTENCIL) { // levels drawn as depth buffers, sampled as shadow maps
+        UINT visible, chain;
+        if (!depthChain(width, height, levels, usage, pool, format, visible, chain)) return D3DERR_INVALIDCALL;
+        return createWithin(pool, chainMemory(width, height, 1, chain, 8), [&] {
+            backend::TextureDesc desc{width, height, chain};
+            desc.kind = backend::TextureKind::Depth;
+            desc.depthFormat = format;
+            auto *t = new Texture9(this, backend_->createTexture(desc), width, height, visible, usage, format, pool);
+            adoptDrawnLevels(*t);
+            *texture = t;
+        });
     }
+    if (!textureFormatInfo(format).supported) return D3DERR_INVALIDCALL;
     if (usage & D3DUSAGE_RENDERTARGET) {
         UINT visible, chain;
         if (!renderTargetChain(width, height, levels, usage, pool, format, visible, chain)) return D3DERR_INVALIDCALL;
@@ -192,7 +212,7 @@ HRESULT Device9::CreateTexture(UINT width, UINT height, UINT levels, DWORD usage
             backend::TextureDesc desc{width, height, chain};
             desc.opaque = format == D3DFMT_X8R8G8B8;
             auto *t = new Texture9(this, backend_->createTexture(desc), width, height, visible, usage, format, pool);
-            adoptRenderTargetLevels(*t);
+            adoptDrawnLevels(*t);
             *texture = t;
         });
     }
@@ -212,10 +232,7 @@ HRESULT Device9::CreateCubeTexture(UINT edge, UINT levels, DWORD usage, D3DFORMA
     *texture = nullptr;
     if (shared || !validSize(edge, edge) || !isValidPool(pool)) return D3DERR_INVALIDCALL;
     if (!textureFormatInfo(format).supported) return D3DERR_INVALIDCALL;
-    if (usage & D3DUSAGE_DEPTHSTENCIL) { // CheckDeviceFormat says so too
-        notImplementedOnce("IDirect3DDevice9::CreateCubeTexture with D3DUSAGE_DEPTHSTENCIL");
-        return D3DERR_INVALIDCALL;
-    }
+    if (usage & D3DUSAGE_DEPTHSTENCIL) return D3DERR_INVALIDCALL; // 2D only, as CheckDeviceFormat says
     if (usage & D3DUSAGE_RENDERTARGET) { // each face's levels drawable, as a 2D one's
         UINT visible, chain;
         if (!renderTargetChain(edge, edge, levels, usage, pool, format, visible, chain)) return D3DERR_INVALIDCALL;
@@ -224,7 +241,7 @@ HRESULT Device9::CreateCubeTexture(UINT edge, UINT levels, DWORD usage, D3DFORMA
             desc.kind = backend::TextureKind::Cube;
             desc.opaque = format == D3DFMT_X8R8G8B8;
             auto *t = new CubeTexture9(this, backend_->createTexture(desc), edge, visible, usage, format, pool);
-            adoptRenderTargetLevels(*t);
+            adoptDrawnLevels(*t);
             *texture = t;
         });
     }

@@ -95,8 +95,10 @@ HRESULT Direct3D9::CheckDeviceFormat(UINT adapter, D3DDEVTYPE type, D3DFORMAT ad
 {
     if (adapter != 0 || !isValidDeviceType(type)) return D3DERR_INVALIDCALL;
     if (!isDisplayFormat(adapterFormat)) return D3DERR_NOTAVAILABLE;
-    if (usage & D3DUSAGE_DEPTHSTENCIL)
-        return resourceType == D3DRTYPE_SURFACE && backend::isDepthFormat(format) ? D3D_OK : D3DERR_NOTAVAILABLE;
+    if (usage & D3DUSAGE_DEPTHSTENCIL) // surfaces, and 2D textures sampled as shadow maps
+        return (resourceType == D3DRTYPE_SURFACE || resourceType == D3DRTYPE_TEXTURE) && backend::isDepthFormat(format)
+                   ? D3D_OK
+                   : D3DERR_NOTAVAILABLE;
     if (usage & D3DUSAGE_RENDERTARGET) { // surfaces, 2D and cube textures (AUTOGENMIPMAP too)
         const bool texture = resourceType == D3DRTYPE_TEXTURE || resourceType == D3DRTYPE_CUBETEXTURE;
         return (resourceType == D3DRTYPE_SURFACE || texture) && backend::isRenderTargetFormat(format)

@@ -38,9 +38,12 @@ public:
     DWORD usage() const { return usage_; }
     D3DPOOL pool() const { return pool_; }
     bool isLocked() const { return locked_; }
-    // A level of a texture that is no render target: no copy, fill or draw goes to it but
-    // UpdateSurface's, which writes the texture's memory.
-    bool isTextureLevel() const { return container_ != nullptr && !(usage_ & D3DUSAGE_RENDERTARGET); }
+    // A level of a texture that is no render target or depth buffer: no copy, fill or draw
+    // goes to it but UpdateSurface's, which writes the texture's memory.
+    bool isTextureLevel() const
+    {
+        return container_ != nullptr && !(usage_ & (D3DUSAGE_RENDERTARGET | D3DUSAGE_DEPTHSTENCIL));
+    }
     TextureImages *container() const { return container_; }
 
     // The device's private references; a render-target texture's level passes them on to
@@ -48,8 +51,8 @@ public:
     void bind();
     void unbind();
 
-    // Counts the writes into the surface (draws, clears, copies): a render-target texture
-    // copies a level again only when this has moved.
+    // Counts the writes into the surface (draws, clears, copies): a render-target or
+    // depth-stencil texture copies a level again only when this has moved.
     void touch() { ++contentSerial_; }
     uint64_t contentSerial() const { return contentSerial_; }
 

@@ -62,8 +62,7 @@ TextureImages::TextureImages(Device9 *device, std::unique_ptr<backend::Texture> 
             level.depth = std::max(1u, depth >> l);
             level.pitch = levelPitch(format, level.width);
             level.slicePitch = uint32_t(d3d9emu::levelBytes(format, level.width, level.height));
-            if (!(usage & D3DUSAGE_RENDERTARGET)) // a render target's pixels are in its level surfaces
-                level.bytes.assign(size_t(level.slicePitch) * level.depth, 0);
+            if (!drawn()) level.bytes.assign(size_t(level.slicePitch) * level.depth, 0);
             images_.push_back(std::move(level));
         }
 }
@@ -237,7 +236,7 @@ void TextureImages::unlockLevel(UINT image, UINT level)
 bool TextureImages::writeLevel(const Surface9 *surface, const RECT &rect, const uint8_t *src, INT srcPitch)
 {
     const TextureFormatInfo f = textureFormatInfo(format_);
-    if (usage_ & D3DUSAGE_RENDERTARGET) return false;
+    if (drawn()) return false;
     for (UINT i = 0; i < images_.size(); ++i) {
         Level &l = images_[i];
         if (l.surface != surface) continue;
@@ -294,7 +293,7 @@ void TextureImages::replaceLevel(UINT image, UINT level, const std::vector<uint8
 
 backend::Texture &TextureImages::prepare()
 {
-    if (usage_ & D3DUSAGE_RENDERTARGET) {
+    if (drawn()) {
         for (UINT image = 0; image < imageCount(); ++image)
             for (UINT i = 0; i < levels_; ++i) {
                 Level &l = at(image, i);

@@ -45,8 +45,8 @@ public:
     UINT imageCount() const { return UINT(images_.size() / levels_); }
     DWORD lod() const { return lod_; }
 
-    // The backend texture with every change uploaded (a render-target texture: the levels
-    // drawn into since, copied by the backend): what a draw samples.
+    // The backend texture with every change uploaded (a render-target or depth-stencil
+    // texture: the levels drawn into since, copied by the backend): what a draw samples.
     backend::Texture &prepare();
 
     // IDirect3DBaseTexture9's calls, and the per-level ones of the texture interfaces.
@@ -66,7 +66,8 @@ public:
     HRESULT unlockBox(UINT level) { return unlockRect(0, level); }
     HRESULT addDirtyBox(const D3DBOX *box);
 
-    // A render-target texture's level: a render-target surface the device made for it.
+    // A render-target (depth-stencil) texture's level: a render-target (depth-stencil)
+    // surface the device made for it.
     void adoptLevelSurface(UINT image, UINT level, Surface9 *surface) { at(image, level).surface = surface; }
     // The bytes of a level (UpdateTexture copies them).
     const std::vector<uint8_t> &levelBytes(UINT image, UINT level) { return at(image, level).bytes; }
@@ -98,6 +99,8 @@ private:
     bool validRect(const Level &l, const RECT *rect) const;
     bool validBox(const Level &l, const D3DBOX *box) const;
     bool lockable() const { return pool_ != D3DPOOL_DEFAULT || (usage_ & D3DUSAGE_DYNAMIC); }
+    // Render-target and depth-stencil textures: their pixels are in their level surfaces.
+    bool drawn() const { return (usage_ & (D3DUSAGE_RENDERTARGET | D3DUSAGE_DEPTHSTENCIL)) != 0; }
     void changed(UINT level); // a write: an AUTOGENMIPMAP texture's sublevels follow level 0
 
     Device9 *owner_;

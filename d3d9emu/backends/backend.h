@@ -48,9 +48,12 @@ protected:
 };
 
 // What a texture's texels are and how coordinates reach them: one 2D image (u, v); six
-// square faces picked by the direction (u, v, w) as D3DCUBEMAP_FACES orders them; or a
-// stack of depth slices (u, v, w).
-enum class TextureKind : uint8_t { Flat = 0, Cube = 1, Volume = 2 };
+// square faces picked by the direction (u, v, w) as D3DCUBEMAP_FACES orders them; a
+// stack of depth slices (u, v, w); or a depth buffer (u, v), read as a shadow map: each
+// texel is 1 where w (clamped to [0, 1]; NaN as 0) is at most its depth and 0 where not,
+// before filtering, in all four channels (what Windows' drivers and Wine give fixed
+// function; a linear filter so gives the 2x2 percentage-closer filter).
+enum class TextureKind : uint8_t { Flat = 0, Cube = 1, Volume = 2, Depth = 3 };
 
 struct TextureDesc {
     UINT width = 0;
@@ -59,13 +62,15 @@ struct TextureDesc {
     bool opaque = false; // sampled alpha is 1 whatever the texels hold (X8R8G8B8 render targets)
     TextureKind kind = TextureKind::Flat;
     UINT depth = 1; // a volume's slices at level 0
+    D3DFORMAT depthFormat = D3DFMT_UNKNOWN; // a Depth texture's: the depth-stencil format its levels are drawn in
 };
 
 // The images a texture of this kind has: six faces for a cube, one otherwise.
 inline unsigned imagesOf(TextureKind kind) { return kind == TextureKind::Cube ? 6 : 1; }
 
 // A sampled image: its levels held as A8R8G8B8 pixels, whatever the application's format
-// (the API layer decodes on upload). Level l is max(1, width >> l) x max(1, height >> l)
+// (the API layer decodes on upload); a Depth texture's, as depth the backend copies from
+// the depth-stencil surfaces drawn into (copyToTexture), never by update(). Level l is max(1, width >> l) x max(1, height >> l)
 // (x max(1, depth >> l) slices for a volume).
 class Texture {
 public:
@@ -255,8 +260,9 @@ public:
     virtual void copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect) = 0;
     // A render target's pixels (A8R8G8B8 or X8R8G8B8, the level's size) into a texture's
     // level of an image (a cube's face): what a render-target texture samples after being
-    // drawn into. This one reads the surface back; a backend with images of its own copies
-    // them instead.
+    // drawn into; or a depth-stencil surface's depth into a Depth texture's level. This one
+    // reads a render target back; a backend with images of its own copies them instead, and
+    // every backend copies depth its own way.
     virtual void copyToTexture(Surface &src, Texture &dst, unsigned image, unsigned level);
     // Waits until every earlier call has reached memory.
     virtual void wait() = 0;

@@ -33,7 +33,7 @@ struct StageKey {
     uint8_t coordSize;      // floats in that set, 0 when the vertex has none
     uint8_t transformCount; // D3DTTFF_COUNTn: through D3DTS_TEXTUREn; 0: as they are
     uint8_t projected;      // D3DTTFF_PROJECTED: divided by the last counted coordinate
-    uint8_t textureKind;    // backend::TextureKind of its texture: (u, v), a cube's (u, v, w) direction or a volume's (u, v, w)
+    uint8_t textureKind;    // backend::TextureKind of its texture: (u, v), a cube's (u, v, w) direction, a volume's (u, v, w) or a depth map's (u, v) and reference w
 };
 
 // Plain bytes, zero-initialised, compared and hashed bytewise.

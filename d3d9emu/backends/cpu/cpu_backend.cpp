@@ -72,6 +72,29 @@ void CpuBackend::clear(const ClearCall &call)
     }
 }
 
+// A depth buffer into a Depth texture: each texel the pixel's depth in [0, 1], as the
+// float's bits (CpuTexture holds 32-bit texels), whatever the format's depth bits.
+void CpuBackend::copyToTexture(Surface &src, Texture &dst, unsigned image, unsigned level)
+{
+    if (!src.desc().depthStencil) {
+        Backend::copyToTexture(src, dst, image, level);
+        return;
+    }
+    auto &s = static_cast<CpuSurface &>(src);
+    s.settle();
+    const SurfaceDesc &d = s.desc();
+    const uint32_t max = s.depthMax();
+    std::vector<uint32_t> depth(size_t(d.width) * d.height);
+    for (UINT y = 0; y < d.height; ++y) {
+        const auto *row = reinterpret_cast<const uint32_t *>(s.row(y));
+        for (UINT x = 0; x < d.width; ++x) {
+            const float z = float(double(row[x] & max) / double(max));
+            std::memcpy(&depth[size_t(y) * d.width + x], &z, 4);
+        }
+    }
+    dst.update(image, level, depth.data());
+}
+
 void CpuBackend::copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect)
 {
     auto &s = static_cast<CpuSurface &>(src);

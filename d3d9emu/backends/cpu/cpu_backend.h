@@ -25,6 +25,7 @@ public:
     void clear(const ClearCall &call) override;
     void draw(const DrawCall &call) override;
     void copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect) override;
+    void copyToTexture(Surface &src, Texture &dst, unsigned image, unsigned level) override;
     void wait() override {}
     Statistics statistics() const override;
 

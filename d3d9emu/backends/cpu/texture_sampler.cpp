@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace d3d9emu::backend::cpu {
 
@@ -10,7 +11,8 @@ CpuTexture::CpuTexture(const TextureDesc &desc) : Texture(desc), images_(imagesO
 {
     for (unsigned i = 0; i < images_.size(); ++i) {
         const unsigned l = i % desc.levels;
-        images_[i].assign(size_t(width(l)) * height(l) * depth(l), 0xFF000000u);
+        // Opaque black, or depth 0 (the float 0.0's bits): what a new surface holds.
+        images_[i].assign(size_t(width(l)) * height(l) * depth(l), desc.kind == TextureKind::Depth ? 0u : 0xFF000000u);
     }
 }
 
@@ -23,7 +25,7 @@ void CpuTexture::update(unsigned image, unsigned level, const uint32_t *argb)
 
 void CpuTexture::generateSublevels(unsigned image)
 {
-    if (image >= imagesOf(desc_.kind) || desc_.kind == TextureKind::Volume) return;
+    if (image >= imagesOf(desc_.kind) || desc_.kind == TextureKind::Volume || desc_.kind == TextureKind::Depth) return;
     for (unsigned l = 1; l < desc_.levels; ++l)
         images_[image * desc_.levels + l] = halveArgb(images_[image * desc_.levels + l - 1], width(l - 1), height(l - 1));
 }
@@ -101,14 +103,28 @@ inline Rgba4 unpack(uint32_t p)
     return {{float((p >> 16) & 0xFF) * k, float((p >> 8) & 0xFF) * k, float(p & 0xFF) * k, float(p >> 24) * k}};
 }
 
+// A Depth texture's texel against the reference depth: 1 where the reference is at most
+// the texel's depth (the border's: its red).
+inline Rgba4 compared(float ref, float depth)
+{
+    const float r = ref <= depth ? 1.0f : 0.0f;
+    return {{r, r, r, r}};
+}
+
+// `ref`: a Depth texture's reference depth, already clamped.
 inline Rgba4 texel(const CpuTexture &t, unsigned level, const SamplerState &s, unsigned face, int64_t x, int64_t y,
-                   int64_t z)
+                   int64_t z, float ref)
 {
     const int32_t w = int32_t(t.width(level)), h = int32_t(t.height(level)), d = int32_t(t.depth(level));
     const int32_t ax = address(s.addressU, x, w), ay = address(s.addressV, y, h);
     const int32_t az = t.desc().kind == TextureKind::Volume ? address(s.addressW, z, d) : 0;
-    if (ax < 0 || ay < 0 || az < 0) return unpack(s.border);
-    return unpack(t.pixels(face, level)[(size_t(az) * h + size_t(ay)) * w + size_t(ax)]);
+    const bool depth = t.desc().kind == TextureKind::Depth;
+    if (ax < 0 || ay < 0 || az < 0) return depth ? compared(ref, unpack(s.border).c[0]) : unpack(s.border);
+    const uint32_t p = t.pixels(face, level)[(size_t(az) * h + size_t(ay)) * w + size_t(ax)];
+    if (!depth) return unpack(p);
+    float z01;
+    std::memcpy(&z01, &p, 4);
+    return compared(ref, z01);
 }
 
 // A coordinate's texel below the sample point and the weight of the one above it.
@@ -125,7 +141,8 @@ Rgba4 filtered(const CpuTexture &t, unsigned level, const SamplerState &s, D3DTE
     const bool volume = t.desc().kind == TextureKind::Volume;
     const float x = u * float(t.width(level)), y = v * float(t.height(level));
     const float z = volume ? w * float(t.depth(level)) : 0.0f;
-    if (filter != D3DTEXF_LINEAR) return texel(t, level, s, face, floorIndex(x), floorIndex(y), floorIndex(z));
+    const float ref = w >= 0.0f ? std::min(w, 1.0f) : 0.0f; // (a Depth texture's)
+    if (filter != D3DTEXF_LINEAR) return texel(t, level, s, face, floorIndex(x), floorIndex(y), floorIndex(z), ref);
     int64_t x0, y0, z0 = 0;
     float ax, ay, az = 0.0f;
     linearTaps(x, x0, ax);
@@ -133,9 +150,10 @@ Rgba4 filtered(const CpuTexture &t, unsigned level, const SamplerState &s, D3DTE
     if (volume) linearTaps(z, z0, az);
     Rgba4 r{};
     for (int dz = 0; dz < (volume ? 2 : 1); ++dz) {
-        const Rgba4 a = texel(t, level, s, face, x0, y0, z0 + dz), b = texel(t, level, s, face, x0 + 1, y0, z0 + dz);
-        const Rgba4 c = texel(t, level, s, face, x0, y0 + 1, z0 + dz);
-        const Rgba4 d = texel(t, level, s, face, x0 + 1, y0 + 1, z0 + dz);
+        const Rgba4 a = texel(t, level, s, face, x0, y0, z0 + dz, ref);
+        const Rgba4 b = texel(t, level, s, face, x0 + 1, y0, z0 + dz, ref);
+        const Rgba4 c = texel(t, level, s, face, x0, y0 + 1, z0 + dz, ref);
+        const Rgba4 d = texel(t, level, s, face, x0 + 1, y0 + 1, z0 + dz, ref);
         const float wz = volume ? (dz ? az : 1.0f - az) : 1.0f;
         for (int ch = 0; ch < 4; ++ch) {
             const float top = a.c[ch] + (b.c[ch] - a.c[ch]) * ax;

@@ -2,7 +2,8 @@
 // offsets (texel i covers [i, i+1) / size), the five address modes, point and linear
 // filters, and mip selection from the level of detail the rasteriser works out. A cube's
 // faces are sampled each as a 2D texture, by the address modes: D3D9's filter stays on the
-// face the direction picks (it is not seamless).
+// face the direction picks (it is not seamless). A Depth texture's texels are compared
+// with the reference depth w before filtering, as backend.h's TextureKind says.
 #pragma once
 
 #include "backends/backend.h"

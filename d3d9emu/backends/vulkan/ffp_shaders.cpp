@@ -518,7 +518,10 @@ void writeStages(Writer &w, const FfpKey &key, bool explicitLod)
             else
                 w.line("float q = 1.0;");
             w.line(flat ? "vec2 uv = c.xy * (q != 0.0 ? 1.0 / q : 0.0);" : "vec3 uv = c.xyz * (q != 0.0 ? 1.0 / q : 0.0);");
-            if (explicitLod)
+            if (st.textureKind == uint8_t(TextureKind::Depth)) { // uv.z, clamped (NaN as 0), the reference depth
+                w.line("uv.z = uv.z >= 0.0 ? min(uv.z, 1.0) : 0.0;");
+                w.line(std::string("texel = vec4(") + (explicitLod ? "textureLod(sampler" + n + ", uv, 0.0)" : "texture(sampler" + n + ", uv)") + ");");
+            } else if (explicitLod)
                 w.line("texel = textureLod(sampler" + n + ", uv" + (bumped ? " + bump" : "") + ", 0.0);");
             else if (bumped) // the level of detail of the coordinates before the move, as the CPU backend
                 w.line("texel = textureGrad(sampler" + n + ", uv + bump, dFdx(uv), dFdy(uv));");
@@ -723,9 +726,11 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
     for (unsigned i = 0; i < key.stageCount; ++i) {
         if (!key.stages[i].sampled) continue;
         const std::string n = std::to_string(i);
-        const char *type = key.stages[i].textureKind == uint8_t(TextureKind::Cube)     ? "samplerCube"
-                           : key.stages[i].textureKind == uint8_t(TextureKind::Volume) ? "sampler3D"
-                                                                                       : "sampler2D";
+        const uint8_t kind = key.stages[i].textureKind;
+        const char *type = kind == uint8_t(TextureKind::Cube)     ? "samplerCube"
+                           : kind == uint8_t(TextureKind::Volume) ? "sampler3D"
+                           : kind == uint8_t(TextureKind::Depth)  ? "sampler2DShadow"
+                                                                  : "sampler2D";
         s += "layout(set = 1, binding = " + n + ") uniform " + type + " sampler" + n + ";\n";
         if (raster) // both ends of the line (the point), from the geometry shader
             s += "layout(location = " + std::to_string(6 + 2 * i) + ") flat in vec4 primTexA" + n + ";\n" +

@@ -205,10 +205,12 @@ bool VulkanTexture::init()
     VulkanDevice &device = owner_.device();
     VkDevice dev = device.device();
     const bool cube = desc_.kind == TextureKind::Cube, volume = desc_.kind == TextureKind::Volume;
+    const bool depth = desc_.kind == TextureKind::Depth;
+    const VkFormat format = depth ? owner_.depthFormatFor(desc_.depthFormat) : kColorFormat;
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     info.flags = cube ? VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT : 0;
     info.imageType = volume ? VK_IMAGE_TYPE_3D : VK_IMAGE_TYPE_2D;
-    info.format = kColorFormat;
+    info.format = format;
     info.extent = {desc_.width, desc_.height, volume ? desc_.depth : 1};
     info.mipLevels = desc_.levels;
     info.arrayLayers = imagesOf(desc_.kind);
@@ -230,9 +232,10 @@ bool VulkanTexture::init()
     VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view.image = image_;
     view.viewType = cube ? VK_IMAGE_VIEW_TYPE_CUBE : volume ? VK_IMAGE_VIEW_TYPE_3D : VK_IMAGE_VIEW_TYPE_2D;
-    view.format = kColorFormat;
+    view.format = format;
     if (desc_.opaque) view.components.a = VK_COMPONENT_SWIZZLE_ONE; // an X8 render target's
-    view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, desc_.levels, 0, info.arrayLayers};
+    const VkImageAspectFlags aspect = depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
+    view.subresourceRange = {aspect, 0, desc_.levels, 0, info.arrayLayers};
     vkCreateImageView(dev, &view, nullptr, &view_);
     // GENERAL, like every image here, and opaque black until the first upload (as the CPU backend).
     owner_.endRendering();
@@ -244,10 +247,16 @@ bool VulkanTexture::init()
     toGeneral.srcQueueFamilyIndex = toGeneral.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     toGeneral.image = image_;
     toGeneral.subresourceRange = view.subresourceRange;
+    if (depth && hasStencil(format)) toGeneral.subresourceRange.aspectMask |= VK_IMAGE_ASPECT_STENCIL_BIT;
     vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0, nullptr, 0,
                          nullptr, 1, &toGeneral);
-    const VkClearColorValue black{{0.0f, 0.0f, 0.0f, 1.0f}};
-    vkCmdClearColorImage(cmd, image_, VK_IMAGE_LAYOUT_GENERAL, &black, 1, &view.subresourceRange);
+    if (depth) { // depth 0, as a new depth-stencil surface
+        const VkClearDepthStencilValue zero{0.0f, 0};
+        vkCmdClearDepthStencilImage(cmd, image_, VK_IMAGE_LAYOUT_GENERAL, &zero, 1, &toGeneral.subresourceRange);
+    } else {
+        const VkClearColorValue black{{0.0f, 0.0f, 0.0f, 1.0f}};
+        vkCmdClearColorImage(cmd, image_, VK_IMAGE_LAYOUT_GENERAL, &black, 1, &view.subresourceRange);
+    }
     owner_.barrier();
     lastUse_ = device.recordingSerial();
     return true;
@@ -255,7 +264,7 @@ bool VulkanTexture::init()
 
 void VulkanTexture::update(unsigned image, unsigned level, const uint32_t *argb)
 {
-    if (level >= desc_.levels || image >= imagesOf(desc_.kind)) return;
+    if (level >= desc_.levels || image >= imagesOf(desc_.kind) || desc_.kind == TextureKind::Depth) return;
     const uint32_t w = std::max(1u, desc_.width >> level), h = std::max(1u, desc_.height >> level);
     const uint32_t d = std::max(1u, desc_.depth >> level);
     const VkDeviceSize bytes = VkDeviceSize(w) * h * d * 4;
@@ -275,7 +284,7 @@ void VulkanTexture::update(unsigned image, unsigned level, const uint32_t *argb)
 
 void VulkanTexture::generateSublevels(unsigned image)
 {
-    if (image >= imagesOf(desc_.kind) || desc_.kind == TextureKind::Volume) return;
+    if (image >= imagesOf(desc_.kind) || desc_.kind == TextureKind::Volume || desc_.kind == TextureKind::Depth) return;
     owner_.endRendering();
     VkCommandBuffer cmd = owner_.device().commands();
     for (unsigned l = 1; l < desc_.levels; ++l) {
@@ -387,7 +396,8 @@ VulkanBackend::~VulkanBackend()
     if (pipelineLayout_) vkDestroyPipelineLayout(dev, pipelineLayout_, nullptr);
     if (setLayout_) vkDestroyDescriptorSetLayout(dev, setLayout_, nullptr);
     if (textureLayout_) vkDestroyDescriptorSetLayout(dev, textureLayout_, nullptr);
-    for (auto &entry : samplers_) vkDestroySampler(dev, entry.second, nullptr);
+    for (auto &samplers : samplers_)
+        for (auto &entry : samplers) vkDestroySampler(dev, entry.second, nullptr);
     shaders_.reset();
     device_.reset();
 }
@@ -553,6 +563,14 @@ void VulkanBackend::endRendering()
     rendering_ = false;
 }
 
+VkFormat VulkanBackend::depthFormatFor(D3DFORMAT format) const
+{
+    const VkFormat wanted = format == D3DFMT_D16 ? VK_FORMAT_D16_UNORM : VK_FORMAT_D24_UNORM_S8_UINT;
+    const VkFormatFeatureFlags features =
+        VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT;
+    return device_->formatSupports(wanted, features) ? wanted : VK_FORMAT_D32_SFLOAT_S8_UINT;
+}
+
 bool VulkanBackend::ensureImage(VulkanSurface &s)
 {
     if (s.image_) return true;
@@ -561,9 +579,7 @@ bool VulkanBackend::ensureImage(VulkanSurface &s)
     VkImageUsageFlags usage = VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
     if (d.depthStencil) {
-        format = d.format == D3DFMT_D16 ? VK_FORMAT_D16_UNORM : VK_FORMAT_D24_UNORM_S8_UINT;
-        if (!device_->formatSupports(format, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
-            format = VK_FORMAT_D32_SFLOAT_S8_UINT;
+        format = depthFormatFor(d.format);
         usage |= VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
         aspect = VK_IMAGE_ASPECT_DEPTH_BIT | (hasStencil(format) ? VK_IMAGE_ASPECT_STENCIL_BIT : 0);
     } else {
@@ -628,13 +644,16 @@ void VulkanBackend::copyToTexture(Surface &src, Texture &dst, unsigned image, un
     auto &s = static_cast<VulkanSurface &>(src);
     auto &t = static_cast<VulkanTexture &>(dst);
     const SurfaceDesc &d = s.desc();
-    if (level >= t.desc().levels || !t.image_ || !ensureImage(s)) return;
-    syncImage(s);
+    const bool depth = t.desc().kind == TextureKind::Depth;
+    if (level >= t.desc().levels || !t.image_ || depth != d.depthStencil || !ensureImage(s)) return;
+    if (depth && s.format_ != depthFormatFor(t.desc().depthFormat)) return; // (the level's own format only)
+    if (!depth) syncImage(s);
     endRendering();
     barrier();
+    const VkImageAspectFlags aspect = depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
     VkImageCopy region{};
-    region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, image, 1};
+    region.srcSubresource = {aspect, 0, 0, 1};
+    region.dstSubresource = {aspect, level, image, 1};
     region.extent = {d.width, d.height, 1};
     vkCmdCopyImage(device_->commands(), s.image_, VK_IMAGE_LAYOUT_GENERAL, t.image_, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
     barrier();
@@ -845,11 +864,13 @@ VkFilter filterOf(D3DTEXTUREFILTERTYPE f) { return f == D3DTEXF_LINEAR ? VK_FILT
 
 size_t VulkanBackend::SamplerHash::operator()(const SamplerState &s) const { return size_t(fnv1a(&s, sizeof s)); }
 
-VkSampler VulkanBackend::samplerFor(const SamplerState &s)
+VkSampler VulkanBackend::samplerFor(const SamplerState &s, bool compare)
 {
-    auto it = samplers_.find(s);
-    if (it != samplers_.end()) return it->second;
+    auto it = samplers_[compare].find(s);
+    if (it != samplers_[compare].end()) return it->second;
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.compareEnable = compare;
+    info.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL; // lit where the reference is at most the stored depth
     // A cube's faces are sampled apart, each by the address modes, as D3D9 does (without the
     // extension, Vulkan's seamless filter joins them at the edges).
     if (device_->nonSeamlessCubes()) info.flags = VK_SAMPLER_CREATE_NON_SEAMLESS_CUBE_MAP_BIT_EXT;
@@ -881,7 +902,7 @@ VkSampler VulkanBackend::samplerFor(const SamplerState &s)
     }
     VkSampler sampler = VK_NULL_HANDLE;
     vkCreateSampler(device_->device(), &info, nullptr, &sampler);
-    samplers_.emplace(s, sampler);
+    samplers_[compare].emplace(s, sampler);
     return sampler;
 }
 
@@ -1136,7 +1157,8 @@ void VulkanBackend::draw(const DrawCall &call)
         if (!textureLayout_) return;
         auto *texture = static_cast<VulkanTexture *>(call.textures[i].texture);
         texture->lastUse_ = device_->recordingSerial();
-        images[writeCount] = {samplerFor(call.textures[i].sampler), texture->view_, VK_IMAGE_LAYOUT_GENERAL};
+        const bool compare = texture->desc().kind == TextureKind::Depth;
+        images[writeCount] = {samplerFor(call.textures[i].sampler, compare), texture->view_, VK_IMAGE_LAYOUT_GENERAL};
         VkWriteDescriptorSet &w = writes[writeCount];
         w = VkWriteDescriptorSet{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         w.dstBinding = i;

@@ -171,7 +171,11 @@ private:
     // it cannot be made.
     VkPipeline pipelineFor(const PipelineKey &key);
     VkPipeline createPipeline(const PipelineKey &key, bool &cacheHit);
-    VkSampler samplerFor(const SamplerState &state);
+    // compare: a Depth texture's sampler (ref <= depth, before filtering).
+    VkSampler samplerFor(const SamplerState &state, bool compare);
+    // The image format of a D3D9 depth-stencil format: of its surfaces and its depth textures
+    // alike (depth copies between them need one format), drawable and sampled.
+    VkFormat depthFormatFor(D3DFORMAT format) const;
     void compileLoop();
     void loadPipelineCache();
     void savePipelineCache();
@@ -184,7 +188,7 @@ private:
     VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
     VkPipelineLayout pipelineLayout_ = VK_NULL_HANDLE;
     VkDescriptorSetLayout textureLayout_ = VK_NULL_HANDLE; // set 1, pushed (null without push descriptors)
-    std::unordered_map<SamplerState, VkSampler, SamplerHash> samplers_;
+    std::unordered_map<SamplerState, VkSampler, SamplerHash> samplers_[2]; // by sampling: colour, depth compare
     std::vector<VkDescriptorPool> descriptorPools_;
     uint32_t setsLeft_ = 0;
     std::vector<std::unique_ptr<UploadChunk>> chunks_;
