@@ -384,15 +384,28 @@ CubeAt cubeAt(double x, double y, double z)
     return z >= 0 ? at(4, x, -y, az) : at(5, -x, -y, az);
 }
 
-Rgba texelAt(const Scene &s, const Texture &t, int level, int64_t x, int64_t y, int face = 0, int64_t z = 0)
+// `ref`: a depth texture's reference depth, which each texel answers (1 where it is at most
+// the texel's depth: D3D9's drivers' fixed-function shadow test, before filtering).
+Rgba texelAt(const Scene &s, const Texture &t, int level, int64_t x, int64_t y, int face = 0, int64_t z = 0,
+             double ref = 0)
 {
     const int64_t w = std::max(1, t.width >> level), h = std::max(1, t.height >> level);
     // (A cube's face is addressed as a 2D texture: D3D9 filters within the face.)
     const int64_t ax = addressTexel(s.samplerState(size_t(t.stage), "ADDRESSU", 1), x, w);
     const int64_t ay = addressTexel(s.samplerState(size_t(t.stage), "ADDRESSV", 1), y, h);
     const int64_t az = t.depth ? addressTexel(s.samplerState(size_t(t.stage), "ADDRESSW", 1), z, std::max(1, t.depth >> level)) : 0;
-    if (ax < 0 || ay < 0 || az < 0) return unpack(s.samplerState(size_t(t.stage), "BORDERCOLOR", 0));
+    const bool depth = t.depthFormat();
+    const double r = ref >= 0 ? std::min(ref, 1.0) : 0.0; // NaN as 0
+    auto compared = [&](double texelDepth) {
+        const double pass = r <= texelDepth ? 1.0 : 0.0;
+        return Rgba{pass, pass, pass, pass};
+    };
+    if (ax < 0 || ay < 0 || az < 0) {
+        const Rgba border = unpack(s.samplerState(size_t(t.stage), "BORDERCOLOR", 0));
+        return depth ? compared(border.r) : border;
+    }
     const uint32_t v = t.levels[size_t(face) * t.levelCount() + size_t(level)][size_t((az * h + ay) * w + ax)];
+    if (depth) return compared(double(v) / 16777215.0);
     if (t.format == "V8U8" || t.format == "X8L8V8U8") { // signed du, dv (-128 reads as -1) and luminance
         auto snorm = [](uint32_t byte) { return std::max(-1.0, double(int8_t(uint8_t(byte))) / 127.0); };
         return {snorm(v & 0xFF), snorm((v >> 8) & 0xFF), t.format == "V8U8" ? 1.0 : ((v >> 16) & 0xFF) / 255.0, 1.0};
@@ -427,12 +440,12 @@ Rgba filterLevel(const Scene &s, const Texture &t, int level, bool linear, doubl
         }
         return sum;
     }
-    if (!linear) return texelAt(s, t, level, floorIndex(x), floorIndex(y), face);
+    if (!linear) return texelAt(s, t, level, floorIndex(x), floorIndex(y), face, 0, r);
     const double fx = x - 0.5, fy = y - 0.5;
     const int64_t x0 = floorIndex(fx), y0 = floorIndex(fy);
     const double ax = std::isfinite(fx) ? fx - std::floor(fx) : 0, ay = std::isfinite(fy) ? fy - std::floor(fy) : 0;
-    const Rgba a = texelAt(s, t, level, x0, y0, face), b = texelAt(s, t, level, x0 + 1, y0, face);
-    const Rgba c = texelAt(s, t, level, x0, y0 + 1, face), d = texelAt(s, t, level, x0 + 1, y0 + 1, face);
+    const Rgba a = texelAt(s, t, level, x0, y0, face, 0, r), b = texelAt(s, t, level, x0 + 1, y0, face, 0, r);
+    const Rgba c = texelAt(s, t, level, x0, y0 + 1, face, 0, r), d = texelAt(s, t, level, x0 + 1, y0 + 1, face, 0, r);
     auto mix = [&](double p, double q, double r, double z) { return (p * (1 - ax) + q * ax) * (1 - ay) + (r * (1 - ax) + z * ax) * ay; };
     return {mix(a.r, b.r, c.r, d.r), mix(a.g, b.g, c.g, d.g), mix(a.b, b.b, c.b, d.b), mix(a.a, b.a, c.a, d.a)};
 }
@@ -1112,8 +1125,24 @@ Scene blendedInWorld(const Scene &in)
     return s;
 }
 
+// The scene with each texture it draws into first rendered: its one level that image's
+// pixels (opaque: the runner's targets are X8R8G8B8), or its depths for a depth texture.
+Scene withDrawnTextures(const Scene &in, size_t frame)
+{
+    Scene s = in;
+    for (Texture &t : s.textures) {
+        if (!t.drawn) continue;
+        const Image drawn = renderReference(*t.drawn, frame);
+        t.levels = {t.depthFormat() ? drawn.depth : drawn.pixels};
+        t.drawn = nullptr;
+    }
+    return s;
+}
+
 Image renderReference(const Scene &scene, size_t frame)
 {
+    for (const Texture &t : scene.textures)
+        if (t.drawn) return renderReference(withDrawnTextures(scene, frame), frame);
     if (!scene.blendMatrices.empty()) return renderReference(blendedInWorld(scene), frame);
     const Scene &s = scene;
     Image image = blankImage(s);
@@ -1148,6 +1177,7 @@ Image renderReference(const Scene &scene, size_t frame)
         }
     }
     drawTexts(s, image);
+    image.depth = target.depth;
     return image;
 }
 

@@ -124,6 +124,11 @@ struct D3D9Renderer::Impl {
     ID3DXMesh *mesh = nullptr; // a D3DX shape scene's
     std::vector<ID3DXFont *> fonts; // one a text
     std::vector<IDirect3DBaseTexture9 *> textures;
+    // By texture: the renderer of the scene it is drawn by (null: its texels are given), and
+    // a depth texture's colour target (a pass needs one of the depth buffer's size).
+    std::vector<std::unique_ptr<D3D9Renderer>> drawnBy;
+    std::vector<IDirect3DSurface9 *> drawnColor;
+    IDirect3DStateBlock9 *defaults = nullptr; // the device's states as created: each draw starts from them
     DWORD fvf = 0;
     UINT stride = 0, primitiveCount = 0;
     D3DPRIMITIVETYPE primitive = D3DPT_TRIANGLELIST;
@@ -131,7 +136,10 @@ struct D3D9Renderer::Impl {
 
     ~Impl()
     {
+        drawnBy.clear();
+        for (IDirect3DSurface9 *&c : drawnColor) release(c);
         for (IDirect3DBaseTexture9 *&t : textures) release(t);
+        release(defaults);
         release(mesh);
         for (ID3DXFont *&f : fonts) release(f);
         release(vb);
@@ -231,7 +239,22 @@ D3D9Renderer::D3D9Renderer(const std::string &method, const Scene &scene) : impl
     if (!m.d3d || FAILED(m.d3d->CreateDevice(0, D3DDEVTYPE_HAL, nullptr, D3DCREATE_HARDWARE_VERTEXPROCESSING, &pp,
                                              &m.device)))
         throw std::runtime_error("no device on backend " + backend);
+    build(scene);
+}
 
+D3D9Renderer::D3D9Renderer(IDirect3DDevice9 *device, const Scene &scene) : impl_(new Impl)
+{
+    m().scene = &scene;
+    m().device = device;
+    device->AddRef();
+    build(scene);
+}
+
+void D3D9Renderer::build(const Scene &scene)
+{
+    Impl &m = *impl_;
+    if (FAILED(m.device->CreateStateBlock(D3DSBT_ALL, &m.defaults)))
+        throw std::runtime_error("cannot capture the device's states");
     const size_t weights = scene.blendMatrices.empty() ? 0 : scene.blendMatrices.size() - 1;
     const DWORD blendFvf[4] = {D3DFVF_XYZ, D3DFVF_XYZB1, D3DFVF_XYZB2, D3DFVF_XYZB3};
     m.fvf = scene.transformed ? D3DFVF_XYZRHW : blendFvf[weights];
@@ -270,6 +293,21 @@ D3D9Renderer::D3D9Renderer(const std::string &method, const Scene &scene) : impl
         put(t, size_t(scene.texCoords) * 4);
     }
     for (const Texture &t : scene.textures) {
+        m.drawnBy.emplace_back();
+        m.drawnColor.push_back(nullptr);
+        if (t.drawn) { // a render-target or depth-stencil texture, and what draws into it
+            const bool depth = t.depthFormat();
+            IDirect3DTexture9 *target = nullptr;
+            if (FAILED(m.device->CreateTexture(UINT(t.width), UINT(t.height), 1,
+                                               depth ? D3DUSAGE_DEPTHSTENCIL : D3DUSAGE_RENDERTARGET,
+                                               depth ? D3DFMT_D24S8 : D3DFMT_X8R8G8B8, D3DPOOL_DEFAULT, &target, nullptr)) ||
+                (depth && FAILED(m.device->CreateRenderTarget(UINT(t.width), UINT(t.height), D3DFMT_X8R8G8B8,
+                                                              D3DMULTISAMPLE_NONE, 0, FALSE, &m.drawnColor.back(), nullptr))))
+                throw std::runtime_error("cannot make the drawn texture of " + scene.name);
+            m.textures.push_back(target);
+            m.drawnBy.back().reset(new D3D9Renderer(m.device, *t.drawn));
+            continue;
+        }
         const D3DFORMAT format = t.format == "V8U8" ? D3DFMT_V8U8 : t.format == "X8L8V8U8" ? D3DFMT_X8L8V8U8 : D3DFMT_A8R8G8B8;
         const size_t texelBytes = format == D3DFMT_V8U8 ? 2 : 4;
         const UINT levels = UINT(t.levelCount());
@@ -421,11 +459,33 @@ void makeStreams(IDirect3DDevice9 *device, const Scene &scene, IDirect3DVertexDe
 
 } // namespace
 
-void D3D9Renderer::draw(size_t frame, uint32_t clearColor)
+void D3D9Renderer::draw(size_t frame, uint32_t clearColor, bool present)
 {
     Impl &m = *impl_;
     const Scene &s = *m.scene;
     IDirect3DDevice9 *d = m.device;
+    for (size_t i = 0; i < m.textures.size(); ++i) {
+        if (!m.drawnBy[i]) continue;
+        IDirect3DSurface9 *back = nullptr, *depth = nullptr, *level = nullptr;
+        d->GetRenderTarget(0, &back);
+        d->GetDepthStencilSurface(&depth);
+        static_cast<IDirect3DTexture9 *>(m.textures[i])->GetSurfaceLevel(0, &level);
+        if (m.drawnColor[i]) {
+            d->SetRenderTarget(0, m.drawnColor[i]);
+            d->SetDepthStencilSurface(level);
+        } else {
+            d->SetRenderTarget(0, level);
+        }
+        m.drawnBy[i]->draw(frame, s.textures[i].drawn->clearColor, false);
+        d->SetRenderTarget(0, back);
+        d->SetDepthStencilSurface(depth);
+        release(level);
+        release(back);
+        release(depth);
+    }
+    m.defaults->Apply();
+    const D3DVIEWPORT9 whole = {0, 0, DWORD(s.width), DWORD(s.height), 0.0f, 1.0f}; // (the block's is the device's)
+    d->SetViewport(&whole);
     IDirect3DStateBlock9 *block = nullptr;
     if (s.stateBlock == "recorded" && FAILED(d->BeginStateBlock()))
         throw std::runtime_error(s.name + ": BeginStateBlock failed");
@@ -532,7 +592,7 @@ void D3D9Renderer::draw(size_t frame, uint32_t clearColor)
         m.fonts[i]->DrawTextA(nullptr, t.text.c_str(), -1, &at, DT_LEFT | DT_TOP | DT_SINGLELINE | DT_NOCLIP, t.color);
     }
     d->EndScene();
-    d->Present(nullptr, nullptr, nullptr, nullptr);
+    if (present) d->Present(nullptr, nullptr, nullptr, nullptr);
 }
 
 std::vector<uint32_t> D3D9Renderer::pixels()

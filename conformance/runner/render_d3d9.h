@@ -3,6 +3,8 @@
 
 #include "scene/scene.h"
 
+#include <d3d9.h>
+
 #include <memory>
 #include <string>
 
@@ -28,8 +30,12 @@ public:
 
 private:
     struct Impl;
+    // A texture's drawn scene, on the device that samples the texture.
+    D3D9Renderer(IDirect3DDevice9 *device, const Scene &scene);
+    void build(const Scene &scene);
     Impl &m() { return *impl_; }
-    void draw(size_t frame, uint32_t clearColor);
+    // The textures the scene draws into, drawn; then the scene, shown when `present`.
+    void draw(size_t frame, uint32_t clearColor, bool present = true);
     std::vector<uint32_t> pixels();
     std::unique_ptr<Impl> impl_;
 };

@@ -72,15 +72,12 @@ std::vector<Light> lights(const json &j)
     return out;
 }
 
-} // namespace
 
-Scene loadScene(const std::string &path)
+// A scene from its JSON; throws on a missing or ill-typed field.
+Scene sceneOf(const json &j)
 {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error(path + ": cannot be read");
     Scene s;
-    try {
-        const json j = json::parse(in);
+    {
         s.name = j.at("name").get<std::string>();
         s.category = j.value("category", "ffp");
         s.note = j.value("note", "");
@@ -171,7 +168,9 @@ Scene loadScene(const std::string &path)
                 x.height = t.at("size").at(1).get<int>();
                 x.cube = t.value("cube", false);
                 if (t.at("size").size() > 2) x.depth = t.at("size").at(2).get<int>();
-                for (const json &level : t.at("levels")) x.levels.push_back(level.get<std::vector<uint32_t>>());
+                if (t.contains("drawn")) x.drawn = std::make_shared<Scene>(sceneOf(t["drawn"]));
+                else
+                    for (const json &level : t.at("levels")) x.levels.push_back(level.get<std::vector<uint32_t>>());
                 s.textures.push_back(x);
             }
         auto stateList = [&](const char *key, std::vector<std::map<std::string, uint32_t>> &out) {
@@ -187,10 +186,21 @@ Scene loadScene(const std::string &path)
         if (j.contains("texture_matrix")) matrix(j["texture_matrix"], s.textureMatrix);
         s.tolerance = j.value("tolerance", 1.0);
         s.exactCoverage = j.value("exact_coverage", true);
+    }
+    return s;
+}
+
+} // namespace
+
+Scene loadScene(const std::string &path)
+{
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error(path + ": cannot be read");
+    try {
+        return sceneOf(json::parse(in));
     } catch (const std::exception &e) {
         throw std::runtime_error(path + ": " + e.what());
     }
-    return s;
 }
 
 } // namespace conformance

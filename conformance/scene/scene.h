@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <array>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -45,13 +46,21 @@ struct Vertex {
 // A cube texture ("cube": true) has six faces of levels, the faces in D3DCUBEMAP_FACES order
 // one after another in `levels` (each face's chain largest first), and is square. A volume
 // ("size" [w, h, depth]) has levels of max(1, depth >> l) slices one after another.
+struct Scene;
+
 struct Texture {
     int stage = 0;
-    std::string format = "A8R8G8B8";
+    std::string format = "A8R8G8B8"; // also "X8R8G8B8"; "D24S8" a depth texture (texels: D24 depths)
     int width = 0, height = 0, depth = 0; // depth 0: no volume
     bool cube = false;
     std::vector<std::vector<uint32_t>> levels;
+    // A texture drawn into: its one level is what this scene (of the texture's size) draws,
+    // which the runner draws through SetRenderTarget into a D3DUSAGE_RENDERTARGET texture
+    // (a depth format: SetDepthStencilSurface, D3DUSAGE_DEPTHSTENCIL), and the reference
+    // renders (its depths, for a depth format). Null: the texels are given.
+    std::shared_ptr<Scene> drawn;
     size_t levelCount() const { return cube ? levels.size() / 6 : levels.size(); }
+    bool depthFormat() const { return format == "D24S8"; }
 };
 
 // A line of text drawn with ID3DXFont::DrawText (DT_LEFT | DT_TOP | DT_SINGLELINE | DT_NOCLIP)
@@ -145,6 +154,7 @@ struct Image {
     int width = 0, height = 0;
     std::vector<uint32_t> pixels;
     std::vector<uint8_t> covered;
+    std::vector<uint32_t> depth; // the reference's depth buffer (D24), for depth textures drawn into
 };
 
 } // namespace conformance

@@ -451,7 +451,7 @@ TEX_FVF = {"xyzrhw": True, "diffuse": True, "specular": True, "tex": 2}
 
 
 def tex_scene(name, stages=None, samplers=None, states=None, textures=None, vertices=None, **kw):
-    return scene(name, category="pixel", vertices=vertices or tex_quad(), fvf=kw.pop("fvf", TEX_FVF),
+    return scene(name, category=kw.pop("category", "pixel"), vertices=vertices or tex_quad(), fvf=kw.pop("fvf", TEX_FVF),
                  states=states or {}, textures=[texture()] if textures is None else textures,
                  stages=stages or [{}], samplers=samplers or [{}], **kw)
 
@@ -977,6 +977,49 @@ def state_blocks(scenes):
                     "stateblock", "state_block", ("recorded", "captured"))
 
 
+def drawn_textures():
+    """Textures drawn into, then sampled: a render-target texture holding a lit sphere
+    (X8R8G8B8, drawn through SetRenderTarget), on a quad point-sampled, and bilinear
+    modulated with the quad's colours; a depth-stencil texture holding the same sphere's
+    depth, on a quad whose third coordinate runs across the sphere's depths: the shadow test
+    point-sampled, bilinear (2x2 percentage-closer), and beyond the edge with a border."""
+    out = []
+    sv, si = sphere(16, 32)
+    lit = scene("drawn_lit_sphere", category="drawn", size=(32, 32), vertices=sv, indices=si,
+                lights=[light(DIRECTIONAL)], states={"AMBIENT": 0xFF202020, "SPECULARENABLE": 1})
+    lit["clear"] = 0xFF203048
+    sel = {"COLOROP": TOP["selectarg1"], "COLORARG1": TA_TEXTURE}
+    point = {"MINFILTER": TEXF_POINT, "MAGFILTER": TEXF_POINT}
+    bilinear = {"MINFILTER": TEXF_LINEAR, "MAGFILTER": TEXF_LINEAR,
+                "ADDRESSU": ADDRESS["clamp"], "ADDRESSV": ADDRESS["clamp"]}
+    target = {"stage": 0, "format": "X8R8G8B8", "size": [32, 32], "drawn": lit}
+    # (Coordinates that put no pixel centre on a texel's edge, where float and double could part.)
+    quad = tex_quad(4, 4, 60, 60, 0.0123, 0.0071, 0.9917, 0.9953)
+    out.append(tex_scene("rendertarget_texture_point", textures=[target], stages=[sel], samplers=[point],
+                         vertices=quad, category="drawn"))
+    out.append(tex_scene("rendertarget_texture_linear_modulated", textures=[target],
+                         stages=[{"COLOROP": TOP["modulate"], "COLORARG1": TA_TEXTURE, "COLORARG2": TA_DIFFUSE}],
+                         samplers=[bilinear], vertices=quad, category="drawn", tolerance=2))
+    # The sphere's front lies at depths of about 0.80 to 0.83 (1 where it is not): the
+    # reference depth runs from 0.7951 at the left to 0.8282 at the right, down the quad alike.
+    depth = {"stage": 0, "format": "D24S8", "size": [32, 32], "drawn": lit}
+    corners = [(4, 4, 0.0123, 0.0071, 0.7951), (60, 4, 0.9917, 0.0071, 0.8282), (4, 60, 0.0123, 0.9953, 0.7951),
+               (60, 60, 0.9917, 0.9953, 0.8282)]
+    qv = [{"p": [x - 0.5, y - 0.5, 0.5, 1.0], "d": 0xFFFFFFFF, "t": [u, v, r]} for x, y, u, v, r in corners]
+    quad = [qv[0], qv[1], qv[2], qv[2], qv[1], qv[3]]
+    fvf = {"xyzrhw": True, "diffuse": True, "tex": 3}
+    for fname, filt in (("point", point), ("linear", bilinear)):
+        out.append(scene(f"depth_texture_shadow_test_{fname}", category="drawn", vertices=quad, fvf=fvf,
+                         states={"CULLMODE": CULL_NONE}, textures=[depth], stages=[sel], samplers=[filt]))
+    # Past the map's edge: the border colour's red is the depth there (0x80: about 0.5).
+    wide = [dict(v, t=[v["t"][0] * 1.57 - 0.27, v["t"][1] * 1.57 - 0.27, v["t"][2]]) for v in quad]
+    out.append(scene("depth_texture_shadow_test_border", category="drawn", vertices=wide, fvf=fvf,
+                     states={"CULLMODE": CULL_NONE}, textures=[depth], stages=[sel],
+                     samplers=[dict(point, ADDRESSU=ADDRESS["border"], ADDRESSV=ADDRESS["border"],
+                                    BORDERCOLOR=0xFF80FFFF)]))
+    return out
+
+
 def main():
     outdir = sys.argv[1]
     os.makedirs(outdir, exist_ok=True)
@@ -984,7 +1027,8 @@ def main():
         if old.endswith(".json"):
             os.remove(os.path.join(outdir, old))
     scenes = (ffp_cross() + one_at_a_time() + raster() + stability() + series() + pixel_pipeline() + d3dx_shapes()
-              + d3dx_text() + clip_planes() + cube_maps() + volume_maps() + vertex_blending() + points())
+              + d3dx_text() + clip_planes() + cube_maps() + volume_maps() + vertex_blending() + points()
+              + drawn_textures())
     scenes += streams(scenes) + state_blocks(scenes)
     names = set()
     for s in scenes:
