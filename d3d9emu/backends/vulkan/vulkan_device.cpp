@@ -133,6 +133,17 @@ bool hasLayer(const char *name)
     return false;
 }
 
+// A feature structure of the device (`type` its sType) as the device reports it.
+template <class Features>
+Features queriedFeatures(VkPhysicalDevice device, VkStructureType type)
+{
+    Features query{type};
+    VkPhysicalDeviceFeatures2 features2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &query};
+    vkGetPhysicalDeviceFeatures2(device, &features2);
+    query.pNext = nullptr;
+    return query;
+}
+
 bool hasDeviceExtension(VkPhysicalDevice device, const char *name)
 {
     uint32_t n = 0;
@@ -227,16 +238,16 @@ std::unique_ptr<VulkanDevice> VulkanDevice::create(const DeviceOptions &options,
     d->physical_ = choosePhysicalDevice(devices, options.select, error);
     if (!d->physical_) return nullptr;
     vkGetPhysicalDeviceProperties(d->physical_, &d->properties_);
+    if (d->properties_.apiVersion < VK_API_VERSION_1_3) {
+        error = std::string("Vulkan device ") + d->properties_.deviceName + " lacks Vulkan 1.3 (dynamic rendering)";
+        return nullptr;
+    }
     VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
     VkPhysicalDeviceProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
     vkGetPhysicalDeviceProperties2(d->physical_, &properties2);
     // lavapipe (Mesa 22) offsets a 24-bit depth by twice the constant factor's steps of 2^-24
     // (measured: DepthBias.ConstantAndSlopeScaled); every other driver by the steps.
     if (driver.driverID == VK_DRIVER_ID_MESA_LLVMPIPE) d->depthBiasStep_ = 0.5;
-    if (d->properties_.apiVersion < VK_API_VERSION_1_3) {
-        error = std::string("Vulkan device ") + d->properties_.deviceName + " lacks Vulkan 1.3 (dynamic rendering)";
-        return nullptr;
-    }
 
     uint32_t families = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(d->physical_, &families, nullptr);
@@ -270,10 +281,8 @@ std::unique_ptr<VulkanDevice> VulkanDevice::create(const DeviceOptions &options,
         d->swapchains_ = true;
     }
     if (hasDeviceExtension(d->physical_, VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME)) {
-        VkPhysicalDeviceLineRasterizationFeaturesEXT query{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_LINE_RASTERIZATION_FEATURES_EXT};
-        VkPhysicalDeviceFeatures2 features2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-        features2.pNext = &query;
-        vkGetPhysicalDeviceFeatures2(d->physical_, &features2);
+        const auto query = queriedFeatures<VkPhysicalDeviceLineRasterizationFeaturesEXT>(
+            d->physical_, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_LINE_RASTERIZATION_FEATURES_EXT);
         if (query.bresenhamLines) {
             lines.bresenhamLines = VK_TRUE;
             features13.pNext = &lines;
@@ -285,24 +294,18 @@ std::unique_ptr<VulkanDevice> VulkanDevice::create(const DeviceOptions &options,
     // mirror-clamp-to-edge, D3DSAMP_BORDERCOLOR a custom border colour.
     VkPhysicalDeviceVulkan12Features features12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
     VkPhysicalDeviceCustomBorderColorFeaturesEXT border{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_CUSTOM_BORDER_COLOR_FEATURES_EXT};
-    {
-        VkPhysicalDeviceVulkan12Features query12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
-        VkPhysicalDeviceFeatures2 features2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-        features2.pNext = &query12;
-        vkGetPhysicalDeviceFeatures2(d->physical_, &features2);
-        features12.samplerMirrorClampToEdge = query12.samplerMirrorClampToEdge;
-        features12.pNext = features13.pNext;
-        features13.pNext = &features12;
-    }
+    features12.samplerMirrorClampToEdge =
+        queriedFeatures<VkPhysicalDeviceVulkan12Features>(d->physical_, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES)
+            .samplerMirrorClampToEdge;
+    features12.pNext = features13.pNext;
+    features13.pNext = &features12;
     if (hasDeviceExtension(d->physical_, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME)) {
         deviceExtensions.push_back(VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
         d->pushDescriptors_ = true;
     }
     if (hasDeviceExtension(d->physical_, VK_EXT_CUSTOM_BORDER_COLOR_EXTENSION_NAME)) {
-        VkPhysicalDeviceCustomBorderColorFeaturesEXT query{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_CUSTOM_BORDER_COLOR_FEATURES_EXT};
-        VkPhysicalDeviceFeatures2 features2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-        features2.pNext = &query;
-        vkGetPhysicalDeviceFeatures2(d->physical_, &features2);
+        const auto query = queriedFeatures<VkPhysicalDeviceCustomBorderColorFeaturesEXT>(
+            d->physical_, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_CUSTOM_BORDER_COLOR_FEATURES_EXT);
         if (query.customBorderColors && query.customBorderColorWithoutFormat) {
             border.customBorderColors = VK_TRUE;
             border.customBorderColorWithoutFormat = VK_TRUE;
@@ -317,10 +320,8 @@ std::unique_ptr<VulkanDevice> VulkanDevice::create(const DeviceOptions &options,
     VkPhysicalDeviceNonSeamlessCubeMapFeaturesEXT nonSeamless{
         VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_NON_SEAMLESS_CUBE_MAP_FEATURES_EXT};
     if (hasDeviceExtension(d->physical_, VK_EXT_NON_SEAMLESS_CUBE_MAP_EXTENSION_NAME)) {
-        VkPhysicalDeviceNonSeamlessCubeMapFeaturesEXT query{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_NON_SEAMLESS_CUBE_MAP_FEATURES_EXT};
-        VkPhysicalDeviceFeatures2 features2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-        features2.pNext = &query;
-        vkGetPhysicalDeviceFeatures2(d->physical_, &features2);
+        const auto query = queriedFeatures<VkPhysicalDeviceNonSeamlessCubeMapFeaturesEXT>(
+            d->physical_, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_NON_SEAMLESS_CUBE_MAP_FEATURES_EXT);
         if (query.nonSeamlessCubeMap) {
             nonSeamless.nonSeamlessCubeMap = VK_TRUE;
             nonSeamless.pNext = features12.pNext;
