@@ -69,9 +69,9 @@ struct TextureDesc {
 inline unsigned imagesOf(TextureKind kind) { return kind == TextureKind::Cube ? 6 : 1; }
 
 // A sampled image: its levels held as A8R8G8B8 pixels, whatever the application's format
-// (the API layer decodes on upload); a Depth texture's, as depth the backend copies from
-// the depth-stencil surfaces drawn into (copyToTexture), never by update(). Level l is max(1, width >> l) x max(1, height >> l)
-// (x max(1, depth >> l) slices for a volume).
+// (the API layer decodes on upload); a Depth texture's as depths, copied by the backend
+// from the depth-stencil surfaces drawn into (copyToTexture), never by update(). Level l
+// is max(1, width >> l) x max(1, height >> l) (x max(1, depth >> l) slices for a volume).
 class Texture {
 public:
     virtual ~Texture() = default;

@@ -645,8 +645,8 @@ void VulkanBackend::copyToTexture(Surface &src, Texture &dst, unsigned image, un
     auto &t = static_cast<VulkanTexture &>(dst);
     const SurfaceDesc &d = s.desc();
     const bool depth = t.desc().kind == TextureKind::Depth;
+    // (A depth texture's levels are surfaces of its own D3D9 format: one image format, as a copy needs.)
     if (level >= t.desc().levels || !t.image_ || depth != d.depthStencil || !ensureImage(s)) return;
-    if (depth && s.format_ != depthFormatFor(t.desc().depthFormat)) return; // (the level's own format only)
     if (!depth) syncImage(s);
     endRendering();
     barrier();
