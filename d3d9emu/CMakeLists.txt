@@ -3,6 +3,7 @@ add_library(d3d9emu SHARED
   api/buffer9.cpp
   api/device9.cpp
   api/device9_draw.cpp
+  api/device9_process_vertices.cpp
   api/device9_resources.cpp
   api/device9_state.cpp
   api/device9_unsupported.cpp

@@ -21,6 +21,7 @@ add_executable(d3d9emu_tests
   test_lighting.cpp
   test_output_merger.cpp
   test_points.cpp
+  test_process_vertices.cpp
   test_render_target_texture.cpp
   test_rasterizer.cpp
   test_state_block.cpp

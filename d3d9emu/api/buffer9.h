@@ -26,6 +26,7 @@ public:
 
     backend::Buffer &buffer() { return *buffer_; }
     D3DPOOL pool() const { return pool_; }
+    DWORD fvf() const { return fvf_; }
 
 private:
     ~VertexBuffer9() override = default;

@@ -35,11 +35,6 @@ HRESULT Device9::GetCurrentTexturePalette(UINT *)
     return notImplemented("IDirect3DDevice9::GetCurrentTexturePalette");
 }
 
-HRESULT Device9::ProcessVertices(UINT, UINT, UINT, IDirect3DVertexBuffer9 *, IDirect3DVertexDeclaration9 *, DWORD)
-{
-    return notImplemented("IDirect3DDevice9::ProcessVertices");
-}
-
 HRESULT Device9::CreateVertexShader(const DWORD *, IDirect3DVertexShader9 **shader)
 {
     if (shader) *shader = nullptr;
