@@ -465,3 +465,45 @@ TEST(Device, PerPixelLightingIsAnOptionThatLightsEveryPixel)
     TestDevice refused;
     EXPECT_FALSE(refused);
 }
+
+// Texture palettes as Windows' runtime keeps them: set and read back by number, the current
+// one chosen; alpha other than 255 refused (no ALPHAPALETTE cap); P8 no texture format, as
+// on Windows' drivers since DirectX 9 (Wine's d3d9 tests record the same).
+TEST(Device, PalettesAreKeptAndNoFormatSamplesThem)
+{
+    TestDevice dev;
+    ASSERT_TRUE(dev);
+    PALETTEENTRY entries[256], read[256];
+    for (int i = 0; i < 256; ++i) entries[i] = {BYTE(i), BYTE(255 - i), BYTE(i ^ 0x5a), 0xFF};
+    UINT current = 0;
+    EXPECT_EQ(dev->GetCurrentTexturePalette(&current), D3D_OK);
+    EXPECT_EQ(current, 0xFFFFu); // none chosen yet
+    EXPECT_EQ(dev->GetPaletteEntries(3, read), D3DERR_INVALIDCALL); // never set
+    ASSERT_EQ(dev->SetPaletteEntries(3, entries), D3D_OK);
+    std::memset(read, 0xcc, sizeof read);
+    ASSERT_EQ(dev->GetPaletteEntries(3, read), D3D_OK);
+    EXPECT_EQ(std::memcmp(read, entries, sizeof read), 0);
+    EXPECT_EQ(dev->SetCurrentTexturePalette(3), D3D_OK);
+    EXPECT_EQ(dev->GetCurrentTexturePalette(&current), D3D_OK);
+    EXPECT_EQ(current, 3u);
+
+    entries[17].peFlags = 0x80; // translucent: needs D3DPTEXTURECAPS_ALPHAPALETTE
+    EXPECT_EQ(dev->SetPaletteEntries(3, entries), D3DERR_INVALIDCALL);
+    ASSERT_EQ(dev->GetPaletteEntries(3, read), D3D_OK);
+    EXPECT_EQ(read[17].peFlags, 0xFF); // unchanged
+    EXPECT_EQ(dev->SetPaletteEntries(3, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(dev->SetPaletteEntries(0x10000, read), D3DERR_INVALIDCALL); // 65536 palettes at most
+    EXPECT_EQ(dev->GetPaletteEntries(3, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(dev->SetCurrentTexturePalette(0x10000), D3DERR_INVALIDCALL);
+    EXPECT_EQ(dev->GetCurrentTexturePalette(nullptr), D3DERR_INVALIDCALL);
+
+    D3DCAPS9 caps;
+    ASSERT_EQ(dev->GetDeviceCaps(&caps), D3D_OK);
+    EXPECT_FALSE(caps.TextureCaps & D3DPTEXTURECAPS_ALPHAPALETTE);
+    for (D3DFORMAT format : {D3DFMT_P8, D3DFMT_A8P8})
+        EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, D3DRTYPE_TEXTURE, format),
+                  D3DERR_NOTAVAILABLE);
+    IDirect3DTexture9 *texture = nullptr;
+    EXPECT_EQ(dev->CreateTexture(8, 8, 1, 0, D3DFMT_P8, D3DPOOL_MANAGED, &texture, nullptr), D3DERR_INVALIDCALL);
+    EXPECT_EQ(texture, nullptr);
+}

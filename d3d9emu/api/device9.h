@@ -23,6 +23,7 @@
 
 #include <d3d9.h>
 
+#include <array>
 #include <atomic>
 #include <map>
 #include <memory>
@@ -283,6 +284,11 @@ private:
     std::atomic<int> defaultPoolResources_{0};
     std::vector<Query9 *> occlusionQueries_;
     uint64_t occlusionSamples_ = 0;
+
+    // The texture palettes SetPaletteEntries set, by number, and the current one. No format
+    // samples them (P8 is not a texture format here, as on Windows' drivers since DirectX 9).
+    std::map<UINT, std::array<PALETTEENTRY, 256>> palettes_;
+    UINT currentPalette_ = 0xFFFF; // none chosen yet
 
     // SetFVF's declarations, one per code, owned by the device.
     std::map<DWORD, VertexDeclaration9 *> fvfDeclarations_;

@@ -2,6 +2,7 @@
 #include "api/device9.h"
 #include "util/log.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -544,6 +545,43 @@ HRESULT Device9::EndStateBlock(IDirect3DStateBlock9 **block)
     *block = nullptr;
     if (!recording_) return D3DERR_INVALIDCALL;
     *block = new StateBlock9(this, std::move(recording_));
+    return D3D_OK;
+}
+
+// Texture palettes: numbers 0 to 65535, 256 entries each. The caps do not claim
+// D3DPTEXTURECAPS_ALPHAPALETTE, so every entry's alpha (peFlags) must be 255.
+HRESULT Device9::SetPaletteEntries(UINT number, const PALETTEENTRY *entries)
+{
+    const auto guard = lock();
+    if (!entries || number > 0xFFFF) return D3DERR_INVALIDCALL;
+    for (unsigned i = 0; i < 256; ++i)
+        if (entries[i].peFlags != 0xFF) return D3DERR_INVALIDCALL;
+    std::copy(entries, entries + 256, palettes_[number].begin());
+    return D3D_OK;
+}
+
+HRESULT Device9::GetPaletteEntries(UINT number, PALETTEENTRY *entries)
+{
+    const auto guard = lock();
+    const auto it = palettes_.find(number);
+    if (!entries || it == palettes_.end()) return D3DERR_INVALIDCALL; // never set
+    std::copy(it->second.begin(), it->second.end(), entries);
+    return D3D_OK;
+}
+
+HRESULT Device9::SetCurrentTexturePalette(UINT number)
+{
+    const auto guard = lock();
+    if (number > 0xFFFF) return D3DERR_INVALIDCALL;
+    currentPalette_ = number;
+    return D3D_OK;
+}
+
+HRESULT Device9::GetCurrentTexturePalette(UINT *number)
+{
+    const auto guard = lock();
+    if (!number) return D3DERR_INVALIDCALL;
+    *number = currentPalette_;
     return D3D_OK;
 }
 

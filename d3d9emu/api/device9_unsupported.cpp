@@ -15,26 +15,6 @@ HRESULT notImplemented(const char *what)
 }
 } // namespace
 
-HRESULT Device9::SetPaletteEntries(UINT, const PALETTEENTRY *)
-{
-    return notImplemented("IDirect3DDevice9::SetPaletteEntries");
-}
-
-HRESULT Device9::GetPaletteEntries(UINT, PALETTEENTRY *)
-{
-    return notImplemented("IDirect3DDevice9::GetPaletteEntries");
-}
-
-HRESULT Device9::SetCurrentTexturePalette(UINT)
-{
-    return notImplemented("IDirect3DDevice9::SetCurrentTexturePalette");
-}
-
-HRESULT Device9::GetCurrentTexturePalette(UINT *)
-{
-    return notImplemented("IDirect3DDevice9::GetCurrentTexturePalette");
-}
-
 HRESULT Device9::CreateVertexShader(const DWORD *, IDirect3DVertexShader9 **shader)
 {
     if (shader) *shader = nullptr;
