@@ -251,6 +251,78 @@ TEST(RenderTargetTexture, UpdateSurfaceOfCompressedLevelsAndIntoSurfaces)
     texture->Release();
 }
 
+// Offscreen plain surfaces of formats no backend surface holds (DXT1 here; L8 and
+// A4R4G4B4 too): lockable in every pool by whole 4x4 blocks, copied by UpdateSurface out of
+// system memory into a default-pool surface and into a compressed texture's level, refused
+// by the copies and fills that need a backend's surface.
+TEST(RenderTargetTexture, CompressedPlainSurfacesLockAndUpdate)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    EXPECT_EQ(dev.d3d->CheckDeviceFormat(0, D3DDEVTYPE_HAL, D3DFMT_X8R8G8B8, 0, D3DRTYPE_SURFACE, D3DFMT_DXT1), D3D_OK);
+    IDirect3DSurface9 *staging = nullptr, *plain = nullptr;
+    ASSERT_EQ(dev->CreateOffscreenPlainSurface(10, 8, D3DFMT_DXT1, D3DPOOL_SYSTEMMEM, &staging, nullptr), D3D_OK);
+    ASSERT_EQ(dev->CreateOffscreenPlainSurface(10, 8, D3DFMT_DXT1, D3DPOOL_DEFAULT, &plain, nullptr), D3D_OK);
+    D3DLOCKED_RECT lr;
+    ASSERT_EQ(staging->LockRect(&lr, nullptr, 0), D3D_OK);
+    EXPECT_EQ(lr.Pitch, 3 * 8); // three blocks across 10 pixels
+    for (int i = 0; i < 6; ++i) std::memset(static_cast<uint8_t *>(lr.pBits) + (i / 3) * lr.Pitch + (i % 3) * 8, 0x10 + i, 8);
+    staging->UnlockRect();
+    const RECT unaligned = {2, 0, 6, 4}, edge = {8, 4, 10, 8};
+    EXPECT_EQ(staging->LockRect(&lr, &unaligned, 0), D3DERR_INVALIDCALL);
+    ASSERT_EQ(staging->LockRect(&lr, &edge, D3DLOCK_READONLY), D3D_OK); // the last block, ending at the edge
+    EXPECT_EQ(static_cast<uint8_t *>(lr.pBits)[0], 0x15);
+    staging->UnlockRect();
+
+    const RECT second = {4, 0, 8, 4};
+    const POINT origin = {0, 4};
+    ASSERT_EQ(dev->UpdateSurface(staging, nullptr, plain, nullptr), D3D_OK);
+    ASSERT_EQ(dev->UpdateSurface(staging, &second, plain, &origin), D3D_OK); // block (1, 0) to (0, 1)
+    EXPECT_EQ(dev->UpdateSurface(staging, &unaligned, plain, nullptr), D3DERR_INVALIDCALL);
+    const POINT off = {2, 0};
+    EXPECT_EQ(dev->UpdateSurface(staging, &second, plain, &off), D3DERR_INVALIDCALL); // not on a block
+    ASSERT_EQ(plain->LockRect(&lr, nullptr, D3DLOCK_READONLY), D3D_OK); // plain surfaces lock in every pool
+    const uint8_t *b = static_cast<uint8_t *>(lr.pBits);
+    EXPECT_EQ(b[0], 0x10);
+    EXPECT_EQ(b[2 * 8], 0x12);
+    EXPECT_EQ(b[lr.Pitch], 0x11); // the copied block
+    EXPECT_EQ(b[lr.Pitch + 8], 0x14);
+    plain->UnlockRect();
+
+    // Into a compressed texture's level: the blocks arrive as they are.
+    IDirect3DTexture9 *texture = nullptr;
+    ASSERT_EQ(dev->CreateTexture(16, 16, 1, 0, D3DFMT_DXT1, D3DPOOL_SYSTEMMEM, &texture, nullptr), D3D_OK);
+    IDirect3DSurface9 *level = levelOf(texture);
+    const POINT at = {8, 8};
+    ASSERT_EQ(dev->UpdateSurface(staging, &second, level, &at), D3DERR_INVALIDCALL); // (system memory: no)
+    texture->Release();
+    level->Release();
+    ASSERT_EQ(dev->CreateTexture(16, 16, 1, 0, D3DFMT_DXT1, D3DPOOL_DEFAULT, &texture, nullptr), D3D_OK);
+    level = levelOf(texture);
+    ASSERT_EQ(dev->UpdateSurface(staging, &second, level, &at), D3D_OK);
+    D3DSURFACE_DESC desc;
+    level->GetDesc(&desc);
+    EXPECT_EQ(desc.Format, D3DFMT_DXT1);
+
+    // What needs a backend's surface refuses them.
+    IDirect3DSurface9 *back = nullptr;
+    dev->GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO, &back);
+    EXPECT_EQ(dev->StretchRect(plain, nullptr, back, nullptr, D3DTEXF_NONE), D3DERR_INVALIDCALL);
+    EXPECT_EQ(dev->ColorFill(plain, nullptr, 0xffffffff), D3DERR_INVALIDCALL);
+    EXPECT_EQ(dev->SetRenderTarget(0, plain), D3DERR_INVALIDCALL);
+    EXPECT_EQ(dev->UpdateSurface(staging, nullptr, back, nullptr), D3DERR_INVALIDCALL); // formats differ
+    for (D3DFORMAT format : {D3DFMT_L8, D3DFMT_A4R4G4B4}) {
+        IDirect3DSurface9 *other = nullptr;
+        EXPECT_EQ(dev->CreateOffscreenPlainSurface(4, 4, format, D3DPOOL_SCRATCH, &other, nullptr), D3D_OK);
+        if (other) other->Release();
+    }
+    back->Release();
+    level->Release();
+    texture->Release();
+    plain->Release();
+    staging->Release();
+}
+
 TEST(RenderTargetTexture, AutoGenMipMapFollowsTheRenderedLevel)
 {
     // The top level drawn into, the texture sampled through its smallest levels: they are

@@ -383,7 +383,7 @@ HRESULT Device9::frontBufferData(SwapChain9 &chain, IDirect3DSurface9 *dst)
     // The front buffer: what the chain's window shows. That is the back buffer as last
     // presented, or the picture Presents with rectangles composed.
     auto *out = static_cast<Surface9 *>(dst);
-    if (!out || out->isTextureLevel() || out->pool() != D3DPOOL_SYSTEMMEM || out->desc().format != D3DFMT_A8R8G8B8)
+    if (!out || out->inFormatMemory() || out->pool() != D3DPOOL_SYSTEMMEM || out->desc().format != D3DFMT_A8R8G8B8)
         return D3DERR_INVALIDCALL;
     auto it = outputs_.find(config_.headless ? nullptr : chain.window());
     backend::Surface &front = it != outputs_.end() && it->second.frontValid ? *it->second.front

@@ -107,10 +107,14 @@ HRESULT Device9::CreateOffscreenPlainSurface(UINT width, UINT height, D3DFORMAT 
     *surface = nullptr;
     // D3D9 has no managed offscreen plain surfaces.
     if (shared || !validSize(width, height) || !isValidPool(pool) || pool == D3DPOOL_MANAGED) return D3DERR_INVALIDCALL;
-    if (backend::bytesPerPixel(format) == 0) return D3DERR_INVALIDCALL;
+    // The formats no backend surface holds (compressed, luminance, 16-bit...) are kept here in
+    // their layout: locked, and copied by UpdateSurface, as D3D9 allows them.
+    const bool inBackend = backend::bytesPerPixel(format) != 0;
+    if (!inBackend && !textureFormatInfo(format).supported) return D3DERR_INVALIDCALL;
     backend::SurfaceDesc desc{width, height, format, false};
     return createWithin(pool, backend::surfaceBytes(desc), [&] {
-        *surface = new Surface9(this, false, backend_->createSurface(desc), 0, pool, true);
+        *surface = new Surface9(this, false, inBackend ? backend_->createSurface(desc) : formatMemorySurface(desc), 0,
+                                pool, true); // offscreen plain surfaces are lockable in every pool
     });
 }
 
@@ -306,7 +310,7 @@ HRESULT Device9::GetRenderTargetData(IDirect3DSurface9 *renderTarget, IDirect3DS
     const auto guard = lock();
     auto *src = static_cast<Surface9 *>(renderTarget);
     auto *out = static_cast<Surface9 *>(dst);
-    if (!src || !out || src == out || src->isTextureLevel() || out->isTextureLevel()) return D3DERR_INVALIDCALL;
+    if (!src || !out || src == out || src->inFormatMemory() || out->inFormatMemory()) return D3DERR_INVALIDCALL;
     if (!(src->usage() & D3DUSAGE_RENDERTARGET) || out->pool() != D3DPOOL_SYSTEMMEM) return D3DERR_INVALIDCALL;
     const backend::SurfaceDesc &a = src->desc(), &b = out->desc();
     if (a.width != b.width || a.height != b.height || a.format != b.format) return D3DERR_INVALIDCALL;
@@ -323,7 +327,7 @@ HRESULT Device9::StretchRect(IDirect3DSurface9 *srcSurface, const RECT *srcRect,
     auto *src = static_cast<Surface9 *>(srcSurface);
     auto *dst = static_cast<Surface9 *>(dstSurface);
     // Texture levels are not copied between surfaces in this build (UpdateTexture copies textures).
-    if (!src || !dst || src == dst || src->isTextureLevel() || dst->isTextureLevel()) return D3DERR_INVALIDCALL;
+    if (!src || !dst || src == dst || src->inFormatMemory() || dst->inFormatMemory()) return D3DERR_INVALIDCALL;
     if (filter != D3DTEXF_NONE && filter != D3DTEXF_POINT && filter != D3DTEXF_LINEAR) return D3DERR_INVALIDCALL;
     if (src->pool() != D3DPOOL_DEFAULT || dst->pool() != D3DPOOL_DEFAULT) return D3DERR_INVALIDCALL;
     if (!(dst->usage() & D3DUSAGE_RENDERTARGET)) return D3DERR_INVALIDCALL;
@@ -356,14 +360,24 @@ HRESULT Device9::UpdateSurface(IDirect3DSurface9 *srcSurface, const RECT *srcRec
     const LONG x = dstPoint ? dstPoint->x : 0, y = dstPoint ? dstPoint->y : 0;
     const RECT d = {x, y, x + (s.right - s.left), y + (s.bottom - s.top)};
     if (x < 0 || y < 0 || UINT(d.right) > b.width || UINT(d.bottom) > b.height) return D3DERR_INVALIDCALL;
-    if (dst->isTextureLevel()) { // into a texture's memory: copied here, in its format's rows
+    if (dst->inFormatMemory()) { // into memory in the format's layout, copied here
         D3DLOCKED_RECT from;
         if (FAILED(src->LockRect(&from, &s, D3DLOCK_READONLY))) return D3DERR_INVALIDCALL;
-        const bool written = dst->container()->writeLevel(dst, d, static_cast<uint8_t *>(from.pBits), from.Pitch);
+        bool written = false;
+        if (dst->container()) {
+            written = dst->container()->writeLevel(dst, d, static_cast<uint8_t *>(from.pBits), from.Pitch);
+        } else if (!dst->isLocked() && validImageRect(b.format, b.width, b.height, &d)) {
+            INT pitch = 0;
+            if (uint8_t *to = dst->surface().lock(nullptr, 0, &pitch)) {
+                copyImageRect(b.format, d, static_cast<uint8_t *>(from.pBits), size_t(from.Pitch), to, uint32_t(pitch));
+                dst->surface().unlock();
+                written = true;
+            }
+        }
         src->UnlockRect();
         return written ? D3D_OK : D3DERR_INVALIDCALL;
     }
-    if (src->isTextureLevel()) { // a system-memory texture's level into a surface: through a surface of the backend
+    if (src->inFormatMemory()) { // a system-memory texture's level into a backend's surface: through one of its own
         if (textureFormatInfo(a.format).compressed || !backend::bytesPerPixel(a.format)) return D3DERR_INVALIDCALL;
         D3DLOCKED_RECT from;
         if (FAILED(src->LockRect(&from, &s, D3DLOCK_READONLY))) return D3DERR_INVALIDCALL;
@@ -390,7 +404,7 @@ HRESULT Device9::ColorFill(IDirect3DSurface9 *surface, const RECT *rect, D3DCOLO
 {
     const auto guard = lock();
     auto *s = static_cast<Surface9 *>(surface);
-    if (!s || s->isTextureLevel() || s->pool() != D3DPOOL_DEFAULT || s->desc().depthStencil) return D3DERR_INVALIDCALL;
+    if (!s || s->inFormatMemory() || s->pool() != D3DPOOL_DEFAULT || s->desc().depthStencil) return D3DERR_INVALIDCALL;
     if (!backend::isRenderTargetFormat(s->desc().format)) return D3DERR_INVALIDCALL;
     const backend::SurfaceDesc &d = s->desc();
     const RECT r = rect ? *rect : RECT{0, 0, LONG(d.width), LONG(d.height)};

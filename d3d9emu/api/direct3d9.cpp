@@ -105,7 +105,8 @@ HRESULT Direct3D9::CheckDeviceFormat(UINT adapter, D3DDEVTYPE type, D3DFORMAT ad
                    ? D3D_OK
                    : D3DERR_NOTAVAILABLE;
     }
-    if (resourceType == D3DRTYPE_SURFACE) return backend::bytesPerPixel(format) ? D3D_OK : D3DERR_NOTAVAILABLE;
+    if (resourceType == D3DRTYPE_SURFACE) // offscreen plain surfaces: the backends' formats and the textures'
+        return backend::bytesPerPixel(format) || textureFormatInfo(format).supported ? D3D_OK : D3DERR_NOTAVAILABLE;
     if (resourceType == D3DRTYPE_VERTEXBUFFER) return format == D3DFMT_VERTEXDATA ? D3D_OK : D3DERR_NOTAVAILABLE;
     if (resourceType == D3DRTYPE_INDEXBUFFER)
         return format == D3DFMT_INDEX16 || format == D3DFMT_INDEX32 ? D3D_OK : D3DERR_NOTAVAILABLE;

@@ -1,14 +1,47 @@
 #include "api/surface9.h"
 #include "api/texture9.h"
 #include "api/device9.h"
+#include "formats/texture_formats.h"
 #include "util/log.h"
 
+#include <vector>
+
 namespace d3d9emu::api {
+
+namespace {
+
+class FormatMemory final : public backend::Surface {
+public:
+    explicit FormatMemory(const backend::SurfaceDesc &desc)
+        : backend::Surface(desc), pitch_(levelPitch(desc.format, desc.width)),
+          bytes_(size_t(levelBytes(desc.format, desc.width, desc.height)))
+    {
+    }
+    uint8_t *lock(const RECT *rect, DWORD, INT *pitch) override
+    {
+        if (!validImageRect(desc_.format, desc_.width, desc_.height, rect)) return nullptr; // compressed: whole blocks
+        *pitch = INT(pitch_);
+        return bytes_.data() + (rect ? imageRectOffset(desc_.format, pitch_, *rect) : 0);
+    }
+    void unlock() override {}
+
+private:
+    uint32_t pitch_;
+    std::vector<uint8_t> bytes_;
+};
+
+} // namespace
+
+std::unique_ptr<backend::Surface> formatMemorySurface(const backend::SurfaceDesc &desc)
+{
+    return std::make_unique<FormatMemory>(desc);
+}
 
 Surface9::Surface9(Device9 *device, bool ownedByDevice, std::unique_ptr<backend::Surface> surface, DWORD usage,
                    D3DPOOL pool, bool lockable)
     : Resource9(device, ownedByDevice, IID_IDirect3DSurface9, "IDirect3DSurface9"), surface_(std::move(surface)),
       usage_(usage), pool_(pool), lockable_(lockable),
+      formatMemory_(!surface_->desc().depthStencil && backend::bytesPerPixel(surface_->desc().format) == 0),
       memory_(device, backend::surfaceBytes(surface_->desc()), !ownedByDevice && pool == D3DPOOL_DEFAULT)
 {
 }

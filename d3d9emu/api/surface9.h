@@ -13,6 +13,10 @@ namespace d3d9emu::api {
 
 class TextureImages;
 
+// An offscreen plain surface of a format no backend surface holds (DXT1-5, L8, A4R4G4B4,
+// the bump-map formats...): its pixels in D3D9's layout of the format, in memory here.
+std::unique_ptr<backend::Surface> formatMemorySurface(const backend::SurfaceDesc &desc);
+
 class Surface9 final : public Resource9<IDirect3DSurface9, D3DRTYPE_SURFACE> {
 public:
     Surface9(Device9 *device, bool ownedByDevice, std::unique_ptr<backend::Surface> surface, DWORD usage,
@@ -38,11 +42,12 @@ public:
     DWORD usage() const { return usage_; }
     D3DPOOL pool() const { return pool_; }
     bool isLocked() const { return locked_; }
-    // A level of a texture that is no render target or depth buffer: no copy, fill or draw
-    // goes to it but UpdateSurface's, which writes the texture's memory.
-    bool isTextureLevel() const
+    // Pixels held by the API layer in the application's format, no backend's: a level of a
+    // texture that is no render target or depth buffer, or a formatMemorySurface. No copy,
+    // fill or draw goes to it but UpdateSurface's, which writes that memory.
+    bool inFormatMemory() const
     {
-        return container_ != nullptr && !(usage_ & (D3DUSAGE_RENDERTARGET | D3DUSAGE_DEPTHSTENCIL));
+        return formatMemory_ || (container_ != nullptr && !(usage_ & (D3DUSAGE_RENDERTARGET | D3DUSAGE_DEPTHSTENCIL)));
     }
     TextureImages *container() const { return container_; }
 
@@ -69,6 +74,7 @@ private:
     bool lockable_;
     bool locked_ = false;
     TextureImages *container_ = nullptr;
+    bool formatMemory_ = false;
     uint64_t contentSerial_ = 0;
     // The device's own surfaces do not count as the application's resources for Reset.
     DeviceMemory memory_;

@@ -131,34 +131,19 @@ HRESULT TextureImages::surfaceLevel(UINT image, UINT level, IDirect3DSurface9 **
     return D3D_OK;
 }
 
-bool TextureImages::validRect(const Level &l, const RECT *rect) const
-{
-    if (!rect) return true;
-    if (rect->left < 0 || rect->top < 0 || rect->left >= rect->right || rect->top >= rect->bottom ||
-        UINT(rect->right) > l.width || UINT(rect->bottom) > l.height)
-        return false;
-    if (textureFormatInfo(format_).compressed) // whole blocks only (a level's edge may end a block)
-        return rect->left % 4 == 0 && rect->top % 4 == 0 && (rect->right % 4 == 0 || UINT(rect->right) == l.width) &&
-               (rect->bottom % 4 == 0 || UINT(rect->bottom) == l.height);
-    return true;
-}
-
 uint8_t *TextureImages::lockLevel(UINT image, UINT level, const RECT *rect, DWORD flags, INT *pitch)
 {
     if (image >= imageCount() || level >= levels_) return nullptr;
     Level &l = at(image, level);
-    if (l.locked || !validRect(l, rect) || !lockable()) return nullptr; // (D3D9 locks no default-pool texture)
+    if (l.locked || !validImageRect(format_, l.width, l.height, rect) || !lockable())
+        return nullptr; // (D3D9 locks no default-pool texture)
     l.locked = true;
     if (!(flags & D3DLOCK_READONLY)) {
         l.dirty = true;
         changed(level);
     }
     *pitch = INT(l.pitch);
-    if (!rect) return l.bytes.data();
-    const TextureFormatInfo f = textureFormatInfo(format_);
-    const size_t x = f.compressed ? size_t(rect->left / 4) * f.bytes : size_t(rect->left) * f.bytes;
-    const size_t y = f.compressed ? size_t(rect->top / 4) : size_t(rect->top);
-    return l.bytes.data() + y * l.pitch + x;
+    return l.bytes.data() + (rect ? imageRectOffset(format_, l.pitch, *rect) : 0);
 }
 
 bool TextureImages::validBox(const Level &l, const D3DBOX *box) const
@@ -235,18 +220,12 @@ void TextureImages::unlockLevel(UINT image, UINT level)
 
 bool TextureImages::writeLevel(const Surface9 *surface, const RECT &rect, const uint8_t *src, INT srcPitch)
 {
-    const TextureFormatInfo f = textureFormatInfo(format_);
     if (drawn()) return false;
     for (UINT i = 0; i < images_.size(); ++i) {
         Level &l = images_[i];
         if (l.surface != surface) continue;
-        if (l.locked || !validRect(l, &rect)) return false; // (compressed: whole blocks)
-        // Rows of texels, or of 4x4 blocks for the compressed formats (f.bytes a block's).
-        const LONG unit = f.compressed ? 4 : 1;
-        const size_t row = size_t((rect.right - rect.left + unit - 1) / unit) * f.bytes;
-        for (LONG y = rect.top / unit; y < (rect.bottom + unit - 1) / unit; ++y)
-            std::memcpy(l.bytes.data() + size_t(y) * l.pitch + size_t(rect.left / unit) * f.bytes,
-                        src + size_t(y - rect.top / unit) * srcPitch, row);
+        if (l.locked || !validImageRect(format_, l.width, l.height, &rect)) return false; // (compressed: whole blocks)
+        copyImageRect(format_, rect, src, size_t(srcPitch), l.bytes.data(), l.pitch);
         l.dirty = true;
         changed(i % levels_);
         return true;
@@ -278,7 +257,8 @@ HRESULT TextureImages::unlockRect(UINT image, UINT level)
 
 HRESULT TextureImages::addDirtyRect(UINT image, const RECT *rect)
 {
-    if (image >= imageCount() || (rect && !validRect(at(image, 0), rect))) return D3DERR_INVALIDCALL;
+    if (image >= imageCount() || !validImageRect(format_, at(image, 0).width, at(image, 0).height, rect))
+        return D3DERR_INVALIDCALL;
     at(image, 0).dirty = true;
     return D3D_OK;
 }

@@ -96,7 +96,6 @@ private:
         uint64_t copiedSerial = ~uint64_t(0); // render targets: the surface's serial last copied
     };
     Level &at(UINT image, UINT level) { return images_[size_t(image) * levels_ + level]; }
-    bool validRect(const Level &l, const RECT *rect) const;
     bool validBox(const Level &l, const D3DBOX *box) const;
     bool lockable() const { return pool_ != D3DPOOL_DEFAULT || (usage_ & D3DUSAGE_DYNAMIC); }
     // Render-target and depth-stencil textures: their pixels are in their level surfaces.

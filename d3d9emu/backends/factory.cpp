@@ -1,6 +1,7 @@
 #include "backends/backend.h"
 #include "backends/cpu/cpu_backend.h"
 #include "backends/vulkan/vulkan_backend.h"
+#include "formats/texture_formats.h"
 #include "util/log.h"
 
 #include <cstring>
@@ -54,6 +55,7 @@ unsigned bytesPerPixel(D3DFORMAT format)
 uint64_t surfaceBytes(const SurfaceDesc &desc)
 {
     const unsigned bpp = desc.depthStencil ? 4 : bytesPerPixel(desc.format);
+    if (bpp == 0) return levelBytes(desc.format, desc.width, desc.height); // held by the API layer in its format
     return uint64_t(desc.width) * desc.height * bpp;
 }
 

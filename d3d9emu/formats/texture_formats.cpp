@@ -42,6 +42,35 @@ uint64_t levelBytes(D3DFORMAT format, uint32_t width, uint32_t height)
     return uint64_t(levelPitch(format, width)) * levelRows(format, height);
 }
 
+bool validImageRect(D3DFORMAT format, uint32_t width, uint32_t height, const RECT *rect)
+{
+    if (!rect) return true;
+    if (rect->left < 0 || rect->top < 0 || rect->left >= rect->right || rect->top >= rect->bottom ||
+        uint32_t(rect->right) > width || uint32_t(rect->bottom) > height)
+        return false;
+    if (!textureFormatInfo(format).compressed) return true;
+    return rect->left % 4 == 0 && rect->top % 4 == 0 && (rect->right % 4 == 0 || uint32_t(rect->right) == width) &&
+           (rect->bottom % 4 == 0 || uint32_t(rect->bottom) == height);
+}
+
+size_t imageRectOffset(D3DFORMAT format, uint32_t pitch, const RECT &rect)
+{
+    const TextureFormatInfo f = textureFormatInfo(format);
+    const size_t unit = f.compressed ? 4 : 1;
+    return size_t(rect.top) / unit * pitch + size_t(rect.left) / unit * f.bytes;
+}
+
+void copyImageRect(D3DFORMAT format, const RECT &rect, const uint8_t *src, size_t srcPitch, uint8_t *dst,
+                   uint32_t dstPitch)
+{
+    const TextureFormatInfo f = textureFormatInfo(format);
+    const LONG unit = f.compressed ? 4 : 1;
+    const size_t row = size_t((rect.right - rect.left + unit - 1) / unit) * f.bytes;
+    uint8_t *to = dst + imageRectOffset(format, dstPitch, rect);
+    for (LONG y = 0; y < (rect.bottom + unit - 1) / unit - rect.top / unit; ++y)
+        std::memcpy(to + size_t(y) * dstPitch, src + size_t(y) * srcPitch, row);
+}
+
 unsigned fullMipCount(uint32_t width, uint32_t height)
 {
     unsigned n = 1;

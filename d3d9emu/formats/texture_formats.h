@@ -4,6 +4,7 @@
 
 #include <d3d9.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -22,6 +23,17 @@ TextureFormatInfo textureFormatInfo(D3DFORMAT format);
 uint32_t levelPitch(D3DFORMAT format, uint32_t width);
 uint32_t levelRows(D3DFORMAT format, uint32_t height); // rows of pixels or of blocks
 uint64_t levelBytes(D3DFORMAT format, uint32_t width, uint32_t height);
+
+// Whether `rect` (null: all) may be locked or written in a width x height image of the
+// format: inside it, and for the compressed formats whole 4x4 blocks (the image's right and
+// bottom edges may end a block early).
+bool validImageRect(D3DFORMAT format, uint32_t width, uint32_t height, const RECT *rect);
+// The byte offset of `rect`'s top-left pixel (or block) in an image of this pitch.
+size_t imageRectOffset(D3DFORMAT format, uint32_t pitch, const RECT &rect);
+// Copies `rect`'s rows (of blocks, compressed) from src, rows srcPitch apart from its first,
+// into an image of the format at dst.
+void copyImageRect(D3DFORMAT format, const RECT &rect, const uint8_t *src, size_t srcPitch, uint8_t *dst,
+                   uint32_t dstPitch);
 
 // Number of levels in a full chain for these sizes (down to 1x1).
 unsigned fullMipCount(uint32_t width, uint32_t height);
