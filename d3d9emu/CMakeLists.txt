@@ -60,6 +60,8 @@ add_library(d3d9emu SHARED
   util/log.cpp
   util/thread_pool.cpp
   util/win32_time.cpp
+  text/font_face.cpp
+  text/text_layout.cpp
 )
 target_include_directories(d3d9emu
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/d3d9emu-api>
@@ -77,7 +79,7 @@ target_link_options(d3d9emu PRIVATE -Wl,-Bsymbolic-functions)
 # glslang or SPIRV-Tools must not meet ours.
 target_link_options(d3d9emu PRIVATE -Wl,--exclude-libs,ALL)
 target_link_libraries(d3d9emu PRIVATE glm::glm hwy::hwy SDL2::SDL2 PkgConfig::OIIO Threads::Threads ${CMAKE_DL_LIBS})
-# ID3DXFont's glyphs: FreeType rasterises the face fontconfig matches to the name.
+# Text (ID3DXFont, GDI on surfaces): FreeType rasterises the face fontconfig matches to the name.
 pkg_check_modules(FONTS REQUIRED IMPORTED_TARGET freetype2 fontconfig)
 target_link_libraries(d3d9emu PRIVATE PkgConfig::FONTS)
 # MSZIP-compressed .x files: zlib inflates their deflate blocks.

@@ -1,29 +1,23 @@
-// ID3DXFont: text as D3DX draws it, through a sprite, from glyphs rasterised by FreeType into
-// texture atlases (white, the coverage in alpha, modulated by the text's colour). The face is
-// the installed font fontconfig matches to the face name, weight and italic; sizes follow
-// GDI's LOGFONT (a negative height is the em, a positive one the cell of ascent plus descent,
-// both from the font's OS/2 table as Windows takes them). Layout follows GDI's DrawText for
-// the DT_ flags D3DX honours.
+// ID3DXFont: text as D3DX draws it, through a sprite, from glyphs of a text::FontFace
+// (FreeType, the face fontconfig matches, sized as GDI sizes it) placed in texture atlases
+// (white, the coverage in alpha, modulated by the text's colour), laid out as GDI's DrawText.
 #include "d3dx/com_ref.h"
+#include "text/font_face.h"
+#include "text/text_layout.h"
 
 #include <d3dx9.h>
 
-#include <fontconfig/fontconfig.h>
-#include <ft2build.h>
-#include FT_FREETYPE_H
-#include FT_OUTLINE_H
-#include FT_TRUETYPE_TABLES_H
-
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <map>
+#include <memory>
 #include <new>
 #include <string>
 #include <vector>
 
 namespace d3d9emu::d3dx {
+
+namespace txt = d3d9emu::text;
 
 namespace {
 
@@ -42,13 +36,6 @@ struct Atlas {
     UINT shelfX = 0, shelfY = 0, shelfHeight = 0, size = 0;
 };
 
-std::string narrowFace(const WCHAR *w)
-{
-    std::string out;
-    for (; w && *w; ++w) out += *w < 0x80 ? char(*w) : '?';
-    return out;
-}
-
 class Font final : public ComRef<ID3DXFont> {
 public:
     Font(IDirect3DDevice9 *device, const D3DXFONT_DESCW &desc) : ComRef(IID_ID3DXFont), device_(device), desc_(desc)
@@ -59,8 +46,6 @@ public:
     {
         for (Atlas &a : atlases_)
             if (a.texture) a.texture->Release();
-        if (face_) FT_Done_Face(face_);
-        if (library_) FT_Done_FreeType(library_);
         device_->Release();
     }
     HRESULT open();
@@ -112,33 +97,33 @@ public:
         if (blackBox) *blackBox = g->box;
         if (cellInc) {
             cellInc->x = g->left;
-            cellInc->y = ascent_ - g->top;
+            cellInc->y = face_->ascent - g->top;
         }
         return D3D_OK;
     }
     HRESULT STDMETHODCALLTYPE PreloadCharacters(UINT first, UINT last) override
     {
         for (UINT c = first; c <= last && c <= 0x10FFFF; ++c)
-            if (!glyphAt(FT_Get_Char_Index(face_, c))) return E_OUTOFMEMORY;
+            if (!glyphAt(face_->glyphIndex(c))) return E_OUTOFMEMORY;
         return D3D_OK;
     }
     HRESULT STDMETHODCALLTYPE PreloadGlyphs(UINT first, UINT last) override
     {
-        for (UINT g = first; g <= last && g < UINT(face_->num_glyphs); ++g)
+        for (UINT g = first; g <= last && g < face_->glyphCount(); ++g)
             if (!glyphAt(g)) return E_OUTOFMEMORY;
         return D3D_OK;
     }
-    HRESULT STDMETHODCALLTYPE PreloadTextA(LPCSTR text, INT count) override { return preload(decode(text, count)); }
-    HRESULT STDMETHODCALLTYPE PreloadTextW(LPCWSTR text, INT count) override { return preload(decode(text, count)); }
+    HRESULT STDMETHODCALLTYPE PreloadTextA(LPCSTR text, INT count) override { return preload(txt::decodeText(text, count)); }
+    HRESULT STDMETHODCALLTYPE PreloadTextW(LPCWSTR text, INT count) override { return preload(txt::decodeText(text, count)); }
     INT STDMETHODCALLTYPE DrawTextA(LPD3DXSPRITE sprite, LPCSTR text, INT count, LPRECT rect, DWORD format,
                                     D3DCOLOR color) override
     {
-        return text ? drawText(sprite, decode(text, count), rect, format, color) : 0;
+        return text ? drawText(sprite, txt::decodeText(text, count), rect, format, color) : 0;
     }
     INT STDMETHODCALLTYPE DrawTextW(LPD3DXSPRITE sprite, LPCWSTR text, INT count, LPRECT rect, DWORD format,
                                     D3DCOLOR color) override
     {
-        return text ? drawText(sprite, decode(text, count), rect, format, color) : 0;
+        return text ? drawText(sprite, txt::decodeText(text, count), rect, format, color) : 0;
     }
     // The glyphs live in managed textures, which a reset keeps.
     HRESULT STDMETHODCALLTYPE OnLostDevice() override { return D3D_OK; }
@@ -149,128 +134,56 @@ private:
     void fillMetrics(TM &m)
     {
         std::memset(&m, 0, sizeof(m));
-        m.tmHeight = ascent_ + descent_;
-        m.tmAscent = ascent_;
-        m.tmDescent = descent_;
-        m.tmInternalLeading = ascent_ + descent_ - em_;
-        m.tmExternalLeading = externalLeading_;
-        m.tmAveCharWidth = averageWidth_;
-        m.tmMaxCharWidth = maxWidth_;
+        const txt::FontFace &f = *face_;
+        m.tmHeight = f.ascent + f.descent;
+        m.tmAscent = f.ascent;
+        m.tmDescent = f.descent;
+        m.tmInternalLeading = f.ascent + f.descent - f.em;
+        m.tmExternalLeading = f.externalLeading;
+        m.tmAveCharWidth = f.averageWidth;
+        m.tmMaxCharWidth = f.maxWidth;
         m.tmWeight = LONG(desc_.Weight ? desc_.Weight : FW_NORMAL);
         m.tmItalic = desc_.Italic ? 255 : 0;
-        m.tmPitchAndFamily = BYTE((FT_IS_FIXED_WIDTH(face_) ? 0 : TMPF_VARIABLE) | TMPF_TRUETYPE | TMPF_VECTOR);
+        m.tmPitchAndFamily = BYTE((f.fixedWidth ? 0 : TMPF_VARIABLE) | TMPF_TRUETYPE | TMPF_VECTOR);
         m.tmCharSet = desc_.CharSet;
         m.tmDigitizedAspectX = m.tmDigitizedAspectY = 96;
     }
     enum { TMPF_VARIABLE = 0x01, TMPF_VECTOR = 0x02, TMPF_TRUETYPE = 0x04 };
 
-    // Code points; a count of -1 reads to the terminator. Narrow text is Windows-1252's
-    // Latin-1 part (as the ANSI code page of Western Windows).
-    static std::u32string decode(LPCSTR text, INT count)
-    {
-        std::u32string out;
-        for (INT i = 0; text && (count < 0 ? text[i] != 0 : i < count); ++i) out += char32_t(static_cast<unsigned char>(text[i]));
-        return out;
-    }
-    static std::u32string decode(LPCWSTR text, INT count)
-    {
-        std::u32string out;
-        for (INT i = 0; text && (count < 0 ? text[i] != 0 : i < count); ++i) out += char32_t(text[i]);
-        return out;
-    }
     HRESULT preload(const std::u32string &text)
     {
         for (char32_t c : text)
-            if (!glyphAt(FT_Get_Char_Index(face_, c))) return E_OUTOFMEMORY;
+            if (!glyphAt(face_->glyphIndex(c))) return E_OUTOFMEMORY;
         return D3D_OK;
     }
     const Glyph *glyphAt(UINT index);
-    bool place(const FT_Bitmap &bitmap, Glyph &g);
-    int advanceOf(char32_t c)
-    {
-        const Glyph *g = glyphAt(FT_Get_Char_Index(face_, c));
-        return g ? g->advance : 0;
-    }
+    bool place(const txt::GlyphImage &image, Glyph &g);
     INT drawText(LPD3DXSPRITE sprite, const std::u32string &text, LPRECT rect, DWORD format, D3DCOLOR color);
 
     IDirect3DDevice9 *device_;
     D3DXFONT_DESCW desc_;
-    FT_Library library_ = nullptr;
-    FT_Face face_ = nullptr;
-    bool synthesizeBold_ = false, synthesizeItalic_ = false, mono_ = false;
-    int em_ = 0, ascent_ = 0, descent_ = 0, externalLeading_ = 0, averageWidth_ = 0, maxWidth_ = 0;
+    std::unique_ptr<txt::FontFace> face_;
     std::map<UINT, Glyph> glyphs_;
     std::vector<Atlas> atlases_;
 };
 
 HRESULT Font::open()
 {
-    // The face: fontconfig's best match for the name, weight and slant (Arial to Liberation Sans).
-    // The match uses a configuration of its own, destroyed after it (about 4 ms with the font
-    // caches built): fontconfig's process-wide one is only freed by FcFini, which would pull it
-    // from under an application that uses fontconfig too, and left alone it is memory that
-    // LeakSanitizer reports at exit with Debian 12's fontconfig.
-    const std::string name = narrowFace(desc_.FaceName);
-    FcConfig *config = FcInitLoadConfigAndFonts();
-    FcPattern *pattern = FcPatternCreate();
-    if (!name.empty()) FcPatternAddString(pattern, FC_FAMILY, reinterpret_cast<const FcChar8 *>(name.c_str()));
-    const UINT weight = desc_.Weight ? desc_.Weight : FW_NORMAL;
-    FcPatternAddInteger(pattern, FC_WEIGHT, FcWeightFromOpenType(int(weight)));
-    FcPatternAddInteger(pattern, FC_SLANT, desc_.Italic ? FC_SLANT_ITALIC : FC_SLANT_ROMAN);
-    FcConfigSubstitute(config, pattern, FcMatchPattern);
-    FcDefaultSubstitute(pattern);
-    FcResult result = FcResultNoMatch;
-    FcPattern *match = config ? FcFontMatch(config, pattern, &result) : nullptr;
-    FcPatternDestroy(pattern);
-    FcChar8 *file = nullptr;
-    int index = 0, matchedWeight = FC_WEIGHT_REGULAR, matchedSlant = FC_SLANT_ROMAN;
-    if (match) {
-        FcPatternGetString(match, FC_FILE, 0, &file);
-        FcPatternGetInteger(match, FC_INDEX, 0, &index);
-        FcPatternGetInteger(match, FC_WEIGHT, 0, &matchedWeight);
-        FcPatternGetInteger(match, FC_SLANT, 0, &matchedSlant);
-    }
-    const std::string path = file ? reinterpret_cast<const char *>(file) : "";
-    if (match) FcPatternDestroy(match);
-    if (config) FcConfigDestroy(config);
-    if (path.empty() || FT_Init_FreeType(&library_) != 0 || FT_New_Face(library_, path.c_str(), index, &face_) != 0) {
-        std::fprintf(stderr, "d3d9emu: D3DXCreateFont: no font for \"%s\" (install fonts-liberation2)\n", name.c_str());
-        return D3DXERR_INVALIDDATA;
-    }
-    // What the file lacks is made, as GDI makes it: emboldened or slanted outlines.
-    synthesizeBold_ = weight >= FW_SEMIBOLD && matchedWeight < FC_WEIGHT_DEMIBOLD;
-    synthesizeItalic_ = desc_.Italic && matchedSlant == FC_SLANT_ROMAN;
-    mono_ = desc_.Quality == NONANTIALIASED_QUALITY;
-
-    // Sizes as GDI takes them from the OS/2 table: the cell is winAscent + winDescent.
-    const TT_OS2 *os2 = static_cast<const TT_OS2 *>(FT_Get_Sfnt_Table(face_, FT_SFNT_OS2));
-    const double upem = face_->units_per_EM ? face_->units_per_EM : 2048;
-    const double winAscent = os2 && os2->usWinAscent ? os2->usWinAscent : face_->ascender;
-    const double winDescent = os2 && os2->usWinAscent ? os2->usWinDescent : -face_->descender;
-    const int height = desc_.Height ? desc_.Height : -16;
-    const double em = height < 0 ? -height : height * upem / (winAscent + winDescent);
-    em_ = int(std::lround(em));
-    ascent_ = int(std::lround(winAscent * em / upem));
-    descent_ = int(std::lround(winDescent * em / upem));
-    if (height > 0) descent_ = height - ascent_; // the cell is exactly the height asked for
-    const TT_HoriHeader *hhea = static_cast<const TT_HoriHeader *>(FT_Get_Sfnt_Table(face_, FT_SFNT_HHEA));
-    if (hhea) {
-        const double gap = hhea->Line_Gap - ((winAscent + winDescent) - (hhea->Ascender - hhea->Descender));
-        externalLeading_ = std::max(0, int(std::lround(gap * em / upem)));
-    }
-    FT_UInt xPixels = 0;
-    if (desc_.Width && os2 && os2->xAvgCharWidth) xPixels = FT_UInt(std::lround(desc_.Width * upem / os2->xAvgCharWidth));
-    if (FT_Set_Pixel_Sizes(face_, xPixels, FT_UInt(std::max(1, em_))) != 0) return D3DXERR_INVALIDDATA;
-    averageWidth_ = os2 && os2->xAvgCharWidth ? int(std::lround(os2->xAvgCharWidth * em / upem)) : advanceOf('x');
-    if (desc_.Width) averageWidth_ = int(desc_.Width);
-    maxWidth_ = int(std::lround((face_->bbox.xMax - face_->bbox.xMin) * (xPixels ? double(xPixels) : em) / upem));
-    return D3D_OK;
+    txt::FaceRequest request;
+    for (const WCHAR *w = desc_.FaceName; *w && w < desc_.FaceName + LF_FACESIZE; ++w) request.name += *w < 0x80 ? char(*w) : '?';
+    request.height = desc_.Height;
+    request.width = desc_.Width;
+    request.weight = desc_.Weight ? desc_.Weight : FW_NORMAL;
+    request.italic = desc_.Italic != FALSE;
+    request.mono = desc_.Quality == NONANTIALIASED_QUALITY;
+    face_ = txt::FontFace::open(request, "D3DXCreateFont");
+    return face_ ? D3D_OK : D3DXERR_INVALIDDATA;
 }
 
 // A glyph's box in an atlas with a texel of space round it; a new atlas when this one is full.
-bool Font::place(const FT_Bitmap &bitmap, Glyph &g)
+bool Font::place(const txt::GlyphImage &image, Glyph &g)
 {
-    const UINT w = bitmap.width, h = bitmap.rows;
+    const UINT w = image.width, h = image.rows;
     if (atlases_.empty() || atlases_.back().shelfY + std::max(atlases_.back().shelfHeight, h + 1) > atlases_.back().size ||
         (atlases_.back().shelfX + w + 1 > atlases_.back().size &&
          atlases_.back().shelfY + atlases_.back().shelfHeight + h + 1 > atlases_.back().size)) {
@@ -298,12 +211,8 @@ bool Font::place(const FT_Bitmap &bitmap, Glyph &g)
     if (FAILED(a.texture->LockRect(0, &lr, &box, 0))) return false;
     for (UINT y = 0; y < h; ++y) {
         DWORD *row = reinterpret_cast<DWORD *>(static_cast<BYTE *>(lr.pBits) + y * lr.Pitch);
-        const unsigned char *src = bitmap.buffer + ptrdiff_t(y) * bitmap.pitch;
-        for (UINT x = 0; x < w; ++x) {
-            const unsigned coverage =
-                bitmap.pixel_mode == FT_PIXEL_MODE_MONO ? ((src[x >> 3] >> (7 - (x & 7))) & 1) * 255u : src[x];
-            row[x] = (coverage << 24) | 0x00FFFFFFu; // white, the coverage in alpha
-        }
+        const uint8_t *src = image.coverage + ptrdiff_t(y) * image.pitch;
+        for (UINT x = 0; x < w; ++x) row[x] = (DWORD(src[x]) << 24) | 0x00FFFFFFu; // white, the coverage in alpha
     }
     a.texture->UnlockRect(0);
     g.atlas = int(atlases_.size() - 1);
@@ -317,132 +226,58 @@ const Glyph *Font::glyphAt(UINT index)
 {
     auto found = glyphs_.find(index);
     if (found != glyphs_.end()) return &found->second;
-    if (index >= UINT(face_->num_glyphs)) return nullptr;
+    txt::GlyphImage image;
+    if (!face_->render(index, image)) return nullptr;
     Glyph g;
-    FT_Int32 load = FT_LOAD_DEFAULT | (mono_ ? FT_LOAD_TARGET_MONO : FT_LOAD_TARGET_NORMAL);
-    if (FT_Load_Glyph(face_, index, load) != 0) return nullptr;
-    FT_GlyphSlot slot = face_->glyph;
-    if (synthesizeBold_ && slot->format == FT_GLYPH_FORMAT_OUTLINE) FT_Outline_Embolden(&slot->outline, em_ * 2);
-    if (synthesizeItalic_ && slot->format == FT_GLYPH_FORMAT_OUTLINE) {
-        FT_Matrix shear = {0x10000, 0x3800, 0, 0x10000}; // about 12 degrees, as GDI slants
-        FT_Outline_Transform(&slot->outline, &shear);
-    }
-    if (FT_Render_Glyph(slot, mono_ ? FT_RENDER_MODE_MONO : FT_RENDER_MODE_NORMAL) != 0) return nullptr;
-    g.left = slot->bitmap_left;
-    g.top = slot->bitmap_top;
-    g.advance = int((slot->advance.x + 32) >> 6) + (synthesizeBold_ ? 1 : 0);
-    if (slot->bitmap.width && slot->bitmap.rows && !place(slot->bitmap, g)) return nullptr;
+    g.left = image.left;
+    g.top = image.top;
+    g.advance = image.advance;
+    if (image.width && image.rows && !place(image, g)) return nullptr;
     return &glyphs_.emplace(index, g).first->second;
 }
 
 INT Font::drawText(LPD3DXSPRITE sprite, const std::u32string &text, LPRECT rect, DWORD format, D3DCOLOR color)
 {
     if (text.empty() || ((format & DT_CALCRECT) && !rect)) return 0;
-    RECT area = rect ? *rect : RECT{0, 0, 0, 0};
+    const RECT area = rect ? *rect : RECT{0, 0, 0, 0};
     if (!rect) format |= DT_NOCLIP;
-    const int tab = 8 * std::max(1, averageWidth_);
-    const int areaWidth = area.right - area.left;
-
-    // Lines: broken at line feeds (not with DT_SINGLELINE) and, with DT_WORDBREAK, between
-    // words that would run past the rectangle's right edge.
-    struct Line {
-        std::u32string text;
-        int width = 0;
-    };
-    std::vector<Line> lines(1);
-    auto widthOf = [&](const std::u32string &s) {
-        int w = 0;
-        for (char32_t c : s) w = c == '\t' ? ((format & DT_EXPANDTABS) ? (w / tab + 1) * tab : w) : w + advanceOf(c);
-        return w;
-    };
-    std::u32string word;
-    auto flushWord = [&]() {
-        Line &line = lines.back();
-        if ((format & DT_WORDBREAK) && !line.text.empty() && widthOf(line.text + word) > areaWidth) {
-            while (!line.text.empty() && line.text.back() == ' ') line.text.pop_back(); // GDI drops the space
-            line.width = widthOf(line.text);
-            std::u32string rest = word;
-            while (!rest.empty() && rest[0] == ' ') rest.erase(0, 1);
-            lines.push_back(Line());
-            lines.back().text = rest;
-        } else {
-            line.text += word;
-        }
-        lines.back().width = widthOf(lines.back().text);
-        word.clear();
-    };
-    for (size_t i = 0; i < text.size(); ++i) {
-        const char32_t c = text[i];
-        if (c == '\r' || c == '\n') {
-            if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
-            if (format & DT_SINGLELINE) continue;
-            flushWord();
-            lines.push_back(Line());
-            continue;
-        }
-        if (c == ' ' && !word.empty() && word.back() != ' ') flushWord();
-        word += c;
-    }
-    flushWord();
-
-    const int lineHeight = ascent_ + descent_ + ((format & DT_EXTERNALLEADING) ? externalLeading_ : 0);
-    const int total = int(lines.size()) * lineHeight;
-    int widest = 0;
-    for (const Line &l : lines) widest = std::max(widest, l.width);
+    const txt::TextLayout layout = txt::layoutText(*face_, text, area, format);
     if (format & DT_CALCRECT) {
-        rect->right = rect->left + widest;
-        rect->bottom = rect->top + total;
-        return total;
+        rect->right = rect->left + layout.width;
+        rect->bottom = rect->top + layout.height;
+        return layout.height;
     }
-    int y = area.top;
-    if (format & DT_BOTTOM) y = area.bottom - total;
-    else if (format & DT_VCENTER) y = area.top + (area.bottom - area.top - total) / 2;
-
     ID3DXSprite *drawWith = sprite;
     if (!drawWith) {
         if (FAILED(D3DXCreateSprite(device_, &drawWith))) return 0;
         drawWith->Begin(D3DXSPRITE_ALPHABLEND | D3DXSPRITE_SORT_TEXTURE);
     }
-    for (const Line &line : lines) {
-        int x = area.left;
-        if (format & DT_RIGHT) x = area.right - line.width;
-        else if (format & DT_CENTER) x = area.left + (areaWidth - line.width) / 2;
-        int pen = 0;
-        for (char32_t c : line.text) {
-            if (c == '\t') {
-                if (format & DT_EXPANDTABS) pen = (pen / tab + 1) * tab;
-                continue;
-            }
-            const Glyph *g = glyphAt(FT_Get_Char_Index(face_, c));
-            if (!g) continue;
-            if (g->atlas >= 0) {
-                RECT src = g->box;
-                LONG left = x + pen + g->left, top = y + ascent_ - g->top;
-                if (!(format & DT_NOCLIP)) { // cut to the rectangle, texel for pixel
-                    const LONG cutLeft = std::max<LONG>(0, area.left - left), cutTop = std::max<LONG>(0, area.top - top);
-                    const LONG cutRight = std::max<LONG>(0, left + (src.right - src.left) - area.right);
-                    const LONG cutBottom = std::max<LONG>(0, top + (src.bottom - src.top) - area.bottom);
-                    src.left += cutLeft;
-                    src.top += cutTop;
-                    src.right -= cutRight;
-                    src.bottom -= cutBottom;
-                    left += cutLeft;
-                    top += cutTop;
-                }
-                if (src.right > src.left && src.bottom > src.top) {
-                    const D3DXVECTOR3 at(float(left), float(top), 0.0f);
-                    drawWith->Draw(atlases_[size_t(g->atlas)].texture, &src, nullptr, &at, color);
-                }
-            }
-            pen += g->advance;
+    for (const txt::PlacedGlyph &placed : layout.glyphs) {
+        const Glyph *g = glyphAt(placed.index);
+        if (!g || g->atlas < 0) continue;
+        RECT src = g->box;
+        LONG left = placed.x + g->left, top = placed.y + face_->ascent - g->top;
+        if (!(format & DT_NOCLIP)) { // cut to the rectangle, texel for pixel
+            const LONG cutLeft = std::max<LONG>(0, area.left - left), cutTop = std::max<LONG>(0, area.top - top);
+            const LONG cutRight = std::max<LONG>(0, left + (src.right - src.left) - area.right);
+            const LONG cutBottom = std::max<LONG>(0, top + (src.bottom - src.top) - area.bottom);
+            src.left += cutLeft;
+            src.top += cutTop;
+            src.right -= cutRight;
+            src.bottom -= cutBottom;
+            left += cutLeft;
+            top += cutTop;
         }
-        y += lineHeight;
+        if (src.right > src.left && src.bottom > src.top) {
+            const D3DXVECTOR3 at(float(left), float(top), 0.0f);
+            drawWith->Draw(atlases_[size_t(g->atlas)].texture, &src, nullptr, &at, color);
+        }
     }
     if (!sprite) {
         drawWith->End();
         drawWith->Release();
     }
-    return (format & (DT_VCENTER | DT_BOTTOM)) ? (y - area.top) : total;
+    return (format & (DT_VCENTER | DT_BOTTOM)) ? layout.end : layout.height;
 }
 
 template <class Desc>
