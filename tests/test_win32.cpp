@@ -290,9 +290,13 @@ TEST_F(Win32, StockObjectsBrushesAndTheDeviceContextOfFontSizingCode)
     HFONT font = CreateFontA(-16, 0, 0, 0, FW_BOLD, FALSE, FALSE, FALSE, DEFAULT_CHARSET, OUT_DEFAULT_PRECIS,
                              CLIP_DEFAULT_PRECIS, DEFAULT_QUALITY, DEFAULT_PITCH | FF_DONTCARE, "Arial");
     ASSERT_NE(font, nullptr);
-    EXPECT_NE(SelectObject(dc, font), nullptr);
+    EXPECT_EQ(SelectObject(dc, font), GetStockObject(SYSTEM_FONT)); // the DC's first font
+    TEXTMETRICA tm;
+    ASSERT_TRUE(GetTextMetricsA(dc, &tm)); // the selected font's, in a window's DC too
+    EXPECT_EQ(tm.tmWeight, FW_BOLD);
+    EXPECT_EQ(tm.tmAscent + tm.tmDescent - tm.tmInternalLeading, 16); // the em asked for
     testing::internal::CaptureStderr();
-    EXPECT_FALSE(TextOutA(dc, 0, 0, "hi", 2)); // GDI cannot draw here: it says so, once
+    EXPECT_FALSE(TextOutA(dc, 0, 0, "hi", 2)); // a window's DC draws nothing: it says so, once
     EXPECT_FALSE(TextOutA(dc, 0, 0, "hi", 2));
     const std::string said = testing::internal::GetCapturedStderr();
     EXPECT_NE(said.find("TextOut"), std::string::npos);
@@ -608,4 +612,125 @@ TEST(Win32Scripted, ATimerDrivenLoopRunsOnTheFixedClock)
         if (msg.message == WM_TIMER) ++timers;
     EXPECT_EQ(timers, 3);
     DestroyWindow(hwnd);
+}
+
+// GDI in the device context of a surface (IDirect3DSurface9::GetDC): fills, pixels and text
+// of the selected font in the text and background colours, in 32 and 16-bit formats; the
+// surface locked while the DC is held; a back buffer drawn into keeps what GDI drew.
+TEST(Win32Gdi, DrawsIntoASurfaceDc)
+{
+    TestDevice dev(64, 32);
+    ASSERT_TRUE(dev);
+    IDirect3DSurface9 *surface = nullptr;
+    ASSERT_EQ(dev->CreateOffscreenPlainSurface(64, 32, D3DFMT_X8R8G8B8, D3DPOOL_SYSTEMMEM, &surface, nullptr), D3D_OK);
+    D3DLOCKED_RECT lr;
+    ASSERT_EQ(surface->LockRect(&lr, nullptr, 0), D3D_OK);
+    for (int y = 0; y < 32; ++y) std::memset(static_cast<uint8_t *>(lr.pBits) + y * lr.Pitch, 0, 64 * 4);
+    surface->UnlockRect();
+    HDC dc = nullptr;
+    ASSERT_EQ(surface->GetDC(&dc), D3D_OK);
+    ASSERT_NE(dc, nullptr);
+    HDC again = nullptr;
+    EXPECT_EQ(surface->GetDC(&again), D3DERR_INVALIDCALL); // one DC at a time
+    EXPECT_EQ(surface->LockRect(&lr, nullptr, 0), D3DERR_INVALIDCALL); // locked while the DC is held
+
+    HBRUSH red = CreateSolidBrush(RGB(255, 0, 0));
+    const RECT box = {0, 0, 10, 10};
+    EXPECT_EQ(FillRect(dc, &box, red), 1);
+    EXPECT_EQ(GetPixel(dc, 5, 5), RGB(255, 0, 0));
+    EXPECT_EQ(GetPixel(dc, 10, 5), RGB(0, 0, 0));
+    EXPECT_EQ(SetPixel(dc, 20, 3, RGB(0, 255, 0)), RGB(0, 255, 0));
+    EXPECT_EQ(GetPixel(dc, 64, 0), CLR_INVALID);
+
+    HFONT font = CreateFontA(-16, 0, 0, 0, FW_NORMAL, FALSE, FALSE, FALSE, DEFAULT_CHARSET, OUT_DEFAULT_PRECIS,
+                             CLIP_DEFAULT_PRECIS, DEFAULT_QUALITY, DEFAULT_PITCH | FF_DONTCARE, "Arial");
+    SelectObject(dc, font);
+    EXPECT_EQ(SetTextColor(dc, RGB(255, 255, 255)), RGB(0, 0, 0)); // the previous colour
+    EXPECT_EQ(SetBkColor(dc, RGB(0, 0, 255)), RGB(255, 255, 255));
+    EXPECT_EQ(SetBkMode(dc, OPAQUE), OPAQUE);
+    SIZE extent;
+    ASSERT_TRUE(GetTextExtentPoint32A(dc, "Hi", 2, &extent));
+    EXPECT_GT(extent.cx, 8);
+    TEXTMETRICA tm;
+    ASSERT_TRUE(GetTextMetricsA(dc, &tm));
+    EXPECT_EQ(extent.cy, tm.tmHeight);
+    ASSERT_TRUE(TextOutA(dc, 30, 8, "Hi", 2));
+    int white = 0, blue = 0, other = 0;
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const COLORREF c = GetPixel(dc, x, y);
+            const bool inCell = x >= 30 && x < 30 + extent.cx && y >= 8 && y < 8 + extent.cy;
+            if (c == RGB(255, 255, 255)) white += inCell;
+            else if (c == RGB(0, 0, 255)) blue += inCell; // the opaque background of the cell
+            else if (!inCell && c != RGB(0, 0, 0) && !(x < 10 && y < 10) && !(x == 20 && y == 3)) ++other;
+        }
+    EXPECT_GT(white, 15); // the glyphs' strokes
+    EXPECT_GT(blue, extent.cx * extent.cy / 3);
+    EXPECT_EQ(other, 0); // nothing outside the cell
+    // DrawText: the size asked for, then the text centred in a rectangle, transparent.
+    RECT measure = {0, 0, 0, 0};
+    EXPECT_EQ(DrawTextA(dc, "Hi", -1, &measure, DT_CALCRECT | DT_SINGLELINE), tm.tmHeight);
+    EXPECT_EQ(measure.right, extent.cx);
+    SetBkMode(dc, TRANSPARENT);
+    RECT area = {0, 12, 64, 32};
+    FillRect(dc, &area, static_cast<HBRUSH>(GetStockObject(BLACK_BRUSH)));
+    EXPECT_EQ(DrawTextA(dc, "Hi", -1, &area, DT_CENTER | DT_SINGLELINE), tm.tmHeight);
+    EXPECT_EQ(surface->ReleaseDC(dc), D3D_OK);
+    EXPECT_EQ(surface->ReleaseDC(dc), D3DERR_INVALIDCALL);
+    EXPECT_EQ(FillRect(dc, &box, red), 0); // the handle names nothing now
+
+    // What GDI drew is in the surface's pixels.
+    ASSERT_EQ(surface->LockRect(&lr, nullptr, D3DLOCK_READONLY), D3D_OK);
+    auto pixel = [&](int x, int y) { return reinterpret_cast<const uint32_t *>(static_cast<uint8_t *>(lr.pBits) + y * lr.Pitch)[x]; };
+    EXPECT_EQ(pixel(5, 5) & 0xFFFFFF, 0xFF0000u);
+    EXPECT_EQ(pixel(20, 3) & 0xFFFFFF, 0x00FF00u);
+    int left = 0, right = 0;
+    for (int y = 12; y < 32; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const bool lit = (pixel(x, y) & 0xFFFFFF) == 0xFFFFFF;
+            (x < 32 ? left : right) += lit;
+            EXPECT_FALSE(lit && (x < 32 - extent.cx / 2 - 1 || x > 32 + extent.cx / 2 + 1)) << x << "," << y;
+        }
+    EXPECT_GT(left, 5); // the centred text, about the middle
+    EXPECT_GT(right, 5);
+    surface->UnlockRect();
+
+    // 16 bits, and the formats GDI has no DC for.
+    IDirect3DSurface9 *small = nullptr;
+    ASSERT_EQ(dev->CreateOffscreenPlainSurface(8, 8, D3DFMT_R5G6B5, D3DPOOL_SYSTEMMEM, &small, nullptr), D3D_OK);
+    ASSERT_EQ(small->GetDC(&dc), D3D_OK);
+    EXPECT_EQ(FillRect(dc, &box, red), 1);
+    EXPECT_EQ(GetPixel(dc, 1, 1), RGB(255, 0, 0));
+    small->ReleaseDC(dc);
+    ASSERT_EQ(small->LockRect(&lr, nullptr, D3DLOCK_READONLY), D3D_OK);
+    EXPECT_EQ(*static_cast<const uint16_t *>(lr.pBits), 0xF800);
+    small->UnlockRect();
+    small->Release();
+    for (D3DFORMAT format : {D3DFMT_DXT1, D3DFMT_L8, D3DFMT_A8}) {
+        IDirect3DSurface9 *none = nullptr;
+        ASSERT_EQ(dev->CreateOffscreenPlainSurface(8, 8, format, D3DPOOL_SYSTEMMEM, &none, nullptr), D3D_OK);
+        EXPECT_EQ(none->GetDC(&dc), D3DERR_INVALIDCALL);
+        none->Release();
+    }
+    EXPECT_EQ(surface->GetDC(nullptr), D3DERR_INVALIDCALL);
+
+    // The back buffer: drawn into by the device, then by GDI, then read back.
+    IDirect3DSurface9 *back = nullptr;
+    dev->GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO, &back);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff0000ff, 1.0f, 0);
+    ASSERT_EQ(back->GetDC(&dc), D3D_OK);
+    const RECT corner = {0, 0, 4, 4};
+    FillRect(dc, &corner, red);
+    back->ReleaseDC(dc);
+    const std::vector<uint32_t> px = dev.readBack();
+    EXPECT_EQ(px[1 * 64 + 1] & 0xFFFFFF, 0xFF0000u);
+    EXPECT_EQ(px[10 * 64 + 10] & 0xFFFFFF, 0x0000FFu);
+    back->Release();
+    // A surface released with its DC held: the handle names nothing from then on.
+    ASSERT_EQ(surface->GetDC(&dc), D3D_OK);
+    surface->Release();
+    EXPECT_EQ(FillRect(dc, &box, red), 0);
+    EXPECT_EQ(GetPixel(dc, 0, 0), CLR_INVALID);
+    DeleteObject(font);
+    DeleteObject(red);
 }

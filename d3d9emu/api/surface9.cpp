@@ -1,9 +1,13 @@
 #include "api/surface9.h"
+#include "api/surface_dc.h"
 #include "api/texture9.h"
 #include "api/device9.h"
 #include "formats/texture_formats.h"
 #include "util/log.h"
 
+#include <atomic>
+#include <mutex>
+#include <set>
 #include <vector>
 
 namespace d3d9emu::api {
@@ -30,7 +34,32 @@ private:
     std::vector<uint8_t> bytes_;
 };
 
+// The DCs handed out and not yet released.
+std::mutex dcMutex;
+std::set<SurfaceDc *> &liveDcs()
+{
+    static std::set<SurfaceDc *> dcs;
+    return dcs;
+}
+std::atomic<uint64_t> dcSerial{0};
+
 } // namespace
+
+SurfaceDc *findSurfaceDc(HDC dc)
+{
+    std::lock_guard<std::mutex> guard(dcMutex);
+    SurfaceDc *s = reinterpret_cast<SurfaceDc *>(dc);
+    return liveDcs().count(s) ? s : nullptr;
+}
+
+bool formatHasDc(D3DFORMAT format)
+{
+    switch (format) {
+    case D3DFMT_A8R8G8B8: case D3DFMT_X8R8G8B8: case D3DFMT_R5G6B5: case D3DFMT_X1R5G5B5: case D3DFMT_A1R5G5B5:
+    case D3DFMT_A4R4G4B4: case D3DFMT_X4R4G4B4: return true;
+    default: return false;
+    }
+}
 
 std::unique_ptr<backend::Surface> formatMemorySurface(const backend::SurfaceDesc &desc)
 {
@@ -51,6 +80,13 @@ Surface9::Surface9(Device9 *device, std::unique_ptr<backend::Surface> surface, D
     : Resource9(device, true, IID_IDirect3DSurface9, "IDirect3DSurface9"), surface_(std::move(surface)), usage_(usage),
       pool_(pool), lockable_(lockable), container_(container), memory_(device, 0, false)
 {
+}
+
+Surface9::~Surface9()
+{
+    if (!dc_) return;
+    std::lock_guard<std::mutex> dcs(dcMutex); // a DC held to the end: the handle stops naming it
+    liveDcs().erase(dc_.get());
 }
 
 ULONG Surface9::AddRef() { return container_ ? container_->baseTexture()->AddRef() : Resource9::AddRef(); }
@@ -123,16 +159,43 @@ HRESULT Surface9::UnlockRect()
     return D3D_OK;
 }
 
-HRESULT Surface9::GetDC(HDC *)
+// GDI on the surface: the pixels locked (LockRect refuses meanwhile) and handed to the
+// Win32 layer's GDI through the DC. A DC held, a lock held or a format GDI cannot draw in
+// is refused.
+HRESULT Surface9::GetDC(HDC *hdc)
 {
-    notImplementedOnce("IDirect3DSurface9::GetDC");
-    return D3DERR_INVALIDCALL;
+    const auto guard = lockDevice(device_);
+    if (!hdc) return D3DERR_INVALIDCALL;
+    *hdc = nullptr;
+    const backend::SurfaceDesc &d = surface_->desc();
+    if (locked_ || dc_ || d.depthStencil || !formatHasDc(d.format)) return D3DERR_INVALIDCALL;
+    device_->backend().wait();
+    INT pitch = 0;
+    uint8_t *bits = surface_->lock(nullptr, 0, &pitch);
+    if (!bits) return D3DERR_INVALIDCALL; // a default-pool texture's level
+    dc_ = std::make_unique<SurfaceDc>(SurfaceDc{bits, pitch, d.width, d.height, d.format, ++dcSerial});
+    {
+        std::lock_guard<std::mutex> dcs(dcMutex);
+        liveDcs().insert(dc_.get());
+    }
+    locked_ = true;
+    *hdc = reinterpret_cast<HDC>(dc_.get());
+    return D3D_OK;
 }
 
-HRESULT Surface9::ReleaseDC(HDC)
+HRESULT Surface9::ReleaseDC(HDC hdc)
 {
-    notImplementedOnce("IDirect3DSurface9::ReleaseDC");
-    return D3DERR_INVALIDCALL;
+    const auto guard = lockDevice(device_);
+    if (!dc_ || hdc != reinterpret_cast<HDC>(dc_.get())) return D3DERR_INVALIDCALL;
+    {
+        std::lock_guard<std::mutex> dcs(dcMutex);
+        liveDcs().erase(dc_.get());
+    }
+    dc_.reset();
+    surface_->unlock();
+    locked_ = false;
+    touch();
+    return D3D_OK;
 }
 
 } // namespace d3d9emu::api

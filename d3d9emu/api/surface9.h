@@ -12,6 +12,7 @@
 namespace d3d9emu::api {
 
 class TextureImages;
+struct SurfaceDc;
 
 // An offscreen plain surface of a format no backend surface holds (DXT1-5, L8, A4R4G4B4,
 // the bump-map formats...): its pixels in D3D9's layout of the format, in memory here.
@@ -26,6 +27,7 @@ public:
     // texture's is a render target like any other (and bound, it keeps its texture).
     Surface9(Device9 *device, std::unique_ptr<backend::Surface> surface, DWORD usage, D3DPOOL pool, bool lockable,
              TextureImages *container);
+    ~Surface9() override;
 
     ULONG STDMETHODCALLTYPE AddRef() override;
     ULONG STDMETHODCALLTYPE Release() override;
@@ -75,6 +77,7 @@ private:
     bool locked_ = false;
     TextureImages *container_ = nullptr;
     bool formatMemory_ = false;
+    std::unique_ptr<SurfaceDc> dc_; // while GetDC's DC is held
     uint64_t contentSerial_ = 0;
     // The device's own surfaces do not count as the application's resources for Reset.
     DeviceMemory memory_;

@@ -64,26 +64,8 @@ public:
         *desc = desc_;
         return D3D_OK;
     }
-    BOOL STDMETHODCALLTYPE GetTextMetricsA(TEXTMETRICA *m) override
-    {
-        if (!m) return FALSE;
-        fillMetrics(*m);
-        m->tmFirstChar = 32;
-        m->tmLastChar = 255;
-        m->tmDefaultChar = 31;
-        m->tmBreakChar = 32;
-        return TRUE;
-    }
-    BOOL STDMETHODCALLTYPE GetTextMetricsW(TEXTMETRICW *m) override
-    {
-        if (!m) return FALSE;
-        fillMetrics(*m);
-        m->tmFirstChar = 32;
-        m->tmLastChar = 0xFFFC;
-        m->tmDefaultChar = 31;
-        m->tmBreakChar = 32;
-        return TRUE;
-    }
+    BOOL STDMETHODCALLTYPE GetTextMetricsA(TEXTMETRICA *m) override { return fillMetrics(m); }
+    BOOL STDMETHODCALLTYPE GetTextMetricsW(TEXTMETRICW *m) override { return fillMetrics(m); }
     HDC STDMETHODCALLTYPE GetDC() override { return nullptr; }
     HRESULT STDMETHODCALLTYPE GetGlyphData(UINT glyph, IDirect3DTexture9 **texture, RECT *blackBox,
                                            POINT *cellInc) override
@@ -131,24 +113,12 @@ public:
 
 private:
     template <class TM>
-    void fillMetrics(TM &m)
+    BOOL fillMetrics(TM *m)
     {
-        std::memset(&m, 0, sizeof(m));
-        const txt::FontFace &f = *face_;
-        m.tmHeight = f.ascent + f.descent;
-        m.tmAscent = f.ascent;
-        m.tmDescent = f.descent;
-        m.tmInternalLeading = f.ascent + f.descent - f.em;
-        m.tmExternalLeading = f.externalLeading;
-        m.tmAveCharWidth = f.averageWidth;
-        m.tmMaxCharWidth = f.maxWidth;
-        m.tmWeight = LONG(desc_.Weight ? desc_.Weight : FW_NORMAL);
-        m.tmItalic = desc_.Italic ? 255 : 0;
-        m.tmPitchAndFamily = BYTE((f.fixedWidth ? 0 : TMPF_VARIABLE) | TMPF_TRUETYPE | TMPF_VECTOR);
-        m.tmCharSet = desc_.CharSet;
-        m.tmDigitizedAspectX = m.tmDigitizedAspectY = 96;
+        if (!m) return FALSE;
+        txt::fillTextMetrics(*face_, LONG(desc_.Weight ? desc_.Weight : FW_NORMAL), desc_.Italic != FALSE, desc_.CharSet, *m);
+        return TRUE;
     }
-    enum { TMPF_VARIABLE = 0x01, TMPF_VECTOR = 0x02, TMPF_TRUETYPE = 0x04 };
 
     HRESULT preload(const std::u32string &text)
     {

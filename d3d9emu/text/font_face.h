@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <string>
@@ -57,5 +58,29 @@ private:
     std::vector<uint8_t> unpacked_; // a mono glyph's bits as coverage bytes
     std::map<char32_t, int> advances_;
 };
+
+// GDI's TEXTMETRICA or TEXTMETRICW of a face: its sizes, the weight, italic and character set
+// it was asked for, and the character range GDI gives a TrueType face.
+template <class TM>
+void fillTextMetrics(const FontFace &f, long weight, bool italic, unsigned char charSet, TM &m)
+{
+    std::memset(&m, 0, sizeof m);
+    m.tmHeight = f.ascent + f.descent;
+    m.tmAscent = f.ascent;
+    m.tmDescent = f.descent;
+    m.tmInternalLeading = f.ascent + f.descent - f.em;
+    m.tmExternalLeading = f.externalLeading;
+    m.tmAveCharWidth = f.averageWidth;
+    m.tmMaxCharWidth = f.maxWidth;
+    m.tmWeight = weight;
+    m.tmItalic = italic ? 255 : 0;
+    m.tmPitchAndFamily = (f.fixedWidth ? 0 : 0x01) | 0x02 | 0x04; // TMPF_ variable pitch, vector, TrueType
+    m.tmCharSet = charSet;
+    m.tmDigitizedAspectX = m.tmDigitizedAspectY = 96;
+    m.tmFirstChar = 32;
+    m.tmLastChar = sizeof m.tmLastChar == 1 ? 255 : 0xFFFC;
+    m.tmDefaultChar = 31;
+    m.tmBreakChar = 32;
+}
 
 } // namespace d3d9emu::text

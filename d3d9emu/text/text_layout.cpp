@@ -67,8 +67,9 @@ TextLayout layoutText(FontFace &face, const std::u32string &text, const RECT &ar
                 if (format & DT_EXPANDTABS) pen = (pen / tab + 1) * tab;
                 continue;
             }
-            out.glyphs.push_back(PlacedGlyph{face.glyphIndex(c), x + pen, y});
-            pen += face.advance(c);
+            const int advance = face.advance(c);
+            out.glyphs.push_back(PlacedGlyph{face.glyphIndex(c), x + pen, y, advance});
+            pen += advance;
         }
         y += lineHeight;
     }

@@ -18,6 +18,7 @@ namespace d3d9emu::text {
 struct PlacedGlyph {
     unsigned index;
     int x, y;
+    int advance;
 };
 
 struct TextLayout {

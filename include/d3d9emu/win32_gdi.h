@@ -10,6 +10,7 @@
 #define GetRValue(rgb) (LOBYTE(rgb))
 #define GetGValue(rgb) (LOBYTE(((WORD)(rgb)) >> 8))
 #define GetBValue(rgb) (LOBYTE((rgb) >> 16))
+#define CLR_INVALID 0xFFFFFFFF
 
 /* Stock objects (GetStockObject) */
 #define WHITE_BRUSH 0
@@ -201,7 +202,8 @@ extern "C" {
 
 /* NULL for an index that names no stock object. */
 HGDIOBJ WINAPI GetStockObject(int index);
-/* Brushes and fonts are handles a window class or SelectObject can hold; they draw nothing. */
+/* Brushes and fonts are handles a window class or SelectObject holds; they draw in the device
+ * contexts of IDirect3DSurface9::GetDC (a font is the face fontconfig matches, sized as GDI). */
 HBRUSH WINAPI CreateSolidBrush(COLORREF color);
 HFONT WINAPI CreateFontA(int height, int width, int escapement, int orientation, int weight, DWORD italic,
                          DWORD underline, DWORD strikeOut, DWORD charSet, DWORD outPrecision, DWORD clipPrecision,
@@ -218,12 +220,17 @@ int WINAPI GetDeviceCaps(HDC dc, int index);
 COLORREF WINAPI SetTextColor(HDC dc, COLORREF color);
 COLORREF WINAPI SetBkColor(HDC dc, COLORREF color);
 int WINAPI SetBkMode(HDC dc, int mode);
-/* No GDI font is rasterised here: FALSE, said once on stderr (ID3DXFont has its own). */
+/* The selected font's metrics and text extents, in any DC. */
 BOOL WINAPI GetTextMetricsA(HDC dc, LPTEXTMETRICA metrics);
 BOOL WINAPI GetTextMetricsW(HDC dc, LPTEXTMETRICW metrics);
-/* Cannot draw here: FALSE, said once on stderr. */
+BOOL WINAPI GetTextExtentPoint32A(HDC dc, LPCSTR text, int count, LPSIZE size);
+BOOL WINAPI GetTextExtentPoint32W(HDC dc, LPCWSTR text, int count, LPSIZE size);
+/* Drawing: into a surface's DC (IDirect3DSurface9::GetDC); in a window's DC it fails (FALSE,
+ * CLR_INVALID) and says so once on stderr. */
 BOOL WINAPI TextOutA(HDC dc, int x, int y, LPCSTR text, int count);
 BOOL WINAPI TextOutW(HDC dc, int x, int y, LPCWSTR text, int count);
+COLORREF WINAPI SetPixel(HDC dc, int x, int y, COLORREF color);
+COLORREF WINAPI GetPixel(HDC dc, int x, int y);
 }
 
 #define LOGFONT D3D9EMU_AW(LOGFONT)
@@ -231,6 +238,7 @@ BOOL WINAPI TextOutW(HDC dc, int x, int y, LPCWSTR text, int count);
 #define CreateFont D3D9EMU_AW(CreateFont)
 #define CreateFontIndirect D3D9EMU_AW(CreateFontIndirect)
 #define TextOut D3D9EMU_AW(TextOut)
+#define GetTextExtentPoint32 D3D9EMU_AW(GetTextExtentPoint32)
 #define GetTextMetrics D3D9EMU_AW(GetTextMetrics)
 
 #endif /* D3D9EMU_WIN32_GDI_H */

@@ -138,7 +138,7 @@ typedef struct tagPOINT {
 typedef struct tagSIZE {
     LONG cx;
     LONG cy;
-} SIZE;
+} SIZE, *LPSIZE;
 
 typedef struct tagPALETTEENTRY {
     BYTE peRed;

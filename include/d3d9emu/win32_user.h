@@ -625,7 +625,7 @@ int WINAPI MessageBoxW(HWND window, LPCWSTR text, LPCWSTR caption, UINT type);
 /* Device contexts, for the GDI calls of <windows.h> (see win32_gdi.h). */
 HDC WINAPI GetDC(HWND window);
 int WINAPI ReleaseDC(HWND window, HDC dc);
-/* GDI text and fills cannot draw here: they fail (0) and say so once on stderr. */
+/* GDI text and fills: into a surface's DC (see win32_gdi.h); in a window's, 0, said once. */
 int WINAPI DrawTextA(HDC dc, LPCSTR text, int count, LPRECT rect, UINT format);
 int WINAPI DrawTextW(HDC dc, LPCWSTR text, int count, LPRECT rect, UINT format);
 int WINAPI FillRect(HDC dc, const RECT *rect, HBRUSH brush);
