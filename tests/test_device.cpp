@@ -507,3 +507,34 @@ TEST(Device, PalettesAreKeptAndNoFormatSamplesThem)
     EXPECT_EQ(dev->CreateTexture(8, 8, 1, 0, D3DFMT_P8, D3DPOOL_MANAGED, &texture, nullptr), D3DERR_INVALIDCALL);
     EXPECT_EQ(texture, nullptr);
 }
+
+// High-order patches as Windows' drivers answer them without the caps: DrawRectPatch and
+// DrawTriPatch refused, SetNPatchMode kept (a hint; draws stay untessellated).
+TEST(Device, PatchesAnswerAsDriversWithoutTheCaps)
+{
+    TestDevice dev;
+    ASSERT_TRUE(dev);
+    D3DCAPS9 caps;
+    ASSERT_EQ(dev->GetDeviceCaps(&caps), D3D_OK);
+    EXPECT_FALSE(caps.DevCaps & (D3DDEVCAPS_RTPATCHES | D3DDEVCAPS_NPATCHES | D3DDEVCAPS_QUINTICRTPATCHES));
+    EXPECT_EQ(caps.MaxNpatchTessellationLevel, 0.0f);
+    const float segments[4] = {4, 4, 4, 4};
+    D3DRECTPATCH_INFO rect = {0, 0, 4, 4, 4, D3DBASIS_BEZIER, D3DDEGREE_CUBIC};
+    D3DTRIPATCH_INFO tri = {0, 10, D3DBASIS_BEZIER, D3DDEGREE_CUBIC};
+    dev->BeginScene();
+    EXPECT_EQ(dev->DrawRectPatch(1, segments, &rect), D3DERR_INVALIDCALL);
+    EXPECT_EQ(dev->DrawTriPatch(2, segments, &tri), D3DERR_INVALIDCALL);
+    dev->EndScene();
+    EXPECT_EQ(dev->DeletePatch(1), D3DERR_INVALIDCALL);
+    EXPECT_EQ(dev->GetNPatchMode(), 0.0f);
+    EXPECT_EQ(dev->SetNPatchMode(3.0f), D3D_OK);
+    EXPECT_EQ(dev->GetNPatchMode(), 3.0f);
+    // A draw in N-patch mode draws the triangles as they are.
+    const TlVertex quad[4] = {{-0.5f, -0.5f, 0.5f, 1, 0xff00ff00}, {63.5f, -0.5f, 0.5f, 1, 0xff00ff00},
+                              {-0.5f, 63.5f, 0.5f, 1, 0xff00ff00}, {63.5f, 63.5f, 0.5f, 1, 0xff00ff00}};
+    dev->SetRenderState(D3DRS_ZENABLE, FALSE);
+    dev->BeginScene();
+    EXPECT_EQ(dev.drawTl(D3DPT_TRIANGLESTRIP, 2, quad), D3D_OK);
+    dev->EndScene();
+    EXPECT_EQ(dev.readBack()[32 * 64 + 32] & 0xffffff, 0x00ff00u);
+}

@@ -289,6 +289,7 @@ private:
     // samples them (P8 is not a texture format here, as on Windows' drivers since DirectX 9).
     std::map<UINT, std::array<PALETTEENTRY, 256>> palettes_;
     UINT currentPalette_ = 0xFFFF; // none chosen yet
+    float nPatchSegments_ = 0.0f;  // SetNPatchMode's, kept: no draw is tessellated
 
     // SetFVF's declarations, one per code, owned by the device.
     std::map<DWORD, VertexDeclaration9 *> fvfDeclarations_;

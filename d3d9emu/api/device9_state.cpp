@@ -496,9 +496,20 @@ BOOL Device9::GetSoftwareVertexProcessing()
     return (creation_.BehaviorFlags & D3DCREATE_SOFTWARE_VERTEXPROCESSING) ? TRUE : FALSE;
 }
 
-HRESULT Device9::SetNPatchMode(float segments) { return segments == 0.0f ? D3D_OK : D3DERR_INVALIDCALL; }
+// N-patches: the segments are kept, and draws stay untessellated, as on Windows' drivers
+// without D3DDEVCAPS_NPATCHES (which the caps do not claim): the mode is a hint.
+HRESULT Device9::SetNPatchMode(float segments)
+{
+    const auto guard = lock();
+    nPatchSegments_ = segments;
+    return D3D_OK;
+}
 
-float Device9::GetNPatchMode() { return 0.0f; }
+float Device9::GetNPatchMode()
+{
+    const auto guard = lock();
+    return nPatchSegments_;
+}
 
 HRESULT Device9::SetClipStatus(const D3DCLIPSTATUS9 *status) { return status ? D3D_OK : D3DERR_INVALIDCALL; }
 

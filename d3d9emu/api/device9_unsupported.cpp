@@ -1,6 +1,6 @@
-// Device9: the entry points this build does not implement yet. Each returns
-// D3DERR_INVALIDCALL (never a silent success) and says so once on stderr; README.md
-// lists them. Unbinding calls (SetTexture(stage, NULL), SetVertexShader(NULL), ...) succeed,
+// Device9: the entry points this build does not implement (shaders) or that the caps do not
+// claim (patches). Each returns D3DERR_INVALIDCALL (never a silent success) and says so once
+// on stderr; README.md lists them. Unbinding calls (SetTexture(stage, NULL), SetVertexShader(NULL), ...) succeed,
 // since fixed-function programs make them to reset state.
 #include "api/device9.h"
 #include "util/log.h"
@@ -68,16 +68,19 @@ D3D9EMU_SHADER_CONSTANTS(Pixel, I, int)
 D3D9EMU_SHADER_CONSTANTS(Pixel, B, BOOL)
 #undef D3D9EMU_SHADER_CONSTANTS
 
+// High-order patches: the caps claim neither D3DDEVCAPS_RTPATCHES nor NPATCHES, as Windows'
+// drivers have not since the DirectX 9 generation (and Wine's and DXVK's d3d9 do not), so
+// the calls answer as there: D3DERR_INVALIDCALL.
 HRESULT Device9::DrawRectPatch(UINT, const float *, const D3DRECTPATCH_INFO *)
 {
-    return notImplemented("IDirect3DDevice9::DrawRectPatch");
+    return notImplemented("IDirect3DDevice9::DrawRectPatch (no D3DDEVCAPS_RTPATCHES, as on Windows' drivers)");
 }
 
 HRESULT Device9::DrawTriPatch(UINT, const float *, const D3DTRIPATCH_INFO *)
 {
-    return notImplemented("IDirect3DDevice9::DrawTriPatch");
+    return notImplemented("IDirect3DDevice9::DrawTriPatch (no D3DDEVCAPS_RTPATCHES, as on Windows' drivers)");
 }
 
-HRESULT Device9::DeletePatch(UINT) { return notImplemented("IDirect3DDevice9::DeletePatch"); }
+HRESULT Device9::DeletePatch(UINT) { return notImplemented("IDirect3DDevice9::DeletePatch (no patches are made)"); }
 
 } // namespace d3d9emu::api
