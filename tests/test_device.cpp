@@ -170,10 +170,16 @@ TEST(Device, OcclusionAndEventQueries)
     ASSERT_EQ(occlusion->GetData(&samples, sizeof samples, D3DGETDATA_FLUSH), S_OK);
     EXPECT_EQ(samples, 2u * 4 * 5);
     EXPECT_EQ(occlusion->GetDataSize(), sizeof(DWORD));
-    ASSERT_EQ(event->Issue(D3DISSUE_END), D3D_OK);
     BOOL done = FALSE;
-    EXPECT_EQ(event->GetData(&done, sizeof done, D3DGETDATA_FLUSH), S_OK);
+    EXPECT_EQ(event->GetData(&done, sizeof done, 0), S_OK); // never issued: nothing to wait for
+    ASSERT_EQ(event->Issue(D3DISSUE_END), D3D_OK);
+    // Polled with FLUSH as programs sync on it: S_FALSE until the work is done, then S_OK.
+    HRESULT hr = S_FALSE;
+    for (int i = 0; i < 100000 && hr == S_FALSE; ++i) hr = event->GetData(&done, sizeof done, D3DGETDATA_FLUSH);
+    EXPECT_EQ(hr, S_OK);
     EXPECT_EQ(done, TRUE);
+    EXPECT_EQ(event->GetData(nullptr, 0, 0), S_OK);
+    EXPECT_EQ(event->GetData(nullptr, 4, 0), D3DERR_INVALIDCALL);
     EXPECT_EQ(event->Issue(D3DISSUE_BEGIN), D3DERR_INVALIDCALL);
     occlusion->Release();
     event->Release();

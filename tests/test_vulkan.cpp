@@ -60,3 +60,28 @@ TEST(VulkanBackend, AnUnknownShaderModeIsNotAvailable)
 {
     expectNotAvailable("D3D9EMU_VK_SHADERS", "fast", "D3D9EMU_VK_SHADERS=fast");
 }
+
+// An event query is done when the work before it has completed on the device, not when it
+// has been recorded: with nothing handed to the device, GetData without FLUSH says S_FALSE;
+// polled with FLUSH it becomes S_OK.
+TEST(VulkanBackend, EventQueriesWaitForTheDevice)
+{
+    ScopedEnv backend("D3D9EMU_BACKEND", "vulkan");
+    IDirect3DDevice9 *device = nullptr;
+    ASSERT_EQ(createVulkanDevice(&device), D3D_OK);
+    IDirect3DQuery9 *event = nullptr;
+    ASSERT_EQ(device->CreateQuery(D3DQUERYTYPE_EVENT, &event), D3D_OK);
+    device->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff102030, 1.0f, 0);
+    const TlVertex quad[4] = {{0, 0, 0.5f, 1, ~0u}, {32, 0, 0.5f, 1, ~0u}, {0, 32, 0.5f, 1, ~0u}, {32, 32, 0.5f, 1, ~0u}};
+    device->SetFVF(kTlFvf);
+    device->BeginScene();
+    for (int i = 0; i < 16; ++i) device->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, quad, sizeof(TlVertex));
+    device->EndScene();
+    ASSERT_EQ(event->Issue(D3DISSUE_END), D3D_OK);
+    EXPECT_EQ(event->GetData(nullptr, 0, 0), S_FALSE); // recorded, not yet submitted
+    HRESULT hr = S_FALSE;
+    for (int i = 0; i < 1000000 && hr == S_FALSE; ++i) hr = event->GetData(nullptr, 0, D3DGETDATA_FLUSH);
+    EXPECT_EQ(hr, S_OK);
+    event->Release();
+    device->Release();
+}

@@ -41,6 +41,7 @@ HRESULT Query9::Issue(DWORD flags)
     if (type_ == D3DQUERYTYPE_EVENT) {
         // An event only has an end: it signals once the work before it is done.
         if (flags != D3DISSUE_END) return D3DERR_INVALIDCALL;
+        fence_ = device_->backend().fence();
         state_ = State::Issued;
         return D3D_OK;
     }
@@ -66,13 +67,16 @@ HRESULT Query9::GetData(void *data, DWORD size, DWORD flags)
     if (flags & ~DWORD(D3DGETDATA_FLUSH)) return D3DERR_INVALIDCALL;
     if (state_ == State::Building) return S_FALSE;
     if (state_ == State::Fresh && type_ == D3DQUERYTYPE_OCCLUSION) return D3DERR_INVALIDCALL;
-    if (!data && size == 0) return S_OK;
-    if (!data || size < GetDataSize()) return D3DERR_INVALIDCALL;
-    device_->backend().wait(); // the CPU backend finishes work as it is submitted
+    if (data ? size < GetDataSize() : size != 0) return D3DERR_INVALIDCALL;
     if (type_ == D3DQUERYTYPE_EVENT) {
+        // Done once the work before the Issue has completed; asked, never waited for.
+        if (state_ == State::Issued && !device_->backend().done(fence_, (flags & D3DGETDATA_FLUSH) != 0)) return S_FALSE;
         const BOOL done = TRUE;
-        std::memcpy(data, &done, sizeof done);
-    } else {
+        if (data) std::memcpy(data, &done, sizeof done);
+        return S_OK;
+    }
+    if (!data) return S_OK;
+    {
         const DWORD count = samples > 0xFFFFFFFFu ? 0xFFFFFFFFu : DWORD(samples);
         std::memcpy(data, &count, sizeof count);
     }

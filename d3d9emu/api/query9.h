@@ -27,6 +27,7 @@ private:
     enum class State { Fresh, Building, Issued };
     D3DQUERYTYPE type_;
     State state_ = State::Fresh;
+    uint64_t fence_ = 0; // an event's: the backend's point at its Issue
 };
 
 } // namespace d3d9emu::api

@@ -266,6 +266,16 @@ public:
     virtual void copyToTexture(Surface &src, Texture &dst, unsigned image, unsigned level);
     // Waits until every earlier call has reached memory.
     virtual void wait() = 0;
+    // A point after every earlier call, and whether the work up to it has completed, asked
+    // without waiting (an event query's GetData). `flush` hands work still being recorded to
+    // the device, so that the answer becomes true in time. A backend that finishes each call
+    // as it is made is always done.
+    virtual uint64_t fence() { return 0; }
+    virtual bool done(uint64_t fence, bool flush)
+    {
+        (void)fence, (void)flush;
+        return true;
+    }
     // Shows the back buffer in the device's window (an SDL_Window); false leaves that to
     // the device, which reads the surface and shows it through SDL.
     virtual bool present(Surface &, HWND) { return false; }

@@ -1305,4 +1305,16 @@ void VulkanBackend::wait()
     device_->waitIdle();
 }
 
+uint64_t VulkanBackend::fence() { return device_->lastWorkSerial(); }
+
+bool VulkanBackend::done(uint64_t fence, bool flush)
+{
+    if (device_->completed(fence)) return true;
+    if (flush && fence >= device_->recordingSerial()) { // still being recorded: hand it on
+        endRendering();
+        device_->submit();
+    }
+    return device_->completed(fence);
+}
+
 } // namespace d3d9emu::backend::vk

@@ -111,6 +111,8 @@ public:
     void copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect) override;
     void copyToTexture(Surface &src, Texture &dst, unsigned image, unsigned level) override;
     void wait() override;
+    uint64_t fence() override;
+    bool done(uint64_t fence, bool flush) override;
     bool present(Surface &backBuffer, HWND window) override;
     Statistics statistics() const override;
 

@@ -90,6 +90,9 @@ public:
     VkCommandBuffer commands();
     // The number of the batch being recorded; work recorded now completes with it.
     uint64_t recordingSerial() const { return serial_; }
+    // The batch the work recorded so far completes with: the recording one, or with nothing
+    // recorded yet, the last submitted.
+    uint64_t lastWorkSerial() const { return recordingBegun_ ? serial_ : serial_ - 1; }
     // Submits the recorded batch, if anything was recorded (always, when it must wait for
     // or signal a semaphore).
     void submit(VkSemaphore wait = VK_NULL_HANDLE, VkSemaphore signal = VK_NULL_HANDLE);
