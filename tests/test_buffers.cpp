@@ -231,3 +231,32 @@ TEST(Buffers, IndexRangeIsTheSameOnEveryInstructionSet)
     }
     hwy::SetSupportedTargetsForTest(0);
 }
+
+// DrawIndexedPrimitiveUP with indices at an odd address (a byte stream of a file format, say):
+// the same picture as from aligned ones, on every backend (and no misaligned read).
+TEST(Buffers, UpIndicesAtAnOddAddressDrawTheSame)
+{
+    TestDevice dev(16, 16);
+    ASSERT_TRUE(dev);
+    const TlVertex v[4] = {{0, 0, 0.5f, 1, 0xffff0000}, {16, 0, 0.5f, 1, 0xff00ff00}, {0, 16, 0.5f, 1, 0xff0000ff},
+                           {16, 16, 0.5f, 1, 0xffffffff}};
+    const WORD indices[6] = {0, 1, 2, 2, 1, 3};
+    alignas(4) uint8_t bytes[1 + sizeof indices];
+    std::memcpy(bytes + 1, indices, sizeof indices);
+    dev->SetFVF(kTlFvf);
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    auto draw = [&](const void *at, D3DFORMAT format) {
+        dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0, 1.0f, 0);
+        dev->BeginScene();
+        EXPECT_EQ(dev->DrawIndexedPrimitiveUP(D3DPT_TRIANGLELIST, 0, 4, 2, at, format, v, sizeof(TlVertex)), D3D_OK);
+        dev->EndScene();
+        return dev.readBack();
+    };
+    const std::vector<uint32_t> aligned = draw(indices, D3DFMT_INDEX16);
+    EXPECT_EQ(litPixels(aligned), 16 * 16);
+    EXPECT_EQ(maxDifference(aligned, draw(bytes + 1, D3DFMT_INDEX16)), 0);
+    const DWORD wide[6] = {0, 1, 2, 2, 1, 3};
+    alignas(4) uint8_t wideBytes[2 + sizeof wide];
+    std::memcpy(wideBytes + 2, wide, sizeof wide);
+    EXPECT_EQ(maxDifference(aligned, draw(wideBytes + 2, D3DFMT_INDEX32)), 0);
+}

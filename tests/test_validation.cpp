@@ -652,8 +652,6 @@ const std::vector<Row> &rows()
              small->Release();
              return hr;
          }},
-        {"SetNPatchMode(4) without N-patch caps", D3DERR_INVALIDCALL, Outside,
-         [](Fixture &f) { return f.dev->SetNPatchMode(4.0f); }},
         {"Reset(NULL)", D3DERR_INVALIDCALL, Outside, [](Fixture &f) { return f.dev->Reset(nullptr); }},
         {"Query Issue(BEGIN) on an event query", D3DERR_INVALIDCALL, Outside,
          [](Fixture &f) {

@@ -323,7 +323,11 @@ ULONG Device9::dropReference()
 }
 
 // A windowed device is only lost by a failed Reset, and can be reset at once.
-HRESULT Device9::TestCooperativeLevel() { return lost_ ? D3DERR_DEVICENOTRESET : D3D_OK; }
+HRESULT Device9::TestCooperativeLevel()
+{
+    const auto guard = lock(); // Reset writes lost_ under it
+    return lost_ ? D3DERR_DEVICENOTRESET : D3D_OK;
+}
 
 // What is left of the budget, rounded down to whole megabytes as D3D9 reports it.
 UINT Device9::GetAvailableTextureMem() { return UINT((kMemoryBudget - memoryInUse_) & ~uint64_t(0xFFFFF)); }

@@ -294,6 +294,7 @@ private:
     // SetFVF's declarations, one per code, owned by the device.
     std::map<DWORD, VertexDeclaration9 *> fvfDeclarations_;
     std::vector<uint8_t> gathered_; // a draw's vertices gathered from a declaration's streams
+    std::vector<uint32_t> alignedIndices_; // a UP draw's indices, when the caller's are misaligned
     std::unique_ptr<BlockContents> recording_; // between BeginStateBlock and EndStateBlock
 
     BlendSetup blend_; // the draw's vertex blending, from prepareDraw

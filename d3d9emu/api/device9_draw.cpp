@@ -348,7 +348,16 @@ HRESULT Device9::DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE type, UINT minIndex, UI
     const backend::VertexStream up{nullptr, static_cast<const uint8_t *>(data), 0, stride};
     if (FAILED(hr = checkStreams(&up))) return hr;
     const bool index32 = indexFormat == D3DFMT_INDEX32;
-    const IndexRange range = scanIndices(static_cast<const uint8_t *>(indexData), index32, 0, indexCount);
+    // Indices the caller keeps at an address their size does not divide are copied first:
+    // everything after reads them as 16 or 32-bit values.
+    const uint8_t *indices = static_cast<const uint8_t *>(indexData);
+    const size_t indexBytes = size_t(indexCount) * (index32 ? 4 : 2);
+    if (reinterpret_cast<uintptr_t>(indices) % (index32 ? 4 : 2) != 0) {
+        alignedIndices_.resize((indexBytes + 3) / 4);
+        std::memcpy(alignedIndices_.data(), indices, indexBytes);
+        indices = reinterpret_cast<const uint8_t *>(alignedIndices_.data());
+    }
+    const IndexRange range = scanIndices(indices, index32, 0, indexCount);
     // The caller's vertex memory is known to hold [0, minIndex + numVertices): an index
     // beyond it would read memory that is not there.
     if (count != 0 && uint64_t(range.max) >= uint64_t(minIndex) + numVertices) return D3DERR_INVALIDCALL;
@@ -356,7 +365,7 @@ HRESULT Device9::DrawIndexedPrimitiveUP(D3DPRIMITIVETYPE type, UINT minIndex, UI
     rebind<IndexBuffer9>(state_.indices, nullptr);
     if (count == 0) return D3D_OK;
     call.indexed = true;
-    call.indices = backend::IndexStream{nullptr, static_cast<const uint8_t *>(indexData), index32};
+    call.indices = backend::IndexStream{nullptr, indices, index32};
     if (FAILED(hr = sourceVertices(&up, range.min, range.max - range.min + 1, -1, call))) return hr;
     return submitDraw(call);
 }

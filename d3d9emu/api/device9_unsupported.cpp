@@ -13,6 +13,12 @@ HRESULT notImplemented(const char *what)
     notImplementedOnce(what);
     return D3DERR_INVALIDCALL;
 }
+
+HRESULT noPatches(const char *what)
+{
+    logOnce(std::string(what) + ": D3DERR_INVALIDCALL, the caps claim no patches (as Windows' drivers)");
+    return D3DERR_INVALIDCALL;
+}
 } // namespace
 
 HRESULT Device9::CreateVertexShader(const DWORD *, IDirect3DVertexShader9 **shader)
@@ -73,14 +79,14 @@ D3D9EMU_SHADER_CONSTANTS(Pixel, B, BOOL)
 // the calls answer as there: D3DERR_INVALIDCALL.
 HRESULT Device9::DrawRectPatch(UINT, const float *, const D3DRECTPATCH_INFO *)
 {
-    return notImplemented("IDirect3DDevice9::DrawRectPatch (no D3DDEVCAPS_RTPATCHES, as on Windows' drivers)");
+    return noPatches("IDirect3DDevice9::DrawRectPatch");
 }
 
 HRESULT Device9::DrawTriPatch(UINT, const float *, const D3DTRIPATCH_INFO *)
 {
-    return notImplemented("IDirect3DDevice9::DrawTriPatch (no D3DDEVCAPS_RTPATCHES, as on Windows' drivers)");
+    return noPatches("IDirect3DDevice9::DrawTriPatch");
 }
 
-HRESULT Device9::DeletePatch(UINT) { return notImplemented("IDirect3DDevice9::DeletePatch (no patches are made)"); }
+HRESULT Device9::DeletePatch(UINT) { return noPatches("IDirect3DDevice9::DeletePatch"); }
 
 } // namespace d3d9emu::api

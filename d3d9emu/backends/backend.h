@@ -250,6 +250,8 @@ class Backend {
 public:
     virtual ~Backend() = default;
     virtual const char *name() const = 0;
+    // Out of memory, these throw std::bad_alloc (the device answers D3DERR_OUTOFVIDEOMEMORY
+    // or E_OUTOFMEMORY); they never return null.
     virtual std::unique_ptr<Buffer> createBuffer(uint32_t size) = 0;
     virtual std::unique_ptr<Surface> createSurface(const SurfaceDesc &desc) = 0;
     virtual std::unique_ptr<Texture> createTexture(const TextureDesc &desc) = 0;

@@ -32,13 +32,14 @@ void logWarning(const char *format, ...)
     va_end(args);
 }
 
-void notImplementedOnce(const char *what)
+void logOnce(const std::string &message)
 {
     static std::mutex mutex;
     static std::set<std::string> reported;
     std::lock_guard<std::mutex> lock(mutex);
-    if (reported.insert(what).second)
-        std::fprintf(stderr, "d3d9emu: %s is not implemented\n", what);
+    if (reported.insert(message).second) std::fprintf(stderr, "d3d9emu: %s\n", message.c_str());
 }
+
+void notImplementedOnce(const char *what) { logOnce(std::string(what) + " is not implemented"); }
 
 } // namespace d3d9emu

@@ -3,12 +3,15 @@
 #pragma once
 
 #include <cstdarg>
+#include <string>
 
 namespace d3d9emu {
 
 void logError(const char *format, ...) __attribute__((format(printf, 1, 2)));
 void logWarning(const char *format, ...) __attribute__((format(printf, 1, 2)));
 
+// Prints "d3d9emu: <message>" the first time it is called with that message.
+void logOnce(const std::string &message);
 // Prints "d3d9emu: <what> is not implemented" the first time it is called for `what`.
 void notImplementedOnce(const char *what);
 

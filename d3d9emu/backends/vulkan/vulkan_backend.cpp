@@ -3,6 +3,7 @@
 #include "util/log.h"
 
 #include <algorithm>
+#include <type_traits>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -270,6 +271,7 @@ void VulkanTexture::update(unsigned image, unsigned level, const uint32_t *argb)
     const VkDeviceSize bytes = VkDeviceSize(w) * h * d * 4;
     owner_.endRendering();
     const VulkanBackend::Upload staging = owner_.upload(bytes, 16);
+    if (!staging.data) return;
     std::memcpy(staging.data, argb, bytes);
     VkCommandBuffer cmd = owner_.device().commands();
     owner_.barrier();
@@ -304,7 +306,12 @@ void VulkanTexture::generateSublevels(unsigned image)
 
 // --- The backend --------------------------------------------------------------------------
 
-size_t VulkanBackend::PipelineKeyHash::operator()(const PipelineKey &k) const { return size_t(fnv1a(&k, sizeof k)); }
+size_t VulkanBackend::PipelineKeyHash::operator()(const PipelineKey &k) const
+{
+    // Hashed and compared as bytes: every byte is a field's (no padding to differ in).
+    static_assert(std::has_unique_object_representations_v<PipelineKey>, "a PipelineKey has padding bytes");
+    return size_t(fnv1a(&k, sizeof k));
+}
 
 std::unique_ptr<Backend> VulkanBackend::create(const Config &config)
 {
@@ -468,7 +475,7 @@ Statistics VulkanBackend::statistics() const
 std::unique_ptr<Buffer> VulkanBackend::createBuffer(uint32_t size)
 {
     auto buffer = std::make_unique<VulkanBuffer>(*this, size);
-    if (!buffer->init()) return nullptr;
+    if (!buffer->init()) throw std::bad_alloc(); // the device answers as out of memory
     return buffer;
 }
 
@@ -509,8 +516,18 @@ VulkanBackend::Upload VulkanBackend::upload(VkDeviceSize size, VkDeviceSize alig
                             VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
                             VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                         c->buffer, c->memory)) {
-            logError("the Vulkan device is out of memory for uploads");
-            std::abort();
+            // Out of memory: the chunks in flight are waited for and one large enough reused;
+            // with none, the caller gets no memory and drops what it was uploading.
+            endRendering();
+            device_->waitIdle();
+            for (auto &reused : chunks_)
+                if (reused->size >= size) {
+                    chunk_ = reused.get();
+                    chunk_->used = 0;
+                    return upload(size, alignment);
+                }
+            logOnce("the Vulkan device is out of memory for uploads: draws and updates are dropped");
+            return Upload{nullptr, 0, nullptr};
         }
         if (setsLeft_ == 0) {
             VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, kSetsPerPool};
@@ -666,6 +683,7 @@ void VulkanBackend::syncImage(VulkanSurface &s)
     endRendering();
     const SurfaceDesc &d = s.desc();
     const Upload staging = upload(s.memory_.size(), 16);
+    if (!staging.data) return;
     std::memcpy(staging.data, s.memory_.data(), s.memory_.size());
     VkCommandBuffer cmd = device_->commands();
     barrier();
@@ -804,7 +822,7 @@ VkPipeline VulkanBackend::pipelineFor(const PipelineKey &key)
         if (auto done = compiled_.find(key); done != compiled_.end()) {
             const VkPipeline pipeline = done->second;
             compiled_.erase(done);
-            if (pipeline) pipelines_.emplace(key, pipeline);
+            pipelines_.emplace(key, pipeline); // null too: a key that failed keeps the uber-shader
             return pipeline;
         }
         if (compiling_.insert(key).second) {
@@ -816,12 +834,11 @@ VkPipeline VulkanBackend::pipelineFor(const PipelineKey &key)
     }
     bool cacheHit = false;
     const VkPipeline pipeline = createPipeline(key, cacheHit);
-    if (!pipeline) return VK_NULL_HANDLE;
     if (cacheHit) {
         const std::lock_guard<std::mutex> guard(compileMutex_);
         ++pipelineCacheHits_;
     }
-    pipelines_.emplace(key, pipeline);
+    pipelines_.emplace(key, pipeline); // null too: a key that failed is not made again each draw
     return pipeline;
 }
 
@@ -862,7 +879,15 @@ VkFilter filterOf(D3DTEXTUREFILTERTYPE f) { return f == D3DTEXF_LINEAR ? VK_FILT
 
 } // namespace
 
-size_t VulkanBackend::SamplerHash::operator()(const SamplerState &s) const { return size_t(fnv1a(&s, sizeof s)); }
+// Field by field, as == compares them: a LOD bias of -0 is +0's sampler.
+size_t VulkanBackend::SamplerHash::operator()(const SamplerState &s) const
+{
+    const float bias = s.lodBias == 0.0f ? 0.0f : s.lodBias;
+    uint32_t fields[9] = {uint32_t(s.addressU), uint32_t(s.addressV), uint32_t(s.addressW), s.border,
+                          uint32_t(s.magFilter), uint32_t(s.minFilter), uint32_t(s.mipFilter), 0, s.maxMipLevel};
+    std::memcpy(&fields[7], &bias, sizeof bias);
+    return size_t(fnv1a(fields, sizeof fields));
+}
 
 VkSampler VulkanBackend::samplerFor(const SamplerState &s, bool compare)
 {
@@ -901,7 +926,10 @@ VkSampler VulkanBackend::samplerFor(const SamplerState &s, bool compare)
                                               : VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
     }
     VkSampler sampler = VK_NULL_HANDLE;
-    vkCreateSampler(device_->device(), &info, nullptr, &sampler);
+    if (vkCreateSampler(device_->device(), &info, nullptr, &sampler) != VK_SUCCESS) {
+        logOnce("vkCreateSampler failed: draws with that sampler state draw nothing");
+        return VK_NULL_HANDLE; // not kept: asked again next time
+    }
     samplers_[compare].emplace(s, sampler);
     return sampler;
 }
@@ -1159,6 +1187,7 @@ void VulkanBackend::draw(const DrawCall &call)
         texture->lastUse_ = device_->recordingSerial();
         const bool compare = texture->desc().kind == TextureKind::Depth;
         images[writeCount] = {samplerFor(call.textures[i].sampler, compare), texture->view_, VK_IMAGE_LAYOUT_GENERAL};
+        if (!images[writeCount].sampler) return;
         VkWriteDescriptorSet &w = writes[writeCount];
         w = VkWriteDescriptorSet{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         w.dstBinding = i;
@@ -1186,6 +1215,7 @@ void VulkanBackend::draw(const DrawCall &call)
         vertexOffset = firstByte;
     } else {
         const Upload up = upload(vertexBytes, 16);
+        if (!up.data) return;
         std::memcpy(up.data, call.stream.data + firstByte, vertexBytes);
         vertexBuffer = up.chunk->buffer;
         vertexOffset = up.offset;
@@ -1200,6 +1230,7 @@ void VulkanBackend::draw(const DrawCall &call)
             firstIndex = call.startIndex;
         } else {
             const Upload up = upload(VkDeviceSize(indices) * size, 4);
+            if (!up.data) return;
             std::memcpy(up.data, call.indices.data + size_t(call.startIndex) * size, size_t(indices) * size);
             indexBuffer = up.chunk->buffer;
             indexOffset = up.offset;
@@ -1207,17 +1238,22 @@ void VulkanBackend::draw(const DrawCall &call)
     }
     const VkDeviceSize uniformAlign = std::max<VkDeviceSize>(device_->properties().limits.minUniformBufferOffsetAlignment, 16);
     const Upload uniforms = upload(sizeof(FfpUniforms), uniformAlign);
+    if (!uniforms.data) return;
     fillUniforms(call, target.width, target.height, *reinterpret_cast<FfpUniforms *>(uniforms.data));
 
     VkCommandBuffer cmd = device_->commands();
-    if (call.occlusionCounter) { // counted one draw at a time: reset, draw, read
-        endRendering();
-        if (!occlusion_) {
-            VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-            info.queryType = VK_QUERY_TYPE_OCCLUSION;
-            info.queryCount = 1;
-            vkCreateQueryPool(device_->device(), &info, nullptr, &occlusion_);
+    if (call.occlusionCounter && !occlusion_) {
+        VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+        info.queryType = VK_QUERY_TYPE_OCCLUSION;
+        info.queryCount = 1;
+        if (vkCreateQueryPool(device_->device(), &info, nullptr, &occlusion_) != VK_SUCCESS) {
+            occlusion_ = VK_NULL_HANDLE;
+            logOnce("vkCreateQueryPool failed: occlusion queries count no samples");
         }
+    }
+    const bool counted = call.occlusionCounter && occlusion_;
+    if (counted) { // counted one draw at a time: reset, draw, read
+        endRendering();
         vkCmdResetQueryPool(cmd, occlusion_, 0, 1);
     }
     beginRendering(rt, ds);
@@ -1247,7 +1283,7 @@ void VulkanBackend::draw(const DrawCall &call)
     if (writeCount)
         vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_, kTextureSet, writeCount, writes);
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertexBuffer, &vertexOffset);
-    if (call.occlusionCounter) vkCmdBeginQuery(cmd, occlusion_, 0, 0);
+    if (counted) vkCmdBeginQuery(cmd, occlusion_, 0, 0);
     if (call.indexed) {
         vkCmdBindIndexBuffer(cmd, indexBuffer, indexOffset, call.indices.index32 ? VK_INDEX_TYPE_UINT32 : VK_INDEX_TYPE_UINT16);
         vkCmdDrawIndexed(cmd, indices, 1, firstIndex, int32_t(int64_t(call.baseVertex) - int64_t(call.minIndex)), 0);
@@ -1255,7 +1291,7 @@ void VulkanBackend::draw(const DrawCall &call)
         vkCmdDraw(cmd, indices, 1, 0, 0);
     }
     rt->newer_ = VulkanSurface::Newer::Image;
-    if (call.occlusionCounter) {
+    if (counted) {
         vkCmdEndQuery(cmd, occlusion_, 0);
         endRendering();
         device_->waitIdle();

@@ -140,16 +140,17 @@ private:
     };
     struct PipelineKey {
         ShaderKey shader;
-        uint32_t stride;
         int16_t normal, diffuse, specular, pointSize;
-        uint8_t positionFloats, topology, cull, fill, zEnable, zWrite, zFunc, blendEnable, srcBlend, destBlend,
-            blendOp, writeMask, targetHasAlpha;
-        uint32_t depthFormat;
         int16_t texCoord[kMaxTextureStages];     // the sets the stages read: byte offset...
         uint8_t texCoordSize[kMaxTextureStages]; // ...and floats (0: not read)
+        uint8_t positionFloats, topology, cull, fill, zEnable, zWrite, zFunc, blendEnable, srcBlend, destBlend,
+            blendOp, writeMask, targetHasAlpha;
         uint8_t separateAlpha, srcBlendAlpha, destBlendAlpha, blendOpAlpha;
         uint8_t stencilEnable, stencilMask, stencilWriteMask, depthBias;
         uint8_t stencil[2][4]; // clockwise, counter-clockwise: func, fail, depth fail, pass
+        uint8_t unused = 0;    // (no byte of the key is padding: it is hashed and compared as bytes)
+        uint32_t stride;
+        uint32_t depthFormat;
 
         PipelineKey() { std::memset(static_cast<void *>(this), 0, sizeof *this); }
         bool operator==(const PipelineKey &o) const { return std::memcmp(this, &o, sizeof *this) == 0; }
