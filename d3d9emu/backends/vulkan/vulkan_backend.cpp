@@ -1272,7 +1272,9 @@ void VulkanBackend::draw(const DrawCall &call)
     if (key.stencilEnable) vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, call.output.stencilRef);
     if (key.depthBias) {
         // D3D9's bias is in depth units; Vulkan's constant is in steps of the format's
-        // resolution (2^-bits of a fixed-point depth buffer).
+        // resolution: 2^-bits of a fixed-point depth buffer, and for the float formats (the
+        // D24S8 fallback D32_SFLOAT_S8) 2^(e - 23) for the primitive's largest exponent e,
+        // which is 2^-24 too for depths in [0.5, 1), where perspective puts nearly all of them.
         const double steps = (ds->format_ == VK_FORMAT_D16_UNORM ? 65536.0 : 16777216.0) * device_->depthBiasStep();
         vkCmdSetDepthBias(cmd, float(call.output.depthBias * steps), 0.0f, call.output.slopeScaleDepthBias);
     }
