@@ -66,17 +66,17 @@ void transform(const double p[4], const double m[16], double out[4])
     for (int c = 0; c < 4; ++c) out[c] = p[0] * m[c] + p[1] * m[4 + c] + p[2] * m[8 + c] + p[3] * m[12 + c];
 }
 
-// The inverse transpose of the upper 3x3 of m; zero when m is singular.
+bool invert(const double m[16], double out[16]);
+
+// The normal matrix of m (row vectors: n' = n * N): the upper 3x3 of the transpose of m's 4x4
+// inverse; a singular m stands for its own inverse, as on Windows (Wine's visual.c
+// lighting_test: a singular world matrix still lights, a non-affine one can zero the normal).
 void normalMatrix(const double m[16], double out[9])
 {
-    const double a = m[0], b = m[1], c = m[2], d = m[4], e = m[5], f = m[6], g = m[8], h = m[9], i = m[10];
-    const double det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
-    std::fill(out, out + 9, 0.0);
-    if (det == 0 || !std::isfinite(det)) return;
-    // inverse(m)^T = cofactor(m) / det
-    out[0] = (e * i - f * h) / det, out[1] = -(d * i - f * g) / det, out[2] = (d * h - e * g) / det;
-    out[3] = -(b * i - c * h) / det, out[4] = (a * i - c * g) / det, out[5] = -(a * h - b * g) / det;
-    out[6] = (b * f - c * e) / det, out[7] = -(a * f - c * d) / det, out[8] = (a * e - b * d) / det;
+    double inv[16];
+    const double *use = invert(m, inv) ? inv : m;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) out[r * 3 + c] = use[c * 4 + r];
 }
 
 Rgba unpack(uint32_t c)

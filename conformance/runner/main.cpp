@@ -46,6 +46,27 @@ double meanChannelDiff(uint32_t a, uint32_t b)
     return (channelDiff(a, b, 16) + channelDiff(a, b, 8) + channelDiff(a, b, 0)) / 3.0;
 }
 
+// The probes an image misses: a pixel whose colour is off Windows' by more than the probe's
+// tolerance in a channel (alpha is not read, as Wine's tests do not).
+int probesMissed(const Scene &scene, const Image &image, json *misses = nullptr)
+{
+    int missed = 0;
+    for (const Probe &p : scene.probes) {
+        const uint32_t got = image.pixels[size_t(p.y) * image.width + p.x] & 0xFFFFFF;
+        int worst = 0;
+        for (int sh = 0; sh < 24; sh += 8)
+            worst = std::max(worst, std::abs(int((got >> sh) & 0xFF) - int((p.color >> sh) & 0xFF)));
+        if (worst <= p.tolerance) continue;
+        ++missed;
+        if (misses) {
+            char text[96];
+            std::snprintf(text, sizeof text, "(%d, %d): 0x%06x, Windows 0x%06x", p.x, p.y, got, p.color);
+            misses->push_back(text);
+        }
+    }
+    return missed;
+}
+
 Comparison compare(const Image &expected, const Image &actual, double tolerance)
 {
     Comparison c;
@@ -167,6 +188,23 @@ int main(int argc, char **argv)
         if (!scene.d3dxShape.empty()) fillD3dxShape(scene);
         std::vector<Image> expected;
         for (size_t f = 0; f < scene.frameCount(); ++f) expected.push_back(renderReference(scene, f));
+        if (!scene.probes.empty()) { // the reference against Windows, a row of its own
+            json r, misses = json::array();
+            r["scene"] = scene.name;
+            r["category"] = scene.category;
+            r["backend"] = "reference";
+            r["source"] = scene.source;
+            r["probes"] = scene.probes.size();
+            r["probes_missed"] = probesMissed(scene, expected[0], &misses);
+            r["pass"] = r["probes_missed"] == 0;
+            if (!misses.empty()) r["misses"] = misses;
+            if (r["probes_missed"] != 0) {
+                ++failures;
+                std::fprintf(stderr, "FAIL %s on reference: %d of %zu Windows probes missed\n", scene.name.c_str(),
+                             r["probes_missed"].get<int>(), scene.probes.size());
+            }
+            results.push_back(r);
+        }
         // Variants (methods beyond D3D9, such as per-pixel lighting) are charted, not judged.
         std::vector<std::string> methods = backends;
         if (scene.category == "chart" || scene.category == "tessellation")
@@ -200,7 +238,16 @@ int main(int argc, char **argv)
                     writePng(actual[0], fs::path(outDir) / "images" / (scene.name + "_" + file + ".png"));
                 }
                 const bool later = renderer.laterDrawsUnaffected();
-                const bool pass = variant || (worst.beyond == 0 && (!scene.exactCoverage || worst.coverage == 0) && later);
+                json misses = json::array();
+                const int missed = scene.probes.empty() ? 0 : probesMissed(scene, actual[0], &misses);
+                if (!scene.probes.empty()) {
+                    r["source"] = scene.source;
+                    r["probes"] = scene.probes.size();
+                    r["probes_missed"] = missed;
+                    if (!misses.empty()) r["misses"] = misses;
+                }
+                const bool pass = variant || (worst.beyond == 0 && (!scene.exactCoverage || worst.coverage == 0) && later &&
+                                              missed == 0);
                 if (variant) r["variant"] = true;
                 r["max_error"] = worst.maxError;
                 r["mean_error"] = std::round(worst.meanError * 1000) / 1000;
@@ -229,9 +276,9 @@ int main(int argc, char **argv)
                     fs::create_directories(fs::path(outDir) / "failures");
                     writePng(expected[0], fs::path(outDir) / "failures" / (scene.name + "_expected.png"));
                     writePng(actual[0], fs::path(outDir) / "failures" / (scene.name + "_" + file + ".png"));
-                    std::fprintf(stderr, "FAIL %s on %s: max %d/255, %zu beyond, %zu coverage, later draws %s\n",
+                    std::fprintf(stderr, "FAIL %s on %s: max %d/255, %zu beyond, %zu coverage, later draws %s, %d Windows probes missed\n",
                                  scene.name.c_str(), backend.c_str(), worst.maxError, worst.beyond, worst.coverage,
-                                 later ? "ok" : "WRONG");
+                                 later ? "ok" : "WRONG", missed);
                 }
             } catch (const std::exception &e) {
                 r["pass"] = false;

@@ -185,6 +185,9 @@ Scene sceneOf(const json &j)
         stateList("samplers", s.samplers);
         if (j.contains("texture_matrix")) matrix(j["texture_matrix"], s.textureMatrix);
         s.tolerance = j.value("tolerance", 1.0);
+        for (const json &p : j.value("probes", json::array()))
+            s.probes.push_back(Probe{p.at(0).get<int>(), p.at(1).get<int>(), p.at(2).get<uint32_t>(), p.at(3).get<int>()});
+        s.source = j.value("source", "");
         s.exactCoverage = j.value("exact_coverage", true);
     }
     return s;

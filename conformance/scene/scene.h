@@ -73,6 +73,14 @@ struct Text {
     uint32_t color = 0xFFFFFFFFu; // D3DCOLOR
 };
 
+// A pixel Windows' drivers were seen to draw (Wine's Direct3D 9 visual tests record them):
+// its colour (0x00RRGGBB: the tests read no alpha) within `tolerance` per channel.
+struct Probe {
+    int x = 0, y = 0;
+    uint32_t color = 0;
+    int tolerance = 0;
+};
+
 // One frame: what changes between the frames of a multi-frame scene.
 struct Frame {
     std::vector<Light> lights;
@@ -123,6 +131,10 @@ struct Scene {
     // y axis), lit exactly at every pixel; radius 0 when the scene has none.
     double idealRadius = 0, idealHalfHeight = 0;
     double tolerance = 1.0;    // per channel, in 1/255, on pixels both cover
+    // Category "windows": what Windows drew at these pixels, and which Wine test and case
+    // recorded it; every backend and the reference must give it.
+    std::vector<Probe> probes;
+    std::string source;
     bool exactCoverage = true; // no pixel covered by one and not the other
 
     uint32_t state(const std::string &name, uint32_t fallback) const

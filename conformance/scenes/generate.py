@@ -307,7 +307,7 @@ def stability():
                  "zero normals light nothing but ambient; huge ones saturate unless normalised",
                  vertices=verts, lights=[light(DIRECTIONAL)],
                  states={"NORMALIZENORMALS": normalize, "SPECULARENABLE": 1})
-    case("world_scale_zero", "a singular world matrix: zero normals (ambient and emissive only), a flat picture",
+    case("world_scale_zero", "a singular world matrix stands for its own inverse in the normal matrix (as on Windows)",
          world=scaling(1.0, 0.0, 1.0), lights=[light(DIRECTIONAL)], states={"SPECULARENABLE": 1})
     # A quad facing away from the camera, lit from behind it along the view direction: with
     # LOCALVIEWER FALSE, L = -V and H = 0.
@@ -1020,6 +1020,120 @@ def drawn_textures():
     return out
 
 
+# --- Windows' own answers: cases of Wine's Direct3D 9 visual tests (dlls/d3d9/tests/visual.c) ---
+# Each scene redraws one of the test's draws as the test sets it up (640 x 480, its matrices,
+# states and vertices) with the pixels the test reads and the colours Windows' drivers give
+# there, within the test's tolerance; "source" names the test and the case.
+ZERO_MATERIAL = {"diffuse": [0.0, 0.0, 0.0, 0.0], "ambient": [0.0, 0.0, 0.0, 0.0], "specular": [0.0, 0.0, 0.0, 0.0],
+                 "emissive": [0.0, 0.0, 0.0, 0.0], "power": 0.0}
+# What LightEnable gives a light never set: white diffuse along +z.
+DEFAULT_LIGHT = {"index": 0, "type": DIRECTIONAL, "diffuse": [1.0, 1.0, 1.0, 0.0], "specular": [0.0, 0.0, 0.0, 0.0],
+                 "ambient": [0.0, 0.0, 0.0, 0.0], "position": [0.0, 0.0, 0.0], "direction": [0.0, 0.0, 1.0],
+                 "range": 0.0, "attenuation": [0.0, 0.0, 0.0], "theta": 0.0, "phi": 0.0, "falloff": 0.0}
+WINE_STATES = {"CLIPPING": 0, "ZENABLE": 0, "FOGENABLE": 0, "STENCILENABLE": 0, "CULLMODE": CULL_NONE}
+
+
+def windows(name, source, probes, vertices, indices=None, primitive="trianglelist", fvf=None, world=None,
+            lights=(), material=None, states=None, clear=0xFFFFFFFF, **extra):
+    st = dict(WINE_STATES)
+    st.update(states or {})
+    s = scene("windows_" + name, category="windows", size=(640, 480), vertices=vertices, indices=indices,
+              primitive=primitive, fvf=fvf, world=world, lights=lights, material=material or ZERO_MATERIAL,
+              states=st, view=identity(), projection=identity(), clear=clear, source="visual.c " + source,
+              probes=[list(p) for p in probes], **extra)
+    return s
+
+
+def windows_lighting():
+    out = []
+    quad = [0, 1, 2, 2, 3, 0]
+
+    def q(corners, color, normal=None):
+        return [dict({"p": list(c), "d": color}, **({"n": list(normal)} if normal else {})) for c in corners]
+    lower_left = ([-1.0, -1.0, 0.1], [-1.0, 0.0, 0.1], [0.0, 0.0, 0.1], [0.0, -1.0, 0.1])
+    upper_left = ([-1.0, 0.0, 0.1], [-1.0, 1.0, 0.1], [0.0, 1.0, 0.1], [0.0, 0.0, 0.1])
+    lower_right = ([0.0, -1.0, 0.1], [0.0, 0.0, 0.1], [1.0, 0.0, 0.1], [1.0, -1.0, 0.1])
+    upper_right = ([0.0, 0.0, 0.1], [0.0, 1.0, 0.1], [1.0, 1.0, 0.1], [1.0, 0.0, 0.1])
+    # Without lights: unlit quads keep their colour, lit ones are black.
+    for name, corners, color, normal, lit, probe, want in (
+            ("unlit_no_normals", lower_left, 0xFFFF0000, None, 0, (160, 360), 0xFF0000),
+            ("lit_no_normals", upper_left, 0xFF00FF00, None, 1, (160, 120), 0x000000),
+            ("unlit_normals", lower_right, 0xFF0000FF, (1.0, 1.0, 1.0), 0, (480, 360), 0x0000FF),
+            ("lit_normals", upper_right, 0xFFFFFF00, (1.0, 1.0, 1.0), 1, (480, 120), 0x000000)):
+        out.append(windows(f"lighting_{name}", f"lighting_test: {name.replace('_', ' ')}", [(*probe, want, 0)],
+                           q(corners, color, normal), quad, fvf={"normal": normal is not None, "diffuse": True},
+                           states={"LIGHTING": lit}))
+    # The default light through four world matrices: identity, singular, a rotation with a
+    # translation, and a non-affine one (whose normal matrix takes the normal to zero).
+    nquad = q(([-1.0, -1.0, 0.0], [-1.0, 1.0, 0.0], [1.0, 1.0, 0.0], [1.0, -1.0, 0.0]), 0xFF0000FF, (0.0, 0.0, -1.0))
+    rotated = q(([-10.0, -11.0, 11.0], [-10.0, -9.0, 11.0], [-10.0, -9.0, 9.0], [-10.0, -11.0, 9.0]), 0xFF0000FF,
+                (-1.0, 0.0, 0.0))
+    translated = q(([-11.0, -11.0, -10.0], [-11.0, -9.0, -10.0], [-9.0, -9.0, -10.0], [-9.0, -11.0, -10.0]),
+                   0xFF0000FF, (0.0, 0.0, -1.0))
+    singular = [1.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.5, 1.0]
+    transf = [0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 10.0, 10.0, 10.0, 1.0]
+    nonaffine = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, -1.0, 10.0, 10.0, 10.0, 0.0]
+    for name, world, verts, want in (("identity", identity(), nquad, 0x0000FF), ("singular_world", singular, nquad, 0x0000FF),
+                                     ("transformed_world", transf, rotated, 0x0000FF),
+                                     ("nonaffine_world", nonaffine, translated, 0x000000)):
+        out.append(windows(f"lighting_default_light_{name}", f"lighting_test: lit quad, {name.replace('_', ' ')}",
+                           [(320, 240, want, 0)], verts, quad, fvf={"normal": True, "diffuse": True}, world=world,
+                           lights=[DEFAULT_LIGHT]))
+    # Lit without a normal, the material's diffuse alpha (1) as the vertex alpha, shown by
+    # ALPHAREPLICATE: white, whatever the vertices' 0x80 alpha.
+    strip = [{"p": [-1.0, -1.0, 0.1], "d": 0x8000FF00}, {"p": [1.0, -1.0, 0.1], "d": 0x80000000},
+             {"p": [-1.0, 1.0, 0.1], "d": 0x8000FF00}, {"p": [1.0, 1.0, 0.1], "d": 0x80000000}]
+    mat = dict(ZERO_MATERIAL, diffuse=[0.0, 0.0, 0.0, 1.0])
+    out.append(windows("lighting_material_alpha", "lighting_test: lit vertex alpha", [(320, 240, 0xFFFFFF, 0)], strip,
+                       primitive="trianglestrip", fvf={"normal": False, "diffuse": True}, material=mat,
+                       states={"DIFFUSEMATERIALSOURCE": MATERIAL, "SPECULARMATERIALSOURCE": MATERIAL},
+                       stages=[{"COLOROP": TOP["selectarg1"], "COLORARG1": TA_DIFFUSE | TA_ALPHAREPLICATE}]))
+    return out
+
+
+def windows_specular():
+    side = 5
+    verts = [{"p": [x * 2.0 / (side - 1) - 1.0, y * 2.0 / (side - 1) - 1.0, 1.0], "n": [0.0, 0.0, -1.0]}
+             for y in range(side) for x in range(side)]
+    idx = []
+    for y in range(side - 1):
+        for x in range(side - 1):
+            idx += [y * side + x + 1, y * side + x, (y + 1) * side + x,
+                    y * side + x + 1, (y + 1) * side + x, (y + 1) * side + x + 1]
+
+    def lt(kind, position=(0.0, 0.0, 0.0), direction=(0.0, 0.0, 0.0), range_=0.0, falloff=0.0, att=(0.0, 0.0, 0.0),
+           theta=0.0, phi=0.0):
+        return {"index": 0, "type": kind, "diffuse": [0.0, 0.0, 0.0, 0.0], "specular": [1.0, 1.0, 1.0, 0.0],
+                "ambient": [0.0, 0.0, 0.0, 0.0], "position": list(position), "direction": list(direction),
+                "range": range_, "falloff": falloff, "attenuation": list(att), "theta": theta, "phi": phi}
+    directional = lt(DIRECTIONAL, direction=(0.0, 0.0, 1.0))
+    point = lt(POINT, range_=100.0, att=(0.0, 0.0, 1.0))
+    spot = lt(SPOT, direction=(0.0, 0.0, 1.0), range_=100.0, falloff=1.0, att=(0.0, 0.0, 1.0),
+              theta=math.pi / 12.0, phi=math.pi / 3.0)
+    point_range = lt(POINT, range_=1.2, att=(0.0, 0.0, 1.0))
+    point_side = lt(POINT, position=(-1.1, 0.0, 1.1), range_=100.0, att=(0.0, 0.0, 1.0))
+    at = [(160, 120), (320, 120), (480, 120), (160, 240), (320, 240), (480, 240), (160, 360), (320, 360), (480, 360)]
+
+    def ring(corner, edge, centre=0xFFFFFF):  # the nine probes' colours: corners, edges, centre
+        return [corner, edge, corner, edge, centre, edge, corner, edge, corner]
+    cases = (("directional", directional, 0, 30.0, [0xFFFFFF] * 9),
+             ("directional_local", directional, 1, 30.0, ring(0x3C3C3C, 0x717171)),
+             ("point", point, 0, 30.0, ring(0x282828, 0x5A5A5A)),
+             ("point_local", point, 1, 30.0, ring(0x000000, 0x070707)),
+             ("spot", spot, 0, 30.0, ring(0x000000, 0x141414)),
+             ("spot_local", spot, 1, 30.0, ring(0x000000, 0x020202)),
+             ("point_range", point_range, 0, 30.0, ring(0x000000, 0x5A5A5A)),
+             ("point_side", point_side, 1, 0.0, [0x000000] * 9))
+    out = []
+    for i, (name, light_, local, power, colors) in enumerate(cases):
+        mat = dict(ZERO_MATERIAL, specular=[1.0, 1.0, 1.0, 1.0], power=power)
+        out.append(windows(f"specular_{name}", f"test_specular_lighting: case {i} ({name})",
+                           [(x, y, c, 1) for (x, y), c in zip(at, colors)], verts, idx, fvf={"normal": True},
+                           lights=[light_], material=mat, clear=0xFF00FF00,
+                           states={"SPECULARENABLE": 1, "LOCALVIEWER": local}))
+    return out
+
+
 def main():
     outdir = sys.argv[1]
     os.makedirs(outdir, exist_ok=True)
@@ -1028,7 +1142,7 @@ def main():
             os.remove(os.path.join(outdir, old))
     scenes = (ffp_cross() + one_at_a_time() + raster() + stability() + series() + pixel_pipeline() + d3dx_shapes()
               + d3dx_text() + clip_planes() + cube_maps() + volume_maps() + vertex_blending() + points()
-              + drawn_textures())
+              + drawn_textures() + windows_lighting() + windows_specular())
     scenes += streams(scenes) + state_blocks(scenes)
     names = set()
     for s in scenes:

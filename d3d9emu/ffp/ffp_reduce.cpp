@@ -244,14 +244,14 @@ void reduceFfp(const DeviceState &state, const FvfLayout &layout, FfpKey &key, F
     key.alphaTest = rs[D3DRS_ALPHATESTENABLE] != 0 && rs[D3DRS_ALPHAFUNC] != D3DCMP_ALWAYS;
     reduceClipPlanes(state, layout, proj * view, key, c);
 
-    // Normals go to camera space by the inverse transpose of world*view; in GLM's
-    // column-vector terms that is transpose(inverse(m3)).
-    // A singular world*view (scale 0) has no inverse: its normals become zero, so such
-    // vertices get no diffuse or specular light (documented in docs/architecture.md).
-    const glm::mat3 m3(worldView);
-    const float det = glm::determinant(m3);
-    glm::mat3 normal(0.0f);
-    if (det != 0.0f && std::isfinite(det)) normal = glm::transpose(glm::inverse(m3));
+    // Normals go to camera space by the inverse transpose of world*view, the whole 4x4 of it
+    // (its upper 3x3 is that of the 3x3 inverse when the matrix is affine; a non-affine one
+    // can take a normal to zero, as Windows does). A singular world*view is used as its own
+    // inverse, as Windows' drivers do (Wine's visual.c lighting_test): a flattening matrix
+    // still lights. In GLM's column-vector terms: transpose(inverse(m)).
+    const float det = glm::determinant(worldView);
+    const bool invertible = det != 0.0f && std::isfinite(det);
+    const glm::mat3 normal(glm::transpose(invertible ? glm::inverse(worldView) : worldView));
     // GLM's column-major memory of the column-vector matrix is the row-major memory of the
     // row-vector matrix, so it is stored as it is.
     std::memcpy(c.normalMatrix, glm::value_ptr(normal), sizeof(float) * 9);

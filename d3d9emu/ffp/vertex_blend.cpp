@@ -1,5 +1,7 @@
 #include "ffp/vertex_blend.h"
 
+#include <glm/glm.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -17,22 +19,19 @@ float floatState(DWORD bits)
     return f;
 }
 
-// The 3 x 3 inverse transpose of a matrix's upper part (row vectors: n' = n * M^-T); zero
-// for a singular one, as for the unblended normal matrix.
+// The normal matrix of a world matrix (row vectors: n' = n * N), by the rule of the unblended
+// one (ffp_reduce.cpp): the upper 3 x 3 of the 4 x 4 inverse's transpose, or of the matrix's
+// own transpose when it is singular.
 void normalMatrixOf(const D3DMATRIX &m, float out[3][3])
 {
-    const double a = m._11, b = m._12, c = m._13, d = m._21, e = m._22, f = m._23, g = m._31, h = m._32, i = m._33;
-    const double det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g);
-    if (!(det != 0.0 && std::isfinite(det))) {
-        std::memset(out, 0, sizeof(float) * 9);
-        return;
-    }
-    // inverse = adjugate / det; its transpose is the cofactor matrix / det.
-    const double cof[3][3] = {{e * i - f * h, -(d * i - f * g), d * h - e * g},
-                              {-(b * i - c * h), a * i - c * g, -(a * h - b * g)},
-                              {b * f - c * e, -(a * f - c * d), a * e - b * d}};
+    glm::dmat4 g; // column-vector form: the transpose of the row-vector matrix
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) g[r][c] = m.m[r][c];
+    const double det = glm::determinant(g);
+    const glm::dmat4 n = glm::transpose(det != 0.0 && std::isfinite(det) ? glm::inverse(g) : g);
+    // n in column-vector terms; its memory is the row-vector matrix's.
     for (int r = 0; r < 3; ++r)
-        for (int k = 0; k < 3; ++k) out[r][k] = float(cof[r][k] / det);
+        for (int c = 0; c < 3; ++c) out[r][c] = float(n[r][c]);
 }
 
 // The vertex's blend indices as matrix numbers: UBYTE4's bytes, D3DCOLOR's in (R, G, B, A)
