@@ -544,3 +544,76 @@ TEST(Device, PatchesAnswerAsDriversWithoutTheCaps)
     dev->EndScene();
     EXPECT_EQ(dev.readBack()[32 * 64 + 32] & 0xffffff, 0x00ff00u);
 }
+
+// Clear as Windows' drivers answer it (Wine's visual.c clear_test, 640 x 480): an inverted
+// rectangle is dropped and the others cleared; the viewport and the scissor rectangle cut
+// clears, COLORWRITEENABLE does not; rectangles with a count of 0 clear nothing, a count
+// with no rectangles clears everything.
+TEST(Device, ClearsAsWindowsDriversDo)
+{
+    TestDevice dev(640, 480);
+    ASSERT_TRUE(dev);
+    auto at = [&](const std::vector<uint32_t> &px, int x, int y) { return px[size_t(y) * 640 + x] & 0xffffff; };
+    ASSERT_EQ(dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xffffffff, 0.0f, 0), D3D_OK);
+    const D3DRECT lists[2] = {{0, 480, 320, 240}, {0, 0, 320, 240}}; // an inverted one, then a good one
+    EXPECT_EQ(dev->Clear(2, lists, D3DCLEAR_TARGET, 0xffff0000, 0.0f, 0), D3D_OK);
+    const D3DRECT negneg = {640, 240, 320, 0};
+    EXPECT_EQ(dev->Clear(1, &negneg, D3DCLEAR_TARGET, 0xff00ff00, 0.0f, 0), D3D_OK);
+    std::vector<uint32_t> px = dev.readBack();
+    EXPECT_EQ(at(px, 160, 360), 0xffffffu);
+    EXPECT_EQ(at(px, 160, 120), 0xff0000u);
+    EXPECT_EQ(at(px, 480, 360), 0xffffffu);
+    EXPECT_EQ(at(px, 480, 120), 0xffffffu);
+
+    // The viewport cuts the clear, and a rectangle with it.
+    D3DVIEWPORT9 old, vp = {160, 120, 160, 120, 0.0f, 1.0f};
+    dev->GetViewport(&old);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xffffffff, 0.0f, 0);
+    dev->SetViewport(&vp);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff0000ff, 0.0f, 0);
+    vp = {320, 240, 320, 240, 0.0f, 1.0f};
+    dev->SetViewport(&vp);
+    const D3DRECT middle = {160, 120, 480, 360};
+    dev->Clear(1, &middle, D3DCLEAR_TARGET, 0xff00ff00, 0.0f, 0);
+    dev->SetViewport(&old);
+    px = dev.readBack();
+    const struct {
+        int x, y;
+        uint32_t color;
+    } viewportProbes[] = {{158, 118, 0xffffff}, {162, 118, 0xffffff}, {158, 122, 0xffffff}, {162, 122, 0x0000ff},
+                          {318, 238, 0x0000ff}, {322, 238, 0xffffff}, {318, 242, 0xffffff}, {322, 242, 0x00ff00},
+                          {478, 358, 0x00ff00}, {482, 358, 0xffffff}, {478, 362, 0xffffff}, {482, 362, 0xffffff}};
+    for (const auto &p : viewportProbes) EXPECT_EQ(at(px, p.x, p.y), p.color) << p.x << "," << p.y;
+
+    // The scissor rectangle too.
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xffffffff, 0.0f, 0);
+    const RECT scissor = {160, 120, 480, 360};
+    dev->SetScissorRect(&scissor);
+    dev->SetRenderState(D3DRS_SCISSORTESTENABLE, TRUE);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff00ff00, 0.0f, 0);
+    dev->Clear(1, &lists[1], D3DCLEAR_TARGET, 0xffff0000, 0.0f, 0);
+    dev->SetRenderState(D3DRS_SCISSORTESTENABLE, FALSE);
+    px = dev.readBack();
+    const struct {
+        int x, y;
+        uint32_t color;
+    } scissorProbes[] = {{158, 118, 0xffffff}, {162, 118, 0xffffff}, {158, 122, 0xffffff}, {162, 122, 0xff0000},
+                         {158, 358, 0xffffff}, {162, 358, 0x00ff00}, {162, 362, 0xffffff}, {478, 118, 0xffffff},
+                         {478, 122, 0x00ff00}, {482, 122, 0xffffff}, {478, 358, 0x00ff00}, {478, 362, 0xffffff},
+                         {482, 358, 0xffffff}, {318, 238, 0xff0000}, {318, 242, 0x00ff00}, {322, 238, 0x00ff00}};
+    for (const auto &p : scissorProbes) EXPECT_EQ(at(px, p.x, p.y), p.color) << p.x << "," << p.y;
+
+    // COLORWRITEENABLE leaves clears alone.
+    dev->SetRenderState(D3DRS_COLORWRITEENABLE, D3DCOLORWRITEENABLE_RED);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xdeadbeef, 0.0f, 0);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xffffffff, 0.0f, 0);
+    dev->SetRenderState(D3DRS_COLORWRITEENABLE, 0xf);
+    EXPECT_EQ(at(dev.readBack(), 320, 240), 0xffffffu);
+
+    // Rectangles with a count of 0: nothing; a count of 1 with none: everything.
+    const D3DRECT all = {0, 0, 640, 480};
+    EXPECT_EQ(dev->Clear(0, &all, D3DCLEAR_TARGET, 0x00ff0000, 0.0f, 0), D3D_OK);
+    EXPECT_EQ(at(dev.readBack(), 320, 240), 0xffffffu);
+    EXPECT_EQ(dev->Clear(1, nullptr, D3DCLEAR_TARGET, 0xff00ff00, 0.0f, 0), D3D_OK);
+    EXPECT_EQ(at(dev.readBack(), 320, 240), 0x00ff00u);
+}

@@ -557,8 +557,6 @@ const std::vector<Row> &rows()
          }},
 
         // Clear.
-        {"Clear(count 1, rects NULL)", D3DERR_INVALIDCALL, Outside,
-         [](Fixture &f) { return f.dev->Clear(1, nullptr, D3DCLEAR_TARGET, 0, 1.0f, 0); }},
         {"Clear unknown flag", D3DERR_INVALIDCALL, Outside,
          [](Fixture &f) { return f.dev->Clear(0, nullptr, D3DCLEAR_TARGET | 0x80, 0, 1.0f, 0); }},
         {"Clear TARGET|ZBUFFER without a depth buffer", D3DERR_INVALIDCALL, Outside,

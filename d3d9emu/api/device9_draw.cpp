@@ -374,7 +374,10 @@ HRESULT Device9::Clear(DWORD count, const D3DRECT *rects, DWORD flags, D3DCOLOR 
 {
     const auto guard = lock();
     if (flags & ~DWORD(D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL)) return D3DERR_INVALIDCALL;
-    if (count > 0 && !rects) return D3DERR_INVALIDCALL;
+    // As Windows' drivers answer (Wine's visual.c clear_test): a count with no rectangles
+    // clears the whole viewport; rectangles with a count of 0 clear nothing.
+    if (!rects) count = 0;
+    else if (count == 0) return D3D_OK;
     Surface9 *ds = state_.depthStencil;
     if ((flags & (D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL)) && !ds) return D3DERR_INVALIDCALL;
     if ((flags & D3DCLEAR_STENCIL) && ds->desc().format != D3DFMT_D24S8) return D3DERR_INVALIDCALL;
