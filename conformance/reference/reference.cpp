@@ -100,7 +100,7 @@ double fogFactor(const Scene &s, uint32_t mode, double d)
     const double start = bitsToFloat(s.state("FOGSTART", 0)), end = bitsToFloat(s.state("FOGEND", 0x3F800000));
     const double density = bitsToFloat(s.state("FOGDENSITY", 0x3F800000));
     double f = 1;
-    if (mode == 3) f = end != start ? (end - d) / (end - start) : (d < end ? 1 : 0);
+    if (mode == 3) f = end != start ? (end - d) / (end - start) : 0; // start == end: all fog (Windows)
     else if (mode == 1) f = std::exp(-density * d);
     else if (mode == 2) f = std::exp(-(density * d) * (density * d));
     return clamp01(f);

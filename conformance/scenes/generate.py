@@ -1034,13 +1034,13 @@ WINE_STATES = {"CLIPPING": 0, "ZENABLE": 0, "FOGENABLE": 0, "STENCILENABLE": 0, 
 
 
 def windows(name, source, probes, vertices, indices=None, primitive="trianglelist", fvf=None, world=None,
-            lights=(), material=None, states=None, clear=0xFFFFFFFF, **extra):
+            lights=(), material=None, states=None, clear=0xFFFFFFFF, projection=None, **extra):
     st = dict(WINE_STATES)
     st.update(states or {})
     s = scene("windows_" + name, category="windows", size=(640, 480), vertices=vertices, indices=indices,
               primitive=primitive, fvf=fvf, world=world, lights=lights, material=material or ZERO_MATERIAL,
-              states=st, view=identity(), projection=identity(), clear=clear, source="visual.c " + source,
-              probes=[list(p) for p in probes], **extra)
+              states=st, view=identity(), projection=projection or identity(), clear=clear,
+              source="visual.c " + source, probes=[list(p) for p in probes], **extra)
     return s
 
 
@@ -1088,6 +1088,72 @@ def windows_lighting():
                        primitive="trianglestrip", fvf={"normal": False, "diffuse": True}, material=mat,
                        states={"DIFFUSEMATERIALSOURCE": MATERIAL, "SPECULARMATERIALSOURCE": MATERIAL},
                        stages=[{"COLOROP": TOP["selectarg1"], "COLORARG1": TA_DIFFUSE | TA_ALPHAREPLICATE}]))
+    return out
+
+
+def windows_fog():
+    out = []
+    quad = [0, 1, 2, 2, 3, 0]
+
+    def q(corners, z, diffuse=0xFFFF0000, specular=0xFF000000):
+        return [{"p": [x, y, z], "d": diffuse, "s": specular} for x, y in corners]
+    lower_left = ((-1.0, -1.0), (-1.0, 0.0), (0.0, 0.0), (0.0, -1.0))
+    upper_left = ((-1.0, 0.0), (-1.0, 1.0), (0.0, 1.0), (0.0, 0.0))
+    full = ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))
+    un1, un2, un3 = q(lower_left, 0.1), q(upper_left, 1.0), q(full, 0.5)
+    far1, far2 = q(lower_left, 0.5), q(upper_left, 1.5)
+
+    def t(corners):
+        return [{"p": [x, y, 1.0, 1.0], "d": 0xFFFFFF00, "s": 0xFF000000} for x, y in corners]
+    tr1 = t(((320.0, 0.0), (640.0, 0.0), (640.0, 240.0), (320.0, 240.0)))
+    tr2 = t(((320.0, 240.0), (640.0, 240.0), (640.0, 480.0), (320.0, 480.0)))
+    rev = []
+    for corners, z in ((lower_left, 0.1), (((0.0, -1.0), (0.0, 0.0), (1.0, 0.0), (1.0, -1.0)), 0.9),
+                       (((0.0, 0.0), (0.0, 1.0), (1.0, 1.0), (1.0, 0.0)), 0.4), (upper_left, 0.7)):
+        rev += [{"p": [x, y, z], "d": 0x000000FF} for x, y in corners]
+    rev_idx = [i + 4 * k for k in range(4) for i in quad]
+    NONE, LINEAR = 0, 3
+    fog = {"ZENABLE": 0, "LIGHTING": 0, "FOGENABLE": 1, "FOGCOLOR": 0xFF00FF00, "CLIPPING": 1, "CULLMODE": CULL_CCW}
+    xyz = {"normal": False, "diffuse": True, "specular": True}
+    xyzrhw = {"xyzrhw": True, "diffuse": True, "specular": True}
+    translate_z = lambda z: [1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, z, 1.0]
+    ortho = [1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, -1.0, 1.0]
+
+    def case(name, what, probes, verts, vertex, table, start, end, fvf=xyz, primitive="trianglelist", indices=quad,
+             clear=0xFFFF00FF, states=None, **kw):
+        st = dict(fog, FOGVERTEXMODE=vertex, FOGTABLEMODE=table, FOGSTART=f32(start), FOGEND=f32(end))
+        st.update(states or {})
+        out.append(windows(f"fog_{name}", f"fog_test: {what}", probes, verts, indices if primitive == "trianglelist" else None,
+                           primitive=primitive, fvf=fvf, states=st, clear=clear, **kw))
+    case("none_specular_alpha", "untransformed, no vertex or table fog: the specular alpha",
+         [(160, 360, 0xFF0000, 0)], un1, NONE, NONE, 0.0, 1.0)
+    case("vertex_linear_z", "untransformed, linear vertex fog from z", [(160, 120, 0x00FF00, 1)], un2, LINEAR, NONE, 0.0, 1.0)
+    case("transformed_vertex_linear", "transformed, vertex fog: the specular alpha", [(480, 120, 0xFFFF00, 0)], tr1,
+         LINEAR, NONE, 0.0, 1.0, fvf=xyzrhw)
+    case("transformed_table_linear", "transformed, table fog from z", [(480, 360, 0x00FF00, 1)], tr2, LINEAR, LINEAR,
+         0.0, 1.0, fvf=xyzrhw)
+    case("start_equals_end_near", "FOGSTART == FOGEND, z = 0.1: all fog", [(160, 360, 0x00FF00, 1)], un1, LINEAR, NONE,
+         512.0, 512.0, clear=0xFF0000FF)
+    case("start_equals_end_far", "FOGSTART == FOGEND, z = 1.0: all fog", [(160, 120, 0x00FF00, 1)], un2, LINEAR, NONE,
+         512.0, 512.0, clear=0xFF0000FF)
+    case("start_equals_end_transformed", "FOGSTART == FOGEND, transformed: the specular alpha",
+         [(480, 120, 0xFFFF00, 0)], tr1, LINEAR, NONE, 512.0, 512.0, fvf=xyzrhw, clear=0xFF0000FF)
+    case("reversed_vertex", "reversed vertex fog (start 0.8, end 0.2)",
+         [(160, 360, 0x00FF00, 1), (160, 120, 0x002BD4, 2), (480, 120, 0x00AA55, 2), (480, 360, 0x0000FF, 0)], rev,
+         LINEAR, NONE, 0.8, 0.2, fvf={"normal": False, "diffuse": True}, indices=rev_idx, clear=0xFFFF0000)
+    case("table_world_near", "table fog through a world matrix: unfogged", [(160, 360, 0xFF0000, 4)], far1, NONE,
+         LINEAR, 0.0, 1.0, world=translate_z(-0.5))
+    case("table_world_far", "table fog through a world matrix: fogged out", [(160, 120, 0x00FF00, 1)], far2, NONE,
+         LINEAR, 0.0, 1.0, world=translate_z(-0.5))
+    case("table_ortho_near", "table fog, orthogonal projection: partly fogged", [(160, 360, 0xE51900, 4)], un1, NONE,
+         LINEAR, 0.0, 1.0, world=translate_z(1.0), projection=ortho)
+    case("table_ortho_far", "table fog, orthogonal projection: fogged out", [(160, 120, 0x00FF00, 1)], un2, NONE,
+         LINEAR, 0.0, 1.0, world=translate_z(1.0), projection=ortho)
+    corners = [(10, 10), (630, 10), (10, 470), (630, 470)]
+    case("range_table", "RANGEFOGENABLE with table fog: z, not the range", [(x, y, 0xFF0000, 0) for x, y in corners],
+         un3, NONE, LINEAR, 0.75, 0.75001, primitive="trianglestrip", states={"RANGEFOGENABLE": 1})
+    case("range_vertex", "RANGEFOGENABLE with vertex fog: the range", [(x, y, 0x00FF00, 1) for x, y in corners],
+         un3, LINEAR, NONE, 0.75, 0.75001, primitive="trianglestrip", states={"RANGEFOGENABLE": 1})
     return out
 
 
@@ -1142,7 +1208,7 @@ def main():
             os.remove(os.path.join(outdir, old))
     scenes = (ffp_cross() + one_at_a_time() + raster() + stability() + series() + pixel_pipeline() + d3dx_shapes()
               + d3dx_text() + clip_planes() + cube_maps() + volume_maps() + vertex_blending() + points()
-              + drawn_textures() + windows_lighting() + windows_specular())
+              + drawn_textures() + windows_lighting() + windows_specular() + windows_fog())
     scenes += streams(scenes) + state_blocks(scenes)
     names = set()
     for s in scenes:

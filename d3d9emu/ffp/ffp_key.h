@@ -115,7 +115,8 @@ struct FfpConstants {
 };
 
 // D3D9's fog factor (1: no fog) of a distance or depth `d`: LINEAR (end - d) / (end - start),
-// EXP e^(-density d), EXP2 e^(-(density d)^2), clamped to [0, 1].
+// and 0 (all fog) where start == end whatever d, as Windows gives it (Wine's visual.c
+// fog_test); EXP e^(-density d), EXP2 e^(-(density d)^2); clamped to [0, 1].
 float fogFactor(uint8_t mode, float d, const FfpConstants &c);
 
 // Which lights are active for a draw: the enabled ones of a defined type, lowest index

@@ -171,7 +171,7 @@ float fogFactor(uint8_t mode, float d, const FfpConstants &c)
     float f = 1.0f;
     if (mode == D3DFOG_LINEAR) {
         const float range = c.fogEnd - c.fogStart;
-        f = range != 0.0f ? (c.fogEnd - d) / range : (d < c.fogEnd ? 1.0f : 0.0f);
+        f = range != 0.0f ? (c.fogEnd - d) / range : 0.0f; // start == end: all fog, as on Windows
     } else if (mode == D3DFOG_EXP) {
         f = std::exp(-c.fogDensity * d);
     } else if (mode == D3DFOG_EXP2) {

@@ -569,7 +569,7 @@ std::string fogFactorGlsl(uint8_t mode, const std::string &d)
 {
     std::string f = "1.0";
     if (mode == D3DFOG_LINEAR)
-        f = "(u.fog.y != u.fog.x ? (u.fog.y - " + d + ") / (u.fog.y - u.fog.x) : (" + d + " < u.fog.y ? 1.0 : 0.0))";
+        f = "(u.fog.y != u.fog.x ? (u.fog.y - " + d + ") / (u.fog.y - u.fog.x) : 0.0)";
     else if (mode == D3DFOG_EXP)
         f = "exp(-u.fog.z * " + d + ")";
     else if (mode == D3DFOG_EXP2)
