@@ -162,7 +162,8 @@ struct Pipeline {
             const double p[4] = {v.position[0], v.position[1], v.position[2], 1.0};
             double c[4];
             transform(p, wv, c);
-            const double d = s.state("RANGEFOGENABLE", 0) ? std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) : c[2];
+            // The depth's absolute value, as Windows takes it (Wine's test_negative_fixedfunction_fog).
+            const double d = s.state("RANGEFOGENABLE", 0) ? std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) : std::fabs(c[2]);
             out.color[7] = fogFactor(s, vertexFog, d);
         }
         return out;
@@ -770,7 +771,10 @@ void stageCoords(const Scene &s, int st, const double c[4], const double *cx, co
 bool toScreen(const Scene &s, const Lit &v, Screen &out)
 {
     if (s.transformed) {
-        out.fx = v.clip[0], out.fy = v.clip[1], out.z = v.clip[2], out.rhw = v.clip[3];
+        // An rhw that is no positive number with a finite inverse interpolates as 1, as on
+        // Windows (test_table_fog_zw draws rhw 0 with z fog).
+        const double rhw = v.clip[3];
+        out.fx = v.clip[0], out.fy = v.clip[1], out.z = v.clip[2], out.rhw = rhw > 0 && std::isfinite(1 / rhw) ? rhw : 1;
     } else {
         if (!(v.clip[3] > 0)) return false;
         const double inv = 1.0 / v.clip[3];
@@ -986,8 +990,11 @@ void drawPoint(Target &t, const Screen &p, double size, bool sprite)
 
 void drawTriangle(Target &t, const Scene &s, Lit a, Lit b, Lit c)
 {
+    // Flat shading: the first vertex's colours, but the fog factor (the specular alpha, when fog
+    // comes from it) still interpolated, as Windows does (Wine's test_fog_interpolation).
+    const bool fogFromSpecular = s.state("FOGENABLE", 0) && s.state("FOGTABLEMODE", 0) == 0;
     if (s.state("SHADEMODE", 2) == 1)
-        for (Lit *v : {&b, &c}) std::copy(a.color, a.color + 8, v->color);
+        for (Lit *v : {&b, &c}) std::copy(a.color, a.color + (fogFromSpecular ? 7 : 8), v->color);
     if (!finite(a) || !finite(b) || !finite(c)) return;
     std::vector<Lit> poly = {a, b, c};
     // Outline and corners are cut by the user planes as lines and points are, after the

@@ -1157,6 +1157,58 @@ def windows_fog():
     return out
 
 
+def windows_fog_more():
+    out = []
+    NONE, EXP, LINEAR = 0, 1, 3
+    # test_fog_interpolation: the fog factor (from the specular alpha or vertex fog) is
+    # interpolated across the quad in FLAT shading too; table fog is per pixel.
+    strip = [{"p": [-1.0, -1.0, 0.0], "d": 0xFFFF0000, "s": 0xFF000000}, {"p": [-1.0, 1.0, 0.0], "d": 0xFFFF0000, "s": 0xFF000000},
+             {"p": [1.0, -1.0, 1.0], "d": 0xFFFF0000, "s": 0x00000000}, {"p": [1.0, 1.0, 1.0], "d": 0xFFFF0000, "s": 0x00000000}]
+    for i, (vfog, tfog, shade, middle) in enumerate(((NONE, NONE, SHADE_FLAT, 0x007F80), (NONE, NONE, SHADE_GOURAUD, 0x007F80),
+                                                     (EXP, NONE, SHADE_FLAT, 0x007F80), (EXP, NONE, SHADE_GOURAUD, 0x007F80),
+                                                     (NONE, EXP, SHADE_FLAT, 0x00EA15), (NONE, EXP, SHADE_GOURAUD, 0x00EA15),
+                                                     (EXP, EXP, SHADE_FLAT, 0x00EA15), (EXP, EXP, SHADE_GOURAUD, 0x00EA15))):
+        names = {NONE: "none", EXP: "exp"}
+        name = f"vertex_{names[vfog]}_table_{names[tfog]}_{'flat' if shade == SHADE_FLAT else 'gouraud'}"
+        out.append(windows(f"fog_interpolation_{name}", f"test_fog_interpolation: case {i}",
+                           [(0, 240, 0x0000FF, 2), (320, 240, middle, 2), (639, 240, 0x00FD02, 2)], strip,
+                           primitive="trianglestrip", fvf={"normal": False, "diffuse": True, "specular": True},
+                           clear=0x00808080, stages=[{"COLOROP": TOP["selectarg1"], "COLORARG1": TA_TFACTOR}],
+                           states={"LIGHTING": 0, "ZENABLE": 0, "FOGENABLE": 1, "FOGCOLOR": 0x0000FF00,
+                                   "FOGDENSITY": f32(5.0), "TEXTUREFACTOR": 0x000000FF, "SHADEMODE": shade,
+                                   "FOGVERTEXMODE": vfog, "FOGTABLEMODE": tfog, "CLIPPING": 1, "CULLMODE": CULL_CCW}))
+    # test_negative_fixedfunction_fog: a negative z. Table fog takes it as it is (GeForce 8
+    # and later take its absolute value: Wine marks that broken()); vertex fog takes the
+    # absolute value of the camera-space z before the equation, on every GPU.
+    tquad = [{"p": [x, y, -0.5, 1.0], "d": 0xFFFF0000} for x, y in ((0.0, 0.0), (640.0, 0.0), (0.0, 480.0), (640.0, 480.0))]
+    quad = [{"p": [x, y, -0.5], "d": 0xFFFF0000} for x, y in ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))]
+    zero = [1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.0]
+    for i, (name, verts, fvf, proj, start, end, vfog, tfog, want) in enumerate((
+            ("table_rhw", tquad, {"xyzrhw": True, "diffuse": True}, identity(), 0.0, 1.0, NONE, LINEAR, 0xFF0000),
+            ("table_rhw_negative_range", tquad, {"xyzrhw": True, "diffuse": True}, identity(), -1.0, 0.0, NONE, LINEAR,
+             0x808000),
+            ("vertex_linear", quad, {"normal": False, "diffuse": True}, zero, 0.0, 1.0, LINEAR, NONE, 0x808000),
+            ("vertex_linear_negative_range", quad, {"normal": False, "diffuse": True}, zero, -1.0, 0.0, LINEAR, NONE,
+             0x00FF00),
+            ("vertex_exp", quad, {"normal": False, "diffuse": True}, zero, 0.0, 1.0, EXP, NONE, 0x9B6400))):
+        out.append(windows(f"fog_negative_z_{name}", f"test_negative_fixedfunction_fog: case {i}", [(320, 240, want, 2)],
+                           verts, primitive="trianglestrip", fvf=fvf, projection=proj, clear=0xFF0000FF,
+                           states={"LIGHTING": 0, "ZENABLE": 0, "FOGENABLE": 1, "FOGCOLOR": 0x0000FF00, "CLIPPING": 0,
+                                   "CULLMODE": CULL_CCW, "FOGSTART": f32(start), "FOGEND": f32(end),
+                                   "FOGVERTEXMODE": vfog, "FOGTABLEMODE": tfog}))
+    # test_table_fog_zw: table fog on pre-transformed vertices takes z, whatever the rhw (0
+    # too) and the depth test.
+    for i, (z, w, ztest, want) in enumerate(((0.7, 0.0, 1, 0x4CB200), (0.7, 0.0, 0, 0x4CB200), (0.7, 0.3, 1, 0x4CB200),
+                                            (0.7, 0.3, 0, 0x4CB200), (0.7, 3.0, 1, 0x4CB200), (0.7, 3.0, 0, 0x4CB200),
+                                            (0.3, 0.0, 1, 0xB24C00), (0.3, 0.0, 0, 0xB24C00))):
+        verts = [{"p": [x, y, z, w], "d": 0xFFFF0000} for x, y in ((0.0, 0.0), (640.0, 0.0), (0.0, 480.0), (640.0, 480.0))]
+        out.append(windows(f"fog_table_zw_z{z}_rhw{w}_ztest{ztest}", f"test_table_fog_zw: case {i}", [(320, 240, want, 2)],
+                           verts, primitive="trianglestrip", fvf={"xyzrhw": True, "diffuse": True}, clear=0xFF0000FF,
+                           states={"LIGHTING": 0, "FOGENABLE": 1, "FOGCOLOR": 0x0000FF00, "CLIPPING": 0,
+                                   "CULLMODE": CULL_CCW, "FOGTABLEMODE": LINEAR, "ZENABLE": ztest}))
+    return out
+
+
 def windows_specular():
     side = 5
     verts = [{"p": [x * 2.0 / (side - 1) - 1.0, y * 2.0 / (side - 1) - 1.0, 1.0], "n": [0.0, 0.0, -1.0]}
@@ -1208,7 +1260,7 @@ def main():
             os.remove(os.path.join(outdir, old))
     scenes = (ffp_cross() + one_at_a_time() + raster() + stability() + series() + pixel_pipeline() + d3dx_shapes()
               + d3dx_text() + clip_planes() + cube_maps() + volume_maps() + vertex_blending() + points()
-              + drawn_textures() + windows_lighting() + windows_specular() + windows_fog())
+              + drawn_textures() + windows_lighting() + windows_specular() + windows_fog() + windows_fog_more())
     scenes += streams(scenes) + state_blocks(scenes)
     names = set()
     for s in scenes:

@@ -237,11 +237,12 @@ bool CpuBackend::toScreen(const ClipVertex &v, ScreenVertex &s) const
 
 bool CpuBackend::pretransformedToScreen(const ClipVertex &v, ScreenVertex &s) const
 {
-    // XYZRHW vertices are not clipped.
+    // XYZRHW vertices are not clipped. An rhw that is no positive number with a finite
+    // inverse interpolates as 1, as on Windows (Wine's test_table_fog_zw draws rhw 0).
     s.x = v.x;
     s.y = v.y;
     s.z = v.z;
-    s.rhw = v.w;
+    s.rhw = v.w > 0.0f && std::isfinite(1.0f / v.w) ? v.w : 1.0f;
     std::memcpy(s.color, v.color, sizeof s.color);
     if (texCoords_) std::memcpy(s.tex, v.tex, sizeof s.tex);
     return rasterizable(s);

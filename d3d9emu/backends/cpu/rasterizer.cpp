@@ -178,14 +178,20 @@ void Rasterizer::addTriangle(const ScreenVertex &v0, const ScreenVertex &v1, con
     std::copy(c, c + 3, t.c);
     std::copy(bias, bias + 3, t.bias);
     t.invArea = 1.0 / double(area);
-    t.flat = flat;
+    // Flat shading keeps the first vertex's colours but not its fog: a factor from the
+    // specular alpha is still interpolated, as Windows does (Wine's test_fog_interpolation),
+    // so such a triangle is set up smooth with the first vertex's other channels.
+    const bool smoothFog = flat && staged_ && staged_->key.fog && !staged_->key.tableFog;
+    t.flat = flat && !smoothFog;
     t.ccw = ccw;
     for (int k = 0; k < 3; ++k) {
         t.z[k] = v[k]->z;
         t.rhw[k] = v[k]->rhw;
         const ScreenVertex &src = flat ? v0 : *v[k];
-        for (int ch = 0; ch < colorChannels_; ++ch)
-            t.attr[k][ch] = flat ? double(src.color[ch]) : double(src.color[ch]) * double(v[k]->rhw);
+        for (int ch = 0; ch < colorChannels_; ++ch) {
+            const float value = smoothFog && ch == 7 ? v[k]->color[7] : src.color[ch];
+            t.attr[k][ch] = t.flat ? double(value) : double(value) * double(v[k]->rhw);
+        }
     }
     if (out_.depthBias != 0.0f || out_.slopeScaleDepthBias != 0.0f) {
         // D3D9's depth bias: the constant plus the scale times the larger of |dz/dx| and |dz/dy|.

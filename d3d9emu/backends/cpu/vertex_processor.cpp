@@ -375,7 +375,8 @@ void fogStage(const FfpKey &key, const FfpConstants &c, const VertexInput &in, u
     for (unsigned i = 0; i < count; ++i) {
         float px, py, pz;
         cameraPosition(c, in.base + size_t(first + i) * in.stride, px, py, pz);
-        const float d = key.rangeFog ? std::sqrt(px * px + py * py + pz * pz) : pz;
+        // The depth's absolute value, as Windows takes it (Wine's test_negative_fixedfunction_fog).
+        const float d = key.rangeFog ? std::sqrt(px * px + py * py + pz * pz) : std::fabs(pz);
         out[i].color[7] = fogFactor(key.vertexFog, d, c);
     }
 }

@@ -564,6 +564,15 @@ void writeStages(Writer &w, const FfpKey &key, bool explicitLod)
     }
 }
 
+// Flat shading keeps the first vertex's colours but not its fog: the factor (the specular
+// alpha) is interpolated across the triangle, as Windows does (Wine's visual.c
+// test_fog_interpolation), through a varying of its own. (Per-pixel table fog needs none;
+// the geometry shader's lines and points keep the first vertex's.)
+bool smoothFog(const ShaderKey &shader)
+{
+    return shader.flat && shader.raster == RasterRule::Vulkan && shader.vertex.fog && !shader.vertex.tableFog;
+}
+
 // D3D9's fog factor of `d` for a D3DFOGMODE (see fogFactor() in ffp_key.h).
 std::string fogFactorGlsl(uint8_t mode, const std::string &d)
 {
@@ -621,6 +630,7 @@ std::string vertexShaderGlsl(const ShaderKey &shader)
             s += "layout(location = " + std::to_string(7 + i) + ") out vec4 outTex" + std::to_string(i) + ";\n";
     s += std::string("layout(location = 0) ") + interpolation + "out vec4 outDiffuse;\n";
     s += std::string("layout(location = 1) ") + interpolation + "out vec4 outSpecular;\n";
+    if (smoothFog(shader)) s += "layout(location = 4) out float outFog;\n";
     if (shader.perPixel) s += surfaceVaryings("out");
     if (raster) s += "layout(location = 6) out vec4 outScreen;\n";
     // User clip planes: Vulkan's clip distances for what it rasterises, the distances at
@@ -691,7 +701,8 @@ std::string vertexShaderGlsl(const ShaderKey &shader)
         w.line("{");
         w.push();
         w.line("vec3 fp = (u.worldView * vec4(inPosition.xyz, 1.0)).xyz;");
-        w.line(key.rangeFog ? "float fogDistance = length(fp);" : "float fogDistance = fp.z;");
+        // The camera-space depth's absolute value, as Windows takes it (test_negative_fixedfunction_fog).
+        w.line(key.rangeFog ? "float fogDistance = length(fp);" : "float fogDistance = abs(fp.z);");
         w.line("outSpecular.a = " + fogFactorGlsl(key.vertexFog, "fogDistance") + ";");
         w.pop();
         w.line("}");
@@ -711,6 +722,7 @@ std::string vertexShaderGlsl(const ShaderKey &shader)
     } else {
         w.line("gl_PointSize = u.target.z;");
     }
+    if (smoothFog(shader)) w.line("outFog = outSpecular.a;");
     s += w.text();
     s += "}\n";
     return s;
@@ -818,6 +830,7 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
     } else {
         s += std::string("layout(location = 0) ") + interpolation + "in vec4 inDiffuse;\n";
         s += std::string("layout(location = 1) ") + interpolation + "in vec4 inSpecular;\n";
+        if (smoothFog(shader)) s += "layout(location = 4) in float inFog;\n";
         w.line("vec4 litDiffuse = inDiffuse;");
         w.line("vec4 litSpecular = inSpecular;");
         for (unsigned i = 0; i < key.stageCount; ++i)
@@ -838,7 +851,7 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
     if (key.fog) { // after specular, D3D9's fog colour by the factor
         if (!raster) w.line("float fogZ = gl_FragCoord.z, fogW = 1.0 / gl_FragCoord.w;");
         w.line("float fogF = " + (key.tableFog ? fogFactorGlsl(key.tableFog, key.wFog ? "fogW" : "fogZ")
-                                               : std::string("sat(litSpecular.a)")) + ";");
+                                               : std::string(smoothFog(shader) ? "sat(inFog)" : "sat(litSpecular.a)")) + ";");
         w.line("outColor.rgb = fogF * sat(outColor).rgb + (1.0 - fogF) * u.fogColor.rgb;");
     }
     writeAlphaTest(w, shader.alphaFunc);
