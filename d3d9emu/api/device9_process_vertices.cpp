@@ -78,22 +78,17 @@ HRESULT Device9::ProcessVertices(UINT srcStart, UINT destIndex, UINT count, IDir
         const uint32_t n = std::min(count - first, kChunk);
         const backend::cpu::VertexInput input{base + size_t(first) * stride, stride, n};
         processor.run(ffpKey_, ffpConstants_, from, input, processed.data());
-        // What is not written keeps the buffer's bytes (DONOTCOPYDATA).
+        // Composed in a copy of the destination's bytes (what is not written keeps them, as
+        // DONOTCOPYDATA asks), so a destination overlapping the source is read before written.
         const uint32_t at = (destIndex + first) * to.stride;
-        std::memcpy(written.data(), out.lock(at, n * to.stride, D3DLOCK_READONLY), size_t(n) * to.stride);
-        out.unlock();
+        uint8_t *target = out.lock(at, n * to.stride, 0);
+        std::memcpy(written.data(), target, size_t(n) * to.stride);
         for (uint32_t i = 0; i < n; ++i) {
             const backend::cpu::ClipVertex &v = processed[i];
             const uint8_t *src = input.base + size_t(i) * stride;
             uint8_t *d = written.data() + size_t(i) * to.stride;
             float xyzw[4] = {v.x, v.y, v.z, v.w}; // pre-transformed: already screen x, y, z, 1/w
-            if (!from.transformed) {
-                const float rhw = 1.0f / v.w;
-                xyzw[0] = float(vp.X) + (1.0f + v.x * rhw) * float(vp.Width) * 0.5f;
-                xyzw[1] = float(vp.Y) + (1.0f - v.y * rhw) * float(vp.Height) * 0.5f;
-                xyzw[2] = vp.MinZ + v.z * rhw * (vp.MaxZ - vp.MinZ);
-                xyzw[3] = rhw;
-            }
+            if (!from.transformed) backend::viewportTransform(vp, v.x, v.y, v.z, v.w, xyzw);
             std::memcpy(d, xyzw, position == D3DFVF_XYZRHW ? 16 : 12);
             if (to.diffuse >= 0) {
                 const uint32_t c = packColor(v.color);
@@ -120,7 +115,7 @@ HRESULT Device9::ProcessVertices(UINT srcStart, UINT destIndex, UINT count, IDir
                 std::memcpy(d + to.texCoord[t], coords, 4 * to.texCoordSize[t]);
             }
         }
-        std::memcpy(out.lock(at, n * to.stride, 0), written.data(), size_t(n) * to.stride);
+        std::memcpy(target, written.data(), size_t(n) * to.stride);
         out.unlock();
     }
     if (call.stream.buffer) call.stream.buffer->unlock();

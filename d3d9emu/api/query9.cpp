@@ -76,10 +76,8 @@ HRESULT Query9::GetData(void *data, DWORD size, DWORD flags)
         return S_OK;
     }
     if (!data) return S_OK;
-    {
-        const DWORD count = samples > 0xFFFFFFFFu ? 0xFFFFFFFFu : DWORD(samples);
-        std::memcpy(data, &count, sizeof count);
-    }
+    const DWORD count = samples > 0xFFFFFFFFu ? 0xFFFFFFFFu : DWORD(samples);
+    std::memcpy(data, &count, sizeof count);
     return S_OK;
 }
 

@@ -43,6 +43,13 @@ std::set<SurfaceDc *> &liveDcs()
 }
 std::atomic<uint64_t> dcSerial{0};
 
+// The handle stops naming the DC (ReleaseDC, or a surface released with its DC held).
+void forgetDc(SurfaceDc *dc)
+{
+    std::lock_guard<std::mutex> guard(dcMutex);
+    liveDcs().erase(dc);
+}
+
 } // namespace
 
 SurfaceDc *findSurfaceDc(HDC dc)
@@ -84,9 +91,7 @@ Surface9::Surface9(Device9 *device, std::unique_ptr<backend::Surface> surface, D
 
 Surface9::~Surface9()
 {
-    if (!dc_) return;
-    std::lock_guard<std::mutex> dcs(dcMutex); // a DC held to the end: the handle stops naming it
-    liveDcs().erase(dc_.get());
+    if (dc_) forgetDc(dc_.get());
 }
 
 ULONG Surface9::AddRef() { return container_ ? container_->baseTexture()->AddRef() : Resource9::AddRef(); }
@@ -187,10 +192,7 @@ HRESULT Surface9::ReleaseDC(HDC hdc)
 {
     const auto guard = lockDevice(device_);
     if (!dc_ || hdc != reinterpret_cast<HDC>(dc_.get())) return D3DERR_INVALIDCALL;
-    {
-        std::lock_guard<std::mutex> dcs(dcMutex);
-        liveDcs().erase(dc_.get());
-    }
+    forgetDc(dc_.get());
     dc_.reset();
     surface_->unlock();
     locked_ = false;

@@ -179,6 +179,19 @@ struct OutputState {
     float slopeScaleDepthBias = 0.0f; // ...with this times their largest depth slope per pixel
 };
 
+// D3D9's viewport transform of a clip-space position whose w is above 0: screen x and y
+// (pixel centres at integer coordinates), z between MinZ and MaxZ, and 1/w. The CPU backend
+// rasterises what this gives, ProcessVertices writes it, and the Vulkan shaders repeat its
+// operations (d3d9ViewportXY in ffp_shaders.cpp).
+inline void viewportTransform(const D3DVIEWPORT9 &vp, float x, float y, float z, float w, float out[4])
+{
+    const float rhw = 1.0f / w;
+    out[0] = float(vp.X) + (1.0f + x * rhw) * float(vp.Width) * 0.5f;
+    out[1] = float(vp.Y) + (1.0f - y * rhw) * float(vp.Height) * 0.5f;
+    out[2] = vp.MinZ + z * rhw * (vp.MaxZ - vp.MinZ);
+    out[3] = rhw;
+}
+
 // A point's size in pixels from `size` (the vertex's PSIZE or POINTSIZE) and its distance
 // from the camera, by the output's scale and clamp. Every backend sizes points by this.
 // `size` clamped to [pointSizeMin, pointSizeMax]; NaN becomes the minimum. Unscaled, it is

@@ -139,14 +139,9 @@ private:
 
 HRESULT Font::open()
 {
-    txt::FaceRequest request;
-    for (const WCHAR *w = desc_.FaceName; *w && w < desc_.FaceName + LF_FACESIZE; ++w) request.name += *w < 0x80 ? char(*w) : '?';
-    request.height = desc_.Height;
-    request.width = desc_.Width;
-    request.weight = desc_.Weight ? desc_.Weight : FW_NORMAL;
-    request.italic = desc_.Italic != FALSE;
-    request.mono = desc_.Quality == NONANTIALIASED_QUALITY;
-    face_ = txt::FontFace::open(request, "D3DXCreateFont");
+    face_ = txt::FontFace::open(txt::FaceRequest::of(desc_.FaceName, LF_FACESIZE, desc_.Height, int(desc_.Width),
+                                                     desc_.Weight, desc_.Italic != FALSE, desc_.Quality),
+                                "D3DXCreateFont");
     return face_ ? D3D_OK : D3DXERR_INVALIDDATA;
 }
 

@@ -22,6 +22,22 @@ struct FaceRequest {
     unsigned weight = 400;  // FW_*
     bool italic = false;
     bool mono = false;      // NONANTIALIASED_QUALITY: coverage 0 or 255
+
+    // From a LOGFONTW's (or D3DXFONT_DESCW's) fields: the face name of at most `nameSize`
+    // characters (those past ASCII as '?'), weight 0 as FW_NORMAL, quality 3
+    // (NONANTIALIASED_QUALITY) as mono.
+    static FaceRequest of(const wchar_t *faceName, size_t nameSize, int height, int width, unsigned weight, bool italic,
+                          unsigned quality)
+    {
+        FaceRequest r;
+        for (size_t i = 0; i < nameSize && faceName[i]; ++i) r.name += faceName[i] < 0x80 ? char(faceName[i]) : '?';
+        r.height = height;
+        r.width = unsigned(width < 0 ? -width : width);
+        r.weight = weight ? weight : 400;
+        r.italic = italic;
+        r.mono = quality == 3;
+        return r;
+    }
 };
 
 // One rendered glyph: coverage bytes (0-255), `pitch` apart, placed from the pen at

@@ -103,36 +103,38 @@ DeviceContext *findDc(HDC dc)
 
 // --- Fonts ---------------------------------------------------------------------------------
 
-// The face a font object (or the stock one a DC starts with) stands for, opened at first use.
-d3d9emu::text::FontFace *faceOf(GdiObject *font)
+// The font a DC draws with: the one selected, or for none (or a stock font) Windows'
+// System font, a 16-pixel cell in bold.
+GdiObject &fontOf(const DeviceContext &dc)
 {
     static GdiObject system = [] {
         GdiObject f(kFont);
-        f.font.lfHeight = 16; // the System font's cell, bold, as Windows' SYSTEM_FONT
+        f.font.lfHeight = 16;
         f.font.lfWeight = FW_BOLD;
         return f;
     }();
-    GdiObject *o = font && created().count(font) ? font : &system; // the stock fonts: the System font
-    if (!o->face && !o->faceTried) {
-        o->faceTried = true;
-        d3d9emu::text::FaceRequest r;
-        for (const WCHAR *w = o->font.lfFaceName; *w && w < o->font.lfFaceName + LF_FACESIZE; ++w)
-            r.name += *w < 0x80 ? char(*w) : '?';
-        r.height = o->font.lfHeight;
-        r.width = unsigned(std::abs(o->font.lfWidth));
-        r.weight = o->font.lfWeight ? unsigned(o->font.lfWeight) : FW_NORMAL;
-        r.italic = o->font.lfItalic != 0;
-        r.mono = o->font.lfQuality == NONANTIALIASED_QUALITY;
-        o->face = d3d9emu::text::FontFace::open(r, "GDI");
+    return dc.font && created().count(dc.font) ? *dc.font : system;
+}
+
+// The face of the DC's font, opened at its first use.
+d3d9emu::text::FontFace *faceOf(const DeviceContext &dc)
+{
+    GdiObject &o = fontOf(dc);
+    if (!o.face && !o.faceTried) {
+        o.faceTried = true;
+        const LOGFONTW &f = o.font;
+        o.face = d3d9emu::text::FontFace::open(d3d9emu::text::FaceRequest::of(f.lfFaceName, LF_FACESIZE, f.lfHeight,
+                                                                               f.lfWidth, unsigned(f.lfWeight),
+                                                                               f.lfItalic != 0, f.lfQuality),
+                                               "GDI");
     }
-    return o->face.get();
+    return o.face.get();
 }
 
 HGDIOBJ createFont(const LOGFONTW &logFont)
 {
-    GdiObject *object = new GdiObject(kFont);
-    object->font = logFont;
-    created().insert(object);
+    HGDIOBJ object = create(kFont, 0);
+    static_cast<GdiObject *>(object)->font = logFont;
     return object;
 }
 
@@ -158,52 +160,72 @@ LOGFONTW logFontOf(int height, int width, int weight, DWORD italic, DWORD qualit
 
 // --- Pixels of a surface DC ------------------------------------------------------------------
 
-// A COLORREF (0x00BBGGRR) written into a pixel, `coverage` of it over what is there (255:
-// all); the alpha bits, which GDI does not define, are left as they were.
-void blendPixel(const d3d9emu::api::SurfaceDc &s, int x, int y, COLORREF color, unsigned coverage)
+// The bits of a surface DC's format's red, green and blue.
+struct Channels {
+    int r, g, b; // bits of each; 8 for the 32-bit formats
+};
+
+Channels channelsOf(D3DFORMAT format)
 {
-    if (x < 0 || y < 0 || UINT(x) >= s.width || UINT(y) >= s.height || coverage == 0) return;
-    uint8_t *p = s.bits + size_t(y) * s.pitch;
-    const unsigned r = GetRValue(color), g = GetGValue(color), b = GetBValue(color);
-    auto mix = [&](unsigned dst, unsigned src) { return dst + ((int(src) - int(dst)) * int(coverage) + (int(src) >= int(dst) ? 127 : -127)) / 255; };
-    if (s.format == D3DFMT_A8R8G8B8 || s.format == D3DFMT_X8R8G8B8) {
-        uint32_t v;
-        std::memcpy(&v, p + size_t(x) * 4, 4);
-        v = (v & 0xFF000000u) | mix((v >> 16) & 0xFF, r) << 16 | mix((v >> 8) & 0xFF, g) << 8 | mix(v & 0xFF, b);
-        std::memcpy(p + size_t(x) * 4, &v, 4);
-        return;
-    }
-    // 16 bits: R5G6B5, X1R5G5B5/A1R5G5B5 or X4R4G4B4/A4R4G4B4, channels widened to 8 bits and back.
-    const int rb = s.format == D3DFMT_R5G6B5 ? 5 : s.format == D3DFMT_A4R4G4B4 || s.format == D3DFMT_X4R4G4B4 ? 4 : 5;
-    const int gb = s.format == D3DFMT_R5G6B5 ? 6 : rb;
-    const int bb = rb;
-    uint16_t v;
-    std::memcpy(&v, p + size_t(x) * 2, 2);
-    auto widen = [](unsigned c, int bits) { return (c * 255 + ((1u << bits) - 1) / 2) / ((1u << bits) - 1); };
-    auto narrow = [](unsigned c, int bits) { return (c * ((1u << bits) - 1) + 127) / 255; };
-    const unsigned br = v & ((1u << bb) - 1), bg = (v >> bb) & ((1u << gb) - 1), bR = (v >> (bb + gb)) & ((1u << rb) - 1);
-    const unsigned keep = v & ~((1u << (rb + gb + bb)) - 1);
-    v = uint16_t(keep | narrow(mix(widen(bR, rb), r), rb) << (bb + gb) | narrow(mix(widen(bg, gb), g), gb) << bb |
-                 narrow(mix(widen(br, bb), b), bb));
-    std::memcpy(p + size_t(x) * 2, &v, 2);
+    if (format == D3DFMT_A8R8G8B8 || format == D3DFMT_X8R8G8B8) return {8, 8, 8};
+    if (format == D3DFMT_R5G6B5) return {5, 6, 5};
+    if (format == D3DFMT_A4R4G4B4 || format == D3DFMT_X4R4G4B4) return {4, 4, 4};
+    return {5, 5, 5}; // X1R5G5B5, A1R5G5B5
 }
 
+unsigned widen(unsigned c, int bits) { return (c * 255 + ((1u << bits) - 1) / 2) / ((1u << bits) - 1); }
+unsigned narrow(unsigned c, int bits) { return (c * ((1u << bits) - 1) + 127) / 255; }
+
+// A pixel of a surface DC as GDI sees it: a COLORREF (0x00BBGGRR), a 16-bit format's
+// channels widened to 8 bits; CLR_INVALID outside the surface.
 COLORREF readPixel(const d3d9emu::api::SurfaceDc &s, int x, int y)
 {
     if (x < 0 || y < 0 || UINT(x) >= s.width || UINT(y) >= s.height) return CLR_INVALID;
     const uint8_t *p = s.bits + size_t(y) * s.pitch;
-    if (s.format == D3DFMT_A8R8G8B8 || s.format == D3DFMT_X8R8G8B8) {
+    const Channels c = channelsOf(s.format);
+    if (c.r == 8) {
         uint32_t v;
         std::memcpy(&v, p + size_t(x) * 4, 4);
         return RGB((v >> 16) & 0xFF, (v >> 8) & 0xFF, v & 0xFF);
     }
-    const int rb = s.format == D3DFMT_A4R4G4B4 || s.format == D3DFMT_X4R4G4B4 ? 4 : 5;
-    const int gb = s.format == D3DFMT_R5G6B5 ? 6 : rb, bb = rb;
     uint16_t v;
     std::memcpy(&v, p + size_t(x) * 2, 2);
-    auto widen = [](unsigned c, int bits) { return (c * 255 + ((1u << bits) - 1) / 2) / ((1u << bits) - 1); };
-    return RGB(widen((v >> (bb + gb)) & ((1u << rb) - 1), rb), widen((v >> bb) & ((1u << gb) - 1), gb),
-               widen(v & ((1u << bb) - 1), bb));
+    return RGB(widen((v >> (c.b + c.g)) & ((1u << c.r) - 1), c.r), widen((v >> c.b) & ((1u << c.g) - 1), c.g),
+               widen(v & ((1u << c.b) - 1), c.b));
+}
+
+// A COLORREF into a pixel inside the surface; the alpha (and X) bits, which GDI does not
+// define, are left as they were.
+void writePixel(const d3d9emu::api::SurfaceDc &s, int x, int y, COLORREF color)
+{
+    uint8_t *p = s.bits + size_t(y) * s.pitch;
+    const Channels c = channelsOf(s.format);
+    if (c.r == 8) {
+        uint32_t v;
+        std::memcpy(&v, p + size_t(x) * 4, 4);
+        v = (v & 0xFF000000u) | uint32_t(GetRValue(color)) << 16 | uint32_t(GetGValue(color)) << 8 | GetBValue(color);
+        std::memcpy(p + size_t(x) * 4, &v, 4);
+        return;
+    }
+    uint16_t v;
+    std::memcpy(&v, p + size_t(x) * 2, 2);
+    const unsigned keep = v & ~((1u << (c.r + c.g + c.b)) - 1);
+    v = uint16_t(keep | narrow(GetRValue(color), c.r) << (c.b + c.g) | narrow(GetGValue(color), c.g) << c.b |
+                 narrow(GetBValue(color), c.b));
+    std::memcpy(p + size_t(x) * 2, &v, 2);
+}
+
+// `color` over a pixel by `coverage` (255: all of it), as GDI's antialiased text blends.
+void blendPixel(const d3d9emu::api::SurfaceDc &s, int x, int y, COLORREF color, unsigned coverage)
+{
+    if (coverage == 0) return;
+    const COLORREF under = readPixel(s, x, y);
+    if (under == CLR_INVALID) return;
+    auto mix = [&](unsigned dst, unsigned src) {
+        return dst + ((int(src) - int(dst)) * int(coverage) + (int(src) >= int(dst) ? 127 : -127)) / 255;
+    };
+    writePixel(s, x, y, RGB(mix(GetRValue(under), GetRValue(color)), mix(GetGValue(under), GetGValue(color)),
+                            mix(GetBValue(under), GetBValue(color))));
 }
 
 void fillRect(const d3d9emu::api::SurfaceDc &s, RECT r, COLORREF color)
@@ -270,10 +292,9 @@ BOOL textMetrics(HDC hdc, TM *metrics)
 {
     DeviceContext *dc = findDc(hdc);
     if (!dc || !metrics) return FALSE;
-    d3d9emu::text::FontFace *face = faceOf(dc->font);
+    d3d9emu::text::FontFace *face = faceOf(*dc);
     if (!face) return FALSE;
-    static const LOGFONTW systemFont = logFontOf(16, 0, FW_BOLD, 0, 0, nullptr);
-    const LOGFONTW &lf = dc->font && created().count(dc->font) ? dc->font->font : systemFont;
+    const LOGFONTW &lf = fontOf(*dc).font;
     d3d9emu::text::fillTextMetrics(*face, lf.lfWeight ? lf.lfWeight : FW_NORMAL, lf.lfItalic != 0, lf.lfCharSet, *metrics);
     return TRUE;
 }
@@ -281,7 +302,7 @@ BOOL textMetrics(HDC hdc, TM *metrics)
 BOOL textExtent(HDC hdc, const std::u32string &text, SIZE *size)
 {
     DeviceContext *dc = findDc(hdc);
-    d3d9emu::text::FontFace *face = dc ? faceOf(dc->font) : nullptr;
+    d3d9emu::text::FontFace *face = dc ? faceOf(*dc) : nullptr;
     if (!face || !size) return FALSE;
     size->cx = 0;
     for (char32_t c : text) size->cx += face->advance(c);
@@ -289,26 +310,13 @@ BOOL textExtent(HDC hdc, const std::u32string &text, SIZE *size)
     return TRUE;
 }
 
-BOOL textOut(HDC hdc, int x, int y, const std::u32string &text)
-{
-    DeviceContext *dc = findDc(hdc);
-    if (!dc) return FALSE;
-    if (!dc->surface) {
-        unsupportedOnce("TextOut", "GDI draws only into a surface's DC here (IDirect3DSurface9::GetDC); or use ID3DXFont");
-        return FALSE;
-    }
-    d3d9emu::text::FontFace *face = faceOf(dc->font);
-    if (!face) return FALSE;
-    const RECT at = {x, y, x, y};
-    drawLayout(*dc, *face, d3d9emu::text::layoutText(*face, text, at, DT_SINGLELINE | DT_NOCLIP), nullptr);
-    return TRUE;
-}
-
-int drawText(HDC hdc, const std::u32string &text, LPRECT rect, UINT format)
+// DrawText, and TextOut as its single unclipped line at (x, y); `call` names the one made
+// in the note a window's DC gives.
+int drawText(HDC hdc, const std::u32string &text, LPRECT rect, UINT format, const char *call)
 {
     DeviceContext *dc = findDc(hdc);
     if (!dc || !rect) return 0;
-    d3d9emu::text::FontFace *face = faceOf(dc->font);
+    d3d9emu::text::FontFace *face = faceOf(*dc);
     if (!face) return 0;
     const d3d9emu::text::TextLayout layout = d3d9emu::text::layoutText(*face, text, *rect, format);
     if (format & DT_CALCRECT) {
@@ -317,11 +325,17 @@ int drawText(HDC hdc, const std::u32string &text, LPRECT rect, UINT format)
         return layout.height;
     }
     if (!dc->surface) {
-        unsupportedOnce("DrawText", "GDI draws only into a surface's DC here (IDirect3DSurface9::GetDC); or use ID3DXFont");
+        unsupportedOnce(call, "GDI draws only into a surface's DC here (IDirect3DSurface9::GetDC); or use ID3DXFont");
         return 0;
     }
     drawLayout(*dc, *face, layout, (format & DT_NOCLIP) ? nullptr : rect);
     return (format & (DT_VCENTER | DT_BOTTOM)) ? layout.end : layout.height;
+}
+
+BOOL textOut(HDC hdc, int x, int y, const std::u32string &text)
+{
+    RECT at = {x, y, x, y};
+    return drawText(hdc, text, &at, DT_SINGLELINE | DT_NOCLIP, "TextOut") != 0;
 }
 
 // SetTextColor and SetBkColor: the colour set before, CLR_INVALID for no DC.
@@ -468,12 +482,12 @@ BOOL WINAPI TextOutW(HDC dc, int x, int y, LPCWSTR text, int count)
 
 int WINAPI DrawTextA(HDC dc, LPCSTR text, int count, LPRECT rect, UINT format)
 {
-    return text ? drawText(dc, d3d9emu::text::decodeText(text, count), rect, format) : 0;
+    return text ? drawText(dc, d3d9emu::text::decodeText(text, count), rect, format, "DrawText") : 0;
 }
 
 int WINAPI DrawTextW(HDC dc, LPCWSTR text, int count, LPRECT rect, UINT format)
 {
-    return text ? drawText(dc, d3d9emu::text::decodeText(text, count), rect, format) : 0;
+    return text ? drawText(dc, d3d9emu::text::decodeText(text, count), rect, format, "DrawText") : 0;
 }
 
 int WINAPI FillRect(HDC hdc, const RECT *rect, HBRUSH brush)

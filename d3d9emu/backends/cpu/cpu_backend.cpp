@@ -221,14 +221,11 @@ bool clipSegmentToBox(ScreenVertex &a, ScreenVertex &b, const CutBox &box, bool 
 
 bool CpuBackend::toScreen(const ClipVertex &v, ScreenVertex &s) const
 {
-    // D3D9's viewport transform; pixel centres are at integer coordinates. A w so small
-    // that 1/w overflows gives no position.
+    // A w so small that 1/w overflows gives no position (rasterizable() says so).
     if (!(v.w > 0.0f)) return false;
-    const float rhw = 1.0f / v.w;
-    s.x = float(viewport_.X) + (1.0f + v.x * rhw) * float(viewport_.Width) * 0.5f;
-    s.y = float(viewport_.Y) + (1.0f - v.y * rhw) * float(viewport_.Height) * 0.5f;
-    s.z = viewport_.MinZ + v.z * rhw * (viewport_.MaxZ - viewport_.MinZ);
-    s.rhw = rhw;
+    float screen[4];
+    viewportTransform(viewport_, v.x, v.y, v.z, v.w, screen);
+    s.x = screen[0], s.y = screen[1], s.z = screen[2], s.rhw = screen[3];
     std::memcpy(s.color, v.color, sizeof s.color);
     if (surfaces_) std::memcpy(s.surface, v.surface, sizeof s.surface);
     if (texCoords_) std::memcpy(s.tex, v.tex, sizeof s.tex);
