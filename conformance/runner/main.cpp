@@ -46,25 +46,24 @@ double meanChannelDiff(uint32_t a, uint32_t b)
     return (channelDiff(a, b, 16) + channelDiff(a, b, 8) + channelDiff(a, b, 0)) / 3.0;
 }
 
-// The probes an image misses: a pixel whose colour is off Windows' by more than the probe's
-// tolerance in a channel (alpha is not read, as Wine's tests do not).
-int probesMissed(const Scene &scene, const Image &image, json *misses = nullptr)
+// The Windows probes an image misses (a pixel off Windows' colour by more than the probe's
+// tolerance in a channel; alpha is not read, as Wine's tests do not), into a result row with
+// the case's source; the count is returned.
+int recordProbes(const Scene &scene, const Image &image, json &r)
 {
-    int missed = 0;
+    json misses = json::array();
     for (const Probe &p : scene.probes) {
         const uint32_t got = image.pixels[size_t(p.y) * image.width + p.x] & 0xFFFFFF;
-        int worst = 0;
-        for (int sh = 0; sh < 24; sh += 8)
-            worst = std::max(worst, std::abs(int((got >> sh) & 0xFF) - int((p.color >> sh) & 0xFF)));
-        if (worst <= p.tolerance) continue;
-        ++missed;
-        if (misses) {
-            char text[96];
-            std::snprintf(text, sizeof text, "(%d, %d): 0x%06x, Windows 0x%06x", p.x, p.y, got, p.color);
-            misses->push_back(text);
-        }
+        if (pixelDiff(got, p.color) <= p.tolerance) continue;
+        char text[96];
+        std::snprintf(text, sizeof text, "(%d, %d): 0x%06x, Windows 0x%06x", p.x, p.y, got, p.color);
+        misses.push_back(text);
     }
-    return missed;
+    r["source"] = scene.source;
+    r["probes"] = scene.probes.size();
+    r["probes_missed"] = misses.size();
+    if (!misses.empty()) r["misses"] = misses;
+    return int(misses.size());
 }
 
 Comparison compare(const Image &expected, const Image &actual, double tolerance)
@@ -189,19 +188,16 @@ int main(int argc, char **argv)
         std::vector<Image> expected;
         for (size_t f = 0; f < scene.frameCount(); ++f) expected.push_back(renderReference(scene, f));
         if (!scene.probes.empty()) { // the reference against Windows, a row of its own
-            json r, misses = json::array();
+            json r;
             r["scene"] = scene.name;
             r["category"] = scene.category;
             r["backend"] = "reference";
-            r["source"] = scene.source;
-            r["probes"] = scene.probes.size();
-            r["probes_missed"] = probesMissed(scene, expected[0], &misses);
-            r["pass"] = r["probes_missed"] == 0;
-            if (!misses.empty()) r["misses"] = misses;
-            if (r["probes_missed"] != 0) {
+            const int missed = recordProbes(scene, expected[0], r);
+            r["pass"] = missed == 0;
+            if (missed) {
                 ++failures;
                 std::fprintf(stderr, "FAIL %s on reference: %d of %zu Windows probes missed\n", scene.name.c_str(),
-                             r["probes_missed"].get<int>(), scene.probes.size());
+                             missed, scene.probes.size());
             }
             results.push_back(r);
         }
@@ -238,14 +234,7 @@ int main(int argc, char **argv)
                     writePng(actual[0], fs::path(outDir) / "images" / (scene.name + "_" + file + ".png"));
                 }
                 const bool later = renderer.laterDrawsUnaffected();
-                json misses = json::array();
-                const int missed = scene.probes.empty() ? 0 : probesMissed(scene, actual[0], &misses);
-                if (!scene.probes.empty()) {
-                    r["source"] = scene.source;
-                    r["probes"] = scene.probes.size();
-                    r["probes_missed"] = missed;
-                    if (!misses.empty()) r["misses"] = misses;
-                }
+                const int missed = scene.probes.empty() ? 0 : recordProbes(scene, actual[0], r);
                 const bool pass = variant || (worst.beyond == 0 && (!scene.exactCoverage || worst.coverage == 0) && later &&
                                               missed == 0);
                 if (variant) r["variant"] = true;

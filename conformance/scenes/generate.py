@@ -1031,6 +1031,12 @@ DEFAULT_LIGHT = {"index": 0, "type": DIRECTIONAL, "diffuse": [1.0, 1.0, 1.0, 0.0
                  "ambient": [0.0, 0.0, 0.0, 0.0], "position": [0.0, 0.0, 0.0], "direction": [0.0, 0.0, 1.0],
                  "range": 0.0, "attenuation": [0.0, 0.0, 0.0], "theta": 0.0, "phi": 0.0, "falloff": 0.0}
 WINE_STATES = {"CLIPPING": 0, "ZENABLE": 0, "FOGENABLE": 0, "STENCILENABLE": 0, "CULLMODE": CULL_NONE}
+# The quarters of the screen the tests draw their quads in (x, y before the identity
+# transforms), each in the tests' vertex order for indices 0, 1, 2, 2, 3, 0.
+LOWER_LEFT = ((-1.0, -1.0), (-1.0, 0.0), (0.0, 0.0), (0.0, -1.0))
+UPPER_LEFT = ((-1.0, 0.0), (-1.0, 1.0), (0.0, 1.0), (0.0, 0.0))
+LOWER_RIGHT = ((0.0, -1.0), (0.0, 0.0), (1.0, 0.0), (1.0, -1.0))
+UPPER_RIGHT = ((0.0, 0.0), (0.0, 1.0), (1.0, 1.0), (1.0, 0.0))
 
 
 def windows(name, source, probes, vertices, indices=None, primitive="trianglelist", fvf=None, world=None,
@@ -1050,10 +1056,11 @@ def windows_lighting():
 
     def q(corners, color, normal=None):
         return [dict({"p": list(c), "d": color}, **({"n": list(normal)} if normal else {})) for c in corners]
-    lower_left = ([-1.0, -1.0, 0.1], [-1.0, 0.0, 0.1], [0.0, 0.0, 0.1], [0.0, -1.0, 0.1])
-    upper_left = ([-1.0, 0.0, 0.1], [-1.0, 1.0, 0.1], [0.0, 1.0, 0.1], [0.0, 0.0, 0.1])
-    lower_right = ([0.0, -1.0, 0.1], [0.0, 0.0, 0.1], [1.0, 0.0, 0.1], [1.0, -1.0, 0.1])
-    upper_right = ([0.0, 0.0, 0.1], [0.0, 1.0, 0.1], [1.0, 1.0, 0.1], [1.0, 0.0, 0.1])
+
+    def at(quarter, z=0.1):
+        return [(x, y, z) for x, y in quarter]
+    lower_left, upper_left, lower_right, upper_right = (at(LOWER_LEFT), at(UPPER_LEFT), at(LOWER_RIGHT),
+                                                        at(UPPER_RIGHT))
     # Without lights: unlit quads keep their colour, lit ones are black.
     for name, corners, color, normal, lit, probe, want in (
             ("unlit_no_normals", lower_left, 0xFFFF0000, None, 0, (160, 360), 0xFF0000),
@@ -1097,8 +1104,7 @@ def windows_fog():
 
     def q(corners, z, diffuse=0xFFFF0000, specular=0xFF000000):
         return [{"p": [x, y, z], "d": diffuse, "s": specular} for x, y in corners]
-    lower_left = ((-1.0, -1.0), (-1.0, 0.0), (0.0, 0.0), (0.0, -1.0))
-    upper_left = ((-1.0, 0.0), (-1.0, 1.0), (0.0, 1.0), (0.0, 0.0))
+    lower_left, upper_left = LOWER_LEFT, UPPER_LEFT
     full = ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))
     un1, un2, un3 = q(lower_left, 0.1), q(upper_left, 1.0), q(full, 0.5)
     far1, far2 = q(lower_left, 0.5), q(upper_left, 1.5)
@@ -1108,8 +1114,7 @@ def windows_fog():
     tr1 = t(((320.0, 0.0), (640.0, 0.0), (640.0, 240.0), (320.0, 240.0)))
     tr2 = t(((320.0, 240.0), (640.0, 240.0), (640.0, 480.0), (320.0, 480.0)))
     rev = []
-    for corners, z in ((lower_left, 0.1), (((0.0, -1.0), (0.0, 0.0), (1.0, 0.0), (1.0, -1.0)), 0.9),
-                       (((0.0, 0.0), (0.0, 1.0), (1.0, 1.0), (1.0, 0.0)), 0.4), (upper_left, 0.7)):
+    for corners, z in ((LOWER_LEFT, 0.1), (LOWER_RIGHT, 0.9), (UPPER_RIGHT, 0.4), (UPPER_LEFT, 0.7)):
         rev += [{"p": [x, y, z], "d": 0x000000FF} for x, y in corners]
     rev_idx = [i + 4 * k for k in range(4) for i in quad]
     NONE, LINEAR = 0, 3
