@@ -386,9 +386,13 @@ void step(Session &s, Input &in)
         if (SUCCEEDED(hr)) {
             D3DSURFACE_DESC desc;
             surface->GetDesc(&desc);
+            // Rows of pixels, or of 4x4 blocks (8 bytes each) for DXT1 (a texture's level).
+            const bool blocks = desc.Format == D3DFMT_DXT1;
             const UINT bpp = desc.Format == D3DFMT_L8 ? 1 : desc.Format == D3DFMT_R5G6B5 ? 2 : 4;
-            const UINT rows = whole ? desc.Height : UINT(r.bottom - r.top);
-            const UINT bytes = (whole ? desc.Width : UINT(r.right - r.left)) * bpp;
+            const UINT width = whole ? desc.Width : UINT(r.right - r.left);
+            const UINT height = whole ? desc.Height : UINT(r.bottom - r.top);
+            const UINT rows = blocks ? (height + 3) / 4 : height;
+            const UINT bytes = blocks ? (width + 3) / 4 * 8 : width * bpp;
             for (UINT y = 0; y < rows; ++y) in.fill(static_cast<uint8_t *>(lr.pBits) + size_t(y) * lr.Pitch, bytes);
             CHECK(surface->UnlockRect());
         }
