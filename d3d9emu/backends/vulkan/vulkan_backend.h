@@ -197,8 +197,6 @@ private:
     std::vector<std::unique_ptr<UploadChunk>> chunks_;
     UploadChunk *chunk_ = nullptr; // the one being filled
     std::unordered_map<PipelineKey, VkPipeline, PipelineKeyHash> pipelines_;
-    const PipelineKey *lastKey_ = nullptr;
-    VkPipeline lastPipeline_ = VK_NULL_HANDLE;
 
     // The attachments of the rendering in progress, if one is.
     bool rendering_ = false;
