@@ -15,6 +15,7 @@ Xvfb -displayfd 3 -screen 0 640x480x24 -nolisten tcp 3> "$out.display" > /dev/nu
 xvfb=$!
 # On any failure the program's own messages (a validation message, a sanitizer report) show.
 trap 'status=$?; [ $status -ne 0 ] && cat "$out.stderr" >&2 2> /dev/null
+      [ -n "${app:-}" ] && { kill -CONT -- "-$app" 2> /dev/null || true; }
       kill "$xvfb" 2> /dev/null || true; wait "$xvfb" 2> /dev/null || true
       rm -rf "$out" "$out.display" "$out.xwd" "$out.stderr"; exit $status' EXIT
 for _ in $(seq 100); do
@@ -30,7 +31,12 @@ for _ in $(seq 300); do
     [ -e "$out/frame_00030.png" ] && break
     sleep 0.05
 done
+# xwd reads every window on the screen one by one: a program that finishes its frames and
+# closes its window in the middle fails it (X_GetImage: BadDrawable), so the program, with
+# the timeout that runs it in a process group of its own, is held still meanwhile.
+kill -STOP -- "-$app"
 xwd -root -silent -display "$display" > "$out.xwd"
+kill -CONT -- "-$app"
 wait "$app"
 frames=$(ls "$out" | wc -l)
 echo "test_xvfb: $frames frames presented in a window on $display"
