@@ -434,11 +434,24 @@ void Rasterizer::shadeStagedTriangle(const Coords *co, const Triangle &t, int x0
     const double rx = (t.rhw[0] - t.rhw[2]) * l0x + (t.rhw[1] - t.rhw[2]) * l1x;
     const double ry = (t.rhw[0] - t.rhw[2]) * l0y + (t.rhw[1] - t.rhw[2]) * l1y;
     float sizes[kMaxTextureStages][3] = {};
+    bool lod[kMaxTextureStages] = {}; // the stage's sampling reads the coordinates' derivatives
+    int read[kMaxTextureStages] = {};  // the coordinates it reads: (u, v) of a plain 2D texture, else all four
     for (unsigned s = 0; s < key.stageCount; ++s)
         if (key.stages[s].sampled) {
-            const TextureDesc &d = staged_->textures[s].texture->desc();
+            const TextureBinding &b = staged_->textures[s];
+            const TextureDesc &d = b.texture->desc();
             sizes[s][0] = float(d.width), sizes[s][1] = float(d.height), sizes[s][2] = float(d.depth);
+            lod[s] = readsLevelOfDetail(static_cast<const CpuTexture &>(*b.texture), b.sampler);
+            const bool plain = d.kind == TextureKind::Flat && !(key.stages[s].projected && key.stages[s].transformCount >= 2);
+            read[s] = plain ? 2 : 4;
         }
+    // The specular colour is read where it is added, where vertex fog takes its alpha and
+    // where a stage names it; elsewhere it is not interpolated.
+    bool specular = merge_.specular || (key.fog && !key.tableFog);
+    for (unsigned s = 0; s < key.stageCount; ++s)
+        for (int k = 0; k < 3; ++k)
+            specular |= (key.stages[s].colorArg[k] & D3DTA_SELECTMASK) == D3DTA_SPECULAR ||
+                        (key.stages[s].alphaArg[k] & D3DTA_SELECTMASK) == D3DTA_SPECULAR;
     auto flush = [&](int y) {
         if (batch.count) finishStaged(batch, px, y, pz, samples);
     };
@@ -454,20 +467,22 @@ void Rasterizer::shadeStagedTriangle(const Coords *co, const Triangle &t, int x0
             } else {
                 batch.diffuse[ch][i] = float(((t.attr[0][ch] * l0 + t.attr[1][ch] * l1) + t.attr[2][ch] * l2) * inv);
                 batch.specular[ch][i] =
-                    float(((t.attr[0][4 + ch] * l0 + t.attr[1][4 + ch] * l1) + t.attr[2][4 + ch] * l2) * inv);
+                    specular ? float(((t.attr[0][4 + ch] * l0 + t.attr[1][4 + ch] * l1) + t.attr[2][4 + ch] * l2) * inv)
+                             : 0.0f;
             }
         }
         for (unsigned s = 0; co && s < key.stageCount; ++s) {
             if (!key.stages[s].sampled) continue;
-            double c[4], cx[4], cy[4];
-            for (int k = 0; k < 4; ++k) {
+            double c[4] = {0, 0, 0, 1}, cx[4] = {}, cy[4] = {};
+            for (int k = 0; k < read[s]; ++k) {
                 const double a = co->t[0][s][k], b = co->t[1][s][k], d = co->t[2][s][k];
                 c[k] = ((a * l0 + b * l1) + d * l2) * inv;
+                if (!lod[s]) continue;
                 // d(N/W) = (dN - (N/W) dW) / W
                 cx[k] = ((a - d) * l0x + (b - d) * l1x - c[k] * rx) * inv;
                 cy[k] = ((a - d) * l0y + (b - d) * l1y - c[k] * ry) * inv;
             }
-            texelCoordsAt(key.stages[s], c, cx, cy, sizes[s], batch, s, i);
+            texelCoordsAt(key.stages[s], c, lod[s] ? cx : nullptr, lod[s] ? cy : nullptr, sizes[s], batch, s, i);
         }
         px[i] = x;
         pz[i] = interpolateDepth(e, t.invArea, t.z);

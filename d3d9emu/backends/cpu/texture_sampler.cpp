@@ -81,16 +81,19 @@ inline int32_t address(D3DTEXTUREADDRESS mode, int64_t i, int32_t n)
     case D3DTADDRESS_CLAMP: return int32_t(std::clamp<int64_t>(i, 0, n - 1));
     case D3DTADDRESS_BORDER: return i < 0 || i >= n ? -1 : int32_t(i);
     case D3DTADDRESS_MIRRORONCE: return int32_t(std::clamp<int64_t>(i < 0 ? -i - 1 : i, 0, n - 1));
-    default: return int32_t(((i % n) + n) % n); // WRAP
+    default: // WRAP; a power of two (nearly every texture) by a mask, not two divisions
+        return (n & (n - 1)) == 0 ? int32_t(i & (n - 1)) : int32_t(((i % n) + n) % n);
     }
 }
 
 // floor() of a texel coordinate as an integer, with NaN and huge values kept in range.
+// (By truncation: without SSE4.1, the default build's floorf is a call.)
 inline int64_t floorIndex(float x)
 {
     if (!(x > -1e9f)) return x != x ? 0 : -1000000000;
     if (x > 1e9f) return 1000000000;
-    return int64_t(std::floor(x));
+    const int64_t i = int64_t(x); // a float's integer part is a float: float(i) is exact
+    return float(i) > x ? i - 1 : i;
 }
 
 struct Rgba4 {
@@ -111,50 +114,71 @@ inline Rgba4 compared(float ref, float depth)
     return {{r, r, r, r}};
 }
 
-// `ref`: a Depth texture's reference depth, already clamped.
-inline Rgba4 texel(const CpuTexture &t, unsigned level, const SamplerState &s, unsigned face, int64_t x, int64_t y,
-                   int64_t z, float ref)
-{
-    const int32_t w = int32_t(t.width(level)), h = int32_t(t.height(level)), d = int32_t(t.depth(level));
-    const int32_t ax = address(s.addressU, x, w), ay = address(s.addressV, y, h);
-    const int32_t az = t.desc().kind == TextureKind::Volume ? address(s.addressW, z, d) : 0;
-    const bool depth = t.desc().kind == TextureKind::Depth;
-    if (ax < 0 || ay < 0 || az < 0) return depth ? compared(ref, unpack(s.border).c[0]) : unpack(s.border);
-    const uint32_t p = t.pixels(face, level)[(size_t(az) * h + size_t(ay)) * w + size_t(ax)];
-    if (!depth) return unpack(p);
-    float z01;
-    std::memcpy(&z01, &p, 4);
-    return compared(ref, z01);
-}
+// One level of one image, as the filter reads it.
+struct Level {
+    const SamplerState &sampler;
+    const uint32_t *pixels;
+    int32_t w, h, d;
+    bool volume, depth;
+
+    Level(const CpuTexture &t, const SamplerState &s, unsigned face, unsigned level)
+        : sampler(s), pixels(t.pixels(face, level)), w(int32_t(t.width(level))),
+          h(int32_t(t.height(level))), d(int32_t(t.depth(level))), volume(t.desc().kind == TextureKind::Volume),
+          depth(t.desc().kind == TextureKind::Depth)
+    {
+    }
+
+    // A 2D level's texel as stored, at addressed indices (either -1: the border).
+    uint32_t stored(int32_t ax, int32_t ay) const
+    {
+        return ax < 0 || ay < 0 ? sampler.border : pixels[size_t(ay) * size_t(w) + size_t(ax)];
+    }
+
+    // The texel at addressed indices (any of them -1: the border); `ref`: a Depth
+    // texture's reference depth, already clamped.
+    Rgba4 texel(int32_t ax, int32_t ay, int32_t az, float ref) const
+    {
+        if (ax < 0 || ay < 0 || az < 0) return depth ? compared(ref, unpack(sampler.border).c[0]) : unpack(sampler.border);
+        const uint32_t p = pixels[(size_t(az) * size_t(h) + size_t(ay)) * size_t(w) + size_t(ax)];
+        if (!depth) return unpack(p);
+        float z01;
+        std::memcpy(&z01, &p, 4);
+        return compared(ref, z01);
+    }
+};
 
 // A coordinate's texel below the sample point and the weight of the one above it.
 inline void linearTaps(float x, int64_t &i0, float &a)
 {
     const float f = x - 0.5f;
     i0 = floorIndex(f);
-    a = std::isfinite(f) ? f - std::floor(f) : 0.0f;
+    // f - floor(f); 0 where f is not finite, and beyond 1e9, where f is a whole number.
+    a = f > -1e9f && f <= 1e9f ? f - float(i0) : 0.0f;
 }
 
-Rgba4 filtered(const CpuTexture &t, unsigned level, const SamplerState &s, D3DTEXTUREFILTERTYPE filter, unsigned face,
-               float u, float v, float w)
+Rgba4 filtered(const Level &l, D3DTEXTUREFILTERTYPE filter, float u, float v, float w)
 {
-    const bool volume = t.desc().kind == TextureKind::Volume;
-    const float x = u * float(t.width(level)), y = v * float(t.height(level));
-    const float z = volume ? w * float(t.depth(level)) : 0.0f;
+    const SamplerState &s = l.sampler;
+    const float x = u * float(l.w), y = v * float(l.h);
+    const float z = l.volume ? w * float(l.d) : 0.0f;
     const float ref = w >= 0.0f ? std::min(w, 1.0f) : 0.0f; // (a Depth texture's)
-    if (filter != D3DTEXF_LINEAR) return texel(t, level, s, face, floorIndex(x), floorIndex(y), floorIndex(z), ref);
+    if (filter != D3DTEXF_LINEAR)
+        return l.texel(address(s.addressU, floorIndex(x), l.w), address(s.addressV, floorIndex(y), l.h),
+                       l.volume ? address(s.addressW, floorIndex(z), l.d) : 0, ref);
     int64_t x0, y0, z0 = 0;
     float ax, ay, az = 0.0f;
     linearTaps(x, x0, ax);
     linearTaps(y, y0, ay);
-    if (volume) linearTaps(z, z0, az);
+    if (l.volume) linearTaps(z, z0, az);
+    // Each axis addressed once for its two taps.
+    const int32_t xa = address(s.addressU, x0, l.w), xb = address(s.addressU, x0 + 1, l.w);
+    const int32_t ya = address(s.addressV, y0, l.h), yb = address(s.addressV, y0 + 1, l.h);
     Rgba4 r{};
-    for (int dz = 0; dz < (volume ? 2 : 1); ++dz) {
-        const Rgba4 a = texel(t, level, s, face, x0, y0, z0 + dz, ref);
-        const Rgba4 b = texel(t, level, s, face, x0 + 1, y0, z0 + dz, ref);
-        const Rgba4 c = texel(t, level, s, face, x0, y0 + 1, z0 + dz, ref);
-        const Rgba4 d = texel(t, level, s, face, x0 + 1, y0 + 1, z0 + dz, ref);
-        const float wz = volume ? (dz ? az : 1.0f - az) : 1.0f;
+    for (int dz = 0; dz < (l.volume ? 2 : 1); ++dz) {
+        const int32_t za = l.volume ? address(s.addressW, z0 + dz, l.d) : 0;
+        const Rgba4 a = l.texel(xa, ya, za, ref), b = l.texel(xb, ya, za, ref);
+        const Rgba4 c = l.texel(xa, yb, za, ref), d = l.texel(xb, yb, za, ref);
+        const float wz = l.volume ? (dz ? az : 1.0f - az) : 1.0f;
         for (int ch = 0; ch < 4; ++ch) {
             const float top = a.c[ch] + (b.c[ch] - a.c[ch]) * ax;
             const float bottom = c.c[ch] + (d.c[ch] - c.c[ch]) * ax;
@@ -164,7 +188,62 @@ Rgba4 filtered(const CpuTexture &t, unsigned level, const SamplerState &s, D3DTE
     return r;
 }
 
+// A batch's footprints on one level each: the four texels of a bilinear filter and the
+// weights of the right and lower ones, or a point's texel four times with weights 0
+// (which the lerps of filterFootprints return exactly: the same bits as one texel).
+struct Footprints {
+    uint32_t texel[4][kPixelBatch]; // top-left, top-right, bottom-left, bottom-right
+    float ax[kPixelBatch], ay[kPixelBatch];
+
+    void setPoint(unsigned i, uint32_t p)
+    {
+        for (auto &t : texel) t[i] = p;
+        ax[i] = ay[i] = 0.0f;
+    }
+};
+
+// Pixel i's footprint at (u, v) on a 2D level (a plain texture's or a cube face's).
+void footprint(const Level &l, D3DTEXTUREFILTERTYPE filter, float u, float v, Footprints &f, unsigned i)
+{
+    const SamplerState &s = l.sampler;
+    const float x = u * float(l.w), y = v * float(l.h);
+    if (filter != D3DTEXF_LINEAR) {
+        f.setPoint(i, l.stored(address(s.addressU, floorIndex(x), l.w), address(s.addressV, floorIndex(y), l.h)));
+        return;
+    }
+    int64_t x0, y0;
+    linearTaps(x, x0, f.ax[i]);
+    linearTaps(y, y0, f.ay[i]);
+    const int32_t xa = address(s.addressU, x0, l.w), xb = address(s.addressU, x0 + 1, l.w);
+    const int32_t ya = address(s.addressV, y0, l.h), yb = address(s.addressV, y0 + 1, l.h);
+    f.texel[0][i] = l.stored(xa, ya), f.texel[1][i] = l.stored(xb, ya);
+    f.texel[2][i] = l.stored(xa, yb), f.texel[3][i] = l.stored(xb, yb);
+}
+
+// The footprints filtered, channel by channel over the batch: loops the compiler puts on
+// vectors, with the arithmetic of filtered() in its order (so the same bits).
+void filterFootprints(const Footprints &f, unsigned n, float out[4][kPixelBatch])
+{
+    constexpr float k = 1.0f / 255.0f;
+    for (int ch = 0; ch < 4; ++ch) {
+        const unsigned shift = ch == 3 ? 24 : unsigned(16 - 8 * ch);
+        for (unsigned i = 0; i < n; ++i) {
+            const float a = float((f.texel[0][i] >> shift) & 0xFF) * k, b = float((f.texel[1][i] >> shift) & 0xFF) * k;
+            const float c = float((f.texel[2][i] >> shift) & 0xFF) * k, d = float((f.texel[3][i] >> shift) & 0xFF) * k;
+            const float top = a + (b - a) * f.ax[i];
+            const float bottom = c + (d - c) * f.ax[i];
+            out[ch][i] = top + (bottom - top) * f.ay[i];
+        }
+    }
+}
+
 } // namespace
+
+bool readsLevelOfDetail(const CpuTexture &t, const SamplerState &s)
+{
+    const auto linear = [](D3DTEXTUREFILTERTYPE f) { return f == D3DTEXF_LINEAR; }; // anything else is point
+    return (s.mipFilter != D3DTEXF_NONE && t.desc().levels > 1) || linear(s.magFilter) != linear(s.minFilter);
+}
 
 void sampleTexture(const CpuTexture &t, const SamplerState &s, const TexelCoords &at, unsigned n,
                    float out[4][kPixelBatch])
@@ -172,6 +251,17 @@ void sampleTexture(const CpuTexture &t, const SamplerState &s, const TexelCoords
     const unsigned last = t.desc().levels - 1;
     const float base = float(std::min(s.maxMipLevel, last));
     const bool mips = s.mipFilter != D3DTEXF_NONE && last > 0;
+    const bool planar = t.desc().kind == TextureKind::Flat || t.desc().kind == TextureKind::Cube;
+    const Level baseLevel(t, s, 0, unsigned(base)); // every pixel's without mips (but on a cube)
+    // 2D levels: each pixel's footprints first (one level, or the two a linear mip filter
+    // blends by `mix`), then the filtering of the whole batch.
+    // Not zeroed (a batch is often a few pixels of a row): the loop sets pixels [0, n) of
+    // both, which GCC cannot tell.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+    Footprints near, far;
+    float mix[kPixelBatch];
+    bool blends = false;
     for (unsigned i = 0; i < n; ++i) {
         // The level of detail after bias, clamped as a Vulkan sampler clamps it (without
         // mip filtering: to the base level, a quarter level above deciding magnification).
@@ -181,23 +271,36 @@ void sampleTexture(const CpuTexture &t, const SamplerState &s, const TexelCoords
         const D3DTEXTUREFILTERTYPE filter = l <= 0.0f ? s.magFilter : s.minFilter;
         const unsigned face = at.face ? at.face[i] : 0;
         const float u = at.u[i], v = at.v[i], w = at.w ? at.w[i] : 0.0f;
-        Rgba4 r;
-        if (!mips) {
-            r = filtered(t, unsigned(base), s, filter, face, u, v, w);
-        } else if (s.mipFilter == D3DTEXF_POINT) {
-            const unsigned level = std::min(last, unsigned(std::max(0.0f, std::ceil(l + 0.5f) - 1.0f)));
-            r = filtered(t, level, s, filter, face, u, v, w);
-        } else {
-            const unsigned d = std::min(last, unsigned(std::floor(l)));
-            const float f = l - float(d);
-            r = filtered(t, d, s, filter, face, u, v, w);
-            if (d < last && f > 0.0f) {
-                const Rgba4 r2 = filtered(t, d + 1, s, filter, face, u, v, w);
-                for (int ch = 0; ch < 4; ++ch) r.c[ch] += (r2.c[ch] - r.c[ch]) * f;
-            }
+        unsigned level = unsigned(base);
+        float f = 0.0f; // the next level's weight
+        if (mips && s.mipFilter == D3DTEXF_POINT) {
+            level = std::min(last, unsigned(std::max(0.0f, std::ceil(l + 0.5f) - 1.0f)));
+        } else if (mips) {
+            level = std::min(last, unsigned(l)); // floor: l is finite and at least 0 here
+            f = level < last && l - float(level) > 0.0f ? l - float(level) : 0.0f;
+        }
+        if (planar) {
+            footprint(face || level != unsigned(base) ? Level(t, s, face, level) : baseLevel, filter, u, v, near, i);
+            mix[i] = f;
+            if (f > 0.0f) footprint(Level(t, s, face, level + 1), filter, u, v, far, i), blends = true;
+            else far.setPoint(i, 0);
+            continue;
+        }
+        Rgba4 r = filtered(Level(t, s, face, level), filter, u, v, w); // a volume's or a Depth texture's
+        if (f > 0.0f) {
+            const Rgba4 r2 = filtered(Level(t, s, face, level + 1), filter, u, v, w);
+            for (int ch = 0; ch < 4; ++ch) r.c[ch] += (r2.c[ch] - r.c[ch]) * f;
         }
         for (int ch = 0; ch < 4; ++ch) out[ch][i] = r.c[ch];
     }
+    if (!planar) return;
+    filterFootprints(near, n, out);
+#pragma GCC diagnostic pop
+    if (!blends) return;
+    float next[4][kPixelBatch];
+    filterFootprints(far, n, next);
+    for (int ch = 0; ch < 4; ++ch)
+        for (unsigned i = 0; i < n; ++i) out[ch][i] += (next[ch][i] - out[ch][i]) * mix[i];
 }
 
 } // namespace d3d9emu::backend::cpu

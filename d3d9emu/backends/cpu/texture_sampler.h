@@ -38,6 +38,10 @@ struct TexelCoords {
     const float *lod;
 };
 
+// Whether sampling reads the level of detail: to pick a mip level, or to choose between
+// the magnification and minification filters. Where not, the rasteriser skips working it out.
+bool readsLevelOfDetail(const CpuTexture &texture, const SamplerState &sampler);
+
 // Samples n pixels; writes RGBA in [0, 1] by channel.
 void sampleTexture(const CpuTexture &texture, const SamplerState &sampler, const TexelCoords &at, unsigned n,
                    float out[4][kPixelBatch]);
