@@ -117,8 +117,7 @@ int main(int argc, char **argv)
         else images = argv[i + 1];
     }
     setenv("D3D9EMU_HEADLESS", "1", 1);
-    const std::vector<Scene> scenes = {lightsScene(640, 480), lightsScene(1920, 1080), manyLightsScene(), fillScene(),
-                                       drawCallScene(), keyChangeScene()};
+    const std::vector<Scene> scenes = allScenes();
     const double bandwidth = writeBandwidth();
     std::printf("write bandwidth: %.2f GB/s (median of 7 memsets of 256 MiB)\n", bandwidth);
     std::printf("%-28s %10s %10s %10s %8s %8s %6s %6s\n", "scene", "cpu ms", "vulkan ms", "GL ms", "GL/cpu",

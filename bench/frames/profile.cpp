@@ -16,8 +16,7 @@ using namespace bench;
 
 int main(int argc, char **argv)
 {
-    const std::vector<Scene> scenes = {lightsScene(640, 480), lightsScene(1920, 1080), manyLightsScene(), fillScene(),
-                                       drawCallScene(), keyChangeScene()};
+    const std::vector<Scene> scenes = allScenes();
     const int frames = argc >= 3 ? std::atoi(argv[2]) : 0;
     const std::string backend = argc >= 4 ? argv[3] : "cpu";
     const Scene *scene = nullptr;

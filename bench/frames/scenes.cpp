@@ -51,7 +51,8 @@ void sphere(Scene &s, int stacks, int slices)
         for (int j = 0; j <= slices; ++j) {
             const float phi = kPi * float(i) / stacks, th = 2 * kPi * float(j) / slices;
             const float nx = std::sin(phi) * std::cos(th), ny = std::cos(phi), nz = std::sin(phi) * std::sin(th);
-            s.vertices.push_back({1.5f * nx, 1.5f * ny, 1.5f * nz, nx, ny, nz, 0});
+            s.vertices.push_back({1.5f * nx, 1.5f * ny, 1.5f * nz, nx, ny, nz, 0xFFFFFFFFu, 4.0f * float(j) / slices,
+                                  2.0f * float(i) / stacks});
         }
     for (int i = 0; i < stacks; ++i)
         for (int j = 0; j < slices; ++j) {
@@ -76,8 +77,8 @@ Scene lightsScene(int width, int height)
     s.width = width, s.height = height;
     for (int i = 0; i < 50; ++i) { // the tutorial's cylinder
         const float t = 2 * kPi * float(i) / 49, x = std::sin(t), z = std::cos(t);
-        s.vertices.push_back({x, -1, z, x, 0, z, 0});
-        s.vertices.push_back({x, 1, z, x, 0, z, 0});
+        s.vertices.push_back({x, -1, z, x, 0, z, 0xFFFFFFFFu, float(i) / 49, 1});
+        s.vertices.push_back({x, 1, z, x, 0, z, 0xFFFFFFFFu, float(i) / 49, 0});
     }
     tutorialCamera(s);
     s.lights.push_back(directional(std::cos(0.6f), 1, std::sin(0.6f), 1, 1, 1));
@@ -140,6 +141,105 @@ Scene keyChangeScene()
 }
 
 Scene fillScene() { return quadScene("fill_8_blended_quads_1080p", Kind::Fill, 1920, 1080, 8); }
+
+// The fill scene as HUDs, fades and particle systems draw it: a DrawPrimitiveUP a quad.
+Scene fillUpScene()
+{
+    Scene s = quadScene("fill_8_blended_quads_1080p_up", Kind::Fill, 1920, 1080, 8);
+    s.userPointers = true;
+    return s;
+}
+
+namespace {
+
+// A 256x256 texture and its mip levels (2x2 box filter): soft rings over a fine grid, so
+// that both level selection and filtering show in the picture.
+void ringTexture(Scene &s, bool trilinear)
+{
+    const int n = 256;
+    std::vector<uint32_t> level(size_t(n) * n);
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            const float dx = float(x) - 127.5f, dy = float(y) - 127.5f;
+            const float ring = 0.5f + 0.5f * std::cos(std::sqrt(dx * dx + dy * dy) * 0.2f);
+            const bool grid = x % 16 == 0 || y % 16 == 0;
+            const uint32_t r = uint32_t(60 + 180 * ring), g = grid ? 240u : uint32_t(40 + 120 * (1 - ring)),
+                           b = uint32_t(x) * 255 / (n - 1);
+            level[size_t(y) * n + x] = 0xFF000000u | r << 16 | g << 8 | b;
+        }
+    s.textureSize = n;
+    s.trilinear = trilinear;
+    s.texture.push_back(level);
+    for (int size = n / 2; trilinear && size >= 1; size /= 2) {
+        const std::vector<uint32_t> &up = s.texture.back();
+        std::vector<uint32_t> down(size_t(size) * size);
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) {
+                uint32_t out = 0;
+                for (int shift = 0; shift < 32; shift += 8) {
+                    uint32_t sum = 0;
+                    for (int k = 0; k < 4; ++k)
+                        sum += up[size_t(2 * y + k / 2) * (2 * size) + 2 * x + k % 2] >> shift & 0xFF;
+                    out |= (sum + 2) / 4 << shift;
+                }
+                down[size_t(y) * size + x] = out;
+            }
+        s.texture.push_back(down);
+    }
+}
+
+} // namespace
+
+// The Textures sample's scene: its cylinder, wrapped once by a mip-mapped texture,
+// trilinear, MODULATE with the white diffuse colour.
+Scene texturesScene()
+{
+    Scene s = lightsScene(640, 480);
+    s.name = "textures_640x480";
+    s.kind = Kind::Textured;
+    s.lights.clear();
+    ringTexture(s, true);
+    return s;
+}
+
+// Fill rate: one bilinear textured quad over the whole 1080p target, the camera none.
+Scene texturedQuadScene()
+{
+    Scene s;
+    s.name = "textured_quad_1080p";
+    s.kind = Kind::Textured;
+    s.width = 1920, s.height = 1080;
+    identity(s.view);
+    identity(s.projection);
+    s.turning = false;
+    for (int k = 0; k < 4; ++k) { // a strip of the corners, in clip space at depth 0.5, edges
+        // two pixels beyond the target's (on an edge through pixel centres, D3D's top-left
+        // rule and GL's would break the tie differently)
+        const float x = k % 2 ? 1.002f : -1.002f, y = k / 2 ? -1.004f : 1.004f;
+        s.vertices.push_back({x, y, 0.5f, 0, 0, 0, 0xFFFFFFFFu, k % 2 ? 3.0f : 0.0f, k / 2 ? 2.0f : 0.0f});
+    }
+    ringTexture(s, false);
+    return s;
+}
+
+// A textured mesh of ~100k triangles (a sphere, 158 x 316 quads), trilinear.
+Scene texturedMeshScene()
+{
+    Scene s = lightsScene(1280, 720);
+    s.name = "textured_mesh_100k";
+    s.kind = Kind::Textured;
+    s.lights.clear();
+    s.vertices.clear();
+    sphere(s, 158, 316);
+    ringTexture(s, true);
+    return s;
+}
+
+std::vector<Scene> allScenes()
+{
+    return {lightsScene(640, 480), lightsScene(1920, 1080), manyLightsScene(), fillScene(), fillUpScene(),
+            drawCallScene(), texturesScene(), texturedQuadScene(), texturedMeshScene(), keyChangeScene()};
+}
 
 Scene drawCallScene() { return quadScene("draw_calls_10000", Kind::DrawCalls, 1280, 720, 10000); }
 

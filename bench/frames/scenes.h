@@ -13,6 +13,7 @@ struct Vertex {
     float x, y, z;
     float nx, ny, nz;
     uint32_t color; // D3DCOLOR, used by the unlit scenes
+    float u, v;     // texture coordinates, used by the textured scenes
 };
 
 struct Light {
@@ -32,6 +33,7 @@ enum class Kind {
     Fill,      // full-screen pre-transformed quads, blended
     DrawCalls, // many small unlit quads, each its own draw with state changes between
     KeyChanges, // Lit, but every 50 frames the light count and lighting states change (ours only)
+    Textured,   // one mesh, unlit, its texture MODULATE its white diffuse colour, depth-tested
 };
 
 struct Scene {
@@ -46,6 +48,13 @@ struct Scene {
     bool specular = false;
     uint32_t ambient = 0x00202020;
     int quads = 0; // Fill: full-screen layers; DrawCalls: draws per frame
+    bool userPointers = false; // Fill: each quad its own DrawPrimitiveUP (ours; GL draws from client arrays anyway)
+    // Textured: the texture's levels (ARGB, square, level 0 first: all of them with a
+    // trilinear filter, else level 0 bilinear), and whether the world turns with the frame.
+    std::vector<std::vector<uint32_t>> texture;
+    int textureSize = 0;
+    bool trilinear = false;
+    bool turning = true;
 };
 
 // The world matrix of frame f of a lit scene (a rotation about x, as the Lights tutorial).
@@ -56,5 +65,11 @@ Scene manyLightsScene();
 Scene fillScene();
 Scene drawCallScene();
 Scene keyChangeScene();
+Scene fillUpScene();
+Scene texturesScene();
+Scene texturedQuadScene();
+Scene texturedMeshScene();
+// Every scene, in the order bench_frames runs them.
+std::vector<Scene> allScenes();
 
 } // namespace bench

@@ -8,6 +8,7 @@
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -42,10 +43,15 @@ public:
         OSMesaPixelStore(OSMESA_Y_UP, 0); // row 0 is the top, as D3D's
         glViewport(0, 0, s.width, s.height);
         if (s.kind == Kind::Lit) setUpLit();
+        else if (s.kind == Kind::Textured) setUpTextured();
         else setUpQuads(s.kind == Kind::Fill ? fillQuads(s) : drawCallQuads(s));
     }
 
-    ~GlRenderer() override { OSMesaDestroyContext(context_); }
+    ~GlRenderer() override
+    {
+        if (texture_) glDeleteTextures(1, &texture_);
+        OSMesaDestroyContext(context_);
+    }
 
     void frame(int f) override
     {
@@ -53,9 +59,9 @@ public:
         glClearColor(0, 0, 0, 1);
         glClearDepth(1.0);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        if (s_.kind == Kind::Lit) {
-            float world[16], worldView[16];
-            worldOf(f, world);
+        if (s_.kind == Kind::Lit || s_.kind == Kind::Textured) {
+            float world[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, worldView[16];
+            if (s_.turning) worldOf(f, world);
             multiply(world, s_.view, worldView);
             glMatrixMode(GL_MODELVIEW);
             glLoadMatrixf(worldView); // D3D's row-major rows are GL's column-major columns
@@ -81,7 +87,7 @@ public:
     }
 
 private:
-    void setUpLit()
+    void setUpCamera()
     {
         // Projection: D3D's, then z from [0, 1] to [-1, 1] and the half-pixel shift.
         const float w = float(s_.width), h = float(s_.height);
@@ -101,6 +107,37 @@ private:
             glFrontFace(GL_CW);
             glCullFace(GL_BACK);
         }
+    }
+
+    // The texture's levels as D3D's A8R8G8B8 (BGRA bytes), sampled by texture coordinates
+    // whose v = 0 is the first row, as D3D's; MODULATE with the vertex colour.
+    void setUpTextured()
+    {
+        setUpCamera();
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+        glVertexPointer(3, GL_FLOAT, sizeof(Vertex), &s_.vertices[0].x);
+        glColorPointer(GL_BGRA, GL_UNSIGNED_BYTE, sizeof(Vertex), &s_.vertices[0].color);
+        glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), &s_.vertices[0].u);
+        glGenTextures(1, &texture_);
+        glBindTexture(GL_TEXTURE_2D, texture_);
+        for (size_t l = 0; l < s_.texture.size(); ++l) {
+            const GLsizei w = std::max(1, s_.textureSize >> l);
+            glTexImage2D(GL_TEXTURE_2D, GLint(l), GL_RGBA8, w, w, 0, GL_BGRA, GL_UNSIGNED_BYTE, s_.texture[l].data());
+        }
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(s_.texture.size() - 1));
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, s_.trilinear ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        glEnable(GL_TEXTURE_2D);
+    }
+
+    void setUpLit()
+    {
+        setUpCamera();
         glEnableClientState(GL_VERTEX_ARRAY);
         glEnableClientState(GL_NORMAL_ARRAY);
         glVertexPointer(3, GL_FLOAT, sizeof(Vertex), &s_.vertices[0].x);
@@ -163,6 +200,7 @@ private:
     std::vector<uint32_t> buffer_;
     std::vector<Corner> corners_;
     OSMesaContext context_ = nullptr;
+    GLuint texture_ = 0;
 };
 
 } // namespace
