@@ -106,6 +106,23 @@ bool Rasterizer::begin(const OutputState &output, CpuSurface *renderTarget, CpuS
     // The colour channels the pixels read: the span path reads specular only to add it, and
     // its alpha (the fog factor) not at all.
     colorChannels_ = staged_ ? 8 : (merge_.specular ? 7 : 4);
+    if (staged_) {
+        const FfpKey &key = staged_->key;
+        reads_ = StagedReads{};
+        for (unsigned s = 0; s < key.stageCount; ++s) {
+            const StageKey &st = key.stages[s];
+            for (int k = 0; k < 3; ++k)
+                reads_.specular |= (st.colorArg[k] & D3DTA_SELECTMASK) == D3DTA_SPECULAR ||
+                                   (st.alphaArg[k] & D3DTA_SELECTMASK) == D3DTA_SPECULAR;
+            if (!st.sampled) continue;
+            const TextureBinding &b = staged_->textures[s];
+            const TextureDesc &t = b.texture->desc();
+            reads_.sizes[s][0] = float(t.width), reads_.sizes[s][1] = float(t.height), reads_.sizes[s][2] = float(t.depth);
+            reads_.lod[s] = readsLevelOfDetail(static_cast<const CpuTexture &>(*b.texture), b.sampler);
+            reads_.coords[s] = t.kind == TextureKind::Flat && !(st.projected && st.transformCount >= 2) ? 2 : 4;
+        }
+        reads_.specular |= merge_.specular || (key.fog && !key.tableFog);
+    }
     return clipLeft_ < clipRight_ && clipTop_ < clipBottom_;
 }
 
@@ -433,25 +450,9 @@ void Rasterizer::shadeStagedTriangle(const Coords *co, const Triangle &t, int x0
     const double l0y = double(t.b[0]) * t.invArea, l1y = double(t.b[1]) * t.invArea;
     const double rx = (t.rhw[0] - t.rhw[2]) * l0x + (t.rhw[1] - t.rhw[2]) * l1x;
     const double ry = (t.rhw[0] - t.rhw[2]) * l0y + (t.rhw[1] - t.rhw[2]) * l1y;
-    float sizes[kMaxTextureStages][3] = {};
-    bool lod[kMaxTextureStages] = {}; // the stage's sampling reads the coordinates' derivatives
-    int read[kMaxTextureStages] = {};  // the coordinates it reads: (u, v) of a plain 2D texture, else all four
-    for (unsigned s = 0; s < key.stageCount; ++s)
-        if (key.stages[s].sampled) {
-            const TextureBinding &b = staged_->textures[s];
-            const TextureDesc &d = b.texture->desc();
-            sizes[s][0] = float(d.width), sizes[s][1] = float(d.height), sizes[s][2] = float(d.depth);
-            lod[s] = readsLevelOfDetail(static_cast<const CpuTexture &>(*b.texture), b.sampler);
-            const bool plain = d.kind == TextureKind::Flat && !(key.stages[s].projected && key.stages[s].transformCount >= 2);
-            read[s] = plain ? 2 : 4;
-        }
-    // The specular colour is read where it is added, where vertex fog takes its alpha and
-    // where a stage names it; elsewhere it is not interpolated.
-    bool specular = merge_.specular || (key.fog && !key.tableFog);
-    for (unsigned s = 0; s < key.stageCount; ++s)
-        for (int k = 0; k < 3; ++k)
-            specular |= (key.stages[s].colorArg[k] & D3DTA_SELECTMASK) == D3DTA_SPECULAR ||
-                        (key.stages[s].alphaArg[k] & D3DTA_SELECTMASK) == D3DTA_SPECULAR;
+    const auto &sizes = reads_.sizes;
+    const auto &lod = reads_.lod;
+    const bool specular = reads_.specular;
     auto flush = [&](int y) {
         if (batch.count) finishStaged(batch, px, y, pz, samples);
     };
@@ -474,7 +475,7 @@ void Rasterizer::shadeStagedTriangle(const Coords *co, const Triangle &t, int x0
         for (unsigned s = 0; co && s < key.stageCount; ++s) {
             if (!key.stages[s].sampled) continue;
             double c[4] = {0, 0, 0, 1}, cx[4] = {}, cy[4] = {};
-            for (int k = 0; k < read[s]; ++k) {
+            for (int k = 0; k < reads_.coords[s]; ++k) {
                 const double a = co->t[0][s][k], b = co->t[1][s][k], d = co->t[2][s][k];
                 c[k] = ((a * l0 + b * l1) + d * l2) * inv;
                 if (!lod[s]) continue;

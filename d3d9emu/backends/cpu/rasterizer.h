@@ -108,6 +108,17 @@ private:
     const VertexRoutine *perPixel_ = nullptr;
     const FfpConstants *constants_ = nullptr;
     const DrawCall *staged_ = nullptr;
+    // What a staged draw's pixels read, worked out in begin(): each sampled stage's texture
+    // size, whether its sampling reads the level of detail and how many of its coordinates
+    // it reads (u and v of a plain 2D texture, else all four); whether anything reads the
+    // specular colour (added at the end, vertex fog's alpha, a stage's argument).
+    struct StagedReads {
+        float sizes[kMaxTextureStages][3];
+        bool lod[kMaxTextureStages];
+        int coords[kMaxTextureStages];
+        bool specular;
+    };
+    StagedReads reads_{};
     std::vector<Part> parts_;
     unsigned partCount_ = 1;
     std::vector<unsigned> busyTiles_; // every part's, each tile once

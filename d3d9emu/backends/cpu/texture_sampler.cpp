@@ -147,13 +147,23 @@ struct Level {
     }
 };
 
-// A coordinate's texel below the sample point and the weight of the one above it.
-inline void linearTaps(float x, int64_t &i0, float &a)
+// The texel a point filter reads along one axis at texel coordinate x, addressed.
+inline int32_t nearestTap(D3DTEXTUREADDRESS mode, float x, int32_t n) { return address(mode, floorIndex(x), n); }
+
+// The two texels a linear filter reads along one axis at texel coordinate x, addressed,
+// and the weight of the second.
+struct AxisTaps {
+    int32_t first, second;
+    float weight;
+};
+
+inline AxisTaps linearTaps(D3DTEXTUREADDRESS mode, float x, int32_t n)
 {
     const float f = x - 0.5f;
-    i0 = floorIndex(f);
+    const int64_t i0 = floorIndex(f);
     // f - floor(f); 0 where f is not finite, and beyond 1e9, where f is a whole number.
-    a = f > -1e9f && f <= 1e9f ? f - float(i0) : 0.0f;
+    const float a = f > -1e9f && f <= 1e9f ? f - float(i0) : 0.0f;
+    return {address(mode, i0, n), address(mode, i0 + 1, n), a};
 }
 
 Rgba4 filtered(const Level &l, D3DTEXTUREFILTERTYPE filter, float u, float v, float w)
@@ -163,21 +173,16 @@ Rgba4 filtered(const Level &l, D3DTEXTUREFILTERTYPE filter, float u, float v, fl
     const float z = l.volume ? w * float(l.d) : 0.0f;
     const float ref = w >= 0.0f ? std::min(w, 1.0f) : 0.0f; // (a Depth texture's)
     if (filter != D3DTEXF_LINEAR)
-        return l.texel(address(s.addressU, floorIndex(x), l.w), address(s.addressV, floorIndex(y), l.h),
-                       l.volume ? address(s.addressW, floorIndex(z), l.d) : 0, ref);
-    int64_t x0, y0, z0 = 0;
-    float ax, ay, az = 0.0f;
-    linearTaps(x, x0, ax);
-    linearTaps(y, y0, ay);
-    if (l.volume) linearTaps(z, z0, az);
-    // Each axis addressed once for its two taps.
-    const int32_t xa = address(s.addressU, x0, l.w), xb = address(s.addressU, x0 + 1, l.w);
-    const int32_t ya = address(s.addressV, y0, l.h), yb = address(s.addressV, y0 + 1, l.h);
+        return l.texel(nearestTap(s.addressU, x, l.w), nearestTap(s.addressV, y, l.h),
+                       l.volume ? nearestTap(s.addressW, z, l.d) : 0, ref);
+    const AxisTaps tx = linearTaps(s.addressU, x, l.w), ty = linearTaps(s.addressV, y, l.h);
+    const AxisTaps tz = l.volume ? linearTaps(s.addressW, z, l.d) : AxisTaps{0, 0, 0.0f};
+    const float ax = tx.weight, ay = ty.weight, az = tz.weight;
     Rgba4 r{};
     for (int dz = 0; dz < (l.volume ? 2 : 1); ++dz) {
-        const int32_t za = l.volume ? address(s.addressW, z0 + dz, l.d) : 0;
-        const Rgba4 a = l.texel(xa, ya, za, ref), b = l.texel(xb, ya, za, ref);
-        const Rgba4 c = l.texel(xa, yb, za, ref), d = l.texel(xb, yb, za, ref);
+        const int32_t za = dz ? tz.second : tz.first;
+        const Rgba4 a = l.texel(tx.first, ty.first, za, ref), b = l.texel(tx.second, ty.first, za, ref);
+        const Rgba4 c = l.texel(tx.first, ty.second, za, ref), d = l.texel(tx.second, ty.second, za, ref);
         const float wz = l.volume ? (dz ? az : 1.0f - az) : 1.0f;
         for (int ch = 0; ch < 4; ++ch) {
             const float top = a.c[ch] + (b.c[ch] - a.c[ch]) * ax;
@@ -208,16 +213,13 @@ void footprint(const Level &l, D3DTEXTUREFILTERTYPE filter, float u, float v, Fo
     const SamplerState &s = l.sampler;
     const float x = u * float(l.w), y = v * float(l.h);
     if (filter != D3DTEXF_LINEAR) {
-        f.setPoint(i, l.stored(address(s.addressU, floorIndex(x), l.w), address(s.addressV, floorIndex(y), l.h)));
+        f.setPoint(i, l.stored(nearestTap(s.addressU, x, l.w), nearestTap(s.addressV, y, l.h)));
         return;
     }
-    int64_t x0, y0;
-    linearTaps(x, x0, f.ax[i]);
-    linearTaps(y, y0, f.ay[i]);
-    const int32_t xa = address(s.addressU, x0, l.w), xb = address(s.addressU, x0 + 1, l.w);
-    const int32_t ya = address(s.addressV, y0, l.h), yb = address(s.addressV, y0 + 1, l.h);
-    f.texel[0][i] = l.stored(xa, ya), f.texel[1][i] = l.stored(xb, ya);
-    f.texel[2][i] = l.stored(xa, yb), f.texel[3][i] = l.stored(xb, yb);
+    const AxisTaps tx = linearTaps(s.addressU, x, l.w), ty = linearTaps(s.addressV, y, l.h);
+    f.ax[i] = tx.weight, f.ay[i] = ty.weight;
+    f.texel[0][i] = l.stored(tx.first, ty.first), f.texel[1][i] = l.stored(tx.second, ty.first);
+    f.texel[2][i] = l.stored(tx.first, ty.second), f.texel[3][i] = l.stored(tx.second, ty.second);
 }
 
 // The footprints filtered, channel by channel over the batch: loops the compiler puts on
