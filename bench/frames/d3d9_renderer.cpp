@@ -66,8 +66,8 @@ public:
         d_->BeginScene();
         if (s_.kind == Kind::KeyChanges && f % 50 == 0) changeKey(f / 50);
         if (s_.kind == Kind::Lit || s_.kind == Kind::KeyChanges || s_.kind == Kind::Textured) {
-            float w[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-            if (s_.turning) worldOf(f, w);
+            float w[16];
+            worldOf(s_, f, w);
             const D3DMATRIX world = matrix(w);
             d_->SetTransform(D3DTS_WORLD, &world);
             if (ib_) d_->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 0, UINT(s_.vertices.size()), 0,

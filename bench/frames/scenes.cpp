@@ -63,8 +63,12 @@ void sphere(Scene &s, int stacks, int slices)
 
 } // namespace
 
-void worldOf(int frame, float out[16])
+void worldOf(const Scene &scene, int frame, float out[16])
 {
+    if (!scene.turning) {
+        identity(out);
+        return;
+    }
     const float a = float(frame) * 0.02f, c = std::cos(a), s = std::sin(a);
     const float m[16] = {1, 0, 0, 0, 0, c, s, 0, 0, -s, c, 0, 0, 0, 0, 1};
     for (int i = 0; i < 16; ++i) out[i] = m[i];

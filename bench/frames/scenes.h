@@ -57,8 +57,9 @@ struct Scene {
     bool turning = true;
 };
 
-// The world matrix of frame f of a lit scene (a rotation about x, as the Lights tutorial).
-void worldOf(int frame, float out[16]);
+// The world matrix of frame f of a scene: a rotation about x (as the Lights tutorial) if
+// the scene turns, else the identity.
+void worldOf(const Scene &scene, int frame, float out[16]);
 
 Scene lightsScene(int width, int height);
 Scene manyLightsScene();

@@ -60,8 +60,8 @@ public:
         glClearDepth(1.0);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         if (s_.kind == Kind::Lit || s_.kind == Kind::Textured) {
-            float world[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, worldView[16];
-            if (s_.turning) worldOf(f, world);
+            float world[16], worldView[16];
+            worldOf(s_, f, world);
             multiply(world, s_.view, worldView);
             glMatrixMode(GL_MODELVIEW);
             glLoadMatrixf(worldView); // D3D's row-major rows are GL's column-major columns
