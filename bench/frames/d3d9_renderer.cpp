@@ -19,9 +19,21 @@ struct TlVertex {
 struct TexturedVertex {
     float x, y, z;
     DWORD color;
+    float u, v, u2, v2; // the second set only with a light map (TEX2)
+};
+
+struct SpriteVertex {
+    float x, y, z, rhw;
+    DWORD color;
     float u, v;
 };
-const DWORD kTexturedFvf = D3DFVF_XYZ | D3DFVF_DIFFUSE | D3DFVF_TEX1;
+
+DWORD asDword(float f)
+{
+    DWORD d;
+    std::memcpy(&d, &f, 4);
+    return d;
+}
 
 D3DCOLORVALUE value(const float c[4]) { return {c[0], c[1], c[2], c[3]}; }
 
@@ -51,12 +63,13 @@ public:
                                         nullptr);
         if (s.kind == Kind::Lit || s.kind == Kind::KeyChanges) setUpLit();
         else if (s.kind == Kind::Textured) setUpTextured();
+        else if (s.kind == Kind::Sprites) setUpSprites();
         else setUpQuads(s.kind == Kind::Fill ? fillQuads(s) : drawCallQuads(s));
     }
 
     ~D3D9Renderer() override
     {
-        for (IUnknown *o : std::initializer_list<IUnknown *>{texture_, vb_, ib_, copy_, d_, d3d_})
+        for (IUnknown *o : std::initializer_list<IUnknown *>{texture_, lightMap_, vb_, ib_, copy_, d_, d3d_})
             if (o) o->Release();
     }
 
@@ -73,6 +86,8 @@ public:
             if (ib_) d_->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 0, UINT(s_.vertices.size()), 0,
                                               UINT(s_.indices.size() / 3));
             else d_->DrawPrimitive(D3DPT_TRIANGLESTRIP, 0, UINT(s_.vertices.size() - 2));
+        } else if (s_.kind == Kind::Sprites) {
+            d_->DrawIndexedPrimitive(D3DPT_TRIANGLELIST, 0, 0, UINT(s_.sprites.size()), 0, UINT(s_.indices.size() / 3));
         } else if (s_.kind == Kind::Fill && s_.userPointers) {
             for (int k = 0; k < s_.quads; ++k)
                 d_->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, &corners_[size_t(4 * k)], sizeof(TlVertex));
@@ -125,28 +140,43 @@ private:
         d_->SetRenderState(D3DRS_CULLMODE, s_.indices.empty() ? D3DCULL_NONE : D3DCULL_CCW);
     }
 
-    void setUpTextured()
+    // A texture of the scene's, all its levels filled.
+    IDirect3DTexture9 *makeTexture(const Texture &t)
     {
-        const UINT bytes = UINT(s_.vertices.size() * sizeof(TexturedVertex));
-        d_->CreateVertexBuffer(bytes, D3DUSAGE_WRITEONLY, kTexturedFvf, D3DPOOL_MANAGED, &vb_, nullptr);
-        TexturedVertex *p = nullptr;
-        vb_->Lock(0, 0, reinterpret_cast<void **>(&p), 0);
-        for (const Vertex &v : s_.vertices) *p++ = {v.x, v.y, v.z, v.color, v.u, v.v};
-        vb_->Unlock();
-        setUpIndices();
-        d_->SetStreamSource(0, vb_, 0, sizeof(TexturedVertex));
-        d_->SetFVF(kTexturedFvf);
-        setUpCamera();
-        const UINT size = UINT(s_.textureSize), levels = UINT(s_.texture.size());
-        d_->CreateTexture(size, size, levels, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, &texture_, nullptr);
+        IDirect3DTexture9 *out = nullptr;
+        const UINT levels = UINT(t.levels.size());
+        if (FAILED(d_->CreateTexture(UINT(t.size), UINT(t.size), levels, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, &out, nullptr)))
+            throw std::runtime_error("no texture");
         for (UINT l = 0; l < levels; ++l) {
             D3DLOCKED_RECT lr;
-            texture_->LockRect(l, &lr, nullptr, 0);
-            const UINT w = std::max(1u, size >> l);
+            out->LockRect(l, &lr, nullptr, 0);
+            const UINT w = std::max(1u, UINT(t.size) >> l);
             for (UINT y = 0; y < w; ++y)
-                std::memcpy(static_cast<uint8_t *>(lr.pBits) + size_t(y) * lr.Pitch, &s_.texture[l][size_t(y) * w], w * 4);
-            texture_->UnlockRect(l);
+                std::memcpy(static_cast<uint8_t *>(lr.pBits) + size_t(y) * lr.Pitch, &t.levels[l][size_t(y) * w], w * 4);
+            out->UnlockRect(l);
         }
+        return out;
+    }
+
+    void setUpTextured()
+    {
+        const bool twoStages = !s_.lightMap.levels.empty();
+        const DWORD fvf = D3DFVF_XYZ | D3DFVF_DIFFUSE | (twoStages ? D3DFVF_TEX2 : D3DFVF_TEX1);
+        const UINT stride = twoStages ? sizeof(TexturedVertex) : sizeof(TexturedVertex) - 8;
+        d_->CreateVertexBuffer(UINT(s_.vertices.size() * stride), D3DUSAGE_WRITEONLY, fvf, D3DPOOL_MANAGED, &vb_, nullptr);
+        uint8_t *p = nullptr;
+        vb_->Lock(0, 0, reinterpret_cast<void **>(&p), 0);
+        for (const Vertex &v : s_.vertices) {
+            const TexturedVertex t = {v.x, v.y, v.z, v.color, v.u, v.v, v.u2, v.v2};
+            std::memcpy(p, &t, stride);
+            p += stride;
+        }
+        vb_->Unlock();
+        setUpIndices();
+        d_->SetStreamSource(0, vb_, 0, stride);
+        d_->SetFVF(fvf);
+        setUpCamera();
+        texture_ = makeTexture(s_.texture);
         d_->SetTexture(0, texture_);
         d_->SetRenderState(D3DRS_LIGHTING, FALSE);
         d_->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_MODULATE);
@@ -156,6 +186,58 @@ private:
         d_->SetSamplerState(0, D3DSAMP_MINFILTER, D3DTEXF_LINEAR);
         d_->SetSamplerState(0, D3DSAMP_MAGFILTER, D3DTEXF_LINEAR);
         d_->SetSamplerState(0, D3DSAMP_MIPFILTER, s_.trilinear ? D3DTEXF_LINEAR : D3DTEXF_NONE);
+        if (twoStages) {
+            lightMap_ = makeTexture(s_.lightMap);
+            d_->SetTexture(1, lightMap_);
+            d_->SetTextureStageState(1, D3DTSS_COLOROP, D3DTOP_MODULATE);
+            d_->SetTextureStageState(1, D3DTSS_COLORARG1, D3DTA_TEXTURE);
+            d_->SetTextureStageState(1, D3DTSS_COLORARG2, D3DTA_CURRENT);
+            d_->SetTextureStageState(1, D3DTSS_ALPHAOP, D3DTOP_SELECTARG1);
+            d_->SetTextureStageState(1, D3DTSS_ALPHAARG1, D3DTA_CURRENT);
+            d_->SetTextureStageState(1, D3DTSS_TEXCOORDINDEX, 1);
+            d_->SetSamplerState(1, D3DSAMP_MINFILTER, D3DTEXF_LINEAR);
+            d_->SetSamplerState(1, D3DSAMP_MAGFILTER, D3DTEXF_LINEAR);
+        }
+        if (s_.fog != Fog::None) {
+            d_->SetRenderState(D3DRS_FOGENABLE, TRUE);
+            d_->SetRenderState(D3DRS_FOGCOLOR, s_.fogColor);
+            const bool vertex = s_.fog == Fog::VertexLinear;
+            d_->SetRenderState(D3DRS_FOGVERTEXMODE, vertex ? D3DFOG_LINEAR : D3DFOG_NONE);
+            d_->SetRenderState(D3DRS_FOGTABLEMODE, vertex ? D3DFOG_NONE : D3DFOG_EXP2);
+            d_->SetRenderState(D3DRS_FOGSTART, asDword(s_.fogStart));
+            d_->SetRenderState(D3DRS_FOGEND, asDword(s_.fogEnd));
+            d_->SetRenderState(D3DRS_FOGDENSITY, asDword(s_.fogDensity));
+        }
+    }
+
+    void setUpSprites()
+    {
+        std::vector<SpriteVertex> v;
+        for (const SpriteCorner &c : s_.sprites) v.push_back({c.x, c.y, 0.5f, 1.0f, c.color, c.u, c.v});
+        const DWORD fvf = D3DFVF_XYZRHW | D3DFVF_DIFFUSE | D3DFVF_TEX1;
+        d_->CreateVertexBuffer(UINT(v.size() * sizeof(SpriteVertex)), D3DUSAGE_WRITEONLY, fvf, D3DPOOL_MANAGED, &vb_,
+                               nullptr);
+        void *p = nullptr;
+        vb_->Lock(0, 0, &p, 0);
+        std::memcpy(p, v.data(), v.size() * sizeof(SpriteVertex));
+        vb_->Unlock();
+        setUpIndices();
+        d_->SetStreamSource(0, vb_, 0, sizeof(SpriteVertex));
+        d_->SetFVF(fvf);
+        texture_ = makeTexture(s_.texture);
+        d_->SetTexture(0, texture_);
+        d_->SetSamplerState(0, D3DSAMP_MINFILTER, D3DTEXF_LINEAR);
+        d_->SetSamplerState(0, D3DSAMP_MAGFILTER, D3DTEXF_LINEAR);
+        d_->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_MODULATE);
+        d_->SetTextureStageState(0, D3DTSS_ALPHAOP, D3DTOP_MODULATE); // both take TEXTURE and DIFFUSE by default
+        d_->SetRenderState(D3DRS_ZENABLE, FALSE);
+        d_->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+        d_->SetRenderState(D3DRS_ALPHATESTENABLE, TRUE);
+        d_->SetRenderState(D3DRS_ALPHAREF, 32);
+        d_->SetRenderState(D3DRS_ALPHAFUNC, D3DCMP_GREATER);
+        d_->SetRenderState(D3DRS_ALPHABLENDENABLE, TRUE);
+        d_->SetRenderState(D3DRS_SRCBLEND, D3DBLEND_SRCALPHA);
+        d_->SetRenderState(D3DRS_DESTBLEND, D3DBLEND_INVSRCALPHA);
     }
 
     void setUpLit()
@@ -230,7 +312,7 @@ private:
     IDirect3DVertexBuffer9 *vb_ = nullptr;
     IDirect3DIndexBuffer9 *ib_ = nullptr;
     IDirect3DSurface9 *copy_ = nullptr;
-    IDirect3DTexture9 *texture_ = nullptr;
+    IDirect3DTexture9 *texture_ = nullptr, *lightMap_ = nullptr;
     std::vector<TlVertex> corners_; // the quads' vertices, for DrawPrimitiveUP
 };
 

@@ -2,7 +2,8 @@
 // and GL-on-llvmpipe (OSMesa), in alternating rounds, medians and the ratios printed and
 // written to JSON; the images compared with GL's; this machine's write bandwidth and the
 // floor it sets for a 1080p frame; the Vulkan backend's first frame with a cold and a
-// warm shader cache.
+// warm shader cache; and each scene's peak resident memory on each implementation, each
+// drawn in a process of its own (bench_profile, bench_gl_profile).
 //
 //   bench_frames [--rounds N] [--frames N] [--out results.json] [--filter TEXT] [--images DIR]
 #include "frames/renderer.h"
@@ -66,6 +67,24 @@ double writeBandwidth()
     return median(rates);
 }
 
+// Peak resident memory, in MB, of a scene drawn 10 frames by one implementation in a
+// process of its own: bench_profile (ours) or bench_gl_profile (GL), beside this program,
+// each linked only with its own implementation; -1 if that failed.
+double peakResidentMb(const std::string &scene, const std::string &implementation)
+{
+    const std::filesystem::path dir = std::filesystem::read_symlink("/proc/self/exe").parent_path();
+    const std::string command = implementation == "gl"
+                                    ? "'" + (dir / "bench_gl_profile").string() + "' '" + scene + "' 10"
+                                    : "'" + (dir / "bench_profile").string() + "' '" + scene + "' 10 " + implementation;
+    FILE *child = popen(command.c_str(), "r");
+    if (!child) return -1;
+    double mb = -1;
+    char line[512];
+    while (std::fgets(line, sizeof line, child))
+        if (const char *p = std::strstr(line, "peak resident ")) mb = std::atof(p + 14);
+    return pclose(child) == 0 ? mb : -1;
+}
+
 struct Agreement {
     int maxDiff = 0;
     double percentOver2 = 0;
@@ -117,15 +136,15 @@ int main(int argc, char **argv)
         else images = argv[i + 1];
     }
     setenv("D3D9EMU_HEADLESS", "1", 1);
-    const std::vector<Scene> scenes = allScenes();
     const double bandwidth = writeBandwidth();
     std::printf("write bandwidth: %.2f GB/s (median of 7 memsets of 256 MiB)\n", bandwidth);
-    std::printf("%-28s %10s %10s %10s %8s %8s %6s %6s\n", "scene", "cpu ms", "vulkan ms", "GL ms", "GL/cpu",
-                "GL/vk", "cpu~GL", "vk~GL");
+    std::printf("%-30s %9s %9s %9s %7s %7s %6s %6s %7s %7s %7s\n", "scene", "cpu ms", "vulkan ms", "GL ms", "GL/cpu",
+                "GL/vk", "cpu~GL", "vk~GL", "cpu MB", "vk MB", "GL MB");
     std::string json = "{\n  \"write_bandwidth_gb_s\": " + std::to_string(bandwidth) + ",\n  \"scenes\": [\n";
     bool firstScene = true;
-    for (const Scene &s : scenes) {
-        if (s.name.find(filter) == std::string::npos) continue;
+    for (const SceneMaker &maker : allScenes()) {
+        if (maker.name.find(filter) == std::string::npos) continue;
+        const Scene s = makeScene(maker);
         if (s.kind == Kind::KeyChanges) {
             // Frame-time stability: every frame timed once, from a fresh device, so that each
             // new key costs what it costs the first time. Vulkan: each key's shaders compiled
@@ -216,15 +235,20 @@ int main(int argc, char **argv)
             writePpm(px[2], s.width, s.height, images + "/" + s.name + "_gl.ppm");
         }
         const double mc = median(t[0]), mv = median(t[1]), mg = median(t[2]);
-        std::printf("%-28s %10.3f %10.3f %10.3f %8.2f %8.2f %6d %6d\n", s.name.c_str(), mc, mv, mg, mg / mc, mg / mv,
-                    gc.maxDiff, gv.maxDiff);
-        char line[640];
+        cpu.reset(), vulkan.reset(), gl.reset();
+        const double rc = peakResidentMb(s.name, "cpu"), rv = peakResidentMb(s.name, "vulkan"),
+                     rg = peakResidentMb(s.name, "gl");
+        std::printf("%-30s %9.3f %9.3f %9.3f %7.2f %7.2f %6d %6d %7.1f %7.1f %7.1f\n", s.name.c_str(), mc, mv, mg, mg / mc,
+                    mg / mv, gc.maxDiff, gv.maxDiff, rc, rv, rg);
+        char line[800];
         std::snprintf(line, sizeof line,
                       "%s    {\"scene\": \"%s\", \"width\": %d, \"height\": %d, \"cpu_ms\": %.4f, \"vulkan_ms\": %.4f, "
                       "\"gl_ms\": %.4f, \"gl_over_cpu\": %.3f, \"gl_over_vulkan\": %.3f, \"cpu_max_diff_to_gl\": %d, "
-                      "\"vulkan_max_diff_to_gl\": %d}",
+                      "\"vulkan_max_diff_to_gl\": %d, \"cpu_percent_over_2_from_gl\": %.3f, "
+                      "\"vulkan_percent_over_2_from_gl\": %.3f, \"cpu_peak_rss_mb\": %.1f, \"vulkan_peak_rss_mb\": %.1f, "
+                      "\"gl_peak_rss_mb\": %.1f}",
                       firstScene ? "" : ",\n", s.name.c_str(), s.width, s.height, mc, mv, mg, mg / mc, mg / mv,
-                      gc.maxDiff, gv.maxDiff);
+                      gc.maxDiff, gv.maxDiff, gc.percentOver2, gv.percentOver2, rc, rv, rg);
         json += line;
         firstScene = false;
         if (s.name == "lights_1920x1080") {
@@ -241,9 +265,10 @@ int main(int argc, char **argv)
     const std::string cache = "/tmp/d3d9emu-bench-cache-" + std::to_string(getpid());
     setenv("XDG_CACHE_HOME", cache.c_str(), 1);
     double firstFrame[2];
+    const Scene lights = lightsScene(640, 480);
     for (int run = 0; run < 2; ++run) {
         const auto t0 = Clock::now();
-        auto r = makeOurs(lightsScene(640, 480), "vulkan");
+        auto r = makeOurs(lights, "vulkan");
         r->frame(0);
         firstFrame[run] = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     }

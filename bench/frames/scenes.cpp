@@ -77,7 +77,6 @@ void worldOf(const Scene &scene, int frame, float out[16])
 Scene lightsScene(int width, int height)
 {
     Scene s;
-    s.name = "lights_" + std::to_string(width) + "x" + std::to_string(height);
     s.width = width, s.height = height;
     for (int i = 0; i < 50; ++i) { // the tutorial's cylinder
         const float t = 2 * kPi * float(i) / 49, x = std::sin(t), z = std::cos(t);
@@ -93,7 +92,6 @@ Scene lightsScene(int width, int height)
 Scene manyLightsScene()
 {
     Scene s;
-    s.name = "many_lights_200k";
     s.width = 1280, s.height = 720;
     sphere(s, 300, 664); // 301 x 665 = 200,165 vertices
     tutorialCamera(s);
@@ -116,10 +114,9 @@ Scene manyLightsScene()
 namespace {
 
 // A scene of pre-transformed quads: no camera, no lights.
-Scene quadScene(const std::string &name, Kind kind, int width, int height, int quads)
+Scene quadScene(Kind kind, int width, int height, int quads)
 {
     Scene s;
-    s.name = name;
     s.kind = kind;
     s.width = width, s.height = height;
     s.quads = quads;
@@ -135,7 +132,6 @@ Scene quadScene(const std::string &name, Kind kind, int width, int height, int q
 Scene keyChangeScene()
 {
     Scene s = manyLightsScene();
-    s.name = "key_changes_every_50_frames";
     s.kind = Kind::KeyChanges;
     s.width = 640, s.height = 480;
     s.vertices.clear();
@@ -144,20 +140,41 @@ Scene keyChangeScene()
     return s;
 }
 
-Scene fillScene() { return quadScene("fill_8_blended_quads_1080p", Kind::Fill, 1920, 1080, 8); }
+Scene fillScene() { return quadScene(Kind::Fill, 1920, 1080, 8); }
 
 // The fill scene as HUDs, fades and particle systems draw it: a DrawPrimitiveUP a quad.
 Scene fillUpScene()
 {
-    Scene s = quadScene("fill_8_blended_quads_1080p_up", Kind::Fill, 1920, 1080, 8);
+    Scene s = quadScene(Kind::Fill, 1920, 1080, 8);
     s.userPointers = true;
     return s;
 }
 
 namespace {
 
-// A 256x256 texture and its mip levels (2x2 box filter): soft rings over a fine grid, so
-// that both level selection and filtering show in the picture.
+// Level 0's mip levels by a 2x2 box filter, down to 1x1.
+void addMipLevels(Texture &t)
+{
+    for (int size = t.size / 2; size >= 1; size /= 2) {
+        const std::vector<uint32_t> &up = t.levels.back();
+        std::vector<uint32_t> down(size_t(size) * size);
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) {
+                uint32_t out = 0;
+                for (int shift = 0; shift < 32; shift += 8) {
+                    uint32_t sum = 0;
+                    for (int k = 0; k < 4; ++k)
+                        sum += up[size_t(2 * y + k / 2) * (2 * size) + 2 * x + k % 2] >> shift & 0xFF;
+                    out |= (sum + 2) / 4 << shift;
+                }
+                down[size_t(y) * size + x] = out;
+            }
+        t.levels.push_back(down);
+    }
+}
+
+// A 256x256 texture (and its mip levels, for a trilinear filter): soft rings over a fine
+// grid, so that both level selection and filtering show in the picture.
 void ringTexture(Scene &s, bool trilinear)
 {
     const int n = 256;
@@ -171,25 +188,9 @@ void ringTexture(Scene &s, bool trilinear)
                            b = uint32_t(x) * 255 / (n - 1);
             level[size_t(y) * n + x] = 0xFF000000u | r << 16 | g << 8 | b;
         }
-    s.textureSize = n;
+    s.texture = {{level}, n};
     s.trilinear = trilinear;
-    s.texture.push_back(level);
-    for (int size = n / 2; trilinear && size >= 1; size /= 2) {
-        const std::vector<uint32_t> &up = s.texture.back();
-        std::vector<uint32_t> down(size_t(size) * size);
-        for (int y = 0; y < size; ++y)
-            for (int x = 0; x < size; ++x) {
-                uint32_t out = 0;
-                for (int shift = 0; shift < 32; shift += 8) {
-                    uint32_t sum = 0;
-                    for (int k = 0; k < 4; ++k)
-                        sum += up[size_t(2 * y + k / 2) * (2 * size) + 2 * x + k % 2] >> shift & 0xFF;
-                    out |= (sum + 2) / 4 << shift;
-                }
-                down[size_t(y) * size + x] = out;
-            }
-        s.texture.push_back(down);
-    }
+    if (trilinear) addMipLevels(s.texture);
 }
 
 } // namespace
@@ -199,7 +200,6 @@ void ringTexture(Scene &s, bool trilinear)
 Scene texturesScene()
 {
     Scene s = lightsScene(640, 480);
-    s.name = "textures_640x480";
     s.kind = Kind::Textured;
     s.lights.clear();
     ringTexture(s, true);
@@ -210,7 +210,6 @@ Scene texturesScene()
 Scene texturedQuadScene()
 {
     Scene s;
-    s.name = "textured_quad_1080p";
     s.kind = Kind::Textured;
     s.width = 1920, s.height = 1080;
     identity(s.view);
@@ -230,7 +229,6 @@ Scene texturedQuadScene()
 Scene texturedMeshScene()
 {
     Scene s = lightsScene(1280, 720);
-    s.name = "textured_mesh_100k";
     s.kind = Kind::Textured;
     s.lights.clear();
     s.vertices.clear();
@@ -239,13 +237,95 @@ Scene texturedMeshScene()
     return s;
 }
 
-std::vector<Scene> allScenes()
+Scene drawCallScene() { return quadScene(Kind::DrawCalls, 1280, 720, 10000); }
+
+// A light map's kind of texture: 64x64 grey, soft bright patches on a dim ground.
+Texture lightMapTexture()
 {
-    return {lightsScene(640, 480), lightsScene(1920, 1080), manyLightsScene(), fillScene(), fillUpScene(),
-            drawCallScene(), texturesScene(), texturedQuadScene(), texturedMeshScene(), keyChangeScene()};
+    const int n = 64;
+    Texture t{{std::vector<uint32_t>(size_t(n) * n)}, n};
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            const float a = std::sin(float(x) * 2 * kPi / n), b = std::cos(float(y) * 4 * kPi / n);
+            const uint32_t l = uint32_t(70 + 92 * (1 + a * b));
+            t.levels[0][size_t(y) * n + x] = 0xFF000000u | l << 16 | l << 8 | l;
+        }
+    return t;
 }
 
-Scene drawCallScene() { return quadScene("draw_calls_10000", Kind::DrawCalls, 1280, 720, 10000); }
+// The Textures scene with a light map on the second stage, as level geometry has it: its
+// own coordinates, twice round the cylinder and once up it.
+Scene multitextureScene()
+{
+    Scene s = texturesScene();
+    s.lightMap = lightMapTexture();
+    for (Vertex &v : s.vertices) v.u2 = 2 * v.u, v.v2 = v.v;
+    return s;
+}
+
+// The Textures scene in fog: linear vertex fog from 3 to 8 units of camera depth, or
+// exponential-squared table (pixel) fog of density 0.15.
+Scene fogScene(Fog fog)
+{
+    Scene s = texturesScene();
+    s.fog = fog;
+    s.fogStart = 3, s.fogEnd = 8, s.fogDensity = 0.15f;
+    return s;
+}
+
+// Particles as ID3DXSprite or a particle system draws them: 3000 pre-transformed 40x40
+// quads at 1280x720 from a soft round texture, their alpha tested (ALPHAREF 32, GREATER)
+// and blended over each other, all in one indexed draw.
+Scene spritesScene()
+{
+    Scene s = quadScene(Kind::Sprites, 1280, 720, 3000);
+    const int n = 64;
+    s.texture = {{std::vector<uint32_t>(size_t(n) * n)}, n};
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            const float dx = (float(x) + 0.5f) / n * 2 - 1, dy = (float(y) + 0.5f) / n * 2 - 1;
+            const float r = std::sqrt(dx * dx + dy * dy), a = r >= 1 ? 0 : (1 - r) * (1 - r);
+            const uint32_t white = uint32_t(160 + 95 * (1 - std::min(r, 1.0f)));
+            s.texture.levels[0][size_t(y) * n + x] = uint32_t(255 * a) << 24 | white << 16 | white << 8 | white;
+        }
+    uint32_t seed = 12345;
+    auto next = [&seed] { return seed = seed * 1664525u + 1013904223u; };
+    for (int i = 0; i < s.quads; ++i) {
+        // Edges a quarter pixel off the pixel centres, where D3D's and GL's fill rules agree.
+        const float x0 = float((next() >> 8) % 1240) + 0.25f, y0 = float((next() >> 8) % 680) + 0.25f;
+        const float x1 = x0 + 40, y1 = y0 + 40;
+        const uint32_t c = (0x60u + (next() >> 24 & 0x9F)) << 24 | (next() >> 8 & 0x00FFFFFFu) | 0x00404040u;
+        const uint32_t first = uint32_t(s.sprites.size());
+        s.sprites.insert(s.sprites.end(), {{x0, y0, c, 0, 0}, {x1, y0, c, 1, 0}, {x0, y1, c, 0, 1}, {x1, y1, c, 1, 1}});
+        s.indices.insert(s.indices.end(), {first, first + 1, first + 2, first + 2, first + 1, first + 3});
+    }
+    return s;
+}
+
+std::vector<SceneMaker> allScenes()
+{
+    return {{"lights_640x480", [] { return lightsScene(640, 480); }},
+            {"lights_1920x1080", [] { return lightsScene(1920, 1080); }},
+            {"many_lights_200k", manyLightsScene},
+            {"fill_8_blended_quads_1080p", fillScene},
+            {"fill_8_blended_quads_1080p_up", fillUpScene},
+            {"draw_calls_10000", drawCallScene},
+            {"textures_640x480", texturesScene},
+            {"multitexture_640x480", multitextureScene},
+            {"fog_vertex_linear_640x480", [] { return fogScene(Fog::VertexLinear); }},
+            {"fog_table_exp2_640x480", [] { return fogScene(Fog::TableExp2); }},
+            {"sprites_alpha_test_blend_720p", spritesScene},
+            {"textured_quad_1080p", texturedQuadScene},
+            {"textured_mesh_100k", texturedMeshScene},
+            {"key_changes_every_50_frames", keyChangeScene}};
+}
+
+Scene makeScene(const SceneMaker &maker)
+{
+    Scene s = maker.make();
+    s.name = maker.name;
+    return s;
+}
 
 } // namespace bench
 

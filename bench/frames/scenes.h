@@ -14,6 +14,7 @@ struct Vertex {
     float nx, ny, nz;
     uint32_t color; // D3DCOLOR, used by the unlit scenes
     float u, v;     // texture coordinates, used by the textured scenes
+    float u2, v2;   // the light map's coordinates, used by the multitexture scene
 };
 
 struct Light {
@@ -34,6 +35,22 @@ enum class Kind {
     DrawCalls, // many small unlit quads, each its own draw with state changes between
     KeyChanges, // Lit, but every 50 frames the light count and lighting states change (ours only)
     Textured,   // one mesh, unlit, its texture MODULATE its white diffuse colour, depth-tested
+    Sprites,    // pre-transformed textured quads, alpha-tested and blended, one indexed draw
+};
+
+// A texture: its levels (ARGB, square, level 0 first).
+struct Texture {
+    std::vector<std::vector<uint32_t>> levels;
+    int size = 0;
+};
+
+enum class Fog { None, VertexLinear, TableExp2 };
+
+// A sprite's corner: x, y in D3D screen coordinates, its colour and texture coordinates.
+struct SpriteCorner {
+    float x, y;
+    uint32_t color;
+    float u, v;
 };
 
 struct Scene {
@@ -49,12 +66,20 @@ struct Scene {
     uint32_t ambient = 0x00202020;
     int quads = 0; // Fill: full-screen layers; DrawCalls: draws per frame
     bool userPointers = false; // Fill: each quad its own DrawPrimitiveUP (ours; GL draws from client arrays anyway)
-    // Textured: the texture's levels (ARGB, square, level 0 first: all of them with a
-    // trilinear filter, else level 0 bilinear), and whether the world turns with the frame.
-    std::vector<std::vector<uint32_t>> texture;
-    int textureSize = 0;
+    // Textured and Sprites: the texture (all its levels with a trilinear filter, else level 0
+    // bilinear), and whether the world turns with the frame.
+    Texture texture;
     bool trilinear = false;
     bool turning = true;
+    // Textured: a light map on a second stage, bilinear, MODULATE what the first stage gave,
+    // from the second coordinate set (none when it has no levels); and fog, coloured
+    // fogColor: linear per vertex from fogStart to fogEnd, or exp2 per pixel of fogDensity.
+    Texture lightMap;
+    Fog fog = Fog::None;
+    uint32_t fogColor = 0xFF8090A0u;
+    float fogStart = 0, fogEnd = 1, fogDensity = 0;
+    // Sprites: the quads' corners, four a sprite, drawn as two triangles each of `indices`.
+    std::vector<SpriteCorner> sprites;
 };
 
 // The world matrix of frame f of a scene: a rotation about x (as the Lights tutorial) if
@@ -70,7 +95,18 @@ Scene fillUpScene();
 Scene texturesScene();
 Scene texturedQuadScene();
 Scene texturedMeshScene();
-// Every scene, in the order bench_frames runs them.
-std::vector<Scene> allScenes();
+Scene multitextureScene();
+Scene fogScene(Fog fog);
+Scene spritesScene();
+
+// Every scene by name, in the order bench_frames runs them, each made only when asked for
+// (a process measuring one scene's memory holds no other).
+struct SceneMaker {
+    std::string name;
+    Scene (*make)();
+};
+std::vector<SceneMaker> allScenes();
+// The scene a maker makes, under its name.
+Scene makeScene(const SceneMaker &maker);
 
 } // namespace bench

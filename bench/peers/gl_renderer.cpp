@@ -44,12 +44,13 @@ public:
         glViewport(0, 0, s.width, s.height);
         if (s.kind == Kind::Lit) setUpLit();
         else if (s.kind == Kind::Textured) setUpTextured();
+        else if (s.kind == Kind::Sprites) setUpSprites();
         else setUpQuads(s.kind == Kind::Fill ? fillQuads(s) : drawCallQuads(s));
     }
 
     ~GlRenderer() override
     {
-        if (texture_) glDeleteTextures(1, &texture_);
+        glDeleteTextures(2, textures_);
         OSMesaDestroyContext(context_);
     }
 
@@ -67,6 +68,8 @@ public:
             glLoadMatrixf(worldView); // D3D's row-major rows are GL's column-major columns
             if (s_.indices.empty()) glDrawArrays(GL_TRIANGLE_STRIP, 0, GLsizei(s_.vertices.size()));
             else glDrawElements(GL_TRIANGLES, GLsizei(s_.indices.size()), GL_UNSIGNED_INT, s_.indices.data());
+        } else if (s_.kind == Kind::Sprites) {
+            glDrawElements(GL_TRIANGLES, GLsizei(s_.indices.size()), GL_UNSIGNED_INT, s_.indices.data());
         } else if (s_.kind == Kind::Fill) {
             for (int k = 0; k < s_.quads; ++k) glDrawArrays(GL_TRIANGLE_STRIP, 4 * k, 4);
         } else {
@@ -109,30 +112,66 @@ private:
         }
     }
 
-    // The texture's levels as D3D's A8R8G8B8 (BGRA bytes), sampled by texture coordinates
-    // whose v = 0 is the first row, as D3D's; MODULATE with the vertex colour.
-    void setUpTextured()
+    // Texture unit `unit`: a texture's levels as D3D's A8R8G8B8 (BGRA bytes), sampled by
+    // texture coordinates whose v = 0 is the first row, as D3D's; MODULATE what came before.
+    void setUpTexture(int unit, const Texture &t, bool trilinear)
     {
-        setUpCamera();
-        glEnableClientState(GL_VERTEX_ARRAY);
-        glEnableClientState(GL_COLOR_ARRAY);
-        glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-        glVertexPointer(3, GL_FLOAT, sizeof(Vertex), &s_.vertices[0].x);
-        glColorPointer(GL_BGRA, GL_UNSIGNED_BYTE, sizeof(Vertex), &s_.vertices[0].color);
-        glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), &s_.vertices[0].u);
-        glGenTextures(1, &texture_);
-        glBindTexture(GL_TEXTURE_2D, texture_);
-        for (size_t l = 0; l < s_.texture.size(); ++l) {
-            const GLsizei w = std::max(1, s_.textureSize >> l);
-            glTexImage2D(GL_TEXTURE_2D, GLint(l), GL_RGBA8, w, w, 0, GL_BGRA, GL_UNSIGNED_BYTE, s_.texture[l].data());
+        glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+        glGenTextures(1, &textures_[unit]);
+        glBindTexture(GL_TEXTURE_2D, textures_[unit]);
+        for (size_t l = 0; l < t.levels.size(); ++l) {
+            const GLsizei w = std::max(1, t.size >> l);
+            glTexImage2D(GL_TEXTURE_2D, GLint(l), GL_RGBA8, w, w, 0, GL_BGRA, GL_UNSIGNED_BYTE, t.levels[l].data());
         }
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(s_.texture.size() - 1));
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, s_.trilinear ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(t.levels.size() - 1));
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, trilinear ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
         glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
         glEnable(GL_TEXTURE_2D);
+    }
+
+    void setUpTextured()
+    {
+        setUpCamera();
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glVertexPointer(3, GL_FLOAT, sizeof(Vertex), &s_.vertices[0].x);
+        glColorPointer(GL_BGRA, GL_UNSIGNED_BYTE, sizeof(Vertex), &s_.vertices[0].color);
+        const bool twoStages = !s_.lightMap.levels.empty();
+        for (int unit = 0; unit < (twoStages ? 2 : 1); ++unit) {
+            glClientActiveTexture(GLenum(GL_TEXTURE0 + unit));
+            glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+            glTexCoordPointer(2, GL_FLOAT, sizeof(Vertex), unit ? &s_.vertices[0].u2 : &s_.vertices[0].u);
+            setUpTexture(unit, unit ? s_.lightMap : s_.texture, unit ? false : s_.trilinear);
+        }
+        if (s_.fog != Fog::None) { // eye-space depth, as D3D's vertex fog and its w-based table fog
+            glEnable(GL_FOG);
+            float c[4];
+            color(s_.fogColor, c);
+            glFogfv(GL_FOG_COLOR, c);
+            glFogi(GL_FOG_MODE, s_.fog == Fog::VertexLinear ? GL_LINEAR : GL_EXP2);
+            glFogf(GL_FOG_START, s_.fogStart);
+            glFogf(GL_FOG_END, s_.fogEnd);
+            glFogf(GL_FOG_DENSITY, s_.fogDensity);
+        }
+    }
+
+    void setUpSprites()
+    {
+        screenProjection();
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+        glVertexPointer(2, GL_FLOAT, sizeof(SpriteCorner), &s_.sprites[0].x);
+        glColorPointer(GL_BGRA, GL_UNSIGNED_BYTE, sizeof(SpriteCorner), &s_.sprites[0].color);
+        glTexCoordPointer(2, GL_FLOAT, sizeof(SpriteCorner), &s_.sprites[0].u);
+        setUpTexture(0, s_.texture, false);
+        glEnable(GL_ALPHA_TEST);
+        glAlphaFunc(GL_GREATER, 32.0f / 255);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     }
 
     void setUpLit()
@@ -178,15 +217,20 @@ private:
         }
     }
 
-    void setUpQuads(const std::vector<Corner> &corners)
+    // D3D screen coordinates, pixel centres at integers, y down.
+    void screenProjection()
     {
-        corners_ = corners;
         glMatrixMode(GL_PROJECTION);
-        // D3D screen coordinates, pixel centres at integers, y down.
         glLoadIdentity();
         glOrtho(-0.5, s_.width - 0.5, s_.height - 0.5, -0.5, -1, 1);
         glMatrixMode(GL_MODELVIEW);
         glLoadIdentity();
+    }
+
+    void setUpQuads(const std::vector<Corner> &corners)
+    {
+        corners_ = corners;
+        screenProjection();
         glEnableClientState(GL_VERTEX_ARRAY);
         glEnableClientState(GL_COLOR_ARRAY);
         glVertexPointer(2, GL_FLOAT, sizeof(Corner), &corners_[0].x);
@@ -200,7 +244,7 @@ private:
     std::vector<uint32_t> buffer_;
     std::vector<Corner> corners_;
     OSMesaContext context_ = nullptr;
-    GLuint texture_ = 0;
+    GLuint textures_[2] = {};
 };
 
 } // namespace
