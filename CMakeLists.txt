@@ -43,6 +43,8 @@ install(TARGETS d3d9emu d3d9emu_win32 d3d9emu_win32_core EXPORT d3d9emuTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/d3d9emu-api)
+# The image module, opened by the library from its own directory (not linked: no export).
+install(TARGETS d3d9emu_images LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT d3d9emuTargets NAMESPACE d3d9emu:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/d3d9emu)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/d3d9emuConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/d3d9emuConfig.cmake

@@ -12,7 +12,7 @@ packages=(cmake ninja-build g++ pkg-config python3 libglm-dev libopenimageio-dev
           libgtest-dev libgmock-dev libbenchmark-dev mingw-w64-common libsdl2-dev xvfb x11-apps
           g++-mingw-w64-x86-64 clang libclang-rt-14-dev valgrind nlohmann-json3-dev python3-matplotlib
           libosmesa6-dev libvulkan-dev libvulkan1 mesa-vulkan-drivers glslang-dev spirv-tools vulkan-validationlayers
-          libfreetype-dev libfontconfig-dev fonts-liberation2 zlib1g-dev
+          libfreetype-dev libfontconfig-dev fonts-liberation2 zlib1g-dev libpng-dev time
           libmeshoptimizer-dev)
 
 install_missing() {

@@ -78,7 +78,20 @@ target_link_options(d3d9emu PRIVATE -Wl,-Bsymbolic-functions)
 # The static libraries linked in (glslang, SPIRV-Tools) stay inside: a program with its own
 # glslang or SPIRV-Tools must not meet ours.
 target_link_options(d3d9emu PRIVATE -Wl,--exclude-libs,ALL)
-target_link_libraries(d3d9emu PRIVATE glm::glm hwy::hwy SDL2::SDL2 PkgConfig::OIIO Threads::Threads ${CMAKE_DL_LIBS})
+target_link_libraries(d3d9emu PRIVATE glm::glm hwy::hwy SDL2::SDL2 Threads::Threads ${CMAKE_DL_LIBS})
+# Image files: OpenImageIO in a module of its own beside the library, opened when a program
+# first reads or writes one (present/image_codec.h says why).
+add_library(d3d9emu_images MODULE present/image_codec.cpp)
+target_include_directories(d3d9emu_images PRIVATE ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(d3d9emu_images PRIVATE -Wall -Wextra -fvisibility=hidden)
+target_link_libraries(d3d9emu_images PRIVATE PkgConfig::OIIO)
+set_target_properties(d3d9emu_images PROPERTIES OUTPUT_NAME d3d9emu-images PREFIX lib
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# A program linked with the library gets the module too.
+add_dependencies(d3d9emu d3d9emu_images)
+# PNG files (captures) are written by libpng without the module.
+find_package(PNG REQUIRED)
+target_link_libraries(d3d9emu PRIVATE PNG::PNG)
 # Text (ID3DXFont, GDI on surfaces): FreeType rasterises the face fontconfig matches to the name.
 pkg_check_modules(FONTS REQUIRED IMPORTED_TARGET freetype2 fontconfig)
 target_link_libraries(d3d9emu PRIVATE PkgConfig::FONTS)

@@ -184,6 +184,11 @@ foreach(golden lights vertices matrices textures textures_tci)
   set_tests_properties(vulkan_golden_${golden} PROPERTIES ENVIRONMENT "${vulkan_env}")
 endforeach()
 
+# OpenImageIO opened only for image files other than PNG writes; the Lights sample's peak memory.
+add_test(NAME image_module_on_demand
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/memory/image_module_on_demand.sh $<TARGET_FILE:lights>
+          ${PROJECT_BINARY_DIR}/samples/tutorials)
+
 # An outside program built against the installed library with pkg-config only.
 add_test(NAME installed_library_builds_outside_program
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install/outside_app.cpp)

@@ -1,147 +1,116 @@
-#include "present/image_file.h"
+// Image files through the image module (image_codec.h), opened on first use from the
+// directory this library was loaded from; PNG files, what frame captures and most saves
+// write, through libpng (FreeType loads it anyway), without the module.
+#include "present/image_codec.h"
 #include "util/log.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include <dlfcn.h>
+#include <png.h>
 
-#include <cstdio>
+#include <algorithm>
+#include <cctype>
 #include <cstring>
-#include <unistd.h>
-#include <vector>
 
 namespace d3d9emu {
 
-bool writeImageFile(const std::string &path, const uint8_t *pixels, uint32_t width, uint32_t height, int pitch,
-                    D3DFORMAT format, const char *fileType)
-{
-    const bool alpha = format == D3DFMT_A8R8G8B8;
-    const int channels = alpha ? 4 : 3;
-    std::vector<uint8_t> rgba(size_t(width) * height * channels);
-    for (uint32_t y = 0; y < height; ++y) {
-        const uint8_t *in = pixels + size_t(y) * pitch;
-        uint8_t *out = rgba.data() + size_t(y) * width * channels;
-        for (uint32_t x = 0; x < width; ++x, in += 4, out += channels) {
-            out[0] = in[2];
-            out[1] = in[1];
-            out[2] = in[0];
-            if (alpha) out[3] = in[3];
-        }
-    }
-    auto file = OIIO::ImageOutput::create(fileType ? std::string(fileType) : path);
-    if (!file) {
-        logError("cannot write %s: %s", path.c_str(), OIIO::geterror().c_str());
-        return false;
-    }
-    OIIO::ImageSpec spec(int(width), int(height), channels, OIIO::TypeDesc::UINT8);
-    spec.attribute("oiio:UnassociatedAlpha", 1); // D3D9's alpha is straight: written as it is
-    if (!file->open(path, spec) || !file->write_image(OIIO::TypeDesc::UINT8, rgba.data()) || !file->close()) {
-        logError("cannot write %s: %s", path.c_str(), file->geterror().c_str());
-        return false;
-    }
-    return true;
-}
-
 namespace {
 
-// Reads an opened image; `report`: say why on stderr when it cannot be read.
-bool readFrom(std::unique_ptr<OIIO::ImageInput> in, const std::string &name, DecodedImage &out, bool report = true)
+struct ImageModule {
+    decltype(&d3d9emu_write_image) write = nullptr;
+    decltype(&d3d9emu_read_image_file) readFile = nullptr;
+    decltype(&d3d9emu_read_image_memory) readMemory = nullptr;
+    std::string error; // why it could not be opened
+};
+
+// The module, opened once and kept open for the life of the process.
+const ImageModule &imageModule()
 {
-    if (!in) {
-        const std::string why = OIIO::geterror();
-        if (report) logError("cannot read %s: %s", name.c_str(), why.c_str());
-        return false;
-    }
-    const OIIO::ImageSpec &spec = in->spec();
-    const int channels = spec.nchannels;
-    const bool cube = spec.get_string_attribute("textureformat") == "CubeFace Environment";
-    if (spec.width <= 0 || spec.height <= 0 || spec.width > 16384 || spec.height > (cube ? 6 : 1) * 16384 ||
-        channels < 1 || (cube && spec.height != 6 * spec.width)) {
-        if (report) logError("cannot read %s: an image of %dx%d with %d channels", name.c_str(), spec.width, spec.height, channels);
-        return false;
-    }
-    std::vector<uint8_t> pixels(size_t(spec.width) * spec.height * channels);
-    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels.data())) {
-        const std::string why = in->geterror();
-        if (report) logError("cannot read %s: %s", name.c_str(), why.c_str());
-        return false;
-    }
-    out.width = uint32_t(spec.width);
-    out.height = uint32_t(spec.height);
-    out.format = in->format_name();
-    out.cube = cube;
-    out.gray = channels <= 2;
-    out.alpha = channels == 2 || channels >= 4;
-    out.argb.resize(size_t(out.width) * out.height);
-    for (size_t i = 0; i < out.argb.size(); ++i) {
-        const uint8_t *p = pixels.data() + i * channels;
-        const uint32_t r = p[0], g = out.gray ? p[0] : p[1], b = out.gray ? p[0] : p[2];
-        const uint32_t a = out.alpha ? p[channels - 1] : 0xFF;
-        out.argb[i] = a << 24 | r << 16 | g << 8 | b;
-    }
-    in->close();
-    return true;
+    static const ImageModule module = [] {
+        ImageModule m;
+        Dl_info self{};
+        if (!dladdr(reinterpret_cast<void *>(&imageModule), &self) || !self.dli_fname) {
+            m.error = "cannot find where libd3d9emu was loaded from";
+            return m;
+        }
+        std::string path = self.dli_fname;
+        path = path.substr(0, path.rfind('/') + 1) + "libd3d9emu-images.so";
+        void *handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+        if (!handle) {
+            m.error = std::string("cannot open the image module: ") + dlerror();
+            return m;
+        }
+        m.write = reinterpret_cast<decltype(m.write)>(dlsym(handle, "d3d9emu_write_image"));
+        m.readFile = reinterpret_cast<decltype(m.readFile)>(dlsym(handle, "d3d9emu_read_image_file"));
+        m.readMemory = reinterpret_cast<decltype(m.readMemory)>(dlsym(handle, "d3d9emu_read_image_memory"));
+        if (!m.write || !m.readFile || !m.readMemory) m.error = "the image module " + path + " lacks its functions";
+        return m;
+    }();
+    return module;
 }
 
-// A file name whose extension picks the reader for an image in memory, from its first bytes.
-const char *memoryName(const uint8_t *d, size_t size)
+// The module's answer, its reason on stderr when it failed (or the module's own failure).
+template <typename Call> bool call(Call &&run)
 {
-    if (size >= 8 && std::memcmp(d, "\x89PNG", 4) == 0) return "memory.png";
-    if (size >= 3 && d[0] == 0xFF && d[1] == 0xD8) return "memory.jpg";
-    if (size >= 2 && d[0] == 'B' && d[1] == 'M') return "memory.bmp";
-    if (size >= 4 && std::memcmp(d, "DDS ", 4) == 0) return "memory.dds";
-    if (size >= 2 && d[0] == 'P' && d[1] >= '1' && d[1] <= '6') return "memory.ppm";
-    return "memory.tga"; // TGA has no signature at its start
+    const ImageModule &m = imageModule();
+    std::string error;
+    const bool ok = m.error.empty() ? run(m, error) : (error = m.error, false);
+    if (!ok) logError("%s", error.empty() ? "an image module call failed" : error.c_str());
+    return ok;
+}
+
+// Whether the file written is a PNG file: its type says so or, without one, its extension.
+bool isPng(const std::string &path, const char *fileType)
+{
+    if (fileType) return std::strcmp(fileType, "png") == 0;
+    if (path.size() < 4) return false;
+    std::string extension = path.substr(path.size() - 4);
+    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return extension == ".png";
+}
+
+// BGRA rows as a PNG file: with alpha (straight, as D3D9's) for A8R8G8B8, without for X8R8G8B8.
+bool writePng(const std::string &path, const uint8_t *pixels, uint32_t width, uint32_t height, int pitch,
+              D3DFORMAT format)
+{
+    png_image image{};
+    image.version = PNG_IMAGE_VERSION;
+    image.width = width;
+    image.height = height;
+    const bool alpha = format == D3DFMT_A8R8G8B8;
+    image.format = alpha ? PNG_FORMAT_BGRA : PNG_FORMAT_BGR;
+    std::vector<uint8_t> bgr; // X8: the filler byte left out
+    if (!alpha) {
+        bgr.resize(size_t(width) * height * 3);
+        for (uint32_t y = 0; y < height; ++y)
+            for (uint32_t x = 0; x < width; ++x)
+                std::memcpy(&bgr[(size_t(y) * width + x) * 3], pixels + size_t(y) * pitch + size_t(x) * 4, 3);
+    }
+    const bool ok = alpha ? png_image_write_to_file(&image, path.c_str(), 0, pixels, pitch, nullptr)
+                          : png_image_write_to_file(&image, path.c_str(), 0, bgr.data(), int(width * 3), nullptr);
+    if (!ok) logError("cannot write %s: %s", path.c_str(), image.message);
+    png_image_free(&image);
+    return ok;
 }
 
 } // namespace
 
-// D3D9's alpha is straight (not premultiplied): files are read without conversion.
-OIIO::ImageSpec straightAlpha()
+bool writeImageFile(const std::string &path, const uint8_t *pixels, uint32_t width, uint32_t height, int pitch,
+                    D3DFORMAT format, const char *fileType)
 {
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    return config;
+    if (isPng(path, fileType)) return writePng(path, pixels, width, height, pitch, format);
+    return call([&](const ImageModule &m, std::string &error) {
+        return m.write(path, pixels, width, height, pitch, format, fileType, error);
+    });
 }
 
 bool readImageFile(const std::string &path, DecodedImage &out)
 {
-    const OIIO::ImageSpec config = straightAlpha();
-    return readFrom(OIIO::ImageInput::open(path, &config), path, out);
+    return call([&](const ImageModule &m, std::string &error) { return m.readFile(path, out, error); });
 }
 
 bool readImageMemory(const void *data, size_t size, DecodedImage &out)
 {
-    const auto *bytes = static_cast<const uint8_t *>(data);
-    const std::string name = memoryName(bytes, size);
-    OIIO::ImageSpec config = straightAlpha();
-    {
-        OIIO::Filesystem::IOMemReader reader(bytes, size);
-        void *proxy = &reader; // the reader's input is this memory, not the file of that name
-        config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-        auto in = OIIO::ImageInput::create(name, false, &config);
-        OIIO::ImageSpec spec;
-        DecodedImage image;
-        if (in && in->supports("ioproxy") && in->open(name, spec, config) && readFrom(std::move(in), "", image, false)) {
-            out = std::move(image);
-            return true;
-        }
-    }
-    // Readers that cannot read from memory (OpenImageIO 2.4's DDS reader) read a copy in a file.
-    char path[] = "/tmp/d3d9emu_image_XXXXXX";
-    const int fd = mkstemp(path);
-    if (fd < 0) {
-        logError("cannot read an image in memory: no temporary file");
-        return false;
-    }
-    const bool written = write(fd, data, size) == ssize_t(size);
-    close(fd);
-    const std::string file = std::string(path) + name.substr(name.rfind('.'));
-    bool ok = written && std::rename(path, file.c_str()) == 0;
-    const OIIO::ImageSpec plain = straightAlpha();
-    ok = ok && readFrom(OIIO::ImageInput::open(file, &plain), "an image in memory", out);
-    std::remove(path);
-    std::remove(file.c_str());
-    return ok;
+    return call([&](const ImageModule &m, std::string &error) { return m.readMemory(data, size, out, error); });
 }
 
 } // namespace d3d9emu

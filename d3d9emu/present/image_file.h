@@ -1,5 +1,6 @@
-// Images in files through OpenImageIO: frame captures and D3DXSaveSurfaceToFile write
-// them, the D3DX texture loaders read them.
+// Images in files through OpenImageIO (in a module of its own, opened on first use:
+// image_codec.h): frame captures and D3DXSaveSurfaceToFile write them, the D3DX texture
+// loaders read them.
 #pragma once
 
 #include <d3d9.h>

@@ -34,6 +34,13 @@ grep '^[a-z]' "$samples/corpus/programs.txt" | while read -r name charset _; do
 done
 tutorial=$samples/tutorials/vertices/main.cpp
 
+# Image files go through the image module installed beside the library: the Textures
+# tutorial above read its bitmap through it; a capture writes PNGs through it.
+test -f "$libdir/libd3d9emu-images.so"
+(cd "$build_dir/samples/tutorials" && D3D9EMU_HEADLESS=1 D3D9EMU_FRAMES=1 D3D9EMU_CAPTURE="$prefix/frames" \
+    "$prefix/tutorial_textures" > /dev/null)
+test -s "$prefix/frames/frame_00000.png"
+
 # The same tutorial through the CMake package, as the README's "Porting" section shows.
 mkdir -p "$prefix/consumer"
 cp "$tutorial" "$prefix/consumer/Vertices.cpp"

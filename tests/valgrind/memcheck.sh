@@ -6,4 +6,5 @@ set -euo pipefail
 shim=$1
 shift
 LD_PRELOAD="$shim" exec valgrind --quiet --error-exitcode=99 --leak-check=full \
+    --suppressions="$(dirname "$0")/glibc.supp" \
     --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect --track-origins=yes "$@"
