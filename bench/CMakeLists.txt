@@ -21,6 +21,10 @@ add_executable(bench_profile frames/profile.cpp frames/scenes.cpp frames/d3d9_re
 target_include_directories(bench_profile PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bench_profile PRIVATE d3d9emu)
 
+# One 4M-vertex draw: its time and how much memory it takes beyond its buffer and targets.
+add_executable(bench_big_draw memory/big_draw.cpp)
+target_link_libraries(bench_big_draw PRIVATE d3d9emu)
+
 # Micro-benchmarks of the CPU backend's stages, against its internal headers.
 find_package(benchmark CONFIG REQUIRED)
 add_executable(bench_micro micro/micro.cpp)

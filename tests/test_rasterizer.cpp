@@ -135,6 +135,67 @@ TEST(Rasterizer, StripFanAndQuadGridDrawEachPixelOnce)
         }
 }
 
+// Non-indexed draws of more primitives than the CPU backend takes at a time (it draws a
+// long one in chunks, for its memory): the picture of one draw, a strip's windings kept
+// from chunk to chunk, every point and line drawn once.
+TEST(Rasterizer, LongDrawsAreDrawnWhole)
+{
+    TestDevice dev(256, 160);
+    ASSERT_TRUE(dev);
+    countCoverage(dev);
+    // A strip of 40,000 sliver triangles across the band 10.3 < y < 60.3: culled all or none.
+    std::vector<TlVertex> strip;
+    const int columns = 20000;
+    for (int i = 0; i <= columns; ++i) {
+        const float x = -0.7f + 257.4f * float(i) / columns;
+        strip.push_back(tl(x, 10.3f));
+        strip.push_back(tl(x, 60.3f));
+    }
+    int coveredWith[2] = {};
+    const D3DCULL culls[2] = {D3DCULL_CW, D3DCULL_CCW};
+    for (int c = 0; c < 2; ++c) {
+        dev->SetRenderState(D3DRS_CULLMODE, culls[c]);
+        dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0, 1.0f, 0);
+        dev->BeginScene();
+        ASSERT_EQ(dev.drawTl(D3DPT_TRIANGLESTRIP, UINT(strip.size() - 2), strip.data()), D3D_OK);
+        dev->EndScene();
+        const std::vector<uint32_t> px = dev.readBack();
+        for (int y = 0; y < 160; ++y)
+            for (int x = 0; x < 256; ++x) {
+                const int n = timesDrawn(px[size_t(y) * 256 + x]);
+                ASSERT_LE(n, 1) << x << "," << y;
+                if (y < 11 || y > 60) ASSERT_EQ(n, 0) << x << "," << y;
+                coveredWith[c] += n;
+            }
+    }
+    EXPECT_EQ(coveredWith[0] + coveredWith[1], 256 * 50); // one cull mode drew the band, the other nothing
+    EXPECT_TRUE(coveredWith[0] == 0 || coveredWith[1] == 0);
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+
+    // 20,480 points, one on each pixel of rows 70-149, and as many one-pixel lines on rows 0-79.
+    std::vector<TlVertex> points, lines;
+    for (int y = 0; y < 80; ++y)
+        for (int x = 0; x < 256; ++x) {
+            points.push_back(tl(float(x), float(70 + y)));
+            lines.push_back(tl(float(x), float(y)));
+            lines.push_back(tl(float(x) + 1.0f, float(y)));
+        }
+    const D3DPRIMITIVETYPE types[2] = {D3DPT_POINTLIST, D3DPT_LINELIST};
+    dev->SetRenderState(D3DRS_LASTPIXEL, FALSE); // a line's end is the next one's start
+    for (int t = 0; t < 2; ++t) {
+        dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0, 1.0f, 0);
+        dev->BeginScene();
+        ASSERT_EQ(dev.drawTl(types[t], 20480, t ? lines.data() : points.data()), D3D_OK);
+        dev->EndScene();
+        const std::vector<uint32_t> px = dev.readBack();
+        const int top = t ? 0 : 70;
+        for (int y = 0; y < 160; ++y)
+            for (int x = 0; x < 256; ++x)
+                ASSERT_EQ(timesDrawn(px[size_t(y) * 256 + x]), y >= top && y < top + 80 ? 1 : 0)
+                    << (t ? "lines " : "points ") << x << "," << y;
+    }
+}
+
 TEST(Rasterizer, DepthTestFunctionsAndWriteMask)
 {
     TestDevice dev(8, 8);

@@ -440,6 +440,32 @@ void CpuBackend::point(const DrawCall &call, uint32_t i0)
 void CpuBackend::draw(const DrawCall &call)
 {
     ++stats_.draws;
+    // A long non-indexed list or strip, in chunks of primitives, each drawn to the end
+    // before the next starts: the same pixels in the same order, with processed vertices,
+    // screen vertices and triangle records for one chunk at a time instead of the whole draw
+    // (a 4M-vertex list held 1.2 GB). A chunk's vertices start where its first primitive's do.
+    uint32_t step = 0; // vertices from one primitive's first to the next's
+    if (!call.indexed) switch (call.primitive) {
+        case D3DPT_TRIANGLELIST: step = 3; break;
+        case D3DPT_LINELIST: step = 2; break;
+        case D3DPT_POINTLIST: case D3DPT_TRIANGLESTRIP: case D3DPT_LINESTRIP: step = 1; break;
+        default: break; // a fan's every triangle has its first vertex
+        }
+    if (step == 0 || call.primitiveCount <= kPrimitivesPerChunk) {
+        drawPrimitives(call);
+        return;
+    }
+    DrawCall chunk = call;
+    for (uint32_t first = 0; first < call.primitiveCount; first += kPrimitivesPerChunk) {
+        chunk.primitiveCount = std::min(kPrimitivesPerChunk, call.primitiveCount - first);
+        chunk.minIndex = call.minIndex + first * step;
+        chunk.vertexCount = uint32_t(verticesFor(call.primitive, chunk.primitiveCount));
+        drawPrimitives(chunk);
+    }
+}
+
+void CpuBackend::drawPrimitives(const DrawCall &call)
+{
     auto *rt = static_cast<CpuSurface *>(call.output.renderTarget);
     auto *ds = static_cast<CpuSurface *>(call.output.depthStencil);
     if (!rt || call.vertexCount == 0) return;

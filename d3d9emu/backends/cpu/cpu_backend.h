@@ -41,6 +41,8 @@ private:
     void line(const DrawCall &call, uint32_t i0, uint32_t i1);
     void point(const DrawCall &call, uint32_t i0);
     void sizePoints(const DrawCall &call, const uint8_t *vertices);
+    // draw() of a run of the draw's primitives, through every step.
+    void drawPrimitives(const DrawCall &call);
     // Projects a clipped polygon and hands it on to emitPolygon.
     void emitClipped(const DrawCall &call, const ClipVertex *polygon, unsigned count, bool flat, unsigned part = 0);
     // A convex screen-space polygon as a fan of triangles, or, in wireframe and point
@@ -48,6 +50,9 @@ private:
     void emitPolygon(const DrawCall &call, const ScreenVertex *screen, unsigned count, bool flat, unsigned part = 0);
 
     static constexpr uint32_t kTrianglesForWorkers = 2048;
+    // A longer non-indexed draw is drawn this many primitives at a time (even: a strip's
+    // windings stay), so that its working set stays bounded: about 460 bytes a vertex.
+    static constexpr uint32_t kPrimitivesPerChunk = 16384;
     static constexpr uint32_t kParallelIndices = 65536; // below, one thread copies them sooner
     const bool perPixelLighting_;
     ThreadPool pool_;
