@@ -23,6 +23,7 @@ target_link_libraries(bench_profile PRIVATE d3d9emu)
 
 # One 4M-vertex draw: its time and how much memory it takes beyond its buffer and targets.
 add_executable(bench_big_draw memory/big_draw.cpp)
+target_include_directories(bench_big_draw PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bench_big_draw PRIVATE d3d9emu)
 
 # Micro-benchmarks of the CPU backend's stages, against its internal headers.

@@ -120,6 +120,29 @@ public:
     }
 
 private:
+    // The scene's vertices as the stream, `count` of `stride` bytes in this FVF, and its indices.
+    void setUpVertices(const void *data, size_t count, UINT stride, DWORD fvf)
+    {
+        d_->CreateVertexBuffer(UINT(count * stride), D3DUSAGE_WRITEONLY, fvf, D3DPOOL_MANAGED, &vb_, nullptr);
+        void *p = nullptr;
+        vb_->Lock(0, 0, &p, 0);
+        std::memcpy(p, data, count * stride);
+        vb_->Unlock();
+        d_->SetStreamSource(0, vb_, 0, stride);
+        d_->SetFVF(fvf);
+        setUpIndices();
+    }
+
+    // Pre-transformed layers: no depth, no culling, blended over what is there.
+    void setUpOverlay()
+    {
+        d_->SetRenderState(D3DRS_ZENABLE, FALSE);
+        d_->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+        d_->SetRenderState(D3DRS_ALPHABLENDENABLE, TRUE);
+        d_->SetRenderState(D3DRS_SRCBLEND, D3DBLEND_SRCALPHA);
+        d_->SetRenderState(D3DRS_DESTBLEND, D3DBLEND_INVSRCALPHA);
+    }
+
     void setUpIndices()
     {
         if (s_.indices.empty()) return;
@@ -163,18 +186,13 @@ private:
         const bool twoStages = !s_.lightMap.levels.empty();
         const DWORD fvf = D3DFVF_XYZ | D3DFVF_DIFFUSE | (twoStages ? D3DFVF_TEX2 : D3DFVF_TEX1);
         const UINT stride = twoStages ? sizeof(TexturedVertex) : sizeof(TexturedVertex) - 8;
-        d_->CreateVertexBuffer(UINT(s_.vertices.size() * stride), D3DUSAGE_WRITEONLY, fvf, D3DPOOL_MANAGED, &vb_, nullptr);
-        uint8_t *p = nullptr;
-        vb_->Lock(0, 0, reinterpret_cast<void **>(&p), 0);
-        for (const Vertex &v : s_.vertices) {
+        std::vector<uint8_t> bytes(s_.vertices.size() * stride);
+        for (size_t i = 0; i < s_.vertices.size(); ++i) {
+            const Vertex &v = s_.vertices[i];
             const TexturedVertex t = {v.x, v.y, v.z, v.color, v.u, v.v, v.u2, v.v2};
-            std::memcpy(p, &t, stride);
-            p += stride;
+            std::memcpy(&bytes[i * stride], &t, stride);
         }
-        vb_->Unlock();
-        setUpIndices();
-        d_->SetStreamSource(0, vb_, 0, stride);
-        d_->SetFVF(fvf);
+        setUpVertices(bytes.data(), s_.vertices.size(), stride, fvf);
         setUpCamera();
         texture_ = makeTexture(s_.texture);
         d_->SetTexture(0, texture_);
@@ -214,46 +232,24 @@ private:
     {
         std::vector<SpriteVertex> v;
         for (const SpriteCorner &c : s_.sprites) v.push_back({c.x, c.y, 0.5f, 1.0f, c.color, c.u, c.v});
-        const DWORD fvf = D3DFVF_XYZRHW | D3DFVF_DIFFUSE | D3DFVF_TEX1;
-        d_->CreateVertexBuffer(UINT(v.size() * sizeof(SpriteVertex)), D3DUSAGE_WRITEONLY, fvf, D3DPOOL_MANAGED, &vb_,
-                               nullptr);
-        void *p = nullptr;
-        vb_->Lock(0, 0, &p, 0);
-        std::memcpy(p, v.data(), v.size() * sizeof(SpriteVertex));
-        vb_->Unlock();
-        setUpIndices();
-        d_->SetStreamSource(0, vb_, 0, sizeof(SpriteVertex));
-        d_->SetFVF(fvf);
+        setUpVertices(v.data(), v.size(), sizeof(SpriteVertex), D3DFVF_XYZRHW | D3DFVF_DIFFUSE | D3DFVF_TEX1);
+        setUpOverlay();
         texture_ = makeTexture(s_.texture);
         d_->SetTexture(0, texture_);
         d_->SetSamplerState(0, D3DSAMP_MINFILTER, D3DTEXF_LINEAR);
         d_->SetSamplerState(0, D3DSAMP_MAGFILTER, D3DTEXF_LINEAR);
         d_->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_MODULATE);
         d_->SetTextureStageState(0, D3DTSS_ALPHAOP, D3DTOP_MODULATE); // both take TEXTURE and DIFFUSE by default
-        d_->SetRenderState(D3DRS_ZENABLE, FALSE);
-        d_->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
         d_->SetRenderState(D3DRS_ALPHATESTENABLE, TRUE);
         d_->SetRenderState(D3DRS_ALPHAREF, 32);
         d_->SetRenderState(D3DRS_ALPHAFUNC, D3DCMP_GREATER);
-        d_->SetRenderState(D3DRS_ALPHABLENDENABLE, TRUE);
-        d_->SetRenderState(D3DRS_SRCBLEND, D3DBLEND_SRCALPHA);
-        d_->SetRenderState(D3DRS_DESTBLEND, D3DBLEND_INVSRCALPHA);
     }
 
     void setUpLit()
     {
-        const UINT bytes = UINT(s_.vertices.size() * 24);
-        d_->CreateVertexBuffer(bytes, D3DUSAGE_WRITEONLY, D3DFVF_XYZ | D3DFVF_NORMAL, D3DPOOL_MANAGED, &vb_, nullptr);
-        uint8_t *p = nullptr;
-        vb_->Lock(0, 0, reinterpret_cast<void **>(&p), 0);
-        for (const Vertex &v : s_.vertices) {
-            std::memcpy(p, &v.x, 24);
-            p += 24;
-        }
-        vb_->Unlock();
-        setUpIndices();
-        d_->SetStreamSource(0, vb_, 0, 24);
-        d_->SetFVF(D3DFVF_XYZ | D3DFVF_NORMAL);
+        std::vector<uint8_t> bytes(s_.vertices.size() * 24); // position and normal
+        for (size_t i = 0; i < s_.vertices.size(); ++i) std::memcpy(&bytes[i * 24], &s_.vertices[i].x, 24);
+        setUpVertices(bytes.data(), s_.vertices.size(), 24, D3DFVF_XYZ | D3DFVF_NORMAL);
         setUpCamera();
         const Material &m = s_.material;
         D3DMATERIAL9 mat = {value(m.diffuse), value(m.ambient), value(m.specular), value(m.emissive), m.power};
@@ -290,20 +286,9 @@ private:
 
     void setUpQuads(const std::vector<Corner> &corners)
     {
-        d_->CreateVertexBuffer(UINT(corners.size() * sizeof(TlVertex)), D3DUSAGE_WRITEONLY, D3DFVF_XYZRHW | D3DFVF_DIFFUSE,
-                               D3DPOOL_MANAGED, &vb_, nullptr);
         for (const Corner &c : corners) corners_.push_back({c.x, c.y, 0.5f, 1.0f, c.color});
-        TlVertex *v = nullptr;
-        vb_->Lock(0, 0, reinterpret_cast<void **>(&v), 0);
-        std::memcpy(v, corners_.data(), corners_.size() * sizeof(TlVertex));
-        vb_->Unlock();
-        d_->SetStreamSource(0, vb_, 0, sizeof(TlVertex));
-        d_->SetFVF(D3DFVF_XYZRHW | D3DFVF_DIFFUSE);
-        d_->SetRenderState(D3DRS_ZENABLE, FALSE);
-        d_->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
-        d_->SetRenderState(D3DRS_ALPHABLENDENABLE, TRUE);
-        d_->SetRenderState(D3DRS_SRCBLEND, D3DBLEND_SRCALPHA);
-        d_->SetRenderState(D3DRS_DESTBLEND, D3DBLEND_INVSRCALPHA);
+        setUpVertices(corners_.data(), corners_.size(), sizeof(TlVertex), D3DFVF_XYZRHW | D3DFVF_DIFFUSE);
+        setUpOverlay();
     }
 
     const Scene &s_;

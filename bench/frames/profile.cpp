@@ -8,12 +8,12 @@
 //   bench_profile SCENE FRAMES [cpu|vulkan]     SCENE: a bench_frames scene name
 //   bench_gl_profile SCENE FRAMES
 #include "frames/renderer.h"
+#include "peak_resident.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -26,17 +26,17 @@ int main(int argc, char **argv)
 #ifdef BENCH_GL_PEER
     const std::string backend = "gl";
     const bool known = argc == 3;
+    const char *usage = "bench_gl_profile SCENE FRAMES";
 #else
     const std::string backend = argc >= 4 ? argv[3] : "cpu";
     const bool known = backend == "cpu" || backend == "vulkan";
+    const char *usage = "bench_profile SCENE FRAMES [cpu|vulkan]";
 #endif
     const SceneMaker *maker = nullptr;
     for (const SceneMaker &m : scenes)
         if (argc >= 2 && m.name == argv[1]) maker = &m;
     if (!maker || frames <= 0 || !known) {
-        std::fprintf(stderr, "usage: %s; scenes:", argc && std::string(argv[0]).find("gl_") != std::string::npos
-                                                       ? "bench_gl_profile SCENE FRAMES"
-                                                       : "bench_profile SCENE FRAMES [cpu|vulkan]");
+        std::fprintf(stderr, "usage: %s; scenes:", usage);
         for (const SceneMaker &m : scenes) std::fprintf(stderr, " %s", m.name.c_str());
         std::fprintf(stderr, "\n");
         return 2;
@@ -59,11 +59,7 @@ int main(int argc, char **argv)
     if (r->pixels().empty()) return 1;
     r.reset();
     std::sort(t.begin(), t.end());
-    long peakKb = -1; // VmHWM: the most this process had resident
-    std::ifstream status("/proc/self/status");
-    for (std::string line; std::getline(status, line);)
-        if (line.rfind("VmHWM:", 0) == 0) peakKb = std::atol(line.c_str() + 6);
     std::printf("%s on %s: median %.3f ms of %d frames; peak resident %.1f MB\n", scene.name.c_str(), backend.c_str(),
-                t[t.size() / 2], frames, double(peakKb) / 1024);
+                t[t.size() / 2], frames, double(peakResidentKb()) / 1024);
     return 0;
 }

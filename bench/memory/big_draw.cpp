@@ -4,13 +4,13 @@
 // and the targets already hold. Checks the picture: every pixel covered exactly once.
 //
 //   bench_big_draw            (D3D9EMU_BACKEND picks the backend)
+#include "peak_resident.h"
+
 #include <d3d9.h>
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <string>
 
 namespace {
 
@@ -18,14 +18,6 @@ struct Vertex {
     float x, y, z, rhw;
     DWORD color;
 };
-
-long peakResidentKb()
-{
-    std::ifstream status("/proc/self/status");
-    for (std::string line; std::getline(status, line);)
-        if (line.rfind("VmHWM:", 0) == 0) return std::atol(line.c_str() + 6);
-    return -1;
-}
 
 } // namespace
 
@@ -74,14 +66,14 @@ int main()
     // The targets' and the copy's pages touched before the measurement starts.
     d->Clear(0, nullptr, D3DCLEAR_TARGET | D3DCLEAR_ZBUFFER, 0xff000000, 1.0f, 0);
     d->GetRenderTargetData(rt, copy);
-    const long before = peakResidentKb();
+    const long before = bench::peakResidentKb();
     const auto t0 = std::chrono::steady_clock::now();
     d->BeginScene();
     d->DrawPrimitive(D3DPT_TRIANGLELIST, 0, vertices / 3);
     d->EndScene();
     d->GetRenderTargetData(rt, copy); // waits for the draw
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    const long after = peakResidentKb();
+    const long after = bench::peakResidentKb();
     D3DLOCKED_RECT lr;
     copy->LockRect(&lr, nullptr, D3DLOCK_READONLY);
     size_t wrong = 0;

@@ -160,7 +160,7 @@ private:
 
     void setUpSprites()
     {
-        screenProjection();
+        overlayProjection();
         glEnableClientState(GL_VERTEX_ARRAY);
         glEnableClientState(GL_COLOR_ARRAY);
         glEnableClientState(GL_TEXTURE_COORD_ARRAY);
@@ -170,8 +170,6 @@ private:
         setUpTexture(0, s_.texture, false);
         glEnable(GL_ALPHA_TEST);
         glAlphaFunc(GL_GREATER, 32.0f / 255);
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     }
 
     void setUpLit()
@@ -217,27 +215,28 @@ private:
         }
     }
 
-    // D3D screen coordinates, pixel centres at integers, y down.
-    void screenProjection()
+    // Pre-transformed layers: D3D screen coordinates (pixel centres at integers, y down),
+    // blended over what is there.
+    void overlayProjection()
     {
         glMatrixMode(GL_PROJECTION);
         glLoadIdentity();
         glOrtho(-0.5, s_.width - 0.5, s_.height - 0.5, -0.5, -1, 1);
         glMatrixMode(GL_MODELVIEW);
         glLoadIdentity();
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     }
 
     void setUpQuads(const std::vector<Corner> &corners)
     {
         corners_ = corners;
-        screenProjection();
+        overlayProjection();
         glEnableClientState(GL_VERTEX_ARRAY);
         glEnableClientState(GL_COLOR_ARRAY);
         glVertexPointer(2, GL_FLOAT, sizeof(Corner), &corners_[0].x);
         // D3DCOLOR is B, G, R, A in memory on a little-endian machine.
         glColorPointer(GL_BGRA, GL_UNSIGNED_BYTE, sizeof(Corner), &corners_[0].color);
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     }
 
     const Scene &s_;

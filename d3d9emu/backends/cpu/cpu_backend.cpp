@@ -440,10 +440,10 @@ void CpuBackend::point(const DrawCall &call, uint32_t i0)
 void CpuBackend::draw(const DrawCall &call)
 {
     ++stats_.draws;
-    // A long non-indexed list or strip, in chunks of primitives, each drawn to the end
+    // A long non-indexed draw (not a fan), in chunks of primitives, each drawn to the end
     // before the next starts: the same pixels in the same order, with processed vertices,
     // screen vertices and triangle records for one chunk at a time instead of the whole draw
-    // (a 4M-vertex list held 1.2 GB). A chunk's vertices start where its first primitive's do.
+    // (a 4M-vertex list took 2 GB). A chunk's vertices start where its first primitive's do.
     uint32_t step = 0; // vertices from one primitive's first to the next's
     if (!call.indexed) switch (call.primitive) {
         case D3DPT_TRIANGLELIST: step = 3; break;
