@@ -34,7 +34,7 @@ add_library(d3d9emu SHARED
   backends/vulkan/vulkan_device.cpp
   backends/vulkan/vulkan_swapchain.cpp
   d3dx/d3dx_font.cpp
-  d3dx/d3dx_image.cpp
+  d3dx/d3dx_surface.cpp
   d3dx/d3dx_math.cpp
   d3dx/d3dx_mesh.cpp
   d3dx/d3dx_tangent_frame.cpp
@@ -45,6 +45,7 @@ add_library(d3d9emu SHARED
   d3dx/d3dx_texture.cpp
   d3dx/d3dx_vertex_format.cpp
   d3dx/d3dx_xfile.cpp
+  d3dx/image_pixels.cpp
   d3dx/xfile_tokens.cpp
   ffp/ffp_reduce.cpp
   ffp/fvf.cpp

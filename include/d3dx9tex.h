@@ -91,8 +91,17 @@ typedef VOID(WINAPI *LPD3DXFILL3D)(D3DXVECTOR4 *pOut, const D3DXVECTOR3 *pTexCoo
 HRESULT WINAPI D3DXFillTexture(IDirect3DTexture9 *pTexture, LPD3DXFILL2D pFunction, LPVOID pData);
 HRESULT WINAPI D3DXFillCubeTexture(IDirect3DCubeTexture9 *pCubeTexture, LPD3DXFILL3D pFunction, LPVOID pData);
 HRESULT WINAPI D3DXFillVolumeTexture(IDirect3DVolumeTexture9 *pVolumeTexture, LPD3DXFILL3D pFunction, LPVOID pData);
-/* CreateTexture, CreateVolumeTexture with D3DX's defaults (0 or D3DX_DEFAULT: 256 a side,
-   the whole chain; D3DFMT_UNKNOWN: A8R8G8B8). */
+/* The sizes, levels and format a texture will get (D3DX_DEFAULT: 256 a side, or the other
+   side's; 0: 1; levels 0, D3DX_DEFAULT or more than the chain: the whole chain;
+   D3DFMT_UNKNOWN: A8R8G8B8; a format the device lacks: the smallest it has that keeps its
+   channels). The D3DXCreate*Texture functions create what these answer. */
+HRESULT WINAPI D3DXCheckTextureRequirements(IDirect3DDevice9 *pDevice, UINT *pWidth, UINT *pHeight,
+                                            UINT *pNumMipLevels, DWORD Usage, D3DFORMAT *pFormat, D3DPOOL Pool);
+HRESULT WINAPI D3DXCheckCubeTextureRequirements(IDirect3DDevice9 *pDevice, UINT *pSize, UINT *pNumMipLevels,
+                                                DWORD Usage, D3DFORMAT *pFormat, D3DPOOL Pool);
+HRESULT WINAPI D3DXCheckVolumeTextureRequirements(IDirect3DDevice9 *pDevice, UINT *pWidth, UINT *pHeight,
+                                                  UINT *pDepth, UINT *pNumMipLevels, DWORD Usage,
+                                                  D3DFORMAT *pFormat, D3DPOOL Pool);
 HRESULT WINAPI D3DXCreateTexture(IDirect3DDevice9 *pDevice, UINT Width, UINT Height, UINT MipLevels, DWORD Usage,
                                  D3DFORMAT Format, D3DPOOL Pool, IDirect3DTexture9 **ppTexture);
 HRESULT WINAPI D3DXCreateVolumeTexture(IDirect3DDevice9 *pDevice, UINT Width, UINT Height, UINT Depth, UINT MipLevels,
@@ -129,16 +138,53 @@ HRESULT WINAPI D3DXSaveTextureToFileA(LPCSTR pDestFile, D3DXIMAGE_FILEFORMAT Des
 HRESULT WINAPI D3DXSaveTextureToFileW(LPCWSTR pDestFile, D3DXIMAGE_FILEFORMAT DestFormat,
                                       IDirect3DBaseTexture9 *pSrcTexture, const PALETTEENTRY *pSrcPalette);
 
-/* Writes the pSrcRect part of a lockable surface (the whole surface when NULL) to a file. */
+/* Writes the pSrcRect part of a surface (the whole surface when NULL) to a file; a render
+   target that cannot be locked (the back buffer) is read back first. */
 HRESULT WINAPI D3DXSaveSurfaceToFileA(LPCSTR pDestFile, D3DXIMAGE_FILEFORMAT DestFormat,
                                       IDirect3DSurface9 *pSrcSurface, const PALETTEENTRY *pSrcPalette,
                                       const RECT *pSrcRect);
 HRESULT WINAPI D3DXSaveSurfaceToFileW(LPCWSTR pDestFile, D3DXIMAGE_FILEFORMAT DestFormat,
                                       IDirect3DSurface9 *pSrcSurface, const PALETTEENTRY *pSrcPalette,
                                       const RECT *pSrcRect);
+/* What an image file holds. info may be NULL. */
+HRESULT WINAPI D3DXGetImageInfoFromFileA(LPCSTR pSrcFile, D3DXIMAGE_INFO *pSrcInfo);
+HRESULT WINAPI D3DXGetImageInfoFromFileW(LPCWSTR pSrcFile, D3DXIMAGE_INFO *pSrcInfo);
+HRESULT WINAPI D3DXGetImageInfoFromFileInMemory(LPCVOID pSrcData, UINT SrcDataSize, D3DXIMAGE_INFO *pSrcInfo);
+
+/* Pixels into pDestRect of a surface of any sampled format (the whole surface when NULL),
+   converted and resized by Filter (D3DX_DEFAULT: TRIANGLE | DITHER; no dithering is done),
+   ColorKey's pixels made transparent black (0: none). Palettes are not used: the P8
+   formats are not read. */
+HRESULT WINAPI D3DXLoadSurfaceFromFileA(IDirect3DSurface9 *pDestSurface, const PALETTEENTRY *pDestPalette,
+                                        const RECT *pDestRect, LPCSTR pSrcFile, const RECT *pSrcRect, DWORD Filter,
+                                        D3DCOLOR ColorKey, D3DXIMAGE_INFO *pSrcInfo);
+HRESULT WINAPI D3DXLoadSurfaceFromFileW(IDirect3DSurface9 *pDestSurface, const PALETTEENTRY *pDestPalette,
+                                        const RECT *pDestRect, LPCWSTR pSrcFile, const RECT *pSrcRect, DWORD Filter,
+                                        D3DCOLOR ColorKey, D3DXIMAGE_INFO *pSrcInfo);
+HRESULT WINAPI D3DXLoadSurfaceFromFileInMemory(IDirect3DSurface9 *pDestSurface, const PALETTEENTRY *pDestPalette,
+                                               const RECT *pDestRect, LPCVOID pSrcData, UINT SrcDataSize,
+                                               const RECT *pSrcRect, DWORD Filter, D3DCOLOR ColorKey,
+                                               D3DXIMAGE_INFO *pSrcInfo);
+HRESULT WINAPI D3DXLoadSurfaceFromSurface(IDirect3DSurface9 *pDestSurface, const PALETTEENTRY *pDestPalette,
+                                          const RECT *pDestRect, IDirect3DSurface9 *pSrcSurface,
+                                          const PALETTEENTRY *pSrcPalette, const RECT *pSrcRect, DWORD Filter,
+                                          D3DCOLOR ColorKey);
+HRESULT WINAPI D3DXLoadSurfaceFromMemory(IDirect3DSurface9 *pDestSurface, const PALETTEENTRY *pDestPalette,
+                                         const RECT *pDestRect, LPCVOID pSrcMemory, D3DFORMAT SrcFormat,
+                                         UINT SrcPitch, const PALETTEENTRY *pSrcPalette, const RECT *pSrcRect,
+                                         DWORD Filter, D3DCOLOR ColorKey);
+
+/* Rebuilds the levels after SrcLevel (D3DX_DEFAULT: 0) from it by MipFilter (D3DX_DEFAULT:
+   BOX), for 2D, cube and volume textures. */
+HRESULT WINAPI D3DXFilterTexture(IDirect3DBaseTexture9 *pBaseTexture, const PALETTEENTRY *pPalette, UINT SrcLevel,
+                                 DWORD MipFilter);
+#define D3DXFilterCubeTexture D3DXFilterTexture
+#define D3DXFilterVolumeTexture D3DXFilterTexture
 }
 
 #ifdef UNICODE
+#define D3DXGetImageInfoFromFile D3DXGetImageInfoFromFileW
+#define D3DXLoadSurfaceFromFile D3DXLoadSurfaceFromFileW
 #define D3DXSaveSurfaceToFile D3DXSaveSurfaceToFileW
 #define D3DXSaveTextureToFile D3DXSaveTextureToFileW
 #define D3DXCreateTextureFromFile D3DXCreateTextureFromFileW
@@ -146,6 +192,8 @@ HRESULT WINAPI D3DXSaveSurfaceToFileW(LPCWSTR pDestFile, D3DXIMAGE_FILEFORMAT De
 #define D3DXCreateCubeTextureFromFile D3DXCreateCubeTextureFromFileW
 #define D3DXCreateCubeTextureFromFileEx D3DXCreateCubeTextureFromFileExW
 #else
+#define D3DXGetImageInfoFromFile D3DXGetImageInfoFromFileA
+#define D3DXLoadSurfaceFromFile D3DXLoadSurfaceFromFileA
 #define D3DXSaveSurfaceToFile D3DXSaveSurfaceToFileA
 #define D3DXSaveTextureToFile D3DXSaveTextureToFileA
 #define D3DXCreateTextureFromFile D3DXCreateTextureFromFileA

@@ -12,6 +12,7 @@ add_executable(d3d9emu_tests
   test_d3dx_math.cpp
   test_d3dx_mesh.cpp
   test_d3dx_objects.cpp
+  test_d3dx_surface.cpp
   test_d3dx_vertex_format.cpp
   test_d3dx_xfile.cpp
   test_device.cpp
@@ -100,6 +101,9 @@ endmacro()
 # trilinear filtering on walls seen at a slant, where lavapipe approximates the level of detail
 # (as for the conformance suite's perspective floor): mortar lines move by up to 8/255.
 set(corpus_vulkan_tolerance_lightmap_room 10)
+# photo_snapshot: the same on its trilinear floor (its checker edges move by up to 7/255);
+# the photo and the sign agree to 2/255.
+set(corpus_vulkan_tolerance_photo_snapshot 8)
 # sprite_fountain (no number: the golden rule, 1 pixel in 1000 beyond 2/255): 600 scaled
 # sprites a frame, sized by a square root on each backend; a square's edge a hair from a
 # pixel centre on one backend is a hair past it on the other, and that row of glow flips.

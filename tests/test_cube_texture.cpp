@@ -349,7 +349,7 @@ TEST(CubeTexture, D3dxLoadsDdsCubeMaps)
     EXPECT_EQ(D3DXCreateCubeTextureFromFileInMemory(dev.device, dds.data(), UINT(dds.size()), nullptr),
               D3DERR_INVALIDCALL);
     EXPECT_EQ(D3DXCreateCubeTextureFromFileA(dev.device, "no/such/sky.dds", &cube), D3DXERR_INVALIDDATA);
-    ASSERT_EQ(D3DXCreateCubeTexture(dev.device, 0, 1, 0, D3DFMT_UNKNOWN, D3DPOOL_MANAGED, &cube), D3D_OK);
+    ASSERT_EQ(D3DXCreateCubeTexture(dev.device, D3DX_DEFAULT, 1, 0, D3DFMT_UNKNOWN, D3DPOOL_MANAGED, &cube), D3D_OK);
     cube->GetLevelDesc(0, &desc);
     EXPECT_EQ(desc.Width, 256u);
     EXPECT_EQ(desc.Format, D3DFMT_A8R8G8B8);

@@ -1,7 +1,7 @@
 // D3DX textures from image files and back: images are read through OpenImageIO, scaled
 // and converted here, and written into a texture through the public D3D9 API (a
 // D3DPOOL_DEFAULT texture is filled through a system-memory one and UpdateTexture).
-#include "d3dx/image_save.h"
+#include "d3dx/image_pixels.h"
 #include "d3dx/wide_path.h"
 #include "formats/texture_formats.h"
 #include "present/image_file.h"
@@ -25,76 +25,6 @@ UINT roundUpToPowerOfTwo(UINT v)
     return p;
 }
 
-D3DXIMAGE_FILEFORMAT fileFormatOf(const std::string &name)
-{
-    if (name == "png") return D3DXIFF_PNG;
-    if (name == "jpeg") return D3DXIFF_JPG;
-    if (name == "targa") return D3DXIFF_TGA;
-    if (name == "dds") return D3DXIFF_DDS;
-    if (name == "pnm") return D3DXIFF_PPM;
-    if (name == "hdr") return D3DXIFF_HDR;
-    return D3DXIFF_BMP;
-}
-
-D3DFORMAT formatOf(const DecodedImage &image)
-{
-    if (image.gray) return image.alpha ? D3DFMT_A8L8 : D3DFMT_L8;
-    return image.alpha ? D3DFMT_A8R8G8B8 : D3DFMT_X8R8G8B8;
-}
-
-// The image at another size: D3DX_FILTER_NONE keeps the top-left pixels (black past the
-// image), POINT takes the nearest pixel, every other filter samples bilinearly.
-std::vector<uint32_t> scaled(const DecodedImage &image, UINT width, UINT height, DWORD filter)
-{
-    if (width == image.width && height == image.height) return image.argb;
-    std::vector<uint32_t> out(size_t(width) * height, 0);
-    const DWORD kind = filter & 0xFF;
-    for (UINT y = 0; y < height; ++y)
-        for (UINT x = 0; x < width; ++x) {
-            uint32_t &o = out[size_t(y) * width + x];
-            if (kind == D3DX_FILTER_NONE) {
-                if (x < image.width && y < image.height) o = image.argb[size_t(y) * image.width + x];
-                continue;
-            }
-            const double sx = (x + 0.5) * image.width / width - 0.5, sy = (y + 0.5) * image.height / height - 0.5;
-            if (kind == D3DX_FILTER_POINT) {
-                const UINT px = std::min(image.width - 1, UINT(std::max(0.0, std::floor(sx + 0.5))));
-                const UINT py = std::min(image.height - 1, UINT(std::max(0.0, std::floor(sy + 0.5))));
-                o = image.argb[size_t(py) * image.width + px];
-                continue;
-            }
-            const double fx = std::clamp(sx, 0.0, double(image.width - 1)), fy = std::clamp(sy, 0.0, double(image.height - 1));
-            const UINT x0 = UINT(fx), y0 = UINT(fy);
-            const UINT x1 = std::min(x0 + 1, image.width - 1), y1 = std::min(y0 + 1, image.height - 1);
-            const double ax = fx - x0, ay = fy - y0;
-            auto at = [&](UINT px, UINT py) { return image.argb[size_t(py) * image.width + px]; };
-            uint32_t v = 0;
-            for (int s = 0; s < 32; s += 8) {
-                auto c = [&](uint32_t p) { return double((p >> s) & 0xFF); };
-                const double top = c(at(x0, y0)) * (1 - ax) + c(at(x1, y0)) * ax;
-                const double bottom = c(at(x0, y1)) * (1 - ax) + c(at(x1, y1)) * ax;
-                v |= uint32_t(std::lround(top * (1 - ay) + bottom * ay)) << s;
-            }
-            o = v;
-        }
-    return out;
-}
-
-// The next level down: POINT takes each block's top-left pixel, NONE leaves the level black.
-std::vector<uint32_t> nextLevel(const std::vector<uint32_t> &src, UINT width, UINT height, DWORD mipFilter)
-{
-    const UINT w = std::max(1u, width / 2), h = std::max(1u, height / 2);
-    const DWORD kind = mipFilter & 0xFF;
-    if (kind == D3DX_FILTER_NONE) return std::vector<uint32_t>(size_t(w) * h, 0);
-    if (kind == D3DX_FILTER_POINT) {
-        std::vector<uint32_t> out(size_t(w) * h);
-        for (UINT y = 0; y < h; ++y)
-            for (UINT x = 0; x < w; ++x) out[size_t(y) * w + x] = src[size_t(std::min(2 * y, height - 1)) * width + std::min(2 * x, width - 1)];
-        return out;
-    }
-    return d3d9emu::halveArgb(src, width, height);
-}
-
 // Writes a level chain from its top level: `lock` gives level l's memory (or fails).
 template <class Lock, class Unlock>
 HRESULT fillLevels(DWORD levels, Lock lock, Unlock unlock, std::vector<uint32_t> argb, UINT width, UINT height,
@@ -107,7 +37,7 @@ HRESULT fillLevels(DWORD levels, Lock lock, Unlock unlock, std::vector<uint32_t>
                                 uint32_t(locked.Pitch));
         unlock(l);
         if (l + 1 < levels) {
-            argb = nextLevel(argb, width, height, mipFilter);
+            argb = d3d9emu::nextMipLevel(argb, width, height, mipFilter);
             width = std::max(1u, width / 2);
             height = std::max(1u, height / 2);
         }
@@ -139,37 +69,27 @@ UINT resolveSize(UINT requested, UINT file)
     return requested;
 }
 
-bool resolve(const DecodedImage &image, D3DRESOURCETYPE type, Load &load, D3DXIMAGE_INFO *info)
+bool resolve(const DecodedImage &image, Load &load, D3DXIMAGE_INFO *info)
 {
-    const UINT fileHeight = image.cube ? image.width : image.height;
-    if (info) {
-        info->Width = image.width;
-        info->Height = fileHeight;
-        info->Depth = 1;
-        info->MipLevels = 1;
-        info->Format = formatOf(image);
-        info->ResourceType = type;
-        info->ImageFileFormat = fileFormatOf(image.format);
-    }
+    const D3DXIMAGE_INFO file = d3d9emu::imageInfoOf(image);
+    if (info) *info = file;
     load.width = resolveSize(load.width, image.width);
-    load.height = resolveSize(load.height, fileHeight);
+    load.height = resolveSize(load.height, file.Height);
     if (load.mipLevels == D3DX_DEFAULT) load.mipLevels = 0;
     else if (load.mipLevels == D3DX_FROM_FILE) load.mipLevels = 1;
-    if (load.format == D3DFMT_UNKNOWN || load.format == D3DFMT_FROM_FILE) load.format = formatOf(image);
+    if (load.format == D3DFMT_UNKNOWN || load.format == D3DFMT_FROM_FILE) load.format = file.Format;
     if (load.filter == D3DX_DEFAULT) load.filter = D3DX_FILTER_TRIANGLE | D3DX_FILTER_DITHER;
     if (load.mipFilter == D3DX_DEFAULT) load.mipFilter = D3DX_FILTER_BOX;
     return d3d9emu::textureFormatInfo(load.format).supported;
 }
 
-// `image` at the load's size, its colour key's
-// pixels made transparent black, as D3DX does.
+// `image` with its colour key's pixels made transparent black, at the load's size, as D3DX
+// does.
 std::vector<uint32_t> keyed(const DecodedImage &image, const Load &load)
 {
-    std::vector<uint32_t> argb = scaled(image, load.width, load.height, load.filter);
-    if (load.colorKey)
-        for (uint32_t &p : argb)
-            if (p == load.colorKey) p = 0;
-    return argb;
+    std::vector<uint32_t> argb = image.argb;
+    d3d9emu::applyColorKey(argb, load.colorKey);
+    return d3d9emu::scaledArgb(argb.data(), image.width, image.height, load.width, load.height, load.filter);
 }
 
 // The six faces of a cube image, each through the load's filter, key and levels.
@@ -222,7 +142,7 @@ HRESULT createFilled(IDirect3DDevice9 *device, UINT levels, DWORD usage, D3DPOOL
 HRESULT createFromImage(IDirect3DDevice9 *device, const DecodedImage &image, Load load, DWORD usage, D3DPOOL pool,
                         D3DXIMAGE_INFO *info, IDirect3DTexture9 **out)
 {
-    if (!resolve(image, D3DRTYPE_TEXTURE, load, info)) return D3DERR_INVALIDCALL;
+    if (!resolve(image, load, info)) return D3DERR_INVALIDCALL;
     const std::vector<uint32_t> argb = keyed(image, load);
     return createFilled(
         device, load.mipLevels, usage, pool,
@@ -237,21 +157,13 @@ HRESULT createCubeFromImage(IDirect3DDevice9 *device, const DecodedImage &image,
                             D3DPOOL pool, D3DXIMAGE_INFO *info, IDirect3DCubeTexture9 **out)
 {
     if (!image.cube) return D3DXERR_INVALIDDATA; // a cube texture is made from a cube map file
-    if (!resolve(image, D3DRTYPE_CUBETEXTURE, load, info)) return D3DERR_INVALIDCALL;
+    if (!resolve(image, load, info)) return D3DERR_INVALIDCALL;
     return createFilled(
         device, load.mipLevels, usage, pool,
         [&](UINT levels, DWORD u, D3DPOOL p, IDirect3DCubeTexture9 **t) {
             return device->CreateCubeTexture(load.width, levels, u, load.format, p, t, nullptr);
         },
         [&](IDirect3DCubeTexture9 *t) { return fillFaces(t, image, load); }, out);
-}
-
-// Reads a file named with either separator ("..\\sky.dds", as legacy code names them).
-bool readNamedImage(LPCSTR path, DecodedImage &image)
-{
-    std::string file(path);
-    std::replace(file.begin(), file.end(), '\\', '/');
-    return d3d9emu::readImageFile(file, image);
 }
 
 } // namespace
@@ -264,7 +176,7 @@ extern "C" HRESULT WINAPI D3DXCreateTextureFromFileExA(IDirect3DDevice9 *device,
     if (out) *out = nullptr;
     if (!device || !path || !out) return D3DERR_INVALIDCALL;
     DecodedImage image;
-    if (!readNamedImage(path, image)) return D3DXERR_INVALIDDATA;
+    if (!d3d9emu::readNamedImage(path, image)) return D3DXERR_INVALIDDATA;
     return createFromImage(device, image, Load{width, height, mipLevels, format, filter, mipFilter, colorKey}, usage,
                            pool, info, out);
 }
@@ -325,7 +237,7 @@ extern "C" HRESULT WINAPI D3DXCreateCubeTextureFromFileExA(IDirect3DDevice9 *dev
     if (out) *out = nullptr;
     if (!device || !path || !out) return D3DERR_INVALIDCALL;
     DecodedImage image;
-    if (!readNamedImage(path, image)) return D3DXERR_INVALIDDATA;
+    if (!d3d9emu::readNamedImage(path, image)) return D3DXERR_INVALIDDATA;
     return createCubeFromImage(device, image, Load{size, size, mipLevels, format, filter, mipFilter, colorKey}, usage,
                                pool, info, out);
 }
@@ -483,15 +395,137 @@ extern "C" HRESULT WINAPI D3DXFillVolumeTexture(IDirect3DVolumeTexture9 *volume,
         });
 }
 
+namespace {
+
+// The channels' bits of a format no texture may have, for the nearest one that may.
+struct Channels {
+    int a, r, g, b, l;
+};
+
+bool channelsOf(D3DFORMAT format, Channels &c)
+{
+    switch (format) {
+    case D3DFMT_R8G8B8: case D3DFMT_X8B8G8R8: c = {0, 8, 8, 8, 0}; return true;
+    case D3DFMT_R3G3B2: c = {0, 3, 3, 2, 0}; return true;
+    case D3DFMT_A8R3G3B2: c = {8, 3, 3, 2, 0}; return true;
+    case D3DFMT_X4R4G4B4: c = {0, 4, 4, 4, 0}; return true;
+    case D3DFMT_A8B8G8R8: c = {8, 8, 8, 8, 0}; return true;
+    case D3DFMT_A4L4: c = {4, 0, 0, 0, 4}; return true;
+    default: return false;
+    }
+}
+
+// The format D3DX creates for `format`: A8R8G8B8 for none, the format itself where the
+// device takes it, else the smallest it takes with every channel at least as wide (R8G8B8
+// becomes X8R8G8B8, R3G3B2 X1R5G5B5, as Windows answers), else A8R8G8B8 or X8R8G8B8.
+D3DFORMAT textureFormatFor(IDirect3DDevice9 *device, D3DFORMAT format, DWORD usage, D3DRESOURCETYPE type)
+{
+    if (format == D3DFMT_UNKNOWN || format == D3DFORMAT(D3DX_DEFAULT)) return D3DFMT_A8R8G8B8;
+    IDirect3D9 *d3d = nullptr;
+    if (FAILED(device->GetDirect3D(&d3d))) return format;
+    D3DDEVICE_CREATION_PARAMETERS params;
+    D3DDISPLAYMODE mode;
+    device->GetCreationParameters(&params);
+    device->GetDisplayMode(0, &mode);
+    auto takes = [&](D3DFORMAT f) {
+        return SUCCEEDED(d3d->CheckDeviceFormat(params.AdapterOrdinal, params.DeviceType, mode.Format, usage, type, f));
+    };
+    D3DFORMAT chosen = format;
+    if (!takes(format)) {
+        struct Candidate {
+            D3DFORMAT format;
+            Channels bits;
+        };
+        static const Candidate candidates[] = { // smallest first
+            {D3DFMT_L8, {0, 0, 0, 0, 8}},          {D3DFMT_A8L8, {8, 0, 0, 0, 8}},
+            {D3DFMT_X1R5G5B5, {0, 5, 5, 5, 0}},    {D3DFMT_R5G6B5, {0, 5, 6, 5, 0}},
+            {D3DFMT_A4R4G4B4, {4, 4, 4, 4, 0}},    {D3DFMT_A1R5G5B5, {1, 5, 5, 5, 0}},
+            {D3DFMT_X8R8G8B8, {0, 8, 8, 8, 0}},    {D3DFMT_A8R8G8B8, {8, 8, 8, 8, 0}},
+        };
+        Channels want{};
+        const bool known = channelsOf(format, want);
+        chosen = known && want.a == 0 ? D3DFMT_X8R8G8B8 : D3DFMT_A8R8G8B8;
+        for (const Candidate &c : candidates) {
+            const Channels &h = c.bits;
+            const bool colour = want.l ? h.l >= want.l : h.r >= want.r && h.g >= want.g && h.b >= want.b && !h.l;
+            if (known && colour && h.a >= want.a && takes(c.format)) {
+                chosen = c.format;
+                break;
+            }
+        }
+    }
+    d3d->Release();
+    return chosen;
+}
+
+UINT mipCountOf(UINT width, UINT height, UINT depth)
+{
+    UINT count = 1;
+    for (UINT s = std::max({width, height, depth}); s > 1; s /= 2) ++count;
+    return count;
+}
+
+// D3DXCheck*Requirements: the sizes (D3DX_DEFAULT: 256, or the other side's; 0: 1; at most
+// `maxSize`), levels (0, D3DX_DEFAULT or more than the chain: the whole chain; AUTOGENMIPMAP:
+// 0 but for 1) and format a texture of `type` will have. depth is null but for volumes.
+HRESULT checkRequirements(IDirect3DDevice9 *device, UINT *width, UINT *height, UINT *depth, UINT *levels, DWORD usage,
+                          D3DFORMAT *format, D3DRESOURCETYPE type)
+{
+    if (!device) return D3DERR_INVALIDCALL;
+    if (usage == D3DX_DEFAULT) usage = 0;
+    if (usage & (D3DUSAGE_WRITEONLY | D3DUSAGE_DONOTCLIP | D3DUSAGE_POINTS | D3DUSAGE_RTPATCHES | D3DUSAGE_NPATCHES))
+        return D3DERR_INVALIDCALL;
+    D3DCAPS9 caps;
+    device->GetDeviceCaps(&caps);
+    UINT w = width ? *width : D3DX_DEFAULT, h = height ? *height : D3DX_DEFAULT;
+    if (w == D3DX_DEFAULT && h == D3DX_DEFAULT) w = h = 256;
+    else if (w == D3DX_DEFAULT) w = h;
+    else if (h == D3DX_DEFAULT) h = w;
+    UINT d = depth && *depth != D3DX_DEFAULT ? *depth : 1;
+    const UINT maxSize = type == D3DRTYPE_VOLUMETEXTURE ? caps.MaxVolumeExtent : caps.MaxTextureWidth;
+    w = std::clamp(w, 1u, maxSize);
+    h = std::clamp(h, 1u, type == D3DRTYPE_VOLUMETEXTURE ? caps.MaxVolumeExtent : caps.MaxTextureHeight);
+    d = std::clamp(d, 1u, caps.MaxVolumeExtent);
+    if (width) *width = w;
+    if (height) *height = h;
+    if (depth) *depth = d;
+    if (levels) {
+        const UINT chain = mipCountOf(w, h, d);
+        if (usage & D3DUSAGE_AUTOGENMIPMAP) *levels = *levels == 1 ? 1 : 0;
+        else if (*levels == 0 || *levels == D3DX_DEFAULT || *levels > chain) *levels = chain;
+    }
+    if (format) *format = textureFormatFor(device, *format, usage, type);
+    return D3D_OK;
+}
+
+} // namespace
+
+extern "C" HRESULT WINAPI D3DXCheckTextureRequirements(IDirect3DDevice9 *device, UINT *width, UINT *height,
+                                                       UINT *levels, DWORD usage, D3DFORMAT *format, D3DPOOL)
+{
+    return checkRequirements(device, width, height, nullptr, levels, usage, format, D3DRTYPE_TEXTURE);
+}
+
+extern "C" HRESULT WINAPI D3DXCheckCubeTextureRequirements(IDirect3DDevice9 *device, UINT *size, UINT *levels,
+                                                           DWORD usage, D3DFORMAT *format, D3DPOOL)
+{
+    return checkRequirements(device, size, size, nullptr, levels, usage, format, D3DRTYPE_CUBETEXTURE);
+}
+
+extern "C" HRESULT WINAPI D3DXCheckVolumeTextureRequirements(IDirect3DDevice9 *device, UINT *width, UINT *height,
+                                                             UINT *depth, UINT *levels, DWORD usage, D3DFORMAT *format,
+                                                             D3DPOOL)
+{
+    return checkRequirements(device, width, height, depth, levels, usage, format, D3DRTYPE_VOLUMETEXTURE);
+}
+
 extern "C" HRESULT WINAPI D3DXCreateTexture(IDirect3DDevice9 *device, UINT width, UINT height, UINT mipLevels,
                                             DWORD usage, D3DFORMAT format, D3DPOOL pool, IDirect3DTexture9 **out)
 {
     if (out) *out = nullptr;
-    if (!device || !out) return D3DERR_INVALIDCALL;
-    if (width == 0 || width == D3DX_DEFAULT) width = 256;
-    if (height == 0 || height == D3DX_DEFAULT) height = 256;
-    if (mipLevels == D3DX_DEFAULT) mipLevels = 0;
-    if (format == D3DFMT_UNKNOWN) format = D3DFMT_A8R8G8B8;
+    if (!out) return D3DERR_INVALIDCALL;
+    const HRESULT hr = D3DXCheckTextureRequirements(device, &width, &height, &mipLevels, usage, &format, pool);
+    if (FAILED(hr)) return hr;
     return device->CreateTexture(width, height, mipLevels, usage, format, pool, out, nullptr);
 }
 
@@ -500,12 +534,10 @@ extern "C" HRESULT WINAPI D3DXCreateVolumeTexture(IDirect3DDevice9 *device, UINT
                                                   IDirect3DVolumeTexture9 **out)
 {
     if (out) *out = nullptr;
-    if (!device || !out) return D3DERR_INVALIDCALL;
-    if (width == 0 || width == D3DX_DEFAULT) width = 256;
-    if (height == 0 || height == D3DX_DEFAULT) height = 256;
-    if (depth == 0 || depth == D3DX_DEFAULT) depth = 256;
-    if (mipLevels == D3DX_DEFAULT) mipLevels = 0;
-    if (format == D3DFMT_UNKNOWN) format = D3DFMT_A8R8G8B8;
+    if (!out) return D3DERR_INVALIDCALL;
+    const HRESULT hr =
+        D3DXCheckVolumeTextureRequirements(device, &width, &height, &depth, &mipLevels, usage, &format, pool);
+    if (FAILED(hr)) return hr;
     return device->CreateVolumeTexture(width, height, depth, mipLevels, usage, format, pool, out, nullptr);
 }
 
@@ -513,10 +545,9 @@ extern "C" HRESULT WINAPI D3DXCreateCubeTexture(IDirect3DDevice9 *device, UINT s
                                                 D3DFORMAT format, D3DPOOL pool, IDirect3DCubeTexture9 **out)
 {
     if (out) *out = nullptr;
-    if (!device || !out) return D3DERR_INVALIDCALL;
-    if (size == 0 || size == D3DX_DEFAULT) size = 256; // D3DX's default edge
-    if (mipLevels == D3DX_DEFAULT) mipLevels = 0;
-    if (format == D3DFMT_UNKNOWN) format = D3DFMT_A8R8G8B8;
+    if (!out) return D3DERR_INVALIDCALL;
+    const HRESULT hr = D3DXCheckCubeTextureRequirements(device, &size, &mipLevels, usage, &format, pool);
+    if (FAILED(hr)) return hr;
     return device->CreateCubeTexture(size, mipLevels, usage, format, pool, out, nullptr);
 }
 
@@ -524,32 +555,20 @@ extern "C" HRESULT WINAPI D3DXSaveTextureToFileA(LPCSTR path, D3DXIMAGE_FILEFORM
                                                  const PALETTEENTRY *palette)
 {
     if (!path || !base) return D3DERR_INVALIDCALL;
+    // The top level, or a cube texture's positive x face's, as D3DX writes it.
+    IDirect3DSurface9 *top = nullptr;
     IDirect3DTexture9 *texture = nullptr;
-    if (FAILED(base->QueryInterface(IID_IDirect3DTexture9, reinterpret_cast<void **>(&texture)))) {
-        // A cube texture: its positive x face's top level, as D3DX writes it.
-        IDirect3DCubeTexture9 *cube = nullptr;
-        if (FAILED(base->QueryInterface(IID_IDirect3DCubeTexture9, reinterpret_cast<void **>(&cube))))
-            return D3DERR_INVALIDCALL;
-        IDirect3DSurface9 *face = nullptr;
-        HRESULT hr = cube->GetCubeMapSurface(D3DCUBEMAP_FACE_POSITIVE_X, 0, &face);
+    IDirect3DCubeTexture9 *cube = nullptr;
+    if (SUCCEEDED(base->QueryInterface(IID_IDirect3DTexture9, reinterpret_cast<void **>(&texture)))) {
+        texture->GetSurfaceLevel(0, &top);
+        texture->Release();
+    } else if (SUCCEEDED(base->QueryInterface(IID_IDirect3DCubeTexture9, reinterpret_cast<void **>(&cube)))) {
+        cube->GetCubeMapSurface(D3DCUBEMAP_FACE_POSITIVE_X, 0, &top);
         cube->Release();
-        if (FAILED(hr)) return hr;
-        hr = D3DXSaveSurfaceToFileA(path, format, face, palette, nullptr);
-        face->Release();
-        return hr;
     }
-    // The top level, as D3DXSaveSurfaceToFile writes a surface.
-    D3DSURFACE_DESC desc;
-    texture->GetLevelDesc(0, &desc);
-    D3DLOCKED_RECT locked;
-    HRESULT hr = texture->LockRect(0, &locked, nullptr, D3DLOCK_READONLY);
-    if (SUCCEEDED(hr)) {
-        hr = d3d9emu::saveLockedPixels("D3DXSaveTextureToFile", path, format, desc.Format, locked, desc.Width,
-                                       desc.Height);
-        texture->UnlockRect(0);
-    }
-    texture->Release();
-    (void)palette;
+    if (!top) return D3DERR_INVALIDCALL;
+    const HRESULT hr = D3DXSaveSurfaceToFileA(path, format, top, palette, nullptr);
+    top->Release();
     return hr;
 }
 
@@ -559,4 +578,127 @@ extern "C" HRESULT WINAPI D3DXSaveTextureToFileW(LPCWSTR path, D3DXIMAGE_FILEFOR
     std::string narrow;
     if (!d3d9emu::narrowPath(path, narrow)) return D3DERR_INVALIDCALL;
     return D3DXSaveTextureToFileA(narrow.c_str(), format, base, palette);
+}
+
+namespace {
+
+bool isPowerOfTwo(UINT v) { return v && !(v & (v - 1)); }
+
+// Level l of a surface chain written from level l - 1, for each level after `srcLevel`:
+// NONE copies the top-left pixels (no scaling, as D3DXLoadSurfaceFromSurface does), the
+// others build the level as the loaders do.
+template <class Level>
+HRESULT filterChain(UINT levels, UINT srcLevel, DWORD filter, Level level)
+{
+    for (UINT l = srcLevel + 1; l < levels; ++l) {
+        IDirect3DSurface9 *from = nullptr, *to = nullptr;
+        HRESULT hr = level(l - 1, &from);
+        if (SUCCEEDED(hr)) hr = level(l, &to);
+        D3DSURFACE_DESC a{}, b{};
+        std::vector<uint32_t> argb;
+        if (SUCCEEDED(hr)) hr = from->GetDesc(&a);
+        if (SUCCEEDED(hr)) hr = to->GetDesc(&b);
+        if (SUCCEEDED(hr)) hr = d3d9emu::readSurfaceArgb(from, RECT{0, 0, LONG(a.Width), LONG(a.Height)}, argb);
+        if (SUCCEEDED(hr)) {
+            const bool halved = b.Width == std::max(1u, a.Width / 2) && b.Height == std::max(1u, a.Height / 2);
+            const std::vector<uint32_t> next =
+                (filter & 0x7) == D3DX_FILTER_NONE || !halved
+                    ? d3d9emu::scaledArgb(argb.data(), a.Width, a.Height, b.Width, b.Height, filter)
+                    : d3d9emu::nextMipLevel(argb, a.Width, a.Height, filter);
+            hr = d3d9emu::writeSurfaceArgb(to, RECT{0, 0, LONG(b.Width), LONG(b.Height)}, next);
+        }
+        if (from) from->Release();
+        if (to) to->Release();
+        if (FAILED(hr)) return hr;
+    }
+    return D3D_OK;
+}
+
+// A volume's level from the one above it: each texel from its 2x2x2 block (edges clamped),
+// averaged, or its first texel (POINT), or the texel at the same place (NONE).
+std::vector<uint32_t> halvedVolume(const std::vector<uint32_t> &src, UINT w, UINT h, UINT d, DWORD filter)
+{
+    const UINT nw = std::max(1u, w / 2), nh = std::max(1u, h / 2), nd = std::max(1u, d / 2);
+    const DWORD kind = filter & 0x7;
+    std::vector<uint32_t> out(size_t(nw) * nh * nd);
+    auto at = [&](UINT x, UINT y, UINT z) {
+        return src[(size_t(std::min(z, d - 1)) * h + std::min(y, h - 1)) * w + std::min(x, w - 1)];
+    };
+    for (UINT z = 0; z < nd; ++z)
+        for (UINT y = 0; y < nh; ++y)
+            for (UINT x = 0; x < nw; ++x) {
+                uint32_t &o = out[(size_t(z) * nh + y) * nw + x];
+                if (kind == D3DX_FILTER_NONE) o = at(x, y, z);
+                else if (kind == D3DX_FILTER_POINT) o = at(2 * x, 2 * y, 2 * z);
+                else {
+                    o = 0;
+                    for (int s = 0; s < 32; s += 8) {
+                        uint32_t sum = 4; // rounds to nearest
+                        for (UINT k = 0; k < 8; ++k) sum += (at(2 * x + (k & 1), 2 * y + (k >> 1 & 1), 2 * z + (k >> 2)) >> s) & 0xFF;
+                        o |= (sum / 8) << s;
+                    }
+                }
+            }
+    return out;
+}
+
+HRESULT filterVolume(IDirect3DVolumeTexture9 *volume, UINT srcLevel, DWORD filter)
+{
+    for (UINT l = srcLevel + 1; l < volume->GetLevelCount(); ++l) {
+        D3DVOLUME_DESC a, b;
+        volume->GetLevelDesc(l - 1, &a);
+        volume->GetLevelDesc(l, &b);
+        D3DLOCKED_BOX from, to;
+        if (FAILED(volume->LockBox(l - 1, &from, nullptr, D3DLOCK_READONLY))) return D3DERR_INVALIDCALL;
+        std::vector<uint32_t> argb(size_t(a.Width) * a.Height * a.Depth);
+        for (UINT z = 0; z < a.Depth; ++z)
+            d3d9emu::decodeToArgb(a.Format, static_cast<const uint8_t *>(from.pBits) + size_t(z) * from.SlicePitch,
+                                  uint32_t(from.RowPitch), a.Width, a.Height, &argb[size_t(z) * a.Width * a.Height]);
+        volume->UnlockBox(l - 1);
+        const std::vector<uint32_t> next = halvedVolume(argb, a.Width, a.Height, a.Depth, filter);
+        if (FAILED(volume->LockBox(l, &to, nullptr, 0))) return D3DERR_INVALIDCALL;
+        for (UINT z = 0; z < b.Depth; ++z)
+            d3d9emu::encodeFromArgb(b.Format, &next[size_t(z) * b.Width * b.Height], b.Width, b.Height,
+                                    static_cast<uint8_t *>(to.pBits) + size_t(z) * to.SlicePitch, uint32_t(to.RowPitch));
+        volume->UnlockBox(l);
+    }
+    return D3D_OK;
+}
+
+} // namespace
+
+extern "C" HRESULT WINAPI D3DXFilterTexture(IDirect3DBaseTexture9 *base, const PALETTEENTRY *, UINT srcLevel,
+                                            DWORD filter)
+{
+    if (!base) return D3DERR_INVALIDCALL;
+    if (srcLevel == D3DX_DEFAULT) srcLevel = 0;
+    if (srcLevel >= base->GetLevelCount()) return D3DERR_INVALIDCALL;
+    IDirect3DTexture9 *texture = nullptr;
+    IDirect3DCubeTexture9 *cube = nullptr;
+    IDirect3DVolumeTexture9 *volume = nullptr;
+    HRESULT hr = D3DERR_INVALIDCALL;
+    if (SUCCEEDED(base->QueryInterface(IID_IDirect3DTexture9, reinterpret_cast<void **>(&texture)))) {
+        D3DSURFACE_DESC desc;
+        texture->GetLevelDesc(0, &desc);
+        // D3DX_DEFAULT: a box, dithered where the sizes are no powers of two (no dither here).
+        if (d3d9emu::resolveFilter(filter, isPowerOfTwo(desc.Width) && isPowerOfTwo(desc.Height)
+                                               ? D3DX_FILTER_BOX
+                                               : D3DX_FILTER_BOX | D3DX_FILTER_DITHER))
+            hr = filterChain(texture->GetLevelCount(), srcLevel, filter,
+                             [&](UINT l, IDirect3DSurface9 **s) { return texture->GetSurfaceLevel(l, s); });
+        texture->Release();
+    } else if (SUCCEEDED(base->QueryInterface(IID_IDirect3DCubeTexture9, reinterpret_cast<void **>(&cube)))) {
+        if (d3d9emu::resolveFilter(filter, D3DX_FILTER_BOX)) {
+            hr = D3D_OK;
+            for (UINT f = 0; f < 6 && SUCCEEDED(hr); ++f)
+                hr = filterChain(cube->GetLevelCount(), srcLevel, filter, [&](UINT l, IDirect3DSurface9 **s) {
+                    return cube->GetCubeMapSurface(D3DCUBEMAP_FACES(f), l, s);
+                });
+        }
+        cube->Release();
+    } else if (SUCCEEDED(base->QueryInterface(IID_IDirect3DVolumeTexture9, reinterpret_cast<void **>(&volume)))) {
+        if (d3d9emu::resolveFilter(filter, D3DX_FILTER_BOX)) hr = filterVolume(volume, srcLevel, filter);
+        volume->Release();
+    }
+    return hr;
 }

@@ -1,0 +1,47 @@
+// What D3DX's image functions share: pixels as A8R8G8B8 (as D3D9 samples their format), read
+// from and written into surfaces of any format through the public API, resized by D3DX's
+// filters, and the image files named as legacy code names them.
+#pragma once
+
+#include "present/image_file.h"
+
+#include <d3dx9.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace d3d9emu {
+
+// D3DX_DEFAULT replaced by `defaultFilter`; false for a value D3DX refuses: a filter kind
+// other than NONE..BOX, or bits that are no D3DX_FILTER_ flag.
+bool resolveFilter(DWORD &filter, DWORD defaultFilter);
+
+// A src width x height image at another size by a D3DX filter: NONE keeps the top-left
+// pixels (transparent black past the image), POINT takes the nearest, the others sample
+// bilinearly (a box at exactly half the size).
+std::vector<uint32_t> scaledArgb(const uint32_t *src, UINT width, UINT height, UINT toWidth, UINT toHeight,
+                                 DWORD filter);
+
+// The next mip level down as the loaders make it: POINT takes each block's top-left pixel,
+// NONE leaves it black (D3DX writes no levels then), the others average 2x2 blocks.
+std::vector<uint32_t> nextMipLevel(const std::vector<uint32_t> &src, UINT width, UINT height, DWORD mipFilter);
+
+// The colour key's pixels made transparent black, as D3DX does (0: no key).
+void applyColorKey(std::vector<uint32_t> &argb, D3DCOLOR key);
+
+// `rect` of `surface` as A8R8G8B8: locked where it locks, else (a render target: the back
+// buffer, a render-target texture's level) read back into system memory first.
+HRESULT readSurfaceArgb(IDirect3DSurface9 *surface, const RECT &rect, std::vector<uint32_t> &argb);
+
+// `argb` (rect's size) written into `rect` of `surface` in its format: locked where it
+// locks, else through a system-memory surface and UpdateSurface (D3DPOOL_DEFAULT). The
+// compressed formats keep the pixels of their edge blocks outside `rect`.
+HRESULT writeSurfaceArgb(IDirect3DSurface9 *surface, const RECT &rect, const std::vector<uint32_t> &argb);
+
+// Reads a file named with either separator ("..\\sky.dds", as legacy code names them).
+bool readNamedImage(LPCSTR path, DecodedImage &image);
+
+// What a file holds, as D3DXGetImageInfoFromFile tells it.
+D3DXIMAGE_INFO imageInfoOf(const DecodedImage &image);
+
+} // namespace d3d9emu
