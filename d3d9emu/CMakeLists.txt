@@ -34,6 +34,7 @@ add_library(d3d9emu SHARED
   backends/vulkan/vulkan_device.cpp
   backends/vulkan/vulkan_swapchain.cpp
   d3dx/d3dx_font.cpp
+  d3dx/d3dx_line.cpp
   d3dx/d3dx_surface.cpp
   d3dx/d3dx_math.cpp
   d3dx/d3dx_mesh.cpp

@@ -51,6 +51,37 @@ typedef ID3DXSprite *LPD3DXSPRITE;
 
 extern "C" HRESULT WINAPI D3DXCreateSprite(IDirect3DDevice9 *pDevice, LPD3DXSPRITE *ppSprite);
 
+/* ID3DXLine: line strips in screen space (Draw) or through a matrix (DrawTransform), of any
+   width, with a 32-pixel stipple pattern (bit 0 first; SetPatternScale stretches it) and
+   antialiased edges (a one-pixel alpha ramp each side). Begin saves every state and End puts
+   it back; a Draw outside Begin and End does both. */
+extern "C" const GUID IID_ID3DXLine;
+
+struct ID3DXLine : public IUnknown {
+    virtual HRESULT STDMETHODCALLTYPE GetDevice(IDirect3DDevice9 **ppDevice) = 0;
+    virtual HRESULT STDMETHODCALLTYPE Begin() = 0;
+    virtual HRESULT STDMETHODCALLTYPE Draw(const D3DXVECTOR2 *pVertexList, DWORD dwVertexListCount,
+                                           D3DCOLOR Color) = 0;
+    virtual HRESULT STDMETHODCALLTYPE DrawTransform(const D3DXVECTOR3 *pVertexList, DWORD dwVertexListCount,
+                                                    const D3DXMATRIX *pTransform, D3DCOLOR Color) = 0;
+    virtual HRESULT STDMETHODCALLTYPE SetPattern(DWORD dwPattern) = 0;
+    virtual DWORD STDMETHODCALLTYPE GetPattern() = 0;
+    virtual HRESULT STDMETHODCALLTYPE SetPatternScale(FLOAT fPatternScale) = 0;
+    virtual FLOAT STDMETHODCALLTYPE GetPatternScale() = 0;
+    virtual HRESULT STDMETHODCALLTYPE SetWidth(FLOAT fWidth) = 0;
+    virtual FLOAT STDMETHODCALLTYPE GetWidth() = 0;
+    virtual HRESULT STDMETHODCALLTYPE SetAntialias(BOOL bAntialias) = 0;
+    virtual BOOL STDMETHODCALLTYPE GetAntialias() = 0;
+    virtual HRESULT STDMETHODCALLTYPE SetGLLines(BOOL bGLLines) = 0;
+    virtual BOOL STDMETHODCALLTYPE GetGLLines() = 0;
+    virtual HRESULT STDMETHODCALLTYPE End() = 0;
+    virtual HRESULT STDMETHODCALLTYPE OnLostDevice() = 0;
+    virtual HRESULT STDMETHODCALLTYPE OnResetDevice() = 0;
+};
+typedef ID3DXLine *LPD3DXLINE;
+
+extern "C" HRESULT WINAPI D3DXCreateLine(IDirect3DDevice9 *pDevice, LPD3DXLINE *ppLine);
+
 /* ID3DXFont */
 typedef struct _D3DXFONT_DESCA {
     INT Height;

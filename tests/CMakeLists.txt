@@ -9,6 +9,7 @@ add_executable(d3d9emu_tests
   test_cube_texture.cpp
   test_depth_texture.cpp
   test_d3dx_font.cpp
+  test_d3dx_line.cpp
   test_d3dx_math.cpp
   test_d3dx_mesh.cpp
   test_d3dx_objects.cpp

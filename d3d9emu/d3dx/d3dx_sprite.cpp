@@ -6,6 +6,7 @@
 // view given to SetWorldView. The states Begin changes are put back by End unless
 // D3DXSPRITE_DONOTSAVESTATE.
 #include "d3dx/com_ref.h"
+#include "d3dx/screen_vertex.h"
 
 #include <d3dx9.h>
 
@@ -17,13 +18,6 @@ namespace d3d9emu::d3dx {
 
 namespace {
 
-struct SpriteVertex {
-    float x, y, z, rhw;
-    D3DCOLOR color;
-    float u, v;
-};
-const DWORD kScreenFvf = D3DFVF_XYZRHW | D3DFVF_DIFFUSE | D3DFVF_TEX1;
-
 struct ObjectVertex {
     float x, y, z;
     D3DCOLOR color;
@@ -33,7 +27,7 @@ const DWORD kObjectFvf = D3DFVF_XYZ | D3DFVF_DIFFUSE | D3DFVF_TEX1;
 
 struct Quad {
     IDirect3DTexture9 *texture;
-    SpriteVertex corners[4]; // top-left, top-right, bottom-left, bottom-right
+    ScreenVertex corners[4]; // top-left, top-right, bottom-left, bottom-right
 };
 
 // The states a sprite sets, saved at Begin and restored at End.
@@ -168,15 +162,7 @@ void Sprite::setStates()
     device_->SetRenderState(D3DRS_SPECULARENABLE, FALSE);
     device_->SetRenderState(D3DRS_SCISSORTESTENABLE, FALSE);
     device_->SetRenderState(D3DRS_VERTEXBLEND, D3DVBF_DISABLE);
-    device_->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_MODULATE);
-    device_->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TEXTURE);
-    device_->SetTextureStageState(0, D3DTSS_COLORARG2, D3DTA_DIFFUSE);
-    device_->SetTextureStageState(0, D3DTSS_ALPHAOP, D3DTOP_MODULATE);
-    device_->SetTextureStageState(0, D3DTSS_ALPHAARG1, D3DTA_TEXTURE);
-    device_->SetTextureStageState(0, D3DTSS_ALPHAARG2, D3DTA_DIFFUSE);
-    device_->SetTextureStageState(0, D3DTSS_TEXCOORDINDEX, 0);
-    device_->SetTextureStageState(0, D3DTSS_TEXTURETRANSFORMFLAGS, D3DTTFF_DISABLE);
-    device_->SetTextureStageState(1, D3DTSS_COLOROP, D3DTOP_DISABLE);
+    setTextureTimesDiffuse(device_);
     device_->SetSamplerState(0, D3DSAMP_ADDRESSU, D3DTADDRESS_CLAMP);
     device_->SetSamplerState(0, D3DSAMP_ADDRESSV, D3DTADDRESS_CLAMP);
     device_->SetSamplerState(0, D3DSAMP_MAGFILTER, D3DTEXF_LINEAR);
@@ -209,7 +195,7 @@ HRESULT Sprite::Draw(IDirect3DTexture9 *texture, const RECT *rect, const D3DXVEC
             D3DXVec3TransformNormal(&turned, &fromAnchor, &toObject_);
             out = anchor + turned;
         }
-        SpriteVertex &v = q.corners[k];
+        ScreenVertex &v = q.corners[k];
         v.x = out.x;
         v.y = out.y;
         v.z = out.z;
@@ -232,9 +218,9 @@ HRESULT Sprite::Flush()
         std::stable_sort(queue_.begin(), queue_.end(),
                          [](const Quad &a, const Quad &b) { return a.texture < b.texture; });
     const bool objectSpace = (flags_ & (D3DXSPRITE_OBJECTSPACE | D3DXSPRITE_BILLBOARD)) != 0;
-    device_->SetFVF(objectSpace ? kObjectFvf : kScreenFvf);
+    device_->SetFVF(objectSpace ? kObjectFvf : kScreenVertexFvf);
     HRESULT hr = D3D_OK;
-    std::vector<SpriteVertex> screen;
+    std::vector<ScreenVertex> screen;
     std::vector<ObjectVertex> object;
     for (size_t first = 0; first < queue_.size();) {
         size_t last = first;
@@ -244,7 +230,7 @@ HRESULT Sprite::Flush()
         static const int order[6] = {0, 1, 2, 2, 1, 3};
         for (size_t i = first; i < last; ++i)
             for (int k : order) {
-                SpriteVertex v = queue_[i].corners[k];
+                ScreenVertex v = queue_[i].corners[k];
                 if (objectSpace) {
                     object.push_back(ObjectVertex{v.x, v.y, v.z, v.color, v.u, v.v});
                 } else {
@@ -258,7 +244,7 @@ HRESULT Sprite::Flush()
         const HRESULT r = objectSpace ? device_->DrawPrimitiveUP(D3DPT_TRIANGLELIST, triangles, object.data(),
                                                                  sizeof(ObjectVertex))
                                       : device_->DrawPrimitiveUP(D3DPT_TRIANGLELIST, triangles, screen.data(),
-                                                                 sizeof(SpriteVertex));
+                                                                 sizeof(ScreenVertex));
         if (FAILED(r)) hr = r;
         first = last;
     }

@@ -4,7 +4,8 @@
 // is written into level 0 with LockRect and its mip levels made with D3DXFilterTexture, then
 // drawn trilinear in perspective; S takes a snapshot of the back buffer into a small texture
 // with D3DXLoadSurfaceFromSurface (the back buffer cannot be locked) and shows it in a corner.
-// A colour-keyed sign is loaded from memory with D3DXLoadSurfaceFromMemory. ANSI build.
+// A colour-keyed sign is loaded from memory with D3DXLoadSurfaceFromMemory, and the snapshot
+// gets a frame drawn with ID3DXLine. ANSI build.
 #include <windows.h>
 #include <d3d9.h>
 #include <d3dx9.h>
@@ -22,6 +23,7 @@ LPDIRECT3DSURFACE9 g_pPhoto = NULL;    // the background, D3DPOOL_DEFAULT
 LPDIRECT3DTEXTURE9 g_pFloor = NULL;    // checkerboard with a full mip chain
 LPDIRECT3DTEXTURE9 g_pSnapshot = NULL; // the back buffer, shrunk
 LPDIRECT3DTEXTURE9 g_pSign = NULL;     // a colour-keyed arrow from memory
+LPD3DXLINE g_pLine = NULL;             // the snapshot's frame
 BOOL g_bTakeSnapshot = FALSE;
 BOOL g_bHaveSnapshot = FALSE;
 
@@ -117,6 +119,9 @@ HRESULT InitD3D(HWND hWnd)
         return E_FAIL;
     if (FAILED(D3DXCreateTexture(g_pd3dDevice, 96, 72, 1, 0, D3DFMT_X8R8G8B8, D3DPOOL_MANAGED, &g_pSnapshot)))
         return E_FAIL;
+    if (FAILED(D3DXCreateLine(g_pd3dDevice, &g_pLine)))
+        return E_FAIL;
+    g_pLine->SetWidth(2.0f);
     g_pd3dDevice->SetRenderState(D3DRS_LIGHTING, FALSE);
     g_pd3dDevice->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
     return S_OK;
@@ -197,7 +202,16 @@ VOID Render()
         DrawScreenQuad(g_pSign, 8.0f, 200.0f, 32.0f, 32.0f);
         g_pd3dDevice->SetRenderState(D3DRS_ALPHATESTENABLE, FALSE);
         if (g_bHaveSnapshot)
+        {
             DrawScreenQuad(g_pSnapshot, 216.0f, 160.0f, 96.0f, 72.0f);
+            D3DXVECTOR2 frame[5] = {
+                D3DXVECTOR2(215.0f, 159.0f), D3DXVECTOR2(312.0f, 159.0f), D3DXVECTOR2(312.0f, 232.0f),
+                D3DXVECTOR2(215.0f, 232.0f), D3DXVECTOR2(215.0f, 159.0f)
+            };
+            g_pLine->Begin();
+            g_pLine->Draw(frame, 5, D3DCOLOR_XRGB(255, 200, 0));
+            g_pLine->End();
+        }
         g_pd3dDevice->SetRenderState(D3DRS_ZENABLE, TRUE);
 
         g_pd3dDevice->EndScene();
@@ -212,6 +226,7 @@ VOID Render()
 
 VOID Cleanup()
 {
+    SAFE_RELEASE(g_pLine);
     SAFE_RELEASE(g_pSign);
     SAFE_RELEASE(g_pSnapshot);
     SAFE_RELEASE(g_pFloor);
