@@ -83,7 +83,18 @@ public:
     HRESULT STDMETHODCALLTYPE OnResetDevice() override { return D3D_OK; }
 
 private:
-    HRESULT drawStrip(const std::vector<ScreenPoint> &strip, D3DCOLOR color);
+    // One strip of screen points; between Begin and End.
+    void drawStrip(const std::vector<ScreenPoint> &strip, D3DCOLOR color);
+    // `draw` between Begin and End: the application's, else a Begin and End of its own.
+    template <class Draw>
+    HRESULT begunFor(Draw draw)
+    {
+        const bool own = !saved_;
+        if (own && FAILED(Begin())) return D3DERR_INVALIDCALL;
+        const HRESULT hr = draw();
+        if (own) End();
+        return hr;
+    }
     IDirect3DTexture9 *patternTexture();
 
     IDirect3DDevice9 *device_;
@@ -148,15 +159,13 @@ IDirect3DTexture9 *Line::patternTexture()
     return patternTexture_;
 }
 
-HRESULT Line::drawStrip(const std::vector<ScreenPoint> &strip, D3DCOLOR color)
+void Line::drawStrip(const std::vector<ScreenPoint> &strip, D3DCOLOR color)
 {
-    if (strip.size() < 2) return D3D_OK;
-    const bool began = !saved_;
-    if (began && FAILED(Begin())) return D3DERR_INVALIDCALL;
+    if (strip.size() < 2) return;
     const bool plain = width_ == 1.0f && pattern_ == 0xFFFFFFFF && !antialias_;
     std::vector<ScreenVertex> v;
     // The pattern's texture modulates the colour; without one the colour is the diffuse alone.
-    IDirect3DTexture9 *texture = plain || pattern_ == 0xFFFFFFFF ? nullptr : patternTexture();
+    IDirect3DTexture9 *texture = pattern_ == 0xFFFFFFFF ? nullptr : patternTexture();
     const DWORD op = texture ? D3DTOP_MODULATE : D3DTOP_SELECTARG2;
     device_->SetTexture(0, texture);
     device_->SetTextureStageState(0, D3DTSS_COLOROP, op);
@@ -167,6 +176,16 @@ HRESULT Line::drawStrip(const std::vector<ScreenPoint> &strip, D3DCOLOR color)
     } else {
         const float half = width_ / 2, period = 32.0f * patternScale_;
         const D3DCOLOR clear = color & 0x00FFFFFFu;
+        // Rows across each segment: offset from the centre line and colour (antialiased: a
+        // transparent row a pixel beyond each edge).
+        struct Row {
+            float offset;
+            D3DCOLOR color;
+        };
+        const Row solid[] = {{-half, color}, {half, color}};
+        const Row ramped[] = {{-half - 1, clear}, {-half, color}, {half, color}, {half + 1, clear}};
+        const Row *rows = antialias_ ? ramped : solid;
+        const size_t rowCount = antialias_ ? 4 : 2;
         float along = 0; // the pattern's position: pixels from the strip's start
         for (size_t i = 0; i + 1 < strip.size(); ++i) {
             const ScreenPoint &a = strip[i], &b = strip[i + 1];
@@ -175,25 +194,17 @@ HRESULT Line::drawStrip(const std::vector<ScreenPoint> &strip, D3DCOLOR color)
             const float nx = -dy / length, ny = dx / length; // across the segment
             const float u0 = along / period, u1 = (along + length) / period;
             along += length;
-            // Rows across the segment: offset from the centre line and colour.
-            struct Row {
-                float offset;
-                D3DCOLOR color;
-            };
-            std::vector<Row> rows = {{-half, color}, {half, color}};
-            if (antialias_) rows = {{-half - 1, clear}, {-half, color}, {half, color}, {half + 1, clear}};
             auto at = [&](const ScreenPoint &p, const Row &row, float u) {
                 return ScreenVertex{p.x + nx * row.offset, p.y + ny * row.offset, p.z, p.rhw, row.color, u, 0.5f};
             };
-            for (size_t k = 0; k + 1 < rows.size(); ++k) {
+            for (size_t k = 0; k + 1 < rowCount; ++k) {
                 const ScreenVertex q[4] = {at(a, rows[k], u0), at(b, rows[k], u1), at(a, rows[k + 1], u0),
-                                         at(b, rows[k + 1], u1)};
+                                           at(b, rows[k + 1], u1)};
                 v.insert(v.end(), {q[0], q[1], q[2], q[2], q[1], q[3]});
             }
         }
         if (!v.empty()) device_->DrawPrimitiveUP(D3DPT_TRIANGLELIST, UINT(v.size() / 3), v.data(), sizeof(ScreenVertex));
     }
-    return began ? End() : D3D_OK;
 }
 
 HRESULT Line::Draw(const D3DXVECTOR2 *points, DWORD count, D3DCOLOR color)
@@ -201,7 +212,10 @@ HRESULT Line::Draw(const D3DXVECTOR2 *points, DWORD count, D3DCOLOR color)
     if (!points || count < 2) return D3DERR_INVALIDCALL;
     std::vector<ScreenPoint> strip(count);
     for (DWORD i = 0; i < count; ++i) strip[i] = {points[i].x, points[i].y, 0.0f, 1.0f};
-    return drawStrip(strip, color);
+    return begunFor([&] {
+        drawStrip(strip, color);
+        return D3D_OK;
+    });
 }
 
 HRESULT Line::DrawTransform(const D3DXVECTOR3 *points, DWORD count, const D3DXMATRIX *transform, D3DCOLOR color)
@@ -217,28 +231,29 @@ HRESULT Line::DrawTransform(const D3DXVECTOR3 *points, DWORD count, const D3DXMA
     std::vector<D3DXVECTOR4> clip(count);
     for (DWORD i = 0; i < count; ++i) D3DXVec3Transform(&clip[i], &points[i], transform);
     // Each run of the strip in front of the near plane (z >= 0 in clip space) is a strip.
-    std::vector<ScreenPoint> strip;
-    HRESULT hr = D3D_OK;
-    for (DWORD i = 0; i < count; ++i) {
-        const D3DXVECTOR4 &c = clip[i];
-        const bool inside = c.z >= 0 && c.w > 0;
-        if (i > 0) {
-            const D3DXVECTOR4 &p = clip[i - 1];
-            const bool wasInside = p.z >= 0 && p.w > 0;
-            if (inside != wasInside) { // the crossing, where z reaches 0
-                const float t = p.z / (p.z - c.z);
-                D3DXVECTOR4 cross = p + (c - p) * t;
-                if (cross.w > 0) strip.push_back(toScreen(cross));
-                if (!inside) {
-                    if (SUCCEEDED(hr)) hr = drawStrip(strip, color);
-                    strip.clear();
+    return begunFor([&] {
+        std::vector<ScreenPoint> strip;
+        for (DWORD i = 0; i < count; ++i) {
+            const D3DXVECTOR4 &c = clip[i];
+            const bool inside = c.z >= 0 && c.w > 0;
+            if (i > 0) {
+                const D3DXVECTOR4 &p = clip[i - 1];
+                const bool wasInside = p.z >= 0 && p.w > 0;
+                if (inside != wasInside) { // the crossing, where z reaches 0
+                    const float t = p.z / (p.z - c.z);
+                    const D3DXVECTOR4 cross = p + (c - p) * t;
+                    if (cross.w > 0) strip.push_back(toScreen(cross));
+                    if (!inside) {
+                        drawStrip(strip, color);
+                        strip.clear();
+                    }
                 }
             }
+            if (inside) strip.push_back(toScreen(c));
         }
-        if (inside) strip.push_back(toScreen(c));
-    }
-    if (SUCCEEDED(hr)) hr = drawStrip(strip, color);
-    return hr;
+        drawStrip(strip, color);
+        return D3D_OK;
+    });
 }
 
 } // namespace

@@ -54,7 +54,7 @@ HRESULT loadPixels(IDirect3DSurface9 *dst, const RECT *dstRect, std::vector<uint
     d3d9emu::applyColorKey(argb, colorKey);
     return d3d9emu::writeSurfaceArgb(
         dst, to,
-        d3d9emu::scaledArgb(argb.data(), width, height, UINT(to.right - to.left), UINT(to.bottom - to.top), filter));
+        d3d9emu::scaledArgb(std::move(argb), width, height, UINT(to.right - to.left), UINT(to.bottom - to.top), filter));
 }
 
 // An image file's `srcRect` (all when null) into `dst`, and what the file holds in `info`.
@@ -64,13 +64,9 @@ HRESULT loadImage(IDirect3DSurface9 *dst, const RECT *dstRect, const DecodedImag
     const UINT height = image.cube ? image.width : image.height; // a cube map: its first face
     const RECT from = srcRect ? *srcRect : wholeOf(image.width, height);
     if (!inside(from, image.width, height, false)) return D3DERR_INVALIDCALL;
-    const UINT w = UINT(from.right - from.left), h = UINT(from.bottom - from.top);
-    std::vector<uint32_t> argb(size_t(w) * h);
-    for (UINT y = 0; y < h; ++y)
-        for (UINT x = 0; x < w; ++x)
-            argb[size_t(y) * w + x] = image.argb[size_t(y + from.top) * image.width + x + from.left];
     if (info) *info = d3d9emu::imageInfoOf(image);
-    return loadPixels(dst, dstRect, std::move(argb), w, h, filter, colorKey);
+    return loadPixels(dst, dstRect, d3d9emu::croppedArgb(image.argb.data(), image.width, from),
+                      UINT(from.right - from.left), UINT(from.bottom - from.top), filter, colorKey);
 }
 
 } // namespace

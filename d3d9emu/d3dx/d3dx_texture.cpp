@@ -89,7 +89,7 @@ std::vector<uint32_t> keyed(const DecodedImage &image, const Load &load)
 {
     std::vector<uint32_t> argb = image.argb;
     d3d9emu::applyColorKey(argb, load.colorKey);
-    return d3d9emu::scaledArgb(argb.data(), image.width, image.height, load.width, load.height, load.filter);
+    return d3d9emu::scaledArgb(std::move(argb), image.width, image.height, load.width, load.height, load.filter);
 }
 
 // The six faces of a cube image, each through the load's filter, key and levels.
@@ -458,15 +458,8 @@ D3DFORMAT textureFormatFor(IDirect3DDevice9 *device, D3DFORMAT format, DWORD usa
     return chosen;
 }
 
-UINT mipCountOf(UINT width, UINT height, UINT depth)
-{
-    UINT count = 1;
-    for (UINT s = std::max({width, height, depth}); s > 1; s /= 2) ++count;
-    return count;
-}
-
 // D3DXCheck*Requirements: the sizes (D3DX_DEFAULT: 256, or the other side's; 0: 1; at most
-// `maxSize`), levels (0, D3DX_DEFAULT or more than the chain: the whole chain; AUTOGENMIPMAP:
+// the caps' largest), levels (0, D3DX_DEFAULT or more than the chain: the whole chain; AUTOGENMIPMAP:
 // 0 but for 1) and format a texture of `type` will have. depth is null but for volumes.
 HRESULT checkRequirements(IDirect3DDevice9 *device, UINT *width, UINT *height, UINT *depth, UINT *levels, DWORD usage,
                           D3DFORMAT *format, D3DRESOURCETYPE type)
@@ -482,15 +475,15 @@ HRESULT checkRequirements(IDirect3DDevice9 *device, UINT *width, UINT *height, U
     else if (w == D3DX_DEFAULT) w = h;
     else if (h == D3DX_DEFAULT) h = w;
     UINT d = depth && *depth != D3DX_DEFAULT ? *depth : 1;
-    const UINT maxSize = type == D3DRTYPE_VOLUMETEXTURE ? caps.MaxVolumeExtent : caps.MaxTextureWidth;
-    w = std::clamp(w, 1u, maxSize);
-    h = std::clamp(h, 1u, type == D3DRTYPE_VOLUMETEXTURE ? caps.MaxVolumeExtent : caps.MaxTextureHeight);
+    const bool volume = type == D3DRTYPE_VOLUMETEXTURE;
+    w = std::clamp(w, 1u, volume ? caps.MaxVolumeExtent : caps.MaxTextureWidth);
+    h = std::clamp(h, 1u, volume ? caps.MaxVolumeExtent : caps.MaxTextureHeight);
     d = std::clamp(d, 1u, caps.MaxVolumeExtent);
     if (width) *width = w;
     if (height) *height = h;
     if (depth) *depth = d;
     if (levels) {
-        const UINT chain = mipCountOf(w, h, d);
+        const UINT chain = d3d9emu::fullMipCount(std::max(w, d), h);
         if (usage & D3DUSAGE_AUTOGENMIPMAP) *levels = *levels == 1 ? 1 : 0;
         else if (*levels == 0 || *levels == D3DX_DEFAULT || *levels > chain) *levels = chain;
     }
@@ -582,8 +575,6 @@ extern "C" HRESULT WINAPI D3DXSaveTextureToFileW(LPCWSTR path, D3DXIMAGE_FILEFOR
 
 namespace {
 
-bool isPowerOfTwo(UINT v) { return v && !(v & (v - 1)); }
-
 // Level l of a surface chain written from level l - 1, for each level after `srcLevel`:
 // NONE copies the top-left pixels (no scaling, as D3DXLoadSurfaceFromSurface does), the
 // others build the level as the loaders do.
@@ -603,7 +594,7 @@ HRESULT filterChain(UINT levels, UINT srcLevel, DWORD filter, Level level)
             const bool halved = b.Width == std::max(1u, a.Width / 2) && b.Height == std::max(1u, a.Height / 2);
             const std::vector<uint32_t> next =
                 (filter & 0x7) == D3DX_FILTER_NONE || !halved
-                    ? d3d9emu::scaledArgb(argb.data(), a.Width, a.Height, b.Width, b.Height, filter)
+                    ? d3d9emu::scaledArgb(std::move(argb), a.Width, a.Height, b.Width, b.Height, filter)
                     : d3d9emu::nextMipLevel(argb, a.Width, a.Height, filter);
             hr = d3d9emu::writeSurfaceArgb(to, RECT{0, 0, LONG(b.Width), LONG(b.Height)}, next);
         }
@@ -672,32 +663,26 @@ extern "C" HRESULT WINAPI D3DXFilterTexture(IDirect3DBaseTexture9 *base, const P
 {
     if (!base) return D3DERR_INVALIDCALL;
     if (srcLevel == D3DX_DEFAULT) srcLevel = 0;
-    if (srcLevel >= base->GetLevelCount()) return D3DERR_INVALIDCALL;
+    // D3DX_DEFAULT: a box (dithered where the sizes are no powers of two; no dithering here).
+    if (srcLevel >= base->GetLevelCount() || !d3d9emu::resolveFilter(filter, D3DX_FILTER_BOX))
+        return D3DERR_INVALIDCALL;
     IDirect3DTexture9 *texture = nullptr;
     IDirect3DCubeTexture9 *cube = nullptr;
     IDirect3DVolumeTexture9 *volume = nullptr;
     HRESULT hr = D3DERR_INVALIDCALL;
     if (SUCCEEDED(base->QueryInterface(IID_IDirect3DTexture9, reinterpret_cast<void **>(&texture)))) {
-        D3DSURFACE_DESC desc;
-        texture->GetLevelDesc(0, &desc);
-        // D3DX_DEFAULT: a box, dithered where the sizes are no powers of two (no dither here).
-        if (d3d9emu::resolveFilter(filter, isPowerOfTwo(desc.Width) && isPowerOfTwo(desc.Height)
-                                               ? D3DX_FILTER_BOX
-                                               : D3DX_FILTER_BOX | D3DX_FILTER_DITHER))
-            hr = filterChain(texture->GetLevelCount(), srcLevel, filter,
-                             [&](UINT l, IDirect3DSurface9 **s) { return texture->GetSurfaceLevel(l, s); });
+        hr = filterChain(texture->GetLevelCount(), srcLevel, filter,
+                         [&](UINT l, IDirect3DSurface9 **s) { return texture->GetSurfaceLevel(l, s); });
         texture->Release();
     } else if (SUCCEEDED(base->QueryInterface(IID_IDirect3DCubeTexture9, reinterpret_cast<void **>(&cube)))) {
-        if (d3d9emu::resolveFilter(filter, D3DX_FILTER_BOX)) {
-            hr = D3D_OK;
-            for (UINT f = 0; f < 6 && SUCCEEDED(hr); ++f)
-                hr = filterChain(cube->GetLevelCount(), srcLevel, filter, [&](UINT l, IDirect3DSurface9 **s) {
-                    return cube->GetCubeMapSurface(D3DCUBEMAP_FACES(f), l, s);
-                });
-        }
+        hr = D3D_OK;
+        for (UINT f = 0; f < 6 && SUCCEEDED(hr); ++f)
+            hr = filterChain(cube->GetLevelCount(), srcLevel, filter, [&](UINT l, IDirect3DSurface9 **s) {
+                return cube->GetCubeMapSurface(D3DCUBEMAP_FACES(f), l, s);
+            });
         cube->Release();
     } else if (SUCCEEDED(base->QueryInterface(IID_IDirect3DVolumeTexture9, reinterpret_cast<void **>(&volume)))) {
-        if (d3d9emu::resolveFilter(filter, D3DX_FILTER_BOX)) hr = filterVolume(volume, srcLevel, filter);
+        hr = filterVolume(volume, srcLevel, filter);
         volume->Release();
     }
     return hr;

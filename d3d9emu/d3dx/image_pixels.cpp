@@ -39,10 +39,10 @@ bool d3d9emu::resolveFilter(DWORD &filter, DWORD defaultFilter)
     return (filter & ~(kFlags | 0x7)) == 0 && kind >= D3DX_FILTER_NONE && kind <= D3DX_FILTER_BOX;
 }
 
-std::vector<uint32_t> d3d9emu::scaledArgb(const uint32_t *src, UINT width, UINT height, UINT toWidth, UINT toHeight,
-                                          DWORD filter)
+std::vector<uint32_t> d3d9emu::scaledArgb(std::vector<uint32_t> src, UINT width, UINT height, UINT toWidth,
+                                          UINT toHeight, DWORD filter)
 {
-    if (toWidth == width && toHeight == height) return std::vector<uint32_t>(src, src + size_t(width) * height);
+    if (toWidth == width && toHeight == height) return src;
     std::vector<uint32_t> out(size_t(toWidth) * toHeight, 0);
     const DWORD kind = filter & 0x7;
     auto at = [&](UINT px, UINT py) { return src[size_t(py) * width + px]; };
@@ -91,6 +91,15 @@ std::vector<uint32_t> d3d9emu::nextMipLevel(const std::vector<uint32_t> &src, UI
     return halveArgb(src, width, height);
 }
 
+std::vector<uint32_t> d3d9emu::croppedArgb(const uint32_t *src, UINT width, const RECT &rect)
+{
+    const UINT w = widthOf(rect), h = heightOf(rect);
+    std::vector<uint32_t> out(size_t(w) * h);
+    for (UINT y = 0; y < h; ++y)
+        std::memcpy(&out[size_t(y) * w], &src[size_t(y + rect.top) * width + rect.left], size_t(w) * 4);
+    return out;
+}
+
 void d3d9emu::applyColorKey(std::vector<uint32_t> &argb, D3DCOLOR key)
 {
     if (!key) return;
@@ -128,15 +137,8 @@ HRESULT d3d9emu::readSurfaceArgb(IDirect3DSurface9 *surface, const RECT &rect, s
     decodeToArgb(desc.Format, static_cast<const uint8_t *>(locked.pBits), uint32_t(locked.Pitch), aw, ah, all.data());
     readable->UnlockRect();
     if (readable != surface) readable->Release();
-    if (sameRect(area, rect)) {
-        argb = std::move(all);
-        return D3D_OK;
-    }
-    const UINT w = widthOf(rect), h = heightOf(rect);
-    argb.resize(size_t(w) * h);
-    for (UINT y = 0; y < h; ++y)
-        std::memcpy(&argb[size_t(y) * w], &all[size_t(y + rect.top - area.top) * aw + (rect.left - area.left)],
-                    size_t(w) * 4);
+    const RECT inArea = {rect.left - area.left, rect.top - area.top, rect.right - area.left, rect.bottom - area.top};
+    argb = sameRect(area, rect) ? std::move(all) : croppedArgb(all.data(), aw, inArea);
     return D3D_OK;
 }
 

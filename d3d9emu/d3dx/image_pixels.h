@@ -16,11 +16,14 @@ namespace d3d9emu {
 // other than NONE..BOX, or bits that are no D3DX_FILTER_ flag.
 bool resolveFilter(DWORD &filter, DWORD defaultFilter);
 
-// A src width x height image at another size by a D3DX filter: NONE keeps the top-left
-// pixels (transparent black past the image), POINT takes the nearest, the others sample
-// bilinearly (a box at exactly half the size).
-std::vector<uint32_t> scaledArgb(const uint32_t *src, UINT width, UINT height, UINT toWidth, UINT toHeight,
+// A width x height image at another size by a D3DX filter: NONE keeps the top-left pixels
+// (transparent black past the image), POINT takes the nearest, the others sample bilinearly
+// (a box at exactly half the size). The same size gives `src` back.
+std::vector<uint32_t> scaledArgb(std::vector<uint32_t> src, UINT width, UINT height, UINT toWidth, UINT toHeight,
                                  DWORD filter);
+
+// `rect` of a width-wide image.
+std::vector<uint32_t> croppedArgb(const uint32_t *src, UINT width, const RECT &rect);
 
 // The next mip level down as the loaders make it: POINT takes each block's top-left pixel,
 // NONE leaves it black (D3DX writes no levels then), the others average 2x2 blocks.
