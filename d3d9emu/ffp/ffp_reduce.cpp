@@ -57,8 +57,10 @@ unsigned argsRead(DWORD op)
     }
 }
 
+// The operation's arguments, or its blend factor (BLENDTEXTUREALPHA(PM): the texture's alpha).
 bool readsTexture(DWORD op, const uint8_t args[3])
 {
+    if (op == D3DTOP_BLENDTEXTUREALPHA || op == D3DTOP_BLENDTEXTUREALPHAPM) return true;
     const unsigned used = argsRead(op);
     for (int i = 0; i < 3; ++i)
         if ((used >> i & 1) && (args[i] & D3DTA_SELECTMASK) == D3DTA_TEXTURE) return true;

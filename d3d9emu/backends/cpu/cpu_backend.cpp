@@ -343,10 +343,11 @@ void CpuBackend::triangle(const DrawCall &call, uint32_t i0, uint32_t i1, uint32
         std::memcpy(v[2].color, v[0].color, sizeof v[0].color);
     }
     ClipVertex polygon[kMaxClippedVertices];
-    if (call.output.fill != D3DFILL_SOLID && ((c0 | c1 | c2) & kUserPlanes)) {
-        // Outline and corners meet the user planes as lines and points do: the edges are cut
-        // where the planes cross them and the corners outside are left out, with no edge or
-        // corner along the cut (what Vulkan's per-pixel test gives).
+    if (call.output.fill != D3DFILL_SOLID) {
+        // Outline and corners meet the planes as lines and points do: each edge is cut where
+        // the planes cross it and the corners outside are left out, with no edge or corner
+        // along the cut (as the Vulkan backend draws them, edge by edge). The part in front
+        // decides the culling.
         const unsigned n = clipper_.clipTriangle(v[0], v[1], v[2], polygon, kFrustumPlanes);
         ScreenVertex screen[kMaxClippedVertices];
         for (unsigned k = 0; k < n; ++k)
@@ -355,14 +356,15 @@ void CpuBackend::triangle(const DrawCall &call, uint32_t i0, uint32_t i1, uint32
         const ScreenVertex &a = screen[0], &b = screen[1], &c = screen[2];
         const double area = double(c.x - b.x) * (a.y - b.y) - double(c.y - b.y) * (a.x - b.x);
         if (!Rasterizer::passesCull(call.output.cull, area > 0 ? 1 : (area < 0 ? -1 : 0))) return;
-        for (unsigned k = 0; k < n; ++k) {
+        const uint16_t codes[3] = {c0, c1, c2};
+        for (unsigned k = 0; k < 3; ++k) {
+            ScreenVertex from, to;
             if (call.output.fill == D3DFILL_POINT) {
-                if (!(clipper_.outcode(polygon[k]) & kUserPlanes)) rasterizer_.addPoint(screen[k]);
+                if (codes[k] == 0 && toScreen(v[k], from)) rasterizer_.addPoint(from);
                 continue;
             }
-            ClipVertex from = polygon[k], to = polygon[(k + 1) % n];
-            ScreenVertex sf, st;
-            if (clipper_.clipLine(from, to, kUserPlanes) && toScreen(from, sf) && toScreen(to, st)) rasterizer_.addLine(sf, st);
+            ClipVertex start = v[k], end = v[(k + 1) % 3];
+            if (clipper_.clipLine(start, end) && toScreen(start, from) && toScreen(end, to)) rasterizer_.addLine(from, to);
         }
         return;
     }

@@ -633,6 +633,8 @@ std::string vertexShaderGlsl(const ShaderKey &shader)
     if (smoothFog(shader)) s += "layout(location = 4) out float outFog;\n";
     if (shader.perPixel) s += surfaceVaryings("out");
     if (raster) s += "layout(location = 6) out vec4 outScreen;\n";
+    // Lines and outlines are cut at the near and far planes in the geometry shader.
+    if (raster && !key.transformed) s += "layout(location = 5) out vec4 outClip;\n";
     // User clip planes: Vulkan's clip distances for what it rasterises, the distances at
     // the vertex for the geometry shader's lines and points (tested per pixel).
     const unsigned clipCount = unsigned(__builtin_popcount(key.clipPlanes));
@@ -658,6 +660,7 @@ std::string vertexShaderGlsl(const ShaderKey &shader)
         w.line("vec4 clipPosition = u.worldViewProj * position;");
         w.line("gl_Position = d3d9ClipToVulkan(clipPosition);");
         if (raster) w.line("outScreen = d3d9Screen(clipPosition);");
+        if (raster) w.line("outClip = clipPosition;");
         if (clipCount && raster) {
             w.line("outClipLo = clipPosition * mat4(u.clipPlanes[0], u.clipPlanes[1], u.clipPlanes[2], u.clipPlanes[3]);");
             w.line("outClipHi = vec4(dot(clipPosition, u.clipPlanes[4]), dot(clipPosition, u.clipPlanes[5]), 0.0, 0.0);");
@@ -833,6 +836,9 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
         if (smoothFog(shader)) s += "layout(location = 4) in float inFog;\n";
         w.line("vec4 litDiffuse = inDiffuse;");
         w.line("vec4 litSpecular = inSpecular;");
+        // The fog factor in the specular alpha is interpolated in flat shading too, for the
+        // stages that read it as for fog (as on the CPU backend).
+        if (smoothFog(shader)) w.line("litSpecular.a = inFog;");
         for (unsigned i = 0; i < key.stageCount; ++i)
             if (key.stages[i].sampled)
                 w.line("vec4 tex" + std::to_string(i) + " = " +
@@ -873,6 +879,7 @@ std::string geometryShaderGlsl(const ShaderKey &shader)
     s += "layout(location = 6) in vec4 inScreen[];\n";
     s += rasterVaryings("out");
     const FfpKey &key = shader.vertex;
+    if (!key.transformed) s += "layout(location = 5) in vec4 inClip[];\n";
     // Each sampled stage's coordinates at both ends: taken in line() and point(), written in emitRect().
     std::string take, takePoint, emit;
     for (unsigned i = 0; i < key.stageCount; ++i) {
@@ -882,7 +889,8 @@ std::string geometryShaderGlsl(const ShaderKey &shader)
         s += "layout(location = " + std::to_string(6 + 2 * i) + ") flat out vec4 primTexA" + n + ";\n";
         s += "layout(location = " + std::to_string(7 + 2 * i) + ") flat out vec4 primTexB" + n + ";\n";
         s += "vec4 tA" + n + ", tB" + n + ";\n";
-        take += " tA" + n + " = inTex" + n + "[i]; tB" + n + " = inTex" + n + "[j];";
+        take += " tA" + n + " = at(inTex" + n + "[i], inTex" + n + "[j], t0); tB" + n + " = at(inTex" + n + "[i], inTex" + n +
+                "[j], t1);";
         takePoint += " tA" + n + " = tB" + n + " = inTex" + n + "[i];";
         emit += " primTexA" + n + " = tA" + n + "; primTexB" + n + " = tB" + n + ";";
     }
@@ -890,7 +898,8 @@ std::string geometryShaderGlsl(const ShaderKey &shader)
         s += "layout(location = 2) in vec4 inClipLo[];\nlayout(location = 3) in vec4 inClipHi[];\n";
         s += clipVaryings("out");
         s += "vec4 cLoA, cHiA, cLoB, cHiB;\n";
-        take += " cLoA = inClipLo[i]; cHiA = inClipHi[i]; cLoB = inClipLo[j]; cHiB = inClipHi[j];";
+        take += " cLoA = at(inClipLo[i], inClipLo[j], t0); cHiA = at(inClipHi[i], inClipHi[j], t0);"
+                " cLoB = at(inClipLo[i], inClipLo[j], t1); cHiB = at(inClipHi[i], inClipHi[j], t1);";
         takePoint += " cLoA = cLoB = inClipLo[i]; cHiA = cHiB = inClipHi[i];";
         emit += " primClipLoA = cLoA; primClipHiA = cHiA; primClipLoB = cLoB; primClipHiB = cHiB;";
     }
@@ -908,14 +917,39 @@ void emitRect(vec2 lo, vec2 hi) {
     EndPrimitive();
 }
 bool drawable(vec4 p) { return p.w != 0.0 && !any(isnan(p)) && !any(isinf(p)); }
+// The point at t from a to b (t 0 and 1 the ends themselves, whatever the other end holds).
+vec4 at(vec4 a, vec4 b, float t) { return t <= 0.0 ? a : (t >= 1.0 ? b : mix(a, b, t)); }
+)";
+    // The part [t0, t1] of a line inside the near and far planes (0 <= z <= w), as the CPU
+    // backend clips lines: the ends of a line or an outline's edge that cross them move to
+    // where they cross (pre-transformed vertices are not clipped).
+    if (key.transformed)
+        s += "bool cut(int i, int j, inout float t0, inout float t1) { return true; }\n";
+    else
+        s += R"(bool cut(int i, int j, inout float t0, inout float t1) {
+    vec4 a = inClip[i], b = inClip[j];
+    for (int p = 0; p < 2; ++p) {
+        float da = p == 0 ? a.z : a.w - a.z, db = p == 0 ? b.z : b.w - b.z;
+        if (!(da >= 0.0) && !(db >= 0.0)) return false;
+        if (!(da >= 0.0)) t0 = max(t0, da / (da - db));
+        else if (!(db >= 0.0)) t1 = min(t1, da / (da - db));
+    }
+    return t0 <= t1;
+}
+vec4 screenOfCut(vec4 c) { c.z = clamp(c.z, 0.0, c.w); return d3d9Screen(c); }
 )";
     // Flat shading: the first vertex's colours for the whole primitive.
     s += std::string("int colourOf(int i) { return ") + (shader.flat ? "0" : "i") + "; }\n";
     s += R"(void line(int i, int j) {
-    pA = inScreen[i]; pB = inScreen[j];
+    float t0 = 0.0, t1 = 1.0;
+    if (!cut(i, j, t0, t1)) return;)" + std::string(key.transformed ? R"(
+    pA = inScreen[i]; pB = inScreen[j];)" : R"(
+    pA = t0 > 0.0 ? screenOfCut(at(inClip[i], inClip[j], t0)) : inScreen[i];
+    pB = t1 < 1.0 ? screenOfCut(at(inClip[i], inClip[j], t1)) : inScreen[j];)") + R"(
     if (!drawable(pA) || !drawable(pB)) return;
-    dA = inDiffuse[colourOf(i)]; sA = inSpecular[colourOf(i)];
-    dB = inDiffuse[colourOf(j)]; sB = inSpecular[colourOf(j)];)" + take + R"(
+    int ci = colourOf(i), cj = colourOf(j);
+    dA = at(inDiffuse[ci], inDiffuse[cj], t0); sA = at(inSpecular[ci], inSpecular[cj], t0);
+    dB = at(inDiffuse[ci], inDiffuse[cj], t1); sB = at(inSpecular[ci], inSpecular[cj], t1);)" + take + R"(
     emitRect(floor(min(pA.xy, pB.xy)) - 1.0, floor(max(pA.xy, pB.xy)) + 2.0);
 }
 void point(int i) {
@@ -927,10 +961,14 @@ void point(int i) {
 }
 )";
     if (!lines)
-        s += R"(// D3D9's culling of the triangle whose outline or corners are drawn.
+        s += std::string(R"(// D3D9's culling of the triangle whose outline or corners are drawn: by its area on
+// the screen, or, when a corner lies outside the near or far plane, by the orientation of
+// (x, y, w) in clip space, which is that of the part in front (the screen's y points down).
 bool visible() {
     vec4 a = inScreen[0], b = inScreen[1], c = inScreen[2];
-    float area = (c.x - b.x) * (a.y - b.y) - (c.y - b.y) * (a.x - b.x);
+    float area = (c.x - b.x) * (a.y - b.y) - (c.y - b.y) * (a.x - b.x);)") + (key.transformed ? "" : R"(
+    if (a.w == 0.0 || b.w == 0.0 || c.w == 0.0)
+        area = -determinant(mat3(inClip[0].xyw, inClip[1].xyw, inClip[2].xyw));)") + R"(
     int cull = int(u.depth.w);
     if (area == 0.0) return false;
     return cull == 3 ? area > 0.0 : (cull == 2 ? area < 0.0 : true);
