@@ -5,6 +5,7 @@
 //   d3d9emu_conformance --scenes DIR --out DIR [--backends cpu] [--variants cpu/per-pixel] [--filter TEXT]
 //                       [--skip A,B] [--time]
 //                       [--images]   (every scene's expected and actual image as PNG, under DIR/images)
+//                       [--progress] (a line "done SCENE FAILURES" on stdout as each scene ends, for conformance/run)
 #include "reference/reference.h"
 #include "runner/render_d3d9.h"
 
@@ -146,7 +147,7 @@ int main(int argc, char **argv)
 {
     std::string scenesDir, outDir = ".", filter;
     std::vector<std::string> backends = {"cpu"}, skip, variants;
-    bool timing = false, images = false;
+    bool timing = false, images = false, progress = false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto next = [&]() -> std::string {
@@ -161,6 +162,7 @@ int main(int argc, char **argv)
         else if (a == "--variants") variants = split(next(), ',');
         else if (a == "--time") timing = true;
         else if (a == "--images") images = true;
+        else if (a == "--progress") progress = true;
         else {
             std::cerr << "usage: d3d9emu_conformance --scenes DIR --out DIR [--backends cpu] [--filter TEXT] [--time]\n";
             return 2;
@@ -183,6 +185,7 @@ int main(int argc, char **argv)
     json results = json::array();
     int failures = 0;
     for (const fs::path &file : files) {
+        const int failuresBefore = failures;
         Scene scene = loadScene(file.string());
         if (!scene.d3dxShape.empty()) fillD3dxShape(scene);
         std::vector<Image> expected;
@@ -277,6 +280,7 @@ int main(int argc, char **argv)
             }
             results.push_back(r);
         }
+        if (progress) std::printf("done %s %d\n", scene.name.c_str(), failures - failuresBefore), std::fflush(stdout);
     }
 
     fs::create_directories(outDir);

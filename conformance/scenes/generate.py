@@ -1257,6 +1257,51 @@ def windows_specular():
     return out
 
 
+def windows_pixel_pipeline():
+    out = []
+    # texop_test: a full-screen quad, a 1x1 texture ARGB(0x99, 0x00, 0xff, 0x00), the
+    # diffuse colour ARGB(0x55, 0xff, 0x00, 0x00), TEXTUREFACTOR ARGB(0xdd, 0x33, 0x33, 0x33);
+    # COLORARG0 the diffuse colour, ARG1 the texture, ARG2 the factor; tolerance 3.
+    quad = [{"p": [x, y, 0.1], "d": 0x55FF0000, "t": [x, y]} for x, y in ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))]
+    texel = {"stage": 0, "size": [1, 1], "levels": [[0x9900FF00]]}
+    for name, want in (("selectarg1", 0x00FF00), ("selectarg2", 0x333333), ("modulate", 0x003300),
+                       ("modulate2x", 0x006600), ("modulate4x", 0x00CC00), ("add", 0x33FF33), ("addsigned", 0x00B200),
+                       ("addsigned2x", 0x00FF00), ("subtract", 0x00CC00), ("addsmooth", 0x33FF33),
+                       ("blenddiffusealpha", 0x227722), ("blendtexturealpha", 0x14AD14),
+                       ("blendfactoralpha", 0x07E407), ("blendtexturealphapm", 0x14FF14),
+                       ("blendcurrentalpha", 0x227722), ("modulatealpha_addcolor", 0x1FFF1F),
+                       ("modulatecolor_addalpha", 0x99CC99), ("modulateinvalpha_addcolor", 0x14FF14),
+                       ("modulateinvcolor_addalpha", 0xCC99CC), ("dotproduct3", 0x999999), ("multiplyadd", 0xFF3300),
+                       ("lerp", 0x003333)):
+        stage = {"COLOROP": TOP[name], "COLORARG0": TA_DIFFUSE, "COLORARG1": TA_TEXTURE, "COLORARG2": TA_TFACTOR}
+        out.append(windows(f"texop_{name}", f"texop_test: D3DTOP_{name.upper()}", [(320, 240, want, 3)], quad,
+                           primitive="trianglestrip", fvf={"normal": False, "diffuse": True, "tex": 1},
+                           textures=[texel], stages=[stage], samplers=[{}], clear=0xFF000000,
+                           states={"LIGHTING": 0, "TEXTUREFACTOR": 0xDD333333}))
+    # alphatest_test: a quad of alpha 0x80 against ALPHAREF 0x90, 0x80 and 0x70 under each
+    # ALPHAFUNC: green where the test passes, the red clear colour where it fails.
+    passed, failed = 0x00FF00, 0xFF0000
+    quad = [{"p": [x, y, 0.1], "d": 0x8000FF00} for x, y in ((-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0), (1.0, 1.0))]
+    for name, results in (("never", (failed, failed, failed)), ("less", (passed, failed, failed)),
+                          ("equal", (failed, passed, failed)), ("lessequal", (passed, passed, failed)),
+                          ("greater", (failed, failed, passed)), ("notequal", (passed, failed, passed)),
+                          ("greaterequal", (failed, passed, passed)), ("always", (passed, passed, passed))):
+        for ref, want in zip((0x90, 0x80, 0x70), results):
+            out.append(windows(f"alphatest_{name}_ref{ref:02x}", f"alphatest_test: D3DCMP_{name.upper()}, ALPHAREF 0x{ref:02x}",
+                               [(320, 240, want, 1)], quad, primitive="trianglestrip",
+                               fvf={"normal": False, "diffuse": True}, clear=0xFFFF0000,
+                               states={"LIGHTING": 0, "ALPHATESTENABLE": 1, "ALPHAFUNC": CMP[name], "ALPHAREF": ref}))
+    # zenable_test: with ZENABLE off a pre-transformed quad whose z runs from -0.5 to 1.5 is
+    # drawn whole (no depth clipping): green at 16 points across the screen.
+    tquad = [{"p": [x, y, z, 1.0], "d": 0xFF00FF00} for x, y, z in ((0.0, 480.0, -0.5), (0.0, 0.0, -0.5),
+                                                                  (640.0, 480.0, 1.5), (640.0, 0.0, 1.5))]
+    out.append(windows("zenable_off_pretransformed", "zenable_test: ZENABLE FALSE, z from -0.5 to 1.5",
+                       [(80 * (2 * j + 1), 60 * (2 * i + 1), 0x00FF00, 0) for i in range(4) for j in range(4)], tquad,
+                       primitive="trianglestrip", fvf={"xyzrhw": True, "diffuse": True}, clear=0xFFFF0000,
+                       states={"LIGHTING": 0, "ZENABLE": 0}))
+    return out
+
+
 def main():
     outdir = sys.argv[1]
     os.makedirs(outdir, exist_ok=True)
@@ -1265,7 +1310,8 @@ def main():
             os.remove(os.path.join(outdir, old))
     scenes = (ffp_cross() + one_at_a_time() + raster() + stability() + series() + pixel_pipeline() + d3dx_shapes()
               + d3dx_text() + clip_planes() + cube_maps() + volume_maps() + vertex_blending() + points()
-              + drawn_textures() + windows_lighting() + windows_specular() + windows_fog() + windows_fog_more())
+              + drawn_textures() + windows_lighting() + windows_specular() + windows_fog() + windows_fog_more()
+              + windows_pixel_pipeline())
     scenes += streams(scenes) + state_blocks(scenes)
     names = set()
     for s in scenes:
