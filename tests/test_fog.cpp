@@ -18,6 +18,11 @@ struct XyzVertex {
     DWORD diffuse;
 };
 
+struct TlSpecularVertex { // D3DFVF_XYZRHW | D3DFVF_DIFFUSE | D3DFVF_SPECULAR
+    float x, y, z, rhw;
+    DWORD diffuse, specular;
+};
+
 // A quad of camera-space depth z over the whole 4x4 target (identity world, view and
 // projection: clip space is camera space).
 uint32_t drawAtDepth(TestDevice &dev, float z, float half = 1.0f)
@@ -104,22 +109,44 @@ TEST(Fog, FactorFromTheSpecularAlphaAfterSpecular)
 {
     TestDevice dev(4, 4, D3DFMT_UNKNOWN);
     ASSERT_TRUE(dev);
-    struct V {
-        float x, y, z, rhw;
-        DWORD diffuse, specular;
-    };
     const DWORD spec = 0x40204060; // alpha 0x40: f = 0.251
-    const V q[4] = {{-0.5f, -0.5f, 0.5f, 1, 0xff808080, spec}, {3.5f, -0.5f, 0.5f, 1, 0xff808080, spec},
-                    {-0.5f, 3.5f, 0.5f, 1, 0xff808080, spec}, {3.5f, 3.5f, 0.5f, 1, 0xff808080, spec}};
+    const TlSpecularVertex q[4] = {{-0.5f, -0.5f, 0.5f, 1, 0xff808080, spec}, {3.5f, -0.5f, 0.5f, 1, 0xff808080, spec},
+                                   {-0.5f, 3.5f, 0.5f, 1, 0xff808080, spec}, {3.5f, 3.5f, 0.5f, 1, 0xff808080, spec}};
     dev->SetRenderState(D3DRS_FOGENABLE, TRUE);
     dev->SetRenderState(D3DRS_FOGCOLOR, 0xffffffff);
     dev->SetRenderState(D3DRS_SPECULARENABLE, TRUE);
     dev->SetFVF(D3DFVF_XYZRHW | D3DFVF_DIFFUSE | D3DFVF_SPECULAR);
     dev->BeginScene();
-    dev->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, q, sizeof(V));
+    dev->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, q, sizeof(TlSpecularVertex));
     dev->EndScene();
     const double f = 0x40 / 255.0;
     auto mix = [&](int lit) { return uint32_t(std::floor((f * lit / 255.0 + (1 - f)) * 255 + 0.5)); };
     const uint32_t expected = 0xff000000 | mix(0x80 + 0x20) << 16 | mix(0x80 + 0x40) << 8 | mix(0x80 + 0x60);
     EXPECT_TRUE(nearColor(dev.readBack()[5], expected));
+}
+
+// Flat shading: the factor in the specular alpha is interpolated (the colours are the first
+// vertex's), and a stage reading the specular alpha reads the interpolated factor too.
+TEST(Fog, FlatShadingStagesReadTheInterpolatedFactor)
+{
+    TestDevice dev(64, 4, D3DFMT_UNKNOWN);
+    ASSERT_TRUE(dev);
+    // The factor runs from 1 at the left edge to 0 at the right; the flat value is 1.
+    const TlSpecularVertex q[4] = {{-0.5f, -0.5f, 0.5f, 1, 0xffffffff, 0xff000000},
+                                   {-0.5f, 3.5f, 0.5f, 1, 0xffffffff, 0xff000000},
+                                   {63.5f, -0.5f, 0.5f, 1, 0xffffffff, 0x00000000},
+                                   {63.5f, 3.5f, 0.5f, 1, 0xffffffff, 0x00000000}};
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    dev->SetRenderState(D3DRS_SHADEMODE, D3DSHADE_FLAT);
+    dev->SetRenderState(D3DRS_FOGENABLE, TRUE);
+    dev->SetRenderState(D3DRS_FOGCOLOR, 0xff000000);
+    dev->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+    dev->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_SPECULAR | D3DTA_ALPHAREPLICATE);
+    dev->SetFVF(D3DFVF_XYZRHW | D3DFVF_DIFFUSE | D3DFVF_SPECULAR);
+    dev->BeginScene();
+    dev->DrawPrimitiveUP(D3DPT_TRIANGLESTRIP, 2, q, sizeof(TlSpecularVertex));
+    dev->EndScene();
+    // Pixel 32's centre is at 32.5/64 of the way: the stage gives f, fog then f * f.
+    const double f = 1.0 - 32.5 / 64.0;
+    EXPECT_TRUE(nearColor(dev.readBack()[2 * 64 + 32], grey(f * f)));
 }

@@ -856,3 +856,46 @@ TEST(Rasterizer, ClearsOfTheWholeTargetMeetLaterDrawsAndReads)
     pixels = dev.readBack();
     for (uint32_t p : pixels) ASSERT_EQ(p | 0xff000000u, 0xff123456u);
 }
+
+// A line and a wireframe triangle reaching behind the near plane: the part in front is
+// drawn, cut where the plane crosses it, and no edge is drawn along the cut.
+TEST(Rasterizer, LinesAndOutlinesCrossingTheNearPlaneDrawTheirPartInFront)
+{
+    TestDevice dev(64, 64, D3DFMT_UNKNOWN);
+    ASSERT_TRUE(dev);
+    struct V {
+        float x, y, z;
+        DWORD diffuse;
+    };
+    // 90 degrees, near 1, far 10: (x, y, z) lands at 32 + 32 x / z, 32 - 32 y / z.
+    const D3DMATRIX projection = {{{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 10.0f / 9, 1, 0, 0, -10.0f / 9, 0}}};
+    dev->SetTransform(D3DTS_PROJECTION, &projection);
+    dev->SetRenderState(D3DRS_LIGHTING, FALSE);
+    dev->SetRenderState(D3DRS_CULLMODE, D3DCULL_NONE);
+    dev->SetFVF(D3DFVF_XYZ | D3DFVF_DIFFUSE);
+    const DWORD white = 0xffffffff;
+    // From z = 0.5 (behind the near plane) to (56, 8) on the screen: the part from the
+    // crossing at (48, 16) is drawn; the rest would run on towards (32, 32).
+    const V line[2] = {{0, 0, 0.5f, white}, {1.5f, 1.5f, 2, white}};
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 1, 0);
+    dev->BeginScene();
+    ASSERT_EQ(dev->DrawPrimitiveUP(D3DPT_LINELIST, 1, line, sizeof(V)), D3D_OK);
+    dev->EndScene();
+    std::vector<uint32_t> px = dev.readBack();
+    EXPECT_GE(litPixels(px), 8);
+    EXPECT_EQ(px[size_t(24) * 64 + 40] & 0xffffff, 0u);
+    EXPECT_NE(px[size_t(12) * 64 + 52] & 0xffffff, 0u); // on the part in front
+    // The triangle adds the edge to (56, 56), cut at (48, 48), and the far edge; the cut
+    // along x = 48 has no edge.
+    const V triangle[3] = {{0, 0, 0.5f, white}, {1.5f, 1.5f, 2, white}, {1.5f, -1.5f, 2, white}};
+    dev->SetRenderState(D3DRS_FILLMODE, D3DFILL_WIREFRAME);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 1, 0);
+    dev->BeginScene();
+    ASSERT_EQ(dev->DrawPrimitiveUP(D3DPT_TRIANGLELIST, 1, triangle, sizeof(V)), D3D_OK);
+    dev->EndScene();
+    px = dev.readBack();
+    EXPECT_GE(litPixels(px), 8 + 8 + 47);
+    EXPECT_EQ(px[size_t(32) * 64 + 48] & 0xffffff, 0u);
+    EXPECT_NE(px[size_t(52) * 64 + 52] & 0xffffff, 0u); // on the lower edge's part in front
+    EXPECT_NE(px[size_t(32) * 64 + 56] & 0xffffff, 0u); // on the far edge
+}

@@ -903,3 +903,36 @@ TEST(Textures, BumpFormatsDecodeBiased)
     d3d9emu::decodeToArgb(D3DFMT_X8L8V8U8, x8l8v8u8, 4, 1, 1, &out);
     EXPECT_EQ(out, 0xff01ff33u);
 }
+
+// BLENDTEXTUREALPHA blends by its stage's texture alpha whatever its arguments read; on a
+// stage without a texture it passes CURRENT on, as a stage reading TEXTURE without one.
+TEST(Textures, BlendTextureAlphaSamplesItsStage)
+{
+    TestDevice dev(4, 4, D3DFMT_UNKNOWN);
+    ASSERT_TRUE(dev);
+    IDirect3DTexture9 *texture = nullptr;
+    ASSERT_EQ(dev->CreateTexture(1, 1, 1, 0, D3DFMT_A8R8G8B8, D3DPOOL_MANAGED, &texture, nullptr), D3D_OK);
+    D3DLOCKED_RECT locked;
+    ASSERT_EQ(texture->LockRect(0, &locked, nullptr, 0), D3D_OK);
+    *static_cast<DWORD *>(locked.pBits) = 0x40ffffff; // alpha 0.251
+    texture->UnlockRect(0);
+    const TlVertex q[4] = {{-0.5f, -0.5f, 0.5f, 1, 0xff0000ff}, {3.5f, -0.5f, 0.5f, 1, 0xff0000ff},
+                           {-0.5f, 3.5f, 0.5f, 1, 0xff0000ff}, {3.5f, 3.5f, 0.5f, 1, 0xff0000ff}};
+    dev->SetRenderState(D3DRS_TEXTUREFACTOR, 0xffff0000);
+    dev->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
+    dev->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TFACTOR);
+    dev->SetTextureStageState(1, D3DTSS_COLOROP, D3DTOP_BLENDTEXTUREALPHA);
+    dev->SetTextureStageState(1, D3DTSS_COLORARG1, D3DTA_CURRENT);
+    dev->SetTextureStageState(1, D3DTSS_COLORARG2, D3DTA_DIFFUSE);
+    for (bool bound : {true, false}) {
+        dev->SetTexture(1, bound ? texture : nullptr);
+        dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 1, 0);
+        dev->BeginScene();
+        dev.drawTl(D3DPT_TRIANGLESTRIP, 2, q);
+        dev->EndScene();
+        // Red from the factor by the texel's alpha, blue from the vertices by the rest.
+        EXPECT_TRUE(nearColor(dev.readBack()[5], bound ? 0xff4000bf : 0xffff0000)) << (bound ? "bound" : "unbound");
+    }
+    dev->SetTexture(1, nullptr);
+    texture->Release();
+}
