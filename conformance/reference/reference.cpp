@@ -17,8 +17,9 @@
 //  - a triangle of zero area on screen is not drawn in any fill mode;
 //  - the pixel pipeline: the level of detail is log2 of the larger screen-space
 //    derivative length of the texel coordinates, exact at the pixel centre; it is
-//    clamped to [MAXMIPLEVEL, levels - 1] (without mip filtering to MAXMIPLEVEL plus a
-//    quarter, which decides magnification, as a Vulkan sampler would); point mip
+//    clamped to [max(MAXMIPLEVEL, the texture's LOD), levels - 1] (without mip filtering
+//    to the LOD alone plus a quarter, which decides magnification, as a Vulkan sampler
+//    would: Windows ignores MAXMIPLEVEL there, Wine's visual.c maxmip_test); point mip
 //    filtering takes level ceil(lod + 0.5) - 1; every stage result is clamped to [0, 1];
 //    MODULATEALPHA_ADDCOLOR and its three siblings, being colour operations, select ARG1
 //    as alpha operations; a stage reading TEXTURE with no texture passes CURRENT on, as does
@@ -456,7 +457,9 @@ Rgba sample(const Scene &s, const Texture &t, double u, double v, double lod, in
     const size_t st = size_t(t.stage);
     const int last = int(t.levelCount()) - 1;
     const uint32_t mip = s.samplerState(st, "MIPFILTER", 0);
-    const double base = std::min<double>(s.samplerState(st, "MAXMIPLEVEL", 0), last);
+    // SetLOD's level and MAXMIPLEVEL, the larger; without mip filtering the LOD alone.
+    const double maxMip = mip != 0 ? s.samplerState(st, "MAXMIPLEVEL", 0) : 0;
+    const double base = std::min<double>(std::max<double>(maxMip, t.lod), last);
     const bool mips = mip != 0 && last > 0;
     double l = lod + bitsToFloat(s.samplerState(st, "MIPMAPLODBIAS", 0));
     if (std::isnan(l)) l = 0;

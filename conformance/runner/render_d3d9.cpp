@@ -346,6 +346,7 @@ void D3D9Renderer::build(const Scene &scene)
             else if (volume) volume->UnlockBox(l);
             else flat->UnlockRect(l);
         }
+        if (t.lod) m.textures.back()->SetLOD(DWORD(t.lod));
     }
     m.stride = UINT(bytes.size() / std::max<size_t>(scene.vertices.size(), 1));
     void *p = nullptr;

@@ -167,6 +167,7 @@ Scene sceneOf(const json &j)
                 x.width = t.at("size").at(0).get<int>();
                 x.height = t.at("size").at(1).get<int>();
                 x.cube = t.value("cube", false);
+                x.lod = t.value("lod", 0);
                 if (t.at("size").size() > 2) x.depth = t.at("size").at(2).get<int>();
                 if (t.contains("drawn")) x.drawn = std::make_shared<Scene>(sceneOf(t["drawn"]));
                 else

@@ -53,6 +53,7 @@ struct Texture {
     std::string format = "A8R8G8B8"; // also "X8R8G8B8"; "D24S8" a depth texture (texels: D24 depths)
     int width = 0, height = 0, depth = 0; // depth 0: no volume
     bool cube = false;
+    int lod = 0; // SetLOD's most detailed level (managed textures)
     std::vector<std::vector<uint32_t>> levels;
     // A texture drawn into: its one level is what this scene (of the texture's size) draws,
     // which the runner draws through SetRenderTarget into a D3DUSAGE_RENDERTARGET texture

@@ -1291,6 +1291,29 @@ def windows_pixel_pipeline():
                                [(320, 240, want, 1)], quad, primitive="trianglestrip",
                                fvf={"normal": False, "diffuse": True}, clear=0xFFFF0000,
                                states={"LIGHTING": 0, "ALPHATESTENABLE": 1, "ALPHAFUNC": CMP[name], "ALPHAREF": ref}))
+    # maxmip_test: a 128 x 128 texture of three levels, red, green and blue, on a quarter of
+    # the screen (magnified). Without mip filtering MAXMIPLEVEL is ignored and the texture's
+    # LOD (SetLOD) alone picks the level; with point mip filtering the larger of the two does,
+    # up to the last level.
+    levels = [[color] * (n * n) for color, n in ((0xFFFF0000, 128), (0xFF00FF00, 64), (0xFF0000FF, 32))]
+    quarters = [(LOWER_LEFT, (160, 360)), (LOWER_RIGHT, (480, 360)), (UPPER_RIGHT, (480, 120)), (UPPER_LEFT, (160, 120))]
+    red, green, blue = 0xFF0000, 0x00FF00, 0x0000FF
+    for i, (mip, maxmip, lod, want) in enumerate(((TEXF_NONE, 0, 0, red), (TEXF_NONE, 1, 0, red), (TEXF_NONE, 2, 0, red),
+                                                  (TEXF_NONE, 3, 0, red), (TEXF_POINT, 0, 0, red),
+                                                  (TEXF_POINT, 1, 0, green), (TEXF_POINT, 2, 0, blue),
+                                                  (TEXF_POINT, 3, 0, blue), (TEXF_NONE, 0, 1, green),
+                                                  (TEXF_POINT, 1, 2, blue), (TEXF_POINT, 2, 1, blue),
+                                                  (TEXF_NONE, 2, 1, green))):
+        corners, probe = quarters[i % 4]
+        lo_x, lo_y = corners[0]
+        # The test's strip: (x0, y0), (x0, y1), (x1, y0), (x1, y1), texture coordinates 0 to 1.
+        verts = [{"p": [lo_x + dx, lo_y + dy, 0.0], "t": [dx, dy]} for dx, dy in ((0.0, 0.0), (0.0, 1.0), (1.0, 0.0), (1.0, 1.0))]
+        filt = "none" if mip == TEXF_NONE else "point"
+        out.append(windows(f"maxmip_{filt}_maxmip{maxmip}_lod{lod}",
+                           f"maxmip_test: MIPFILTER {filt.upper()}, MAXMIPLEVEL {maxmip}, SetLOD {lod}",
+                           [(*probe, want, 0)], verts, primitive="trianglestrip", fvf={"normal": False, "tex": 1},
+                           textures=[{"stage": 0, "size": [128, 128], "levels": levels, "lod": lod}], stages=[{}],
+                           samplers=[{"MIPFILTER": mip, "MAXMIPLEVEL": maxmip}], states={"LIGHTING": 0}))
     # zenable_test: with ZENABLE off a pre-transformed quad whose z runs from -0.5 to 1.5 is
     # drawn whole (no depth clipping): green at 16 points across the screen.
     tquad = [{"p": [x, y, z, 1.0], "d": 0xFF00FF00} for x, y, z in ((0.0, 480.0, -0.5), (0.0, 0.0, -0.5),

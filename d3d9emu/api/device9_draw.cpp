@@ -48,7 +48,11 @@ backend::SamplerState samplerFor(const std::array<DWORD, kSamplerStateCount> &s,
     out.mipFilter = s[D3DSAMP_MIPFILTER] == D3DTEXF_NONE ? D3DTEXF_NONE : filterState(s[D3DSAMP_MIPFILTER], D3DTEXF_NONE);
     const float bias = floatState(s[D3DSAMP_MIPMAPLODBIAS]);
     out.lodBias = std::isfinite(bias) ? std::clamp(bias, -16.0f, 16.0f) : 0.0f;
-    out.maxMipLevel = std::min<uint32_t>(std::max<DWORD>(s[D3DSAMP_MAXMIPLEVEL], lod), levels - 1);
+    // The most detailed level: the texture's LOD (SetLOD) and MAXMIPLEVEL, the larger; without
+    // mip filtering MAXMIPLEVEL is ignored and the LOD alone picks the level (what Windows'
+    // drivers draw in Wine's visual.c maxmip_test).
+    const DWORD maxMip = out.mipFilter == D3DTEXF_NONE ? 0 : s[D3DSAMP_MAXMIPLEVEL];
+    out.maxMipLevel = std::min<uint32_t>(std::max<DWORD>(maxMip, lod), levels - 1);
     return out;
 }
 

@@ -242,7 +242,8 @@ Case makeCase(uint32_t seed)
             index |= r.of(gens);
         }
         c.stageStates.emplace_back(stage, STAGE(TEXCOORDINDEX), index);
-        if (!transformed && r.chance(25)) c.stageStates.emplace_back(stage, STAGE(TEXTURETRANSFORMFLAGS), D3DTTFF_COUNT2);
+        if (!transformed && r.chance(25))
+            c.stageStates.emplace_back(stage, STAGE(TEXTURETRANSFORMFLAGS), D3DTTFF_COUNT2);
         const DWORD filters[] = {D3DTEXF_POINT, D3DTEXF_LINEAR};
         const DWORD addresses[] = {D3DTADDRESS_WRAP, D3DTADDRESS_MIRROR, D3DTADDRESS_CLAMP, D3DTADDRESS_BORDER};
         const DWORD filter = r.of(filters); // (one filter: which one a pixel gets depends on its level)
@@ -277,7 +278,8 @@ IDirect3DTexture9 *makeTexture(IDirect3DDevice9 *device, int which, bool mipmapp
                 const float u = (x + 0.5f) / side, v = (y + 0.5f) / side;
                 auto byte = [](float f) { return DWORD(std::clamp(f, 0.0f, 1.0f) * 255.0f + 0.5f); };
                 const DWORD texel = byte(which ? 1.0f - u : u) << 16 | byte(which ? u * 0.5f + v * 0.5f : v) << 8 |
-                                    byte(1.0f - 0.5f * u - 0.3f * v) | byte(0.4f + 0.6f * u * (which ? 1 - v : v)) << 24;
+                                    byte(1.0f - 0.5f * u - 0.3f * v) |
+                                    byte(0.4f + 0.6f * u * (which ? 1 - v : v)) << 24;
                 reinterpret_cast<DWORD *>(static_cast<uint8_t *>(locked.pBits) + y * locked.Pitch)[x] = texel;
             }
         texture->UnlockRect(level);
@@ -444,8 +446,9 @@ TEST(BackendsAgree, RandomFixedFunctionDraws)
                                 b[i] & 0xFFFFFF);
         std::printf("seed %u: %d pixels beyond the tolerance, by up to %d/255; %s\n", seed, d.pixels, d.largest,
                     c.describe().c_str());
-        if (only != UINT32_MAX) ADD_FAILURE() << "seed " << seed << ": " << d.pixels << " pixels differ beyond the tolerance, by up to "
-                      << d.largest << "/255; " << c.describe();
+        if (only != UINT32_MAX)
+            ADD_FAILURE() << "seed " << seed << ": " << d.pixels << " pixels differ beyond the tolerance, by up to "
+                          << d.largest << "/255; " << c.describe();
     }
     // One case in a thousand may differ more: a sliver triangle narrower than the snapping
     // step is a tie along its whole length (seed 1310: a 13-pixel sliver, trilinear). A
