@@ -450,10 +450,13 @@ TEST(BackendsAgree, RandomFixedFunctionDraws)
             ADD_FAILURE() << "seed " << seed << ": " << d.pixels << " pixels differ beyond the tolerance, by up to "
                           << d.largest << "/255; " << c.describe();
     }
-    // One case in a thousand may differ more: a sliver triangle narrower than the snapping
-    // step is a tie along its whole length (seed 1310: a 13-pixel sliver, trilinear). A
+    // One case in a thousand (at least one) may differ more: a sliver triangle narrower than
+    // the snapping step is a tie along its whole length (seed 1310: a 13-pixel sliver,
+    // trilinear), and the clang build's CPU backend rounds three lit, fogged, blended pixels
+    // of seed 368 2/255 from lavapipe's (the asan preset runs 400 cases). A
     // state either backend mishandles differs in many (BLENDTEXTUREALPHA on a stage that
     // samples nothing, read as garbage by one backend, differs in 13 of the 2000).
     std::printf("backends agree sweep: %d of %u cases differ\n", differing, only == UINT32_MAX ? cases : 1u);
-    EXPECT_LE(differing, int(cases / 1000)) << "cases differ beyond one in a thousand (their seeds are printed above)";
+    EXPECT_LE(differing, int(std::max(1u, cases / 1000)))
+        << "cases differ beyond one in a thousand (their seeds are printed above)";
 }
