@@ -274,7 +274,7 @@ set_tests_properties(${agree_tests} PROPERTIES ENVIRONMENT "${vulkan_common_env}
 # The backends-agree sweep (tests/backends_agree/sweep.cpp): 2000 random fixed-function
 # draws on both backends in one process, which must give the same pixels.
 add_executable(d3d9emu_backends_agree backends_agree/sweep.cpp)
-target_include_directories(d3d9emu_backends_agree PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(d3d9emu_backends_agree PRIVATE ${PROJECT_SOURCE_DIR}/d3d9emu ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(d3d9emu_backends_agree PRIVATE d3d9emu GTest::gtest_main)
 add_test(NAME backends_agree_sweep COMMAND d3d9emu_backends_agree)
 set_tests_properties(backends_agree_sweep PROPERTIES ENVIRONMENT "D3D9EMU_HEADLESS=1;${vulkan_common_env}")

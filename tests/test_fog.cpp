@@ -6,13 +6,6 @@
 
 namespace {
 
-DWORD bits(float f)
-{
-    DWORD d;
-    std::memcpy(&d, &f, 4);
-    return d;
-}
-
 struct XyzVertex {
     float x, y, z;
     DWORD diffuse;
@@ -54,9 +47,9 @@ TEST(Fog, VertexFogFormulas)
     ASSERT_TRUE(dev);
     dev->SetRenderState(D3DRS_FOGENABLE, TRUE);
     dev->SetRenderState(D3DRS_FOGCOLOR, 0xff000000);
-    dev->SetRenderState(D3DRS_FOGSTART, bits(0.0f));
-    dev->SetRenderState(D3DRS_FOGEND, bits(2.0f));
-    dev->SetRenderState(D3DRS_FOGDENSITY, bits(1.0f));
+    dev->SetRenderState(D3DRS_FOGSTART, floatBits(0.0f));
+    dev->SetRenderState(D3DRS_FOGEND, floatBits(2.0f));
+    dev->SetRenderState(D3DRS_FOGDENSITY, floatBits(1.0f));
     dev->SetRenderState(D3DRS_FOGVERTEXMODE, D3DFOG_LINEAR);
     EXPECT_TRUE(nearColor(drawAtDepth(dev, 0.5f), grey(0.75)));
     EXPECT_TRUE(nearColor(drawAtDepth(dev, 1.0f), grey(0.5)));
@@ -81,15 +74,15 @@ TEST(Fog, TableFogFromDepthOrFromW)
     dev->SetRenderState(D3DRS_FOGCOLOR, 0xff000000);
     dev->SetRenderState(D3DRS_FOGTABLEMODE, D3DFOG_LINEAR);
     dev->SetRenderState(D3DRS_FOGVERTEXMODE, D3DFOG_EXP); // the table mode wins
-    dev->SetRenderState(D3DRS_FOGSTART, bits(0.0f));
-    dev->SetRenderState(D3DRS_FOGEND, bits(1.0f));
+    dev->SetRenderState(D3DRS_FOGSTART, floatBits(0.0f));
+    dev->SetRenderState(D3DRS_FOGEND, floatBits(1.0f));
     // An affine projection (identity): fog from the depth in [0, 1].
     EXPECT_TRUE(nearColor(drawAtDepth(dev, 0.25f), grey(0.75)));
     // A perspective projection: from w, the eye distance. XYZRHW with rhw 0.5 is at w = 2.
     D3DXMATRIX proj;
     D3DXMatrixPerspectiveFovLH(&proj, 1.0f, 1.0f, 1.0f, 100.0f);
     dev->SetTransform(D3DTS_PROJECTION, &proj);
-    dev->SetRenderState(D3DRS_FOGEND, bits(4.0f));
+    dev->SetRenderState(D3DRS_FOGEND, floatBits(4.0f));
     const TlVertex q[4] = {{-0.5f, -0.5f, 0.5f, 0.5f, 0xffffffff}, {3.5f, -0.5f, 0.5f, 0.5f, 0xffffffff},
                            {-0.5f, 3.5f, 0.5f, 0.5f, 0xffffffff}, {3.5f, 3.5f, 0.5f, 0.5f, 0xffffffff}};
     dev->BeginScene();
@@ -97,7 +90,7 @@ TEST(Fog, TableFogFromDepthOrFromW)
     dev->EndScene();
     EXPECT_TRUE(nearColor(dev.readBack()[5], grey(0.5)));
     dev->SetRenderState(D3DRS_FOGTABLEMODE, D3DFOG_EXP2);
-    dev->SetRenderState(D3DRS_FOGDENSITY, bits(0.25f));
+    dev->SetRenderState(D3DRS_FOGDENSITY, floatBits(0.25f));
     dev->BeginScene();
     dev.drawTl(D3DPT_TRIANGLESTRIP, 2, q);
     dev->EndScene();

@@ -4,13 +4,6 @@
 
 namespace {
 
-DWORD bits(float f)
-{
-    DWORD d;
-    std::memcpy(&d, &f, 4);
-    return d;
-}
-
 // A pre-transformed quad over the 4x4 target at depth z; `reversed` winds it counter-clockwise.
 void quad(TestDevice &dev, DWORD color, float z = 0.5f, bool reversed = false, float slope = 0.0f)
 {
@@ -132,14 +125,14 @@ TEST(DepthBias, ConstantAndSlopeScaled)
     dev->SetRenderState(D3DRS_ZFUNC, D3DCMP_LESS);
     quad(dev, 0xff00ff00, 0.5f);
     EXPECT_EQ(pixel(dev), 0xffff0000u); // the same depth is not less
-    dev->SetRenderState(D3DRS_DEPTHBIAS, bits(-0.001f));
+    dev->SetRenderState(D3DRS_DEPTHBIAS, floatBits(-0.001f));
     quad(dev, 0xff00ff00, 0.5f);
     EXPECT_EQ(pixel(dev), 0xff00ff00u); // pulled in front
     // By the bias in depth units: 0.5 + 0.01 lies between 0.505 and 0.515.
     dev->Clear(0, nullptr, D3DCLEAR_ZBUFFER, 0, 1, 0);
-    dev->SetRenderState(D3DRS_DEPTHBIAS, bits(0.01f));
+    dev->SetRenderState(D3DRS_DEPTHBIAS, floatBits(0.01f));
     quad(dev, 0xffff0000, 0.5f);
-    dev->SetRenderState(D3DRS_DEPTHBIAS, bits(0.0f));
+    dev->SetRenderState(D3DRS_DEPTHBIAS, floatBits(0.0f));
     quad(dev, 0xff0000ff, 0.515f);
     EXPECT_EQ(pixel(dev), 0xffff0000u);
     quad(dev, 0xff00ff00, 0.505f);
@@ -149,11 +142,11 @@ TEST(DepthBias, ConstantAndSlopeScaled)
     dev->SetRenderState(D3DRS_ZFUNC, D3DCMP_LESSEQUAL);
     quad(dev, 0xffff0000, 0.5f, false, 0.01f);
     dev->SetRenderState(D3DRS_ZFUNC, D3DCMP_LESS);
-    dev->SetRenderState(D3DRS_SLOPESCALEDEPTHBIAS, bits(-1.0f));
+    dev->SetRenderState(D3DRS_SLOPESCALEDEPTHBIAS, floatBits(-1.0f));
     quad(dev, 0xff0000ff, 0.5f, false, 0.01f);
     EXPECT_EQ(pixel(dev), 0xff0000ffu);
     // ...and +1 pushes it behind.
-    dev->SetRenderState(D3DRS_SLOPESCALEDEPTHBIAS, bits(1.0f));
+    dev->SetRenderState(D3DRS_SLOPESCALEDEPTHBIAS, floatBits(1.0f));
     dev->SetRenderState(D3DRS_ZFUNC, D3DCMP_LESSEQUAL);
     quad(dev, 0xffffffff, 0.5f, false, 0.01f);
     EXPECT_EQ(pixel(dev), 0xff0000ffu);

@@ -14,13 +14,6 @@ struct SizedPoint { // D3DFVF_XYZRHW | D3DFVF_PSIZE | D3DFVF_DIFFUSE
 };
 const DWORD kSizedFvf = D3DFVF_XYZRHW | D3DFVF_PSIZE | D3DFVF_DIFFUSE;
 
-DWORD bits(float f)
-{
-    DWORD d;
-    std::memcpy(&d, &f, 4);
-    return d;
-}
-
 // The bounding box of the lit pixels: x0, y0, x1, y1 (inclusive); all -1 when none.
 struct Box {
     int x0 = -1, y0 = -1, x1 = -1, y1 = -1, count = 0;
@@ -56,7 +49,7 @@ TEST(Points, RenderStateSizeAndEachVertexsOwn)
     dev->GetDeviceCaps(&caps);
     EXPECT_EQ(caps.MaxPointSize, 64.0f);
     // POINTSIZE 5 about (10.25, 10.25): pixels 8..12 each way.
-    dev->SetRenderState(D3DRS_POINTSIZE, bits(5.0f));
+    dev->SetRenderState(D3DRS_POINTSIZE, floatBits(5.0f));
     const TlVertex one = {10.25f, 10.25f, 0.5f, 1.0f, 0xffffffff};
     dev->SetFVF(kTlFvf);
     Box b = litBox(drawPoints(dev, &one, 1, sizeof one), 64);
@@ -70,14 +63,14 @@ TEST(Points, RenderStateSizeAndEachVertexsOwn)
     EXPECT_EQ(litBox(px, 64, 0, 32).count, 9);
     EXPECT_EQ(litBox(px, 64, 32).count, 49);
     // The clamp: MIN 5 raises the 3, MAX 6 lowers the 7.
-    dev->SetRenderState(D3DRS_POINTSIZE_MIN, bits(5.0f));
-    dev->SetRenderState(D3DRS_POINTSIZE_MAX, bits(6.0f));
+    dev->SetRenderState(D3DRS_POINTSIZE_MIN, floatBits(5.0f));
+    dev->SetRenderState(D3DRS_POINTSIZE_MAX, floatBits(6.0f));
     px = drawPoints(dev, two, 2, sizeof(SizedPoint));
     EXPECT_EQ(litBox(px, 64, 0, 32).count, 25);
     EXPECT_EQ(litBox(px, 64, 32).count, 36);
     // A MAX above the caps' 64 is 64.
-    dev->SetRenderState(D3DRS_POINTSIZE_MIN, bits(1.0f));
-    dev->SetRenderState(D3DRS_POINTSIZE_MAX, bits(1000.0f));
+    dev->SetRenderState(D3DRS_POINTSIZE_MIN, floatBits(1.0f));
+    dev->SetRenderState(D3DRS_POINTSIZE_MAX, floatBits(1000.0f));
     const SizedPoint huge = {31.75f, 16.25f, 0.5f, 1.0f, 200.0f, 0xffffffff};
     EXPECT_EQ(litBox(drawPoints(dev, &huge, 1, sizeof huge), 64).count, 64 * 32); // 64 wide: the whole target
 }
@@ -93,10 +86,10 @@ TEST(Points, ScaledByDistance)
     dev->SetTransform(D3DTS_PROJECTION, &proj);
     dev->SetRenderState(D3DRS_LIGHTING, FALSE);
     dev->SetRenderState(D3DRS_POINTSCALEENABLE, TRUE);
-    dev->SetRenderState(D3DRS_POINTSCALE_A, bits(0.0f));
-    dev->SetRenderState(D3DRS_POINTSCALE_B, bits(0.0f));
-    dev->SetRenderState(D3DRS_POINTSCALE_C, bits(1.0f));
-    dev->SetRenderState(D3DRS_POINTSIZE, bits(1.0f));
+    dev->SetRenderState(D3DRS_POINTSCALE_A, floatBits(0.0f));
+    dev->SetRenderState(D3DRS_POINTSCALE_B, floatBits(0.0f));
+    dev->SetRenderState(D3DRS_POINTSCALE_C, floatBits(1.0f));
+    dev->SetRenderState(D3DRS_POINTSIZE, floatBits(1.0f));
     struct V {
         float x, y, z;
         DWORD color;
@@ -114,7 +107,7 @@ TEST(Points, ScaledByDistance)
     EXPECT_NEAR(f.x1 - f.x0 + 1, expected / 2, 1.0f);
     // A POINTSIZE below POINTSIZE_MIN is scaled as it is, and only the result clamped:
     // 0.5 at the near point is half as wide (not the minimum's 1 scaled).
-    dev->SetRenderState(D3DRS_POINTSIZE, bits(0.5f));
+    dev->SetRenderState(D3DRS_POINTSIZE, floatBits(0.5f));
     const Box h = litBox(drawPoints(dev, &near, 1, sizeof near), 64);
     EXPECT_NEAR(h.x1 - h.x0 + 1, expected / 2, 1.0f);
     // Scale off: POINTSIZE clamped to the minimum, one pixel.
@@ -145,7 +138,7 @@ TEST(Points, SpritesSpanTheTexture)
     };
     const V p = {16.25f, 16.25f, 0.5f, 1.0f, 0xffffffff, 0.75f, 0.75f}; // its own coordinates: the white texel
     dev->SetFVF(D3DFVF_XYZRHW | D3DFVF_DIFFUSE | D3DFVF_TEX1);
-    dev->SetRenderState(D3DRS_POINTSIZE, bits(8.0f)); // pixels 13..20 each way
+    dev->SetRenderState(D3DRS_POINTSIZE, floatBits(8.0f)); // pixels 13..20 each way
     std::vector<uint32_t> px = drawPoints(dev, &p, 1, sizeof p);
     EXPECT_EQ(px[14 * 32 + 14] & 0xffffff, 0xffffffu);
     EXPECT_EQ(px[19 * 32 + 19] & 0xffffff, 0xffffffu);

@@ -840,11 +840,6 @@ TEST(Textures, BumpMappingMovesTheNextStagesCoordinates)
 {
     TestDevice dev(4, 1);
     ASSERT_TRUE(dev);
-    auto bits = [](float f) {
-        DWORD d;
-        std::memcpy(&d, &f, 4);
-        return d;
-    };
     IDirect3DTexture9 *bump = nullptr;
     ASSERT_EQ(dev->CreateTexture(1, 1, 1, 0, D3DFMT_X8L8V8U8, D3DPOOL_MANAGED, &bump, nullptr), D3D_OK);
     D3DLOCKED_RECT r;
@@ -857,7 +852,7 @@ TEST(Textures, BumpMappingMovesTheNextStagesCoordinates)
     dev->SetTexture(1, env);
     dev->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_BUMPENVMAP);
     dev->SetTextureStageState(0, D3DTSS_COLORARG1, D3DTA_TEXTURE);
-    dev->SetTextureStageState(0, D3DTSS_BUMPENVMAT00, bits(1.0f));
+    dev->SetTextureStageState(0, D3DTSS_BUMPENVMAT00, floatBits(1.0f));
     dev->SetTextureStageState(1, D3DTSS_COLOROP, D3DTOP_SELECTARG1);
     dev->SetTextureStageState(1, D3DTSS_COLORARG1, D3DTA_TEXTURE);
     dev->SetTextureStageState(1, D3DTSS_TEXCOORDINDEX, 0);
@@ -867,7 +862,7 @@ TEST(Textures, BumpMappingMovesTheNextStagesCoordinates)
     EXPECT_TRUE(nearColor(p[0], 0xff0000ff, 0));
     EXPECT_TRUE(nearColor(p[1], 0xffffffff, 0));
     // A negative matrix moves the other way: half a texel's width back, clamped at the edge.
-    dev->SetTextureStageState(0, D3DTSS_BUMPENVMAT00, bits(-0.5f));
+    dev->SetTextureStageState(0, D3DTSS_BUMPENVMAT00, floatBits(-0.5f));
     drawQuad(dev.device, 0, 0, 4, 1);
     p = dev.readBack();
     EXPECT_TRUE(nearColor(p[0], 0xffff0000, 0));
@@ -875,8 +870,8 @@ TEST(Textures, BumpMappingMovesTheNextStagesCoordinates)
     // With luminance: the next stage's texel times 128/255 * 1 + 0.
     dev->SetTextureStageState(0, D3DTSS_COLOROP, D3DTOP_BUMPENVMAPLUMINANCE);
     dev->SetTextureStageState(0, D3DTSS_BUMPENVMAT00, 0);
-    dev->SetTextureStageState(0, D3DTSS_BUMPENVLSCALE, bits(1.0f));
-    dev->SetTextureStageState(0, D3DTSS_BUMPENVLOFFSET, bits(0.0f));
+    dev->SetTextureStageState(0, D3DTSS_BUMPENVLSCALE, floatBits(1.0f));
+    dev->SetTextureStageState(0, D3DTSS_BUMPENVLOFFSET, floatBits(0.0f));
     drawQuad(dev.device, 0, 0, 4, 1);
     EXPECT_TRUE(nearColor(dev.readBack()[3], 0xff808080, 1));
     // No texture on the bump stage: it passes CURRENT on, and stage 1 is not moved.

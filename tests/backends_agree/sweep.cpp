@@ -5,8 +5,11 @@
 // space between them, so that a state one backend mishandles cannot hide because neither
 // backend's tests happened to set it.
 //
-// A case that differs is printed as its seed and its states: D3D9EMU_SWEEP_SEED=n runs that
-// case alone, D3D9EMU_SWEEP_CASES=n sets how many are drawn.
+// A case that differs is printed as its seed and its states. D3D9EMU_SWEEP_CASES=n sets how
+// many are drawn; D3D9EMU_SWEEP_SEED=n runs case n alone and prints its vertices, lights and
+// differing pixels, D3D9EMU_SWEEP_SET=NAME=value,... then replaces some of its render states
+// and D3D9EMU_SWEEP_IMAGES=DIR writes both backends' images there (cpu.ppm, vulkan.ppm).
+#include "backends/backend.h"
 #include "support/test_device.h"
 
 #include <gtest/gtest.h>
@@ -17,6 +20,8 @@
 #include <sstream>
 
 namespace {
+
+using namespace d3d9emu;
 
 constexpr UINT kSize = 48;
 
@@ -31,7 +36,7 @@ struct Random {
     std::mt19937 engine;
 };
 
-// What a case sets, as (name, value) pairs in the order it sets them, for the report.
+// What a case sets, each state with its name for the report, in the order it sets them.
 struct Case {
     std::vector<std::tuple<std::string, D3DRENDERSTATETYPE, DWORD>> renderStates;
     std::vector<std::tuple<DWORD, std::string, DWORD, DWORD>> stageStates; // stage, name, state, value
@@ -90,7 +95,6 @@ Case makeCase(uint32_t seed)
     auto rs = [&](const char *name, D3DRENDERSTATETYPE state, DWORD value) {
         c.renderStates.emplace_back(name, state, value);
     };
-    auto f = [](float v) { DWORD d; std::memcpy(&d, &v, 4); return d; };
 
     // The vertex layout and the primitive.
     const bool transformed = r.chance(25);
@@ -107,19 +111,14 @@ Case makeCase(uint32_t seed)
                                            D3DPT_TRIANGLEFAN};
     c.primitive = r.of(primitives);
     c.primitives = 1 + r.below(4);
-    UINT count = c.primitives;
-    switch (c.primitive) {
-    case D3DPT_LINELIST: count = 2 * c.primitives; break;
-    case D3DPT_LINESTRIP: count = c.primitives + 1; break;
-    case D3DPT_TRIANGLELIST: count = 3 * c.primitives; break;
-    case D3DPT_TRIANGLESTRIP: case D3DPT_TRIANGLEFAN: count = c.primitives + 2; break;
-    default: break;
-    }
+    const UINT count = UINT(backend::verticesFor(c.primitive, c.primitives));
     c.stride = (transformed ? 16 : 12) + (normal ? 12 : 0) + (diffuse ? 4 : 0) + (specular ? 4 : 0) + 8 * texSets;
     c.vertices.resize(size_t(count) * c.stride);
     uint8_t *out = c.vertices.data();
-    auto put = [&](float v) { std::memcpy(out, &v, 4); out += 4; };
-    auto putColor = [&](DWORD v) { std::memcpy(out, &v, 4); out += 4; };
+    auto put = [&](auto v) { // a float or a D3DCOLOR
+        std::memcpy(out, &v, 4);
+        out += 4;
+    };
     for (UINT i = 0; i < count; ++i) {
         if (transformed) {
             put(r.between(-8, kSize + 8)); put(r.between(-8, kSize + 8)); put(r.between(0, 1)); put(r.between(0.2f, 2));
@@ -127,8 +126,8 @@ Case makeCase(uint32_t seed)
             put(r.between(-1.6f, 1.6f)); put(r.between(-1.6f, 1.6f)); put(r.between(-1.2f, 1.2f));
         }
         if (normal) { const D3DVECTOR n = randomDirection(r); put(n.x); put(n.y); put(n.z); }
-        if (diffuse) putColor(r.engine());
-        if (specular) putColor(r.engine());
+        if (diffuse) put(DWORD(r.engine()));
+        if (specular) put(DWORD(r.engine()));
         for (int t = 0; t < texSets; ++t) { put(r.between(-0.5f, 1.5f)); put(r.between(-0.5f, 1.5f)); }
     }
     c.world = rotation(r.between(0, 6.3f), r.between(0, 6.3f));
@@ -184,9 +183,9 @@ Case makeCase(uint32_t seed)
         rs(STATE(FOGVERTEXMODE), r.below(4));
         rs(STATE(FOGTABLEMODE), r.chance(50) ? 0 : r.below(4));
         const float start = r.between(-0.5f, 3.0f);
-        rs(STATE(FOGSTART), f(start));
-        rs(STATE(FOGEND), f(start + r.between(0.1f, 4.0f)));
-        rs(STATE(FOGDENSITY), f(r.between(0, 2)));
+        rs(STATE(FOGSTART), floatBits(start));
+        rs(STATE(FOGEND), floatBits(start + r.between(0.1f, 4.0f)));
+        rs(STATE(FOGDENSITY), floatBits(r.between(0, 2)));
         rs(STATE(RANGEFOGENABLE), r.chance(30));
     }
     if (r.chance(30)) {
@@ -351,16 +350,48 @@ struct Difference {
     int pixels = 0, largest = 0;
 };
 
+int colourDifference(uint32_t a, uint32_t b)
+{
+    int worst = 0;
+    for (int s = 0; s < 24; s += 8) worst = std::max(worst, std::abs(channel(a, s) - channel(b, s)));
+    return worst;
+}
+
 Difference differ(const std::vector<uint32_t> &a, const std::vector<uint32_t> &b, int tolerance)
 {
     Difference d;
     for (size_t i = 0; i < a.size() && i < b.size(); ++i) {
-        int worst = 0;
-        for (int s = 0; s < 24; s += 8) worst = std::max(worst, std::abs(channel(a[i], s) - channel(b[i], s)));
+        const int worst = colourDifference(a[i], b[i]);
         if (worst > tolerance) ++d.pixels;
         d.largest = std::max(d.largest, worst);
     }
     return d;
+}
+
+// One case in full, for a look: its vertices' positions, clear colour and world matrix,
+// lights and material, and the pixels the backends give apart.
+void printInDetail(const Case &c, const std::vector<uint32_t> &a, const std::vector<uint32_t> &b)
+{
+    for (size_t v = 0; v < c.vertices.size() / c.stride; ++v) {
+        float p[4] = {};
+        std::memcpy(p, &c.vertices[v * c.stride], (c.fvf & D3DFVF_XYZRHW) ? 16 : 12);
+        std::printf("vertex %zu: %g %g %g %g\n", v, p[0], p[1], p[2], p[3]);
+    }
+    std::printf("clear 0x%08x world", c.clearColor);
+    for (int i = 0; i < 16; ++i) std::printf(" %g", c.world.m[i / 4][i % 4]);
+    std::printf("\n");
+    for (const D3DLIGHT9 &l : c.lights)
+        std::printf("light type %d diffuse %g %g %g specular %g %g %g position %g %g %g direction %g %g %g "
+                    "range %g attenuation %g %g %g theta %g phi %g falloff %g\n", l.Type, l.Diffuse.r, l.Diffuse.g,
+                    l.Diffuse.b, l.Specular.r, l.Specular.g, l.Specular.b, l.Position.x, l.Position.y, l.Position.z,
+                    l.Direction.x, l.Direction.y, l.Direction.z, l.Range, l.Attenuation0, l.Attenuation1,
+                    l.Attenuation2, l.Theta, l.Phi, l.Falloff);
+    std::printf("material power %g specular %g %g %g\n", c.material.Power, c.material.Specular.r,
+                c.material.Specular.g, c.material.Specular.b);
+    for (size_t i = 0; i < a.size() && i < b.size(); ++i)
+        if (colourDifference(a[i], b[i]) > 1)
+            std::printf("(%zu, %zu): cpu 0x%06x, vulkan 0x%06x\n", i % kSize, i / kSize, a[i] & 0xFFFFFF,
+                        b[i] & 0xFFFFFF);
 }
 
 // For looking into one case: "NAME=value,..." replaces the case's render states of those names.
@@ -421,29 +452,7 @@ TEST(BackendsAgree, RandomFixedFunctionDraws)
         const Difference d = differ(a, b, textured ? 8 : 1);
         if (d.pixels <= 2) continue;
         ++differing;
-        if (only != UINT32_MAX) { // one case: where, and the vertices, for a look
-            for (size_t v = 0; v < c.vertices.size() / c.stride; ++v) {
-                float p[4] = {};
-                std::memcpy(p, &c.vertices[v * c.stride], (c.fvf & D3DFVF_XYZRHW) ? 16 : 12);
-                std::printf("vertex %zu: %g %g %g %g\n", v, p[0], p[1], p[2], p[3]);
-            }
-            std::printf("clear 0x%08x world", c.clearColor);
-            for (int i = 0; i < 16; ++i) std::printf(" %g", c.world.m[i / 4][i % 4]);
-            std::printf("\n");
-            for (const D3DLIGHT9 &l : c.lights)
-                std::printf("light type %d diffuse %g %g %g specular %g %g %g position %g %g %g direction %g %g %g "
-                            "range %g attenuation %g %g %g theta %g phi %g falloff %g\n", l.Type, l.Diffuse.r,
-                            l.Diffuse.g, l.Diffuse.b, l.Specular.r, l.Specular.g, l.Specular.b, l.Position.x,
-                            l.Position.y, l.Position.z, l.Direction.x, l.Direction.y, l.Direction.z, l.Range,
-                            l.Attenuation0, l.Attenuation1, l.Attenuation2, l.Theta, l.Phi, l.Falloff);
-            std::printf("material power %g specular %g %g %g\n", c.material.Power, c.material.Specular.r,
-                        c.material.Specular.g, c.material.Specular.b);
-        }
-        if (only != UINT32_MAX)
-            for (size_t i = 0; i < a.size(); ++i)
-                if (differ({a[i]}, {b[i]}, 1).pixels)
-                    std::printf("(%zu, %zu): cpu 0x%06x, vulkan 0x%06x\n", i % kSize, i / kSize, a[i] & 0xFFFFFF,
-                                b[i] & 0xFFFFFF);
+        if (only != UINT32_MAX) printInDetail(c, a, b);
         std::printf("seed %u: %d pixels beyond the tolerance, by up to %d/255; %s\n", seed, d.pixels, d.largest,
                     c.describe().c_str());
         if (only != UINT32_MAX)

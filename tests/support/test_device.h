@@ -166,6 +166,14 @@ inline uint32_t sampleUvw(TestDevice &dev, float u, float v, float w)
     return dev.readBack()[(dev.height / 2) * dev.width + dev.width / 2] | 0xff000000u;
 }
 
+// A float render or stage state as the DWORD D3D9 takes it (its bits).
+inline DWORD floatBits(float f)
+{
+    DWORD d;
+    std::memcpy(&d, &f, sizeof d);
+    return d;
+}
+
 inline int channel(uint32_t c, int shift) { return int((c >> shift) & 0xff); }
 inline int red(uint32_t c) { return channel(c, 16); }
 inline int green(uint32_t c) { return channel(c, 8); }
