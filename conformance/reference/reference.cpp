@@ -339,6 +339,10 @@ struct Pipeline {
 };
 
 // A vertex on the screen: position snapped to 1/256 pixel, depth, 1/w, colours.
+// Edge functions of snapped positions: products of two 1/256-pixel differences need more than
+// 64 bits once a vertex lies a few million pixels away.
+using Wide = __int128;
+
 struct Screen {
     int64_t x, y; // in 1/256 pixel
     double fx, fy, z, rhw;
@@ -786,7 +790,10 @@ bool toScreen(const Scene &s, const Lit &v, Screen &out)
         out.z = v.clip[2] * inv;
         out.rhw = inv;
     }
-    if (!(std::fabs(out.fx) < 1e7 && std::fabs(out.fy) < 1e7 && std::isfinite(out.z) && std::isfinite(out.rhw)))
+    // 2^53 pixels keeps the snapped positions inside 64 bits and the edge products inside 128;
+    // a vertex farther away than that is not drawn (no scene reaches it).
+    constexpr double kFarthest = 9007199254740992.0;
+    if (!(std::fabs(out.fx) < kFarthest && std::fabs(out.fy) < kFarthest && std::isfinite(out.z) && std::isfinite(out.rhw)))
         return false;
     out.x = std::llround(out.fx * 256.0);
     out.y = std::llround(out.fy * 256.0);
@@ -866,12 +873,12 @@ bool finite(const Lit &v)
 // Pixel centres at integers; the top-left rule on the snapped positions.
 void fillTriangle(Target &t, const Screen &a, const Screen &b, const Screen &c)
 {
-    const int64_t area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    const Wide area = Wide(b.x - a.x) * (c.y - a.y) - Wide(b.y - a.y) * (c.x - a.x);
     if (area == 0) return;
     const Screen *v[3] = {&a, &b, &c};
     const bool ccw = area < 0; // (y down) counter-clockwise on screen
     if (area < 0) std::swap(v[1], v[2]); // interior on the positive side of every edge
-    const int64_t twice = std::llabs(area);
+    const Wide twice = area < 0 ? -area : area;
     // How each barycentric weight changes per pixel in x and in y.
     double dl[3][2];
     for (int k = 0; k < 3; ++k) {
@@ -889,12 +896,12 @@ void fillTriangle(Target &t, const Screen &a, const Screen &b, const Screen &c)
     for (int64_t py = std::max<int64_t>(minY, 0); py <= std::min<int64_t>(maxY, t.image.height - 1); ++py)
         for (int64_t px = std::max<int64_t>(minX, 0); px <= std::min<int64_t>(maxX, t.image.width - 1); ++px) {
             const int64_t cx = px * 256, cy = py * 256;
-            int64_t e[3];
+            Wide e[3];
             bool inside = true;
             for (int k = 0; k < 3 && inside; ++k) {
                 const Screen &p = *v[(k + 1) % 3], &q = *v[(k + 2) % 3]; // edge opposite vertex k
                 const int64_t gx = -(q.y - p.y), gy = q.x - p.x;          // grows towards the interior
-                e[k] = (cx - p.x) * gx + (cy - p.y) * gy;
+                e[k] = Wide(cx - p.x) * gx + Wide(cy - p.y) * gy;
                 const bool topOrLeft = gx > 0 || (gx == 0 && gy > 0);
                 inside = e[k] > 0 || (e[k] == 0 && topOrLeft);
             }
@@ -946,6 +953,10 @@ void drawLine(Target &t, const Screen &a, const Screen &b, bool lastPixel)
     double first = len > 0 ? std::ceil(m0 - 0.5) : std::floor(m0 + 0.5);
     double last = len > 0 ? std::ceil(m1 - 0.5) - 1 : std::floor(m1 + 0.5) + 1;
     if (lastPixel) last += step;
+    // Only the steps over the target are walked (the pixels are the same; a far end costs nothing).
+    const double lo = -1, hi = xMajor ? t.image.width : t.image.height;
+    first = step > 0 ? std::max(first, lo) : std::min(first, hi);
+    last = step > 0 ? std::min(last, hi) : std::max(last, lo);
     if ((last - first) * step < 0) return;
     for (double m = first;; m += step) {
         const double s = (m - m0) / len;
@@ -1010,7 +1021,7 @@ void drawTriangle(Target &t, const Scene &s, Lit a, Lit b, Lit c)
     if (screen.size() < 3) return;
     // Cull by the winding on screen (y down): D3DCULL_CCW removes counter-clockwise triangles.
     const Screen &p0 = screen[0], &p1 = screen[1], &p2 = screen[2];
-    const int64_t area = (p1.x - p0.x) * (p2.y - p0.y) - (p1.y - p0.y) * (p2.x - p0.x);
+    const Wide area = Wide(p1.x - p0.x) * (p2.y - p0.y) - Wide(p1.y - p0.y) * (p2.x - p0.x);
     // A triangle of no area has no facing and is not drawn, in any fill mode.
     const uint32_t cull = s.state("CULLMODE", 3);
     if (area == 0 || (cull == 3 && area < 0) || (cull == 2 && area > 0)) return;

@@ -1325,6 +1325,55 @@ def windows_pixel_pipeline():
     return out
 
 
+def extreme_coordinates():
+    """Magnitudes from 1e-6 to 1e8, pre-transformed and transformed, and the CPU backend's guard
+    band (the viewport and a 64-pixel margin) at and past its edges: each against the reference.
+    The edges keep clear of pixel centres: a rasteriser that cuts a far triangle puts the cut
+    vertex on its 1/256 grid, which may decide a tie on the way that the uncut one does not."""
+    out = []
+    colors = (0xFFFF4020, 0xFF20FF40, 0xFF4020FF)
+    flat = {"CULLMODE": CULL_NONE, "LIGHTING": 0}
+    for k in range(-6, 9):
+        m = 10.0 ** k
+        # A pre-transformed triangle from x = 8 reaching m pixels to the right.
+        corners = ((8.0, 8.5), (8.0 + m, 32.3), (8.0, 56.5))
+        out.append(scene(f"extreme_pretransformed_1e{k}", category="extreme", fvf={"xyzrhw": True, "diffuse": True},
+                         vertices=[{"p": [x, y, 0.5, 1.0], "d": c} for (x, y), c in zip(corners, colors)], states=flat))
+        # And from y = 56 reaching m pixels up, past the top edge.
+        corners = ((8.5, 56.0), (32.3, 56.0 - m), (56.5, 56.0))
+        out.append(scene(f"extreme_pretransformed_up_1e{k}", category="extreme", fvf={"xyzrhw": True, "diffuse": True},
+                         vertices=[{"p": [x, y, 0.5, 1.0], "d": c} for (x, y), c in zip(corners, colors)], states=flat))
+        # A line from the same corner, and one the same way along a falling diagonal.
+        ends = ((8.2, 20.3), (8.2 + m, 40.1), (8.3, 59.6), (8.3 + m, 59.6 - 0.9 * m))
+        out.append(scene(f"extreme_pretransformed_line_1e{k}", category="extreme", fvf={"xyzrhw": True, "diffuse": True},
+                         vertices=[{"p": [x, y, 0.5, 1.0], "d": c} for (x, y), c in zip(ends, colors + colors[:1])],
+                         primitive="linelist", states=flat))
+        # The same reach in camera space, through the perspective projection: cut by the frustum,
+        # its part on the screen drawn.
+        corners = ((-1.5, 1.5), (-1.5 + m, 0.0), (-1.5, -1.5))
+        out.append(scene(f"extreme_transformed_1e{k}", category="extreme", fvf={"normal": False, "diffuse": True},
+                         vertices=[{"p": [x, y, 5.0], "d": c} for (x, y), c in zip(corners, colors)], view=identity(),
+                         states=flat))
+        # And a line from the left of the view reaching m units to the right, 5 to 6 units deep.
+        ends = ((-1.43, 0.61, 5.0), (-1.43 + m, -0.37, 6.0))
+        out.append(scene(f"extreme_transformed_line_1e{k}", category="extreme", fvf={"normal": False, "diffuse": True},
+                         vertices=[{"p": list(p), "d": c} for p, c in zip(ends, colors)], view=identity(),
+                         primitive="linelist", states=flat))
+    # A triangle around the whole target, its corners 1e6 to 1e8 pixels away.
+    for k in (6, 7, 8):
+        r = 10.0 ** k
+        corners = ((32.3 - r, 40.7 + r), (32.3, 40.7 - r), (32.3 + r, 40.7 + r))
+        out.append(scene(f"extreme_around_1e{k}", category="extreme", fvf={"xyzrhw": True, "diffuse": True},
+                         vertices=[{"p": [x, y, 0.5, 1.0], "d": c} for (x, y), c in zip(corners, colors)], states=flat))
+    # A vertex on, inside and past the guard band's edges (x = -64 and 63 + 64 on a 64-pixel
+    # target), and far past them.
+    for x in (-63.5, -64.0, -64.5, -65.0, -200.0, 127.0, 127.5, 128.0, 129.0, 300.0):
+        corners = ((x, 20.5), (32.25, 4.25), (32.25, 60.75))
+        out.append(scene(f"extreme_guard_band_x{x:g}", category="extreme", fvf={"xyzrhw": True, "diffuse": True},
+                         vertices=[{"p": [px, py, 0.5, 1.0], "d": c} for (px, py), c in zip(corners, colors)], states=flat))
+    return out
+
+
 def main():
     outdir = sys.argv[1]
     os.makedirs(outdir, exist_ok=True)
@@ -1334,7 +1383,7 @@ def main():
     scenes = (ffp_cross() + one_at_a_time() + raster() + stability() + series() + pixel_pipeline() + d3dx_shapes()
               + d3dx_text() + clip_planes() + cube_maps() + volume_maps() + vertex_blending() + points()
               + drawn_textures() + windows_lighting() + windows_specular() + windows_fog() + windows_fog_more()
-              + windows_pixel_pipeline())
+              + windows_pixel_pipeline() + extreme_coordinates())
     scenes += streams(scenes) + state_blocks(scenes)
     names = set()
     for s in scenes:

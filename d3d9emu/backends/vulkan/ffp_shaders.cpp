@@ -802,7 +802,7 @@ std::string fragmentShaderGlsl(const ShaderKey &shader)
             w.line("float last = (len > 0.0 ? ceil(end - 0.5) - 1.0 : floor(end + 0.5) + 1.0) + (u.depth.z != 0.0 ? dir : 0.0);");
             w.line("float count = (last - first) * dir;");
             w.line("float m = xMajor ? pixel.x : pixel.y;");
-            w.line("if (!(count >= 0.0) || count > 65536.0 || (m - first) * dir < 0.0 || (last - m) * dir < 0.0) discard;");
+            w.line("if (!(count >= 0.0) || (m - first) * dir < 0.0 || (last - m) * dir < 0.0) discard;");
             w.line("precise float t = (m - major0) / len;");
             w.line("precise float minor = xMajor ? a.y + dy * t : a.x + dx * t;");
             w.line("if (floor(minor + 0.5) != (xMajor ? pixel.y : pixel.x)) discard;");
@@ -905,8 +905,12 @@ std::string geometryShaderGlsl(const ShaderKey &shader)
     }
     s += kUniformBlock;
     s += R"(vec4 dA, sA, dB, sB, pA, pB;
-// A rectangle of whole pixels, lo to hi (exclusive) in framebuffer pixel coordinates.
+// A rectangle of whole pixels, lo to hi (exclusive) in framebuffer pixel coordinates, cut to
+// the target (a line's far end may lie millions of pixels away).
 void emitRect(vec2 lo, vec2 hi) {
+    lo = max(lo, vec2(0.0));
+    hi = min(hi, 2.0 / u.target.xy);
+    if (any(lessThanEqual(hi, lo))) return;
     for (int i = 0; i < 4; ++i) {
         vec2 corner = vec2((i & 1) != 0 ? hi.x : lo.x, (i & 2) != 0 ? hi.y : lo.y);
         gl_Position = vec4(corner * u.target.xy - 1.0, 0.5, 1.0);
