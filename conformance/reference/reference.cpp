@@ -22,9 +22,10 @@
 //    would: Windows ignores MAXMIPLEVEL there, Wine's visual.c maxmip_test); point mip
 //    filtering takes level ceil(lod + 0.5) - 1; every stage result is clamped to [0, 1];
 //    MODULATEALPHA_ADDCOLOR and its three siblings, being colour operations, select ARG1
-//    as alpha operations; a stage reading TEXTURE with no texture passes CURRENT on, as does
-//    a bump-mapping stage (whose colour is CURRENT's); the stage after a bump-mapping one
-//    keeps its level of detail;
+//    as alpha operations; a stage reading TEXTURE with no texture passes CURRENT on;
+//    a bump-mapping stage writes no result (CURRENT and TEMP pass on as they came, its
+//    alpha operation and RESULTARG unused: Windows, Wine's test_texture_blending); the
+//    stage after a bump-mapping one keeps its level of detail;
 //    texture coordinates are padded (u, 1, 0, 0), (u, v, 1, 0), (u, v, w, 1).
 #include "reference/reference.h"
 #include "reference/text.h"
@@ -78,6 +79,15 @@ void normalMatrix(const double m[16], double out[9])
     const double *use = invert(m, inv) ? inv : m;
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) out[r * 3 + c] = use[c * 4 + r];
+}
+
+// TEXTURETRANSFORMFLAGS' count; PROJECTED without a count of 1 to 4 counts the vertex's own
+// coordinates, as on Windows (Wine's texture_transform_flags_test).
+uint32_t transformCount(const Scene &s, int stage)
+{
+    const uint32_t flags = s.stageState(size_t(stage), "TEXTURETRANSFORMFLAGS", 0), count = flags & 0xFF;
+    const bool generated = (s.stageState(size_t(stage), "TEXCOORDINDEX", uint32_t(stage)) >> 16) != 0;
+    return (flags & 256) && (count < 1 || count > 4) && !generated ? uint32_t(s.texCoords) : count;
 }
 
 Rgba unpack(uint32_t c)
@@ -228,9 +238,15 @@ struct Pipeline {
                 t[0] = m > 0 ? r.x / m + 0.5 : 0.5, t[1] = m > 0 ? r.y / m + 0.5 : 0.5, t[2] = 0, t[3] = 1;
             }
         }
-        const uint32_t count = s.stageState(size_t(stage), "TEXTURETRANSFORMFLAGS", 0) & 0xFF;
-        if (!s.transformed && count >= 1 && count <= 4) transform(t, s.textureMatrix, out);
-        else std::copy(t, t + 4, out);
+        // COUNT1 alone is no transform, and COUNTn leaves the output's components from n on
+        // 0, as Windows' drivers (Nvidia's; Wine's texture_transform_flags_test) do.
+        const uint32_t flags = s.stageState(size_t(stage), "TEXTURETRANSFORMFLAGS", 0), count = transformCount(s, stage);
+        if (!s.transformed && count >= 1 && count <= 4 && flags != 1) {
+            transform(t, s.textureMatrix, out);
+            for (uint32_t k = count; k < 4; ++k) out[k] = 0;
+        } else {
+            std::copy(t, t + 4, out);
+        }
     }
 
     // D3D9's fixed-function clip planes are in world space: the distance of the vertex's
@@ -416,6 +432,7 @@ Rgba texelAt(const Scene &s, const Texture &t, int level, int64_t x, int64_t y, 
         auto snorm = [](uint32_t byte) { return std::max(-1.0, double(int8_t(uint8_t(byte))) / 127.0); };
         return {snorm(v & 0xFF), snorm((v >> 8) & 0xFF), t.format == "V8U8" ? 1.0 : ((v >> 16) & 0xFF) / 255.0, 1.0};
     }
+    if (t.format == "L8") return {(v & 0xFF) / 255.0, (v & 0xFF) / 255.0, (v & 0xFF) / 255.0, 1.0};
     return unpack(v);
 }
 
@@ -579,6 +596,7 @@ Color4d runStages(const Scene &s, Fragment f)
                 luminance = clamp01(texel.c[2] * m("BUMPENVLSCALE") + m("BUMPENVLOFFSET"));
                 scaleNext = true;
             }
+            continue; // no result: CURRENT and TEMP pass on (Wine's test_texture_blending)
         }
         const Color4d constant = toColor(unpack(s.stageState(size_t(st), "CONSTANT", 0)));
         auto argument = [&](uint32_t a) {
@@ -604,8 +622,6 @@ Color4d runStages(const Scene &s, Fragment f)
         if (alphaOp >= 18 && alphaOp <= 21) alphaOp = 2; // colour-only operations select ARG1
         const Color4d alpha = operate(alphaOp, argument(aa[0]), argument(aa[1]), argument(aa[2]), alphaFor(alphaOp));
         Color4d result{{colour.c[0], colour.c[1], colour.c[2], colorOp == 24 ? colour.c[0] : alpha.c[3]}};
-        if (colorOp == 22 || colorOp == 23)
-            for (int ch = 0; ch < 3; ++ch) result.c[ch] = current.c[ch];
         if (s.stageState(size_t(st), "RESULTARG", 1) == 5) temp = result;
         else current = result;
     }
@@ -698,7 +714,8 @@ struct Target {
         }
         if (!depthOk) return;
         if (s.state("ZENABLE", 1) && s.state("ZWRITEENABLE", 1)) depth[i] = q;
-        image.pixels[i] = 0xFF000000u | byte(rgb[0]) << 16 | byte(rgb[1]) << 8 | byte(rgb[2]);
+        const uint32_t alpha = s.probeAlpha ? byte(c.c[3]) : 0xFF; // (an X8R8G8B8 target otherwise)
+        image.pixels[i] = alpha << 24 | byte(rgb[0]) << 16 | byte(rgb[1]) << 8 | byte(rgb[2]);
         image.covered[i] = 1;
     }
 };
@@ -716,7 +733,7 @@ void stageSize(const Scene &s, int stage, double &w, double &h)
 void project(const Scene &s, int stage, const double c[4], double &u, double &v, int &q)
 {
     const uint32_t flags = s.stageState(size_t(stage), "TEXTURETRANSFORMFLAGS", 0);
-    const uint32_t count = flags & 0xFF;
+    const uint32_t count = transformCount(s, stage);
     q = !s.transformed && (flags & 256) && count >= 2 && count <= 4 ? int(count) - 1 : -1;
     const double d = q >= 0 ? c[q] : 1;
     u = d != 0 ? c[0] / d : 0;

@@ -54,10 +54,12 @@ int recordProbes(const Scene &scene, const Image &image, json &r)
 {
     json misses = json::array();
     for (const Probe &p : scene.probes) {
-        const uint32_t got = image.pixels[size_t(p.y) * image.width + p.x] & 0xFFFFFF;
-        if (pixelDiff(got, p.color) <= p.tolerance) continue;
+        const uint32_t got = image.pixels[size_t(p.y) * image.width + p.x] & (scene.probeAlpha ? 0xFFFFFFFF : 0xFFFFFF);
+        const int alphaDiff = scene.probeAlpha ? channelDiff(got, p.color, 24) : 0;
+        if (std::max(pixelDiff(got, p.color), alphaDiff) <= p.tolerance) continue;
         char text[96];
-        std::snprintf(text, sizeof text, "(%d, %d): 0x%06x, Windows 0x%06x", p.x, p.y, got, p.color);
+        std::snprintf(text, sizeof text, scene.probeAlpha ? "(%d, %d): 0x%08x, Windows 0x%08x" : "(%d, %d): 0x%06x, Windows 0x%06x",
+                      p.x, p.y, got, p.color);
         misses.push_back(text);
     }
     r["source"] = scene.source;

@@ -233,7 +233,7 @@ D3D9Renderer::D3D9Renderer(const std::string &method, const Scene &scene) : impl
     pp.SwapEffect = D3DSWAPEFFECT_DISCARD;
     pp.BackBufferWidth = UINT(scene.width);
     pp.BackBufferHeight = UINT(scene.height);
-    pp.BackBufferFormat = D3DFMT_X8R8G8B8;
+    pp.BackBufferFormat = scene.probeAlpha ? D3DFMT_A8R8G8B8 : D3DFMT_X8R8G8B8;
     pp.EnableAutoDepthStencil = TRUE;
     pp.AutoDepthStencilFormat = D3DFMT_D24S8;
     if (!m.d3d || FAILED(m.d3d->CreateDevice(0, D3DDEVTYPE_HAL, nullptr, D3DCREATE_HARDWARE_VERTEXPROCESSING, &pp,
@@ -308,8 +308,11 @@ void D3D9Renderer::build(const Scene &scene)
             m.drawnBy.back().reset(new D3D9Renderer(m.device, *t.drawn));
             continue;
         }
-        const D3DFORMAT format = t.format == "V8U8" ? D3DFMT_V8U8 : t.format == "X8L8V8U8" ? D3DFMT_X8L8V8U8 : D3DFMT_A8R8G8B8;
-        const size_t texelBytes = format == D3DFMT_V8U8 ? 2 : 4;
+        const D3DFORMAT format = t.format == "V8U8"       ? D3DFMT_V8U8
+                                 : t.format == "X8L8V8U8" ? D3DFMT_X8L8V8U8
+                                 : t.format == "L8"       ? D3DFMT_L8
+                                                          : D3DFMT_A8R8G8B8;
+        const size_t texelBytes = format == D3DFMT_V8U8 ? 2 : format == D3DFMT_L8 ? 1 : 4;
         const UINT levels = UINT(t.levelCount());
         IDirect3DTexture9 *flat = nullptr;
         IDirect3DCubeTexture9 *cube = nullptr;
@@ -379,7 +382,8 @@ void D3D9Renderer::build(const Scene &scene)
                               m.primitiveCount);
     if (!scene.d3dxShape.empty() && FAILED(createShape(m.device, scene, &m.mesh)))
         throw std::runtime_error("cannot make the D3DX shape of " + scene.name);
-    m.device->CreateOffscreenPlainSurface(UINT(scene.width), UINT(scene.height), D3DFMT_X8R8G8B8, D3DPOOL_SYSTEMMEM,
+    m.device->CreateOffscreenPlainSurface(UINT(scene.width), UINT(scene.height),
+                                          scene.probeAlpha ? D3DFMT_A8R8G8B8 : D3DFMT_X8R8G8B8, D3DPOOL_SYSTEMMEM,
                                           &m.readback, nullptr);
 }
 

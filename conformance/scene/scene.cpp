@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
@@ -70,6 +72,29 @@ std::vector<Light> lights(const json &j)
     std::vector<Light> out;
     for (const json &l : j) out.push_back(light(l));
     return out;
+}
+
+// Level 0 of a texture too large to list texel by texel, as Wine's texture_transform_flags_test
+// fills its X8R8G8B8 textures: "uv_gradient" has red y / height and green x / width, "xyz_gradient"
+// (a volume) red x / (width - 1), green y / (height - 1), blue z / (depth - 1), each truncated.
+std::vector<uint32_t> pattern(const std::string &name, const Texture &t)
+{
+    const int depth = std::max(1, t.depth);
+    std::vector<uint32_t> texels;
+    texels.reserve(size_t(t.width) * t.height * depth);
+    auto byte = [](double f) { return uint32_t(uint8_t(f * 255.0)); };
+    for (int z = 0; z < depth; ++z)
+        for (int y = 0; y < t.height; ++y)
+            for (int x = 0; x < t.width; ++x) {
+                if (name == "uv_gradient")
+                    texels.push_back(0xFF000000u | byte(double(y) / t.height) << 16 | byte(double(x) / t.width) << 8);
+                else if (name == "xyz_gradient")
+                    texels.push_back(0xFF000000u | byte(float(x) / (t.width - 1)) << 16 |
+                                     byte(float(y) / (t.height - 1)) << 8 | byte(float(z) / (depth - 1)));
+                else
+                    throw std::runtime_error("unknown texture pattern " + name);
+            }
+    return texels;
 }
 
 
@@ -170,6 +195,7 @@ Scene sceneOf(const json &j)
                 x.lod = t.value("lod", 0);
                 if (t.at("size").size() > 2) x.depth = t.at("size").at(2).get<int>();
                 if (t.contains("drawn")) x.drawn = std::make_shared<Scene>(sceneOf(t["drawn"]));
+                else if (t.contains("pattern")) x.levels.push_back(pattern(t["pattern"].get<std::string>(), x));
                 else
                     for (const json &level : t.at("levels")) x.levels.push_back(level.get<std::vector<uint32_t>>());
                 s.textures.push_back(x);
@@ -189,6 +215,7 @@ Scene sceneOf(const json &j)
         for (const json &p : j.value("probes", json::array()))
             s.probes.push_back(Probe{p.at(0).get<int>(), p.at(1).get<int>(), p.at(2).get<uint32_t>(), p.at(3).get<int>()});
         s.source = j.value("source", "");
+        s.probeAlpha = j.value("probe_alpha", false);
         s.exactCoverage = j.value("exact_coverage", true);
     }
     return s;

@@ -135,6 +135,7 @@ struct Scene {
     // Category "windows": what Windows drew at these pixels, and which Wine test and case
     // recorded it; every backend and the reference must give it.
     std::vector<Probe> probes;
+    bool probeAlpha = false; // the probes hold alpha too: drawn to A8R8G8B8, alpha compared
     std::string source;
     bool exactCoverage = true; // no pixel covered by one and not the other
 

@@ -409,6 +409,7 @@ TOP = dict(selectarg1=2, selectarg2=3, modulate=4, modulate2x=5, modulate4x=6, a
            blendfactoralpha=14, blendtexturealphapm=15, blendcurrentalpha=16, modulatealpha_addcolor=18,
            modulatecolor_addalpha=19, modulateinvalpha_addcolor=20, modulateinvcolor_addalpha=21,
            dotproduct3=24, multiplyadd=25, lerp=26)
+TOP_DISABLE, TOP_BUMPENVMAP = 1, 22
 TA_DIFFUSE, TA_CURRENT, TA_TEXTURE, TA_TFACTOR, TA_SPECULAR, TA_TEMP, TA_CONSTANT = 0, 1, 2, 3, 4, 5, 6
 TA_COMPLEMENT, TA_ALPHAREPLICATE = 0x10, 0x20
 ADDRESS = dict(wrap=1, mirror=2, clamp=3, border=4, mirroronce=5)
@@ -1325,6 +1326,199 @@ def windows_pixel_pipeline():
     return out
 
 
+def windows_texture_blending():
+    """test_texture_blending: a full-screen quad of diffuse ARGB(0x80, 0xff, 0xff, 0x02) and no
+    texture coordinates through up to four stages; every stage starts from the test's defaults
+    (DISABLE, TEXTURE and CURRENT arguments, RESULTARG CURRENT, CONSTANT 0). Textures: a 1x1 V8U8
+    bump map (du 0, dv -1) under BUMPENVMAT (1, 1, 0, 0), and a 1x1 ARGB(0x00, 0xff, 0x00, 0x00)
+    red. Tolerance 1 at the centre. The cases pin what a BUMPENVMAP stage hands on: the current
+    colour and alpha it was given (its alpha operation and RESULTARG are not applied)."""
+    base = {"COLOROP": TOP_DISABLE, "COLORARG1": TA_TEXTURE, "COLORARG2": TA_CURRENT, "ALPHAOP": TOP_DISABLE,
+            "ALPHAARG1": TA_TEXTURE, "ALPHAARG2": TA_CURRENT, "COLORARG0": TA_CURRENT, "ALPHAARG0": TA_CURRENT,
+            "RESULTARG": TA_CURRENT, "CONSTANT": 0}
+    bump = {"COLOROP": TOP_BUMPENVMAP, "BUMPENVMAT00": f32(1.0), "BUMPENVMAT01": f32(1.0), "BUMPENVMAT10": f32(0.0),
+            "BUMPENVMAT11": f32(0.0)}
+    textures = {"bump": {"format": "V8U8", "size": [1, 1], "levels": [[0xFF00]]},
+                "red": {"size": [1, 1], "levels": [[0x00FF0000]]}}
+    sel, mod, m2x = TOP["selectarg1"], TOP["modulate"], TOP["modulate2x"]
+    const = {"COLOROP": sel, "COLORARG1": TA_CONSTANT, "ALPHAOP": sel, "ALPHAARG1": TA_CONSTANT, "CONSTANT": 0x01234567}
+    red_selected = {"COLOROP": sel, "COLORARG1": TA_TEXTURE, "ALPHAOP": sel, "ALPHAARG1": TA_TEXTURE}
+    red_modulated = {"COLOROP": mod, "COLORARG1": TA_TEXTURE, "COLORARG2": TA_CURRENT}
+    cases = (
+        (0x80FFFF02, [(None, {})]),
+        (0x80FFFF02, [(None, {"COLOROP": sel, "COLORARG1": TA_CURRENT})]),
+        (0x80FFFF02, [(None, {"COLOROP": sel, "COLORARG1": TA_CURRENT, "ALPHAOP": sel, "ALPHAARG1": TA_CURRENT})]),
+        (0x80FFFF02, [(None, {"COLOROP": sel, "COLORARG1": TA_DIFFUSE, "ALPHAOP": sel, "ALPHAARG1": TA_DIFFUSE})]),
+        (0x00000000, [(None, {"COLOROP": sel, "COLORARG1": TA_TEMP, "ALPHAOP": sel, "ALPHAARG1": TA_TEMP})]),
+        (0x80F0F000, [(None, {"COLOROP": sel, "COLORARG1": TA_CURRENT}),
+                      (None, {"COLOROP": TOP["subtract"], "COLORARG1": TA_CURRENT, "COLORARG2": TA_CONSTANT,
+                              "CONSTANT": 0x0F0F0F0F})]),
+        (0x71F0F000, [(None, {"COLOROP": sel, "COLORARG1": TA_CURRENT, "ALPHAOP": sel, "ALPHAARG1": TA_CURRENT}),
+                      (None, {"COLOROP": TOP["subtract"], "COLORARG1": TA_CURRENT, "COLORARG2": TA_CONSTANT,
+                              "ALPHAOP": TOP["subtract"], "ALPHAARG1": TA_CURRENT, "ALPHAARG2": TA_CONSTANT,
+                              "CONSTANT": 0x0F0F0F0F})]),
+        (0x80FF0000, [("bump", {"ALPHAOP": sel, "ALPHAARG1": TA_TEXTURE}), ("red", {"COLOROP": mod})]),
+        (0x80FF0000, [("bump", {"ALPHAOP": sel, "ALPHAARG1": TA_DIFFUSE}), ("red", {"COLOROP": mod})]),
+        (0x80FF0000, [("bump", {"ALPHAOP": sel, "ALPHAARG1": TA_TEMP}),
+                      ("red", {"COLOROP": mod, "ALPHAOP": sel, "ALPHAARG1": TA_CURRENT})]),
+        (0x00FF0000, [("bump", {"ALPHAOP": sel, "ALPHAARG1": TA_TEMP}),
+                      ("red", dict(red_modulated, ALPHAOP=sel, ALPHAARG1=TA_TEMP))]),
+        (0x80FF0000, [("bump", {"ALPHAOP": sel, "ALPHAARG1": TA_CURRENT}),
+                      ("red", dict(red_modulated, ALPHAOP=sel, ALPHAARG1=TA_CURRENT))]),
+        (0x80FF0000, [("bump", {"ALPHAOP": TOP["add"], "ALPHAARG1": TA_DIFFUSE, "ALPHAARG2": TA_CONSTANT,
+                                "CONSTANT": 0x0FFFFFFF}),
+                      ("red", dict(red_modulated, ALPHAOP=sel, ALPHAARG1=TA_CURRENT))]),
+        (0x80FF0000, [("bump", {"ALPHAOP": m2x, "ALPHAARG1": TA_DIFFUSE, "ALPHAARG2": TA_CONSTANT, "CONSTANT": 0x01FFFFFF}),
+                      ("red", dict(red_modulated, ALPHAOP=sel, ALPHAARG1=TA_CURRENT))]),
+        (0x80FFFF00, [("bump", {"ALPHAOP": m2x, "ALPHAARG1": TA_CURRENT, "ALPHAARG2": TA_CONSTANT, "CONSTANT": 0x01FFFFFF}),
+                      ("red", {"COLOROP": mod, "COLORARG1": TA_CURRENT, "COLORARG2": TA_CURRENT, "ALPHAOP": sel,
+                               "ALPHAARG1": TA_CURRENT, "ALPHAARG2": TA_CONSTANT, "ALPHAARG0": TA_CONSTANT})]),
+        (0x01234567, [(None, dict(const, RESULTARG=TA_TEMP)),
+                      ("bump", {"ALPHAOP": sel, "ALPHAARG1": TA_TEMP, "RESULTARG": TA_TEMP}), ("red", red_selected),
+                      (None, {"COLOROP": sel, "COLORARG1": TA_TEMP, "ALPHAOP": sel, "ALPHAARG1": TA_TEMP})]),
+        (0x00234567, [(None, dict(const, RESULTARG=TA_TEMP)), ("bump", {"ALPHAOP": sel, "ALPHAARG1": TA_TEMP}),
+                      ("red", red_selected), (None, {"COLOROP": sel, "COLORARG1": TA_TEMP})]),
+        (0x01234567, [(None, dict(const, RESULTARG=TA_CURRENT)),
+                      ("bump", {"ALPHAOP": sel, "ALPHAARG1": TA_TEMP, "RESULTARG": TA_TEMP}),
+                      ("red", dict(red_selected, RESULTARG=TA_TEMP)),
+                      (None, {"COLOROP": sel, "COLORARG1": TA_CURRENT, "ALPHAOP": sel, "ALPHAARG1": TA_CURRENT})]),
+    )
+    quad = [{"p": [x, y, 0.1], "d": 0x80FFFF02} for x, y in ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))]
+    out = []
+    for i, (want, stages) in enumerate(cases):
+        states, textures_used = [], []
+        for st, (tex, changes) in enumerate(stages):
+            states.append(dict(base, **(bump if tex == "bump" else {}), **changes))
+            if tex:
+                textures_used.append(dict(textures[tex], stage=st))
+        out.append(windows(f"texture_blending_{i}", f"test_texture_blending: case {i}", [(320, 240, want, 1)], quad,
+                           primitive="trianglestrip", fvf={"normal": False, "diffuse": True}, textures=textures_used,
+                           stages=states, samplers=[{}] * len(states), clear=0xFF00FF00, probe_alpha=True,
+                           states={"LIGHTING": 0}))
+    # texop_range_test: every stage's result is clamped to [0, 1] before the next stage reads it.
+    white = [{"p": [x, y, 0.1], "d": 0xFFFFFFFF} for x, y in ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))]
+    out.append(windows("texop_range_above_one", "texop_range_test: ADD of white and white, then SUBTRACT 0.5",
+                       [(320, 240, 0x808080, 1)], white, primitive="trianglestrip", fvf={"normal": False, "diffuse": True},
+                       stages=[{"COLOROP": TOP["add"], "COLORARG1": TA_DIFFUSE, "COLORARG2": TA_DIFFUSE},
+                               {"COLOROP": TOP["subtract"], "COLORARG1": TA_CURRENT, "COLORARG2": TA_TFACTOR}],
+                       clear=0x00000000, states={"LIGHTING": 0, "TEXTUREFACTOR": 0x80808080}))
+    out.append(windows("texop_range_below_zero", "texop_range_test: SUBTRACT 0.5 from a black texel, then ADD white",
+                       [(320, 240, 0xFFFFFF, 1)], [dict(v, t=[0.0, 0.0]) for v in white], primitive="trianglestrip",
+                       fvf={"normal": False, "diffuse": True, "tex": 2},
+                       textures=[{"stage": 0, "size": [1, 1], "levels": [[0x00000000]]}], samplers=[{}],
+                       stages=[{"COLOROP": TOP["subtract"], "COLORARG1": TA_TEXTURE, "COLORARG2": TA_TFACTOR},
+                               {"COLOROP": TOP["add"], "COLORARG1": TA_CURRENT, "COLORARG2": TA_DIFFUSE}],
+                       clear=0x00000000, states={"LIGHTING": 0, "TEXTUREFACTOR": 0x80808080}))
+    # alphareplicate_test and dp3_alpha_test: ALPHAREPLICATE of the diffuse alpha; DOTPRODUCT3
+    # writes its result to alpha too, over the stage's own alpha operation.
+    quad = [{"p": [x, y, 0.1], "d": 0x80FF00FF} for x, y in ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))]
+    out.append(windows("alphareplicate", "alphareplicate_test: SELECTARG1 DIFFUSE | ALPHAREPLICATE",
+                       [(320, 240, 0x808080, 1)], quad, primitive="trianglestrip", fvf={"normal": False, "diffuse": True},
+                       stages=[{"COLOROP": sel, "COLORARG1": TA_DIFFUSE | TA_ALPHAREPLICATE}], clear=0x00000000,
+                       states={"LIGHTING": 0}))
+    quad = [{"p": [x, y, 0.1], "d": 0x408080C0} for x, y in ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))]
+    out.append(windows("dp3_alpha", "dp3_alpha_test: DOTPRODUCT3 into alpha, then CURRENT | ALPHAREPLICATE",
+                       [(320, 240, 0x808080, 4)], quad, primitive="trianglestrip", fvf={"normal": False, "diffuse": True},
+                       stages=[{"COLOROP": TOP["dotproduct3"], "COLORARG1": TA_DIFFUSE, "COLORARG2": TA_TFACTOR,
+                                "ALPHAOP": sel, "ALPHAARG1": TA_DIFFUSE},
+                               {"COLOROP": sel, "COLORARG1": TA_CURRENT | TA_ALPHAREPLICATE, "ALPHAOP": TOP_DISABLE}],
+                       clear=0x00000000, states={"LIGHTING": 0, "TEXTUREFACTOR": 0xFFFFFFFF}))
+    # test_color_clamping, without shaders: ADD of the default diffuse (white) and specular
+    # (black) in stage 0, then MODULATE by TEXTUREFACTOR 0x404040 in stage 1.
+    out.append(windows("color_clamping_fixed_function", "test_color_clamping: no shaders", [(320, 240, 0x404040, 1)],
+                       [{"p": [x, y, 0.1]} for x, y in ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))],
+                       primitive="trianglestrip", fvf={"normal": False},
+                       stages=[{"COLOROP": TOP["add"], "COLORARG1": TA_DIFFUSE, "COLORARG2": TA_SPECULAR},
+                               {"COLOROP": mod, "COLORARG1": TA_TFACTOR, "COLORARG2": TA_CURRENT}],
+                       states={"LIGHTING": 0, "TEXTUREFACTOR": 0xFF404040}))
+    return out
+
+
+def windows_texture_transforms():
+    """texture_transform_flags_test: a quarter-screen quad a case, the texture point-sampled and
+    clamped through stage 0's SELECTARG1 TEXTURE. The 2D texture is 1024 x 1024 with red y / h and
+    green x / w (the test's X8R8G8B8 fill), the volume 32 x 32 x 32 with red, green and blue x, y and
+    z over 31. Where drivers differ on COUNT1 (Nvidia: as DISABLE; ATI: as many as the texture
+    needs) the first answer the test accepts is kept, Nvidia's; the other is in the source line."""
+    out = []
+    flat = {"stage": 0, "size": [1024, 1024], "pattern": "uv_gradient"}
+    volume = {"stage": 0, "size": [32, 32, 32], "pattern": "xyz_gradient"}
+    sampler = {"MAGFILTER": TEXF_POINT, "MINFILTER": TEXF_POINT, "MIPFILTER": TEXF_NONE, "ADDRESSU": ADDRESS["clamp"],
+               "ADDRESSV": ADDRESS["clamp"], "ADDRESSW": ADDRESS["clamp"]}
+    probes = {"lower_left": (160, 360), "upper_left": (160, 120), "upper_right": (480, 120), "lower_right": (480, 360)}
+    corners = {"lower_left": (-1.0, -1.0), "upper_left": (-1.0, 0.0), "upper_right": (0.0, 0.0), "lower_right": (0.0, -1.0)}
+
+    def matrix(*entries):  # (row, column, value) on zeros
+        m = [0.0] * 16
+        for r, c, v in entries:
+            m[r * 4 + c] = v
+        return m
+    swap_vw = matrix((0, 0, 1), (1, 2, 1), (2, 1, 1), (3, 3, 1))
+    rotate = matrix((0, 3, 1), (1, 0, 1), (2, 1, 1), (3, 2, 1))
+    cases = (
+        ("disabled_zero_matrix", flat, "lower_left", 0, matrix(), (1.0, 1.0), 0xFFFF00, 1, "TTFF DISABLE ignores the matrix"),
+        ("count2_zero_matrix", flat, "upper_left", 2, matrix(), (1.0, 1.0), 0x000000, 0, "COUNT2, a zero matrix"),
+        ("count4_padding", flat, "upper_right", 4, matrix((2, 0, 1), (3, 1, 1)), (0.5, 0.5), 0x00FF00, 1,
+         "COUNT4 of two coordinates padded (u, v, 1, 0)"),
+        ("padded_third_row", flat, "lower_left", 2, matrix((2, 1, 1)), (0.8, 0.2), 0xFF0000, 1,
+         "the padding 1 in the third coordinate through COUNT2"),
+        ("count1_as_disable", flat, "lower_right", 1, matrix((2, 1, 1)), (0.8, 0.2), 0x33CC00, 1,
+         "COUNT1 as DISABLE (Nvidia; ATI draws 0xff0000)"),
+        ("count2_zero_matrix_again", flat, "upper_left", 2, matrix(), (0.5, 1.0), 0x000000, 0, "COUNT2, a zero matrix"),
+        ("count1_zero_matrix", flat, "upper_right", 1, matrix(), (0.5, 1.0), 0xFF8000, 1,
+         "COUNT1 as DISABLE (Nvidia; ATI draws black)"),
+        ("volume_count3_swap", volume, "lower_left", 3, swap_vw, (1.0, 1.0, 1.0), 0xFFFFFF, 0, "COUNT3, v and w swapped"),
+        ("volume_count2_swap", volume, "upper_left", 2, swap_vw, (1.0, 1.0, 1.0), 0xFFFF00, 0,
+         "COUNT2 drops the output's w (Nvidia; ATI draws 0xffffff)"),
+        ("volume_two_coordinates", volume, "upper_right", 3, identity(), (0.0, 0.0), 0x0000FF, 0,
+         "COUNT3 of two coordinates padded (u, v, 1)"),
+        ("volume_count1_zero_matrix", volume, "lower_right", 1, matrix(), (1.0, 1.0, 1.0), 0xFFFFFF, 0,
+         "COUNT1 as DISABLE (Nvidia; ATI draws 0x00ff00)"),
+        ("volume_fourth_input", volume, "lower_left", 3, matrix((3, 1, 1)), (1.0, 1.0, 1.0), 0x00FF00, 0,
+         "the padding 1 in the fourth input of three coordinates"),
+        ("volume_no_coordinates", volume, "upper_left", 3, identity(), (), 0x000000, 0, "no coordinates in the vertex"),
+        ("volume_one_coordinate", volume, "upper_right", 3, rotate, (1.0,), 0xFF0000, 0,
+         "one coordinate padded (u, 1, 0, 0)"),
+    )
+    for name, texture, where, flags, m, coords, want, tolerance, note in cases:
+        x0, y0 = corners[where]
+        quad = [{"p": [x0 + dx, y0 + dy, 0.1], **({"t": list(coords)} if coords else {})}
+                for dx, dy in ((0.0, 0.0), (0.0, 1.0), (1.0, 0.0), (1.0, 1.0))]
+        out.append(windows(f"texture_transform_{name}", f"texture_transform_flags_test: {note}",
+                           [(*probes[where], want, tolerance)], quad, primitive="trianglestrip",
+                           fvf={"normal": False, "tex": len(coords)}, textures=[texture],
+                           stages=[{"COLOROP": TOP["selectarg1"], "COLORARG1": TA_TEXTURE, "TEXTURETRANSFORMFLAGS": flags}],
+                           samplers=[sampler], texture_matrix=m, clear=0xFF0000FF, states={"LIGHTING": 0}))
+    # projected_textures_test, the case without shaders: PROJECTED alone on four coordinates
+    # divides by the fourth (as COUNT4 | PROJECTED); a 4 x 4 L8 texture black but for texel (1, 1),
+    # which lands on pixels 440-559 x 60-149. check_rect's 16 probes, one pixel in and out of it.
+    # (The quad sits 1/32 pixel right of and below the test's, so that no pixel centre lies on a
+    # texel's edge, where a rounding error picks the texel: the probes are a pixel away.)
+    quad = [{"p": [x + 1.0 / 10240, y - 1.0 / 7680, 0.1], "t": [u, v, 4.0, 6.0]}
+            for x, y, u, v in ((0.0, 0.0, 0.0, 0.0), (0.0, 1.0, 0.0, 4.0), (1.0, 0.0, 4.0, 0.0), (1.0, 1.0, 4.0, 4.0))]
+    left, top, right, bottom = 440, 60, 560, 150
+    rect_probes = [(x, y, 0xFFFFFF if xi == 1 and yi == 1 else 0x000000, 0)
+                   for x, xi in ((left - 1, 0), (left + 1, 1), (right + 1, 0), (right - 1, 1))
+                   for y, yi in ((top - 1, 0), (top + 1, 1), (bottom + 1, 0), (bottom - 1, 1))]
+    texels = [0] * 16
+    texels[1 * 4 + 1] = 0xFF
+    out.append(windows("texture_transform_projected_alone", "texture_transform_flags_test: projected_textures_test, "
+                       "PROJECTED alone on four coordinates (like COUNT4 | PROJECTED)", rect_probes, quad,
+                       primitive="trianglestrip", fvf={"normal": False, "tex": 4},
+                       textures=[{"stage": 0, "format": "L8", "size": [4, 4], "levels": [texels]}], samplers=[sampler],
+                       texture_matrix=identity(), clear=0xFF203040,
+                       stages=[{"COLOROP": TOP["selectarg1"], "COLORARG1": TA_TEXTURE, "TEXTURETRANSFORMFLAGS": 256}],
+                       states={"LIGHTING": 0}))
+    # Pre-transformed vertices: no texture transform, whatever the flags.
+    quad = [{"p": [x, y, 0.1, 1.0], "t": [0.0, 1.0]} for x, y in ((320.0, 480.0), (320.0, 240.0), (640.0, 480.0), (640.0, 240.0))]
+    out.append(windows("texture_transform_pretransformed", "texture_transform_flags_test: XYZRHW ignores COUNT2",
+                       [(480, 360, 0xFF0000, 1)], quad, primitive="trianglestrip", fvf={"xyzrhw": True, "tex": 2},
+                       textures=[flat], samplers=[sampler], texture_matrix=matrix(), clear=0xFF0000FF,
+                       stages=[{"COLOROP": TOP["selectarg1"], "COLORARG1": TA_TEXTURE, "TEXTURETRANSFORMFLAGS": 2}],
+                       states={"LIGHTING": 0}))
+    return out
+
+
 def extreme_coordinates():
     """Magnitudes from 1e-6 to 1e8, pre-transformed and transformed, and the CPU backend's guard
     band (the viewport and a 64-pixel margin) at and past its edges: each against the reference.
@@ -1383,7 +1577,8 @@ def main():
     scenes = (ffp_cross() + one_at_a_time() + raster() + stability() + series() + pixel_pipeline() + d3dx_shapes()
               + d3dx_text() + clip_planes() + cube_maps() + volume_maps() + vertex_blending() + points()
               + drawn_textures() + windows_lighting() + windows_specular() + windows_fog() + windows_fog_more()
-              + windows_pixel_pipeline() + extreme_coordinates())
+              + windows_pixel_pipeline() + windows_texture_blending() + windows_texture_transforms()
+              + extreme_coordinates())
     scenes += streams(scenes) + state_blocks(scenes)
     names = set()
     for s in scenes:

@@ -124,10 +124,15 @@ void reduceStages(const DeviceState &state, const FvfLayout &layout, FfpKey &key
             st.coordSet = uint8_t(tci & 7);
             st.coordSize = st.coordSet < layout.texCoordCount ? layout.texCoordSize[st.coordSet] : 0;
             const DWORD flags = ts[D3DTSS_TEXTURETRANSFORMFLAGS];
-            const DWORD count = flags & 0xFF;
+            DWORD count = flags & 0xFF;
+            // PROJECTED without a count of 1 to 4 counts the vertex's own coordinates, as on
+            // Windows (texture_transform_flags_test: 0xffffffff and PROJECTED alone).
+            if ((flags & D3DTTFF_PROJECTED) && (count < 1 || count > 4) && st.texGen == 0) count = st.coordSize;
             // XYZRHW vertices have no transform or texgen: their coordinates are used as they are.
             if (layout.transformed) st.texGen = 0;
-            st.transformCount = uint8_t(!layout.transformed && count >= 1 && count <= 4 ? count : 0);
+            // COUNT1 alone is no transform, as on Windows (Nvidia's drivers; Wine's visual.c
+            // texture_transform_flags_test).
+            st.transformCount = uint8_t(!layout.transformed && count >= 1 && count <= 4 && flags != D3DTTFF_COUNT1 ? count : 0);
             st.projected = (flags & D3DTTFF_PROJECTED) != 0;
             st.textureKind = uint8_t(state.textures[i]->kind());
             std::memcpy(c.textureMatrix[i], &state.textureTransform[i]._11, sizeof c.textureMatrix[i]);

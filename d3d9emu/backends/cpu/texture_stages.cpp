@@ -138,7 +138,9 @@ void runStages(const FfpKey &key, const FfpConstants &c, const TextureBinding *t
         scaleByLuminance = false;
         if (st.colorOp == D3DTOP_BUMPENVMAP || st.colorOp == D3DTOP_BUMPENVMAPLUMINANCE) {
             // The texel's (du, dv) through the stage's matrix moves the next stage's coordinates
-            // (its level of detail stays the unmoved one's); the colour passes CURRENT on.
+            // (its level of detail stays the unmoved one's). The stage writes no result: CURRENT
+            // and TEMP pass on as they came, whatever its alpha operation and RESULTARG say
+            // (Windows, Wine's visual.c test_texture_blending).
             const float *m = c.bumpMatrix[s];
             if (s + 1 < key.stageCount && key.stages[s + 1].sampled &&
                 key.stages[s + 1].textureKind == uint8_t(TextureKind::Flat)) // a 2D texture's only
@@ -152,6 +154,7 @@ void runStages(const FfpKey &key, const FfpConstants &c, const TextureBinding *t
                     luminance[i] = sat(r.texture[2][i] * c.bumpLuminance[s][0] + c.bumpLuminance[s][1]);
                 scaleByLuminance = true;
             }
+            continue;
         }
         const Color4 &k = c.stageConstant[s];
         const float constant[4] = {k.r, k.g, k.b, k.a};
@@ -160,8 +163,6 @@ void runStages(const FfpKey &key, const FfpConstants &c, const TextureBinding *t
         const float *a[3][4];
         for (int i = 0; i < 3; ++i) argument(st.colorArg[i], n, b, r, i, a[i]);
         if (st.colorOp == D3DTOP_DOTPRODUCT3) dot3(n, a[0], a[1], result);
-        else if (st.colorOp == D3DTOP_BUMPENVMAP || st.colorOp == D3DTOP_BUMPENVMAPLUMINANCE)
-            for (int ch = 0; ch < 3; ++ch) std::copy(r.current[ch], r.current[ch] + n, result[ch]);
         else operate(st.colorOp, 0, 3, n, a[0], a[1], a[2], blendAlpha(st.colorOp, b, r), result);
         if (st.colorOp != D3DTOP_DOTPRODUCT3) { // DOTPRODUCT3 fills alpha too, as D3D9 does
             for (int i = 0; i < 3; ++i) argument(st.alphaArg[i], n, b, r, i, a[i]);

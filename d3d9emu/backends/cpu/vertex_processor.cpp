@@ -360,8 +360,10 @@ void stageCoordinates(const StageKey &st, const FfpKey &key, const FfpConstants 
         }
         float *o = out[i].tex[stage];
         if (st.transformCount) {
+            // COUNTn: the output's components from n on are 0 (a volume under COUNT2 samples w = 0).
             const float(*m)[4] = c.textureMatrix[stage];
-            for (int k = 0; k < 4; ++k) o[k] = t[0] * m[0][k] + t[1] * m[1][k] + t[2] * m[2][k] + t[3] * m[3][k];
+            for (int k = 0; k < 4; ++k)
+                o[k] = k < st.transformCount ? t[0] * m[0][k] + t[1] * m[1][k] + t[2] * m[2][k] + t[3] * m[3][k] : 0.0f;
         } else {
             std::copy(t, t + 4, o);
         }

@@ -441,6 +441,9 @@ void writeTexCoords(Writer &w, const FfpKey &key, unsigned s)
         }
     }
     w.line(out + (st.transformCount ? " = u.textureMatrix[" + std::to_string(s) + "] * t;" : " = t;"));
+    // COUNTn: the output's components from n on are 0, as the CPU backend.
+    static const char *kDropped[4] = {"", ".yzw = vec3(0.0);", ".zw = vec2(0.0);", ".w = 0.0;"};
+    if (st.transformCount && st.transformCount < 4) w.line(out + kDropped[st.transformCount]);
     w.pop();
     w.line("}");
 }
@@ -542,14 +545,12 @@ void writeStages(Writer &w, const FfpKey &key, bool explicitLod)
                 w.line("luminance = sat(texel.b * u.bumpLuminance[" + n + "].x + u.bumpLuminance[" + n + "].y);");
             w.pop();
             w.line("}");
+            continue; // no result: CURRENT and TEMP pass on, as the CPU backend
         } else {
             w.line("bump = vec2(0.0);");
         }
         const std::string c1 = argument(st.colorArg[0], s), c2 = argument(st.colorArg[1], s), c0 = argument(st.colorArg[2], s);
-        if (st.colorOp == D3DTOP_BUMPENVMAP || st.colorOp == D3DTOP_BUMPENVMAPLUMINANCE)
-            w.line("result.rgb = current.rgb;");
-        else
-            w.line("result.rgb = sat(" + operation(st.colorOp, c1, c2, c0) + ").rgb;");
+        w.line("result.rgb = sat(" + operation(st.colorOp, c1, c2, c0) + ").rgb;");
         if (st.colorOp == D3DTOP_DOTPRODUCT3) { // into alpha too
             w.line("result.a = result.r;");
         } else {
