@@ -354,11 +354,11 @@ struct Pipeline {
     }
 };
 
-// A vertex on the screen: position snapped to 1/256 pixel, depth, 1/w, colours.
 // Edge functions of snapped positions: products of two 1/256-pixel differences need more than
 // 64 bits once a vertex lies a few million pixels away.
 using Wide = __int128;
 
+// A vertex on the screen: position snapped to 1/256 pixel, depth, 1/w, colours.
 struct Screen {
     int64_t x, y; // in 1/256 pixel
     double fx, fy, z, rhw;

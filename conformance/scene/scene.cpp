@@ -79,6 +79,7 @@ std::vector<Light> lights(const json &j)
 // (a volume) red x / (width - 1), green y / (height - 1), blue z / (depth - 1), each truncated.
 std::vector<uint32_t> pattern(const std::string &name, const Texture &t)
 {
+    if (name != "uv_gradient" && name != "xyz_gradient") throw std::runtime_error("unknown texture pattern " + name);
     const int depth = std::max(1, t.depth);
     std::vector<uint32_t> texels;
     texels.reserve(size_t(t.width) * t.height * depth);
@@ -88,11 +89,9 @@ std::vector<uint32_t> pattern(const std::string &name, const Texture &t)
             for (int x = 0; x < t.width; ++x) {
                 if (name == "uv_gradient")
                     texels.push_back(0xFF000000u | byte(double(y) / t.height) << 16 | byte(double(x) / t.width) << 8);
-                else if (name == "xyz_gradient")
+                else
                     texels.push_back(0xFF000000u | byte(float(x) / (t.width - 1)) << 16 |
                                      byte(float(y) / (t.height - 1)) << 8 | byte(float(z) / (depth - 1)));
-                else
-                    throw std::runtime_error("unknown texture pattern " + name);
             }
     return texels;
 }

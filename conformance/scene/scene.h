@@ -50,7 +50,9 @@ struct Scene;
 
 struct Texture {
     int stage = 0;
-    std::string format = "A8R8G8B8"; // also "X8R8G8B8"; "D24S8" a depth texture (texels: D24 depths)
+    // Also "L8", "V8U8" and "X8L8V8U8" (texels in the word's low bytes); a drawn texture is
+    // "X8R8G8B8", or "D24S8" for a depth texture (texels: D24 depths).
+    std::string format = "A8R8G8B8";
     int width = 0, height = 0, depth = 0; // depth 0: no volume
     bool cube = false;
     int lod = 0; // SetLOD's most detailed level (managed textures)

@@ -1038,6 +1038,13 @@ LOWER_LEFT = ((-1.0, -1.0), (-1.0, 0.0), (0.0, 0.0), (0.0, -1.0))
 UPPER_LEFT = ((-1.0, 0.0), (-1.0, 1.0), (0.0, 1.0), (0.0, 0.0))
 LOWER_RIGHT = ((0.0, -1.0), (0.0, 0.0), (1.0, 0.0), (1.0, -1.0))
 UPPER_RIGHT = ((0.0, 0.0), (0.0, 1.0), (1.0, 1.0), (1.0, 0.0))
+# The tests' full-screen quad, in their strip order.
+FULL_SCREEN = ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))
+
+
+def full_screen_strip(z=0.1, **fields):
+    """FULL_SCREEN's vertices at depth z, each with the same other fields (colour "d", ...)."""
+    return [{"p": [x, y, z], **fields} for x, y in FULL_SCREEN]
 
 
 def windows(name, source, probes, vertices, indices=None, primitive="trianglelist", fvf=None, world=None,
@@ -1106,8 +1113,7 @@ def windows_fog():
     def q(corners, z, diffuse=0xFFFF0000, specular=0xFF000000):
         return [{"p": [x, y, z], "d": diffuse, "s": specular} for x, y in corners]
     lower_left, upper_left = LOWER_LEFT, UPPER_LEFT
-    full = ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))
-    un1, un2, un3 = q(lower_left, 0.1), q(upper_left, 1.0), q(full, 0.5)
+    un1, un2, un3 = q(lower_left, 0.1), q(upper_left, 1.0), q(FULL_SCREEN, 0.5)
     far1, far2 = q(lower_left, 0.5), q(upper_left, 1.5)
 
     def t(corners):
@@ -1187,7 +1193,7 @@ def windows_fog_more():
     # and later take its absolute value: Wine marks that broken()); vertex fog takes the
     # absolute value of the camera-space z before the equation, on every GPU.
     tquad = [{"p": [x, y, -0.5, 1.0], "d": 0xFFFF0000} for x, y in ((0.0, 0.0), (640.0, 0.0), (0.0, 480.0), (640.0, 480.0))]
-    quad = [{"p": [x, y, -0.5], "d": 0xFFFF0000} for x, y in ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))]
+    quad = full_screen_strip(-0.5, d=0xFFFF0000)
     zero = [1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1.0]
     for i, (name, verts, fvf, proj, start, end, vfog, tfog, want) in enumerate((
             ("table_rhw", tquad, {"xyzrhw": True, "diffuse": True}, identity(), 0.0, 1.0, NONE, LINEAR, 0xFF0000),
@@ -1263,7 +1269,7 @@ def windows_pixel_pipeline():
     # texop_test: a full-screen quad, a 1x1 texture ARGB(0x99, 0x00, 0xff, 0x00), the
     # diffuse colour ARGB(0x55, 0xff, 0x00, 0x00), TEXTUREFACTOR ARGB(0xdd, 0x33, 0x33, 0x33);
     # COLORARG0 the diffuse colour, ARG1 the texture, ARG2 the factor; tolerance 3.
-    quad = [{"p": [x, y, 0.1], "d": 0x55FF0000, "t": [x, y]} for x, y in ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))]
+    quad = [{"p": [x, y, 0.1], "d": 0x55FF0000, "t": [x, y]} for x, y in FULL_SCREEN]
     texel = {"stage": 0, "size": [1, 1], "levels": [[0x9900FF00]]}
     for name, want in (("selectarg1", 0x00FF00), ("selectarg2", 0x333333), ("modulate", 0x003300),
                        ("modulate2x", 0x006600), ("modulate4x", 0x00CC00), ("add", 0x33FF33), ("addsigned", 0x00B200),
@@ -1383,7 +1389,7 @@ def windows_texture_blending():
                       ("red", dict(red_selected, RESULTARG=TA_TEMP)),
                       (None, {"COLOROP": sel, "COLORARG1": TA_CURRENT, "ALPHAOP": sel, "ALPHAARG1": TA_CURRENT})]),
     )
-    quad = [{"p": [x, y, 0.1], "d": 0x80FFFF02} for x, y in ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))]
+    quad = full_screen_strip(d=0x80FFFF02)
     out = []
     for i, (want, stages) in enumerate(cases):
         states, textures_used = [], []
@@ -1396,14 +1402,14 @@ def windows_texture_blending():
                            stages=states, samplers=[{}] * len(states), clear=0xFF00FF00, probe_alpha=True,
                            states={"LIGHTING": 0}))
     # texop_range_test: every stage's result is clamped to [0, 1] before the next stage reads it.
-    white = [{"p": [x, y, 0.1], "d": 0xFFFFFFFF} for x, y in ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))]
+    white = full_screen_strip(d=0xFFFFFFFF)
     out.append(windows("texop_range_above_one", "texop_range_test: ADD of white and white, then SUBTRACT 0.5",
                        [(320, 240, 0x808080, 1)], white, primitive="trianglestrip", fvf={"normal": False, "diffuse": True},
                        stages=[{"COLOROP": TOP["add"], "COLORARG1": TA_DIFFUSE, "COLORARG2": TA_DIFFUSE},
                                {"COLOROP": TOP["subtract"], "COLORARG1": TA_CURRENT, "COLORARG2": TA_TFACTOR}],
                        clear=0x00000000, states={"LIGHTING": 0, "TEXTUREFACTOR": 0x80808080}))
     out.append(windows("texop_range_below_zero", "texop_range_test: SUBTRACT 0.5 from a black texel, then ADD white",
-                       [(320, 240, 0xFFFFFF, 1)], [dict(v, t=[0.0, 0.0]) for v in white], primitive="trianglestrip",
+                       [(320, 240, 0xFFFFFF, 1)], full_screen_strip(d=0xFFFFFFFF, t=[0.0, 0.0]), primitive="trianglestrip",
                        fvf={"normal": False, "diffuse": True, "tex": 2},
                        textures=[{"stage": 0, "size": [1, 1], "levels": [[0x00000000]]}], samplers=[{}],
                        stages=[{"COLOROP": TOP["subtract"], "COLORARG1": TA_TEXTURE, "COLORARG2": TA_TFACTOR},
@@ -1411,14 +1417,14 @@ def windows_texture_blending():
                        clear=0x00000000, states={"LIGHTING": 0, "TEXTUREFACTOR": 0x80808080}))
     # alphareplicate_test and dp3_alpha_test: ALPHAREPLICATE of the diffuse alpha; DOTPRODUCT3
     # writes its result to alpha too, over the stage's own alpha operation.
-    quad = [{"p": [x, y, 0.1], "d": 0x80FF00FF} for x, y in ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))]
     out.append(windows("alphareplicate", "alphareplicate_test: SELECTARG1 DIFFUSE | ALPHAREPLICATE",
-                       [(320, 240, 0x808080, 1)], quad, primitive="trianglestrip", fvf={"normal": False, "diffuse": True},
+                       [(320, 240, 0x808080, 1)], full_screen_strip(d=0x80FF00FF), primitive="trianglestrip",
+                       fvf={"normal": False, "diffuse": True},
                        stages=[{"COLOROP": sel, "COLORARG1": TA_DIFFUSE | TA_ALPHAREPLICATE}], clear=0x00000000,
                        states={"LIGHTING": 0}))
-    quad = [{"p": [x, y, 0.1], "d": 0x408080C0} for x, y in ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))]
     out.append(windows("dp3_alpha", "dp3_alpha_test: DOTPRODUCT3 into alpha, then CURRENT | ALPHAREPLICATE",
-                       [(320, 240, 0x808080, 4)], quad, primitive="trianglestrip", fvf={"normal": False, "diffuse": True},
+                       [(320, 240, 0x808080, 4)], full_screen_strip(d=0x408080C0), primitive="trianglestrip",
+                       fvf={"normal": False, "diffuse": True},
                        stages=[{"COLOROP": TOP["dotproduct3"], "COLORARG1": TA_DIFFUSE, "COLORARG2": TA_TFACTOR,
                                 "ALPHAOP": sel, "ALPHAARG1": TA_DIFFUSE},
                                {"COLOROP": sel, "COLORARG1": TA_CURRENT | TA_ALPHAREPLICATE, "ALPHAOP": TOP_DISABLE}],
@@ -1426,7 +1432,7 @@ def windows_texture_blending():
     # test_color_clamping, without shaders: ADD of the default diffuse (white) and specular
     # (black) in stage 0, then MODULATE by TEXTUREFACTOR 0x404040 in stage 1.
     out.append(windows("color_clamping_fixed_function", "test_color_clamping: no shaders", [(320, 240, 0x404040, 1)],
-                       [{"p": [x, y, 0.1]} for x, y in ((-1.0, -1.0), (-1.0, 1.0), (1.0, -1.0), (1.0, 1.0))],
+                       full_screen_strip(),
                        primitive="trianglestrip", fvf={"normal": False},
                        stages=[{"COLOROP": TOP["add"], "COLORARG1": TA_DIFFUSE, "COLORARG2": TA_SPECULAR},
                                {"COLOROP": mod, "COLORARG1": TA_TFACTOR, "COLORARG2": TA_CURRENT}],

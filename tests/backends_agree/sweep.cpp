@@ -350,13 +350,6 @@ struct Difference {
     int pixels = 0, largest = 0;
 };
 
-int colourDifference(uint32_t a, uint32_t b)
-{
-    int worst = 0;
-    for (int s = 0; s < 24; s += 8) worst = std::max(worst, std::abs(channel(a, s) - channel(b, s)));
-    return worst;
-}
-
 Difference differ(const std::vector<uint32_t> &a, const std::vector<uint32_t> &b, int tolerance)
 {
     Difference d;

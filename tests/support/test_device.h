@@ -117,15 +117,26 @@ public:
     UINT width = 0, height = 0;
 };
 
+inline int channel(uint32_t c, int shift) { return int((c >> shift) & 0xff); }
+inline int red(uint32_t c) { return channel(c, 16); }
+inline int green(uint32_t c) { return channel(c, 8); }
+inline int blue(uint32_t c) { return channel(c, 0); }
+
+// The largest difference of two colours' channels: r, g and b (and alpha, with `alpha`).
+inline int colourDifference(uint32_t a, uint32_t b, bool alpha = false)
+{
+    int worst = 0;
+    for (int s = 0; s < (alpha ? 32 : 24); s += 8) worst = std::max(worst, std::abs(channel(a, s) - channel(b, s)));
+    return worst;
+}
+
 // The largest difference of any colour channel (and alpha, with `alpha`) of any pixel;
 // 256 when the images differ in size or are empty.
 inline int maxDifference(const std::vector<uint32_t> &a, const std::vector<uint32_t> &b, bool alpha = true)
 {
     if (a.size() != b.size() || a.empty()) return 256;
     int worst = 0;
-    for (size_t i = 0; i < a.size(); ++i)
-        for (int s = 0; s < (alpha ? 32 : 24); s += 8)
-            worst = std::max(worst, std::abs(int((a[i] >> s) & 0xff) - int((b[i] >> s) & 0xff)));
+    for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, colourDifference(a[i], b[i], alpha));
     return worst;
 }
 
@@ -174,10 +185,6 @@ inline DWORD floatBits(float f)
     return d;
 }
 
-inline int channel(uint32_t c, int shift) { return int((c >> shift) & 0xff); }
-inline int red(uint32_t c) { return channel(c, 16); }
-inline int green(uint32_t c) { return channel(c, 8); }
-inline int blue(uint32_t c) { return channel(c, 0); }
 
 // Sets an environment variable for one scope (device configuration is read at CreateDevice).
 class ScopedEnv {
@@ -202,8 +209,7 @@ private:
 // Whether two colours agree within `tolerance` in each of r, g and b.
 inline ::testing::AssertionResult nearColor(uint32_t actual, uint32_t expected, int tolerance = 1)
 {
-    for (int s = 0; s < 24; s += 8)
-        if (std::abs(channel(actual, s) - channel(expected, s)) > tolerance)
-            return ::testing::AssertionFailure() << std::hex << "0x" << actual << " is not 0x" << expected;
+    if (colourDifference(actual, expected) > tolerance)
+        return ::testing::AssertionFailure() << std::hex << "0x" << actual << " is not 0x" << expected;
     return ::testing::AssertionSuccess();
 }
