@@ -28,6 +28,7 @@ add_executable(d3d9emu_tests
   test_rasterizer.cpp
   test_state_block.cpp
   test_state_defaults.cpp
+  test_surface_copies.cpp
   test_swap_chain.cpp
   test_textures.cpp
   test_threads.cpp

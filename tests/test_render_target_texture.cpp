@@ -254,7 +254,7 @@ TEST(RenderTargetTexture, UpdateSurfaceOfCompressedLevelsAndIntoSurfaces)
 // Offscreen plain surfaces of formats no backend surface holds (DXT1 here; L8 and
 // A4R4G4B4 too): lockable in every pool by whole 4x4 blocks, copied by UpdateSurface out of
 // system memory into a default-pool surface and into a compressed texture's level, refused
-// by the copies and fills that need a backend's surface.
+// by what needs a backend's surface (test_surface_copies.cpp fills and copies them).
 TEST(RenderTargetTexture, CompressedPlainSurfacesLockAndUpdate)
 {
     TestDevice dev(16, 16);
@@ -307,8 +307,7 @@ TEST(RenderTargetTexture, CompressedPlainSurfacesLockAndUpdate)
     // What needs a backend's surface refuses them.
     IDirect3DSurface9 *back = nullptr;
     dev->GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO, &back);
-    EXPECT_EQ(dev->StretchRect(plain, nullptr, back, nullptr, D3DTEXF_NONE), D3DERR_INVALIDCALL);
-    EXPECT_EQ(dev->ColorFill(plain, nullptr, 0xffffffff), D3DERR_INVALIDCALL);
+    EXPECT_EQ(dev->StretchRect(plain, nullptr, back, nullptr, D3DTEXF_NONE), D3DERR_INVALIDCALL); // formats differ
     EXPECT_EQ(dev->SetRenderTarget(0, plain), D3DERR_INVALIDCALL);
     EXPECT_EQ(dev->UpdateSurface(staging, nullptr, back, nullptr), D3DERR_INVALIDCALL); // formats differ
     for (D3DFORMAT format : {D3DFMT_L8, D3DFMT_A4R4G4B4}) {

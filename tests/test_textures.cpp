@@ -187,6 +187,50 @@ TEST(Textures, BindingKeepsTheTextureAlive)
     sys->Release();
 }
 
+// Samplers 8-15, D3DDMAPSAMPLER and the vertex samplers hold their textures as Windows'
+// do (for shaders): Get returns them, an ALL state block captures and applies them, and
+// fixed function, which samples stages 0-7 only, draws as without them.
+TEST(Textures, ShaderOnlySamplersHoldTheirTextures)
+{
+    TestDevice dev(4, 4);
+    ASSERT_TRUE(dev);
+    IDirect3DTexture9 *red = makeTexture(dev.device, 1, 1, {0xffff0000});
+    IDirect3DTexture9 *blue = makeTexture(dev.device, 1, 1, {0xff0000ff});
+    ASSERT_TRUE(red && blue);
+    const DWORD samplers[] = {8, 15, D3DDMAPSAMPLER, D3DVERTEXTEXTURESAMPLER0, D3DVERTEXTEXTURESAMPLER3};
+    for (DWORD sampler : samplers) {
+        ASSERT_EQ(dev->SetTexture(sampler, red), D3D_OK) << sampler;
+        IDirect3DBaseTexture9 *bound = nullptr;
+        ASSERT_EQ(dev->GetTexture(sampler, &bound), D3D_OK);
+        EXPECT_EQ(bound, static_cast<IDirect3DBaseTexture9 *>(red)) << sampler;
+        if (bound) bound->Release();
+    }
+    IDirect3DBaseTexture9 *none = nullptr;
+    EXPECT_EQ(dev->SetTexture(16, red), D3DERR_INVALIDCALL); // between 15 and D3DDMAPSAMPLER
+    EXPECT_EQ(dev->GetTexture(D3DVERTEXTEXTURESAMPLER3 + 1, &none), D3DERR_INVALIDCALL);
+
+    IDirect3DStateBlock9 *block = nullptr;
+    ASSERT_EQ(dev->CreateStateBlock(D3DSBT_ALL, &block), D3D_OK);
+    ASSERT_EQ(dev->SetTexture(D3DVERTEXTEXTURESAMPLER0, blue), D3D_OK);
+    ASSERT_EQ(dev->SetTexture(8, nullptr), D3D_OK);
+    ASSERT_EQ(block->Apply(), D3D_OK);
+    IDirect3DBaseTexture9 *bound = nullptr;
+    ASSERT_EQ(dev->GetTexture(D3DVERTEXTEXTURESAMPLER0, &bound), D3D_OK);
+    EXPECT_EQ(bound, static_cast<IDirect3DBaseTexture9 *>(red));
+    if (bound) bound->Release();
+    ASSERT_EQ(dev->GetTexture(8, &bound), D3D_OK);
+    EXPECT_EQ(bound, static_cast<IDirect3DBaseTexture9 *>(red));
+    if (bound) bound->Release();
+    block->Release();
+
+    // Stage 0 untextured: the quad keeps its diffuse colour.
+    drawQuad(dev.device, 0, 0, 4, 4);
+    for (uint32_t p : dev.readBack()) EXPECT_TRUE(nearColor(p, 0xffffffff, 0));
+    for (DWORD sampler : samplers) dev->SetTexture(sampler, nullptr);
+    EXPECT_EQ(red->Release(), 0u);
+    EXPECT_EQ(blue->Release(), 0u);
+}
+
 // Each format's texels decode to the colour D3D9 samples.
 TEST(Textures, EveryFormatDecodesAsD3D9SamplesIt)
 {

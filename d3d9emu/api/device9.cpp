@@ -396,7 +396,7 @@ HRESULT Device9::frontBufferData(SwapChain9 &chain, IDirect3DSurface9 *dst)
     if (a.width != b.width || a.height != b.height) return D3DERR_INVALIDCALL;
     backend_->wait();
     if (a.format == b.format) {
-        backend_->copy(front, nullptr, out->surface(), nullptr);
+        backend_->copy(front, nullptr, out->surface(), nullptr, backend::CopyFilter::Point);
         return D3D_OK;
     }
     // An X8R8G8B8 picture into the A8R8G8B8 surface: opaque.
@@ -533,7 +533,7 @@ void Device9::show(Surface9 &backBuffer, HWND window, const RECT *src, const REC
     };
     const RECT s = clipped(src, b.width, b.height), d = clipped(dst, width, height);
     if (s.left < s.right && s.top < s.bottom && d.left < d.right && d.top < d.bottom)
-        backend_->copy(backBuffer.surface(), &s, *out.front, &d);
+        backend_->copy(backBuffer.surface(), &s, *out.front, &d, backend::CopyFilter::Point);
     showSurface(*out.front, window, out);
 }
 

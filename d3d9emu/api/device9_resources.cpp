@@ -18,6 +18,33 @@ constexpr UINT kMaxSurfaceSize = 16384;
 
 bool validSize(UINT w, UINT h) { return w > 0 && h > 0 && w <= kMaxSurfaceSize && h <= kMaxSurfaceSize; }
 
+// Writes `rect`'s rows (of 4x4 blocks, compressed) in the surface's format, `pitch` apart,
+// into its memory: a texture level's or a formatMemorySurface's (held by the API layer), or
+// a backend surface's through its lock. False for a locked surface or a rectangle not of
+// whole blocks.
+bool writeSurfaceRect(Surface9 &dst, const RECT &rect, const uint8_t *bits, INT pitch)
+{
+    if (dst.isLocked()) return false;
+    if (dst.container()) return dst.container()->writeLevel(&dst, rect, bits, pitch);
+    const backend::SurfaceDesc &d = dst.desc();
+    if (!validImageRect(d.format, d.width, d.height, &rect)) return false;
+    INT to = 0;
+    uint8_t *memory = dst.surface().lock(nullptr, 0, &to);
+    if (!memory) return false;
+    copyImageRect(d.format, rect, bits, size_t(pitch), memory, uint32_t(to));
+    dst.surface().unlock();
+    dst.touch();
+    return true;
+}
+
+// StretchRect's surfaces, as D3D9's driver table has them: a render target (a render-target
+// texture's level too) and an offscreen plain surface, never another texture's level.
+bool isRenderTarget(const Surface9 &s) { return (s.usage() & D3DUSAGE_RENDERTARGET) != 0; }
+bool isOffscreenPlain(const Surface9 &s)
+{
+    return !s.container() && !(s.usage() & (D3DUSAGE_RENDERTARGET | D3DUSAGE_DEPTHSTENCIL)) && !s.desc().depthStencil;
+}
+
 } // namespace
 
 // Makes an object of `bytes`, or answers as D3D9 does when memory runs out: video memory
@@ -310,13 +337,21 @@ HRESULT Device9::GetRenderTargetData(IDirect3DSurface9 *renderTarget, IDirect3DS
     const auto guard = lock();
     auto *src = static_cast<Surface9 *>(renderTarget);
     auto *out = static_cast<Surface9 *>(dst);
-    if (!src || !out || src == out || src->inFormatMemory() || out->inFormatMemory()) return D3DERR_INVALIDCALL;
-    if (!(src->usage() & D3DUSAGE_RENDERTARGET) || out->pool() != D3DPOOL_SYSTEMMEM) return D3DERR_INVALIDCALL;
+    if (!src || !out || src == out || src->inFormatMemory()) return D3DERR_INVALIDCALL;
+    if (!isRenderTarget(*src) || out->pool() != D3DPOOL_SYSTEMMEM) return D3DERR_INVALIDCALL;
     const backend::SurfaceDesc &a = src->desc(), &b = out->desc();
     if (a.width != b.width || a.height != b.height || a.format != b.format) return D3DERR_INVALIDCALL;
     if (out->isLocked()) return D3DERR_INVALIDCALL;
     backend_->wait();
-    backend_->copy(src->surface(), nullptr, out->surface(), nullptr);
+    if (out->inFormatMemory()) { // a level of a system-memory texture: its memory written
+        INT pitch = 0;
+        const uint8_t *pixels = src->surface().lock(nullptr, D3DLOCK_READONLY, &pitch);
+        if (!pixels) return D3DERR_INVALIDCALL;
+        const bool written = writeSurfaceRect(*out, RECT{0, 0, LONG(a.width), LONG(a.height)}, pixels, pitch);
+        src->surface().unlock();
+        return written ? D3D_OK : D3DERR_INVALIDCALL;
+    }
+    backend_->copy(src->surface(), nullptr, out->surface(), nullptr, backend::CopyFilter::Point);
     return D3D_OK;
 }
 
@@ -326,19 +361,37 @@ HRESULT Device9::StretchRect(IDirect3DSurface9 *srcSurface, const RECT *srcRect,
     const auto guard = lock();
     auto *src = static_cast<Surface9 *>(srcSurface);
     auto *dst = static_cast<Surface9 *>(dstSurface);
-    // Texture levels are not copied between surfaces in this build (UpdateTexture copies textures).
-    if (!src || !dst || src == dst || src->inFormatMemory() || dst->inFormatMemory()) return D3DERR_INVALIDCALL;
+    if (!src || !dst || src == dst) return D3DERR_INVALIDCALL;
     if (filter != D3DTEXF_NONE && filter != D3DTEXF_POINT && filter != D3DTEXF_LINEAR) return D3DERR_INVALIDCALL;
     if (src->pool() != D3DPOOL_DEFAULT || dst->pool() != D3DPOOL_DEFAULT) return D3DERR_INVALIDCALL;
-    if (!(dst->usage() & D3DUSAGE_RENDERTARGET)) return D3DERR_INVALIDCALL;
+    // Into a render target from either kind; into an offscreen plain surface from another.
+    // (Depth-stencil surfaces are not copied in this build.)
+    if (!isRenderTarget(*src) && !isOffscreenPlain(*src)) return D3DERR_INVALIDCALL;
+    if (!isRenderTarget(*dst) && !(isOffscreenPlain(*dst) && isOffscreenPlain(*src))) return D3DERR_INVALIDCALL;
     const backend::SurfaceDesc &a = src->desc(), &b = dst->desc();
-    if (a.depthStencil || b.depthStencil || a.format != b.format) return D3DERR_INVALIDCALL;
+    // Between formats only from one render-target format into the other (A8R8G8B8, X8R8G8B8:
+    // CheckDeviceFormatConversion's answer).
+    if (a.format != b.format && !(backend::isRenderTargetFormat(a.format) && backend::isRenderTargetFormat(b.format)))
+        return D3DERR_INVALIDCALL;
     auto inside = [](const RECT *r, const backend::SurfaceDesc &d) {
         return !r || (r->left >= 0 && r->top >= 0 && r->left < r->right && r->top < r->bottom &&
                       UINT(r->right) <= d.width && UINT(r->bottom) <= d.height);
     };
     if (!inside(srcRect, a) || !inside(dstRect, b)) return D3DERR_INVALIDCALL;
-    backend_->copy(src->surface(), srcRect, dst->surface(), dstRect); // point sampled (linear not yet)
+    const RECT s = srcRect ? *srcRect : RECT{0, 0, LONG(a.width), LONG(a.height)};
+    const RECT d = dstRect ? *dstRect : RECT{0, 0, LONG(b.width), LONG(b.height)};
+    if (src->inFormatMemory() || dst->inFormatMemory()) {
+        // Formats no backend surface holds (DXTn, the bump-map formats): copied unstretched, in
+        // whole blocks, as drivers do; stretching them is refused, as many drivers refuse it.
+        if (s.right - s.left != d.right - d.left || s.bottom - s.top != d.bottom - d.top) return D3DERR_INVALIDCALL;
+        D3DLOCKED_RECT from;
+        if (dst->isLocked() || FAILED(src->LockRect(&from, &s, D3DLOCK_READONLY))) return D3DERR_INVALIDCALL;
+        const bool written = writeSurfaceRect(*dst, d, static_cast<const uint8_t *>(from.pBits), from.Pitch);
+        src->UnlockRect();
+        return written ? D3D_OK : D3DERR_INVALIDCALL;
+    }
+    backend_->copy(src->surface(), &s, dst->surface(), &d,
+                   filter == D3DTEXF_LINEAR ? backend::CopyFilter::Linear : backend::CopyFilter::Point);
     dst->touch();
     return D3D_OK;
 }
@@ -363,17 +416,7 @@ HRESULT Device9::UpdateSurface(IDirect3DSurface9 *srcSurface, const RECT *srcRec
     if (dst->inFormatMemory()) { // into memory in the format's layout, copied here
         D3DLOCKED_RECT from;
         if (FAILED(src->LockRect(&from, &s, D3DLOCK_READONLY))) return D3DERR_INVALIDCALL;
-        bool written = false;
-        if (dst->container()) {
-            written = dst->container()->writeLevel(dst, d, static_cast<uint8_t *>(from.pBits), from.Pitch);
-        } else if (!dst->isLocked() && validImageRect(b.format, b.width, b.height, &d)) {
-            INT pitch = 0;
-            if (uint8_t *to = dst->surface().lock(nullptr, 0, &pitch)) {
-                copyImageRect(b.format, d, static_cast<uint8_t *>(from.pBits), size_t(from.Pitch), to, uint32_t(pitch));
-                dst->surface().unlock();
-                written = true;
-            }
-        }
+        const bool written = writeSurfaceRect(*dst, d, static_cast<const uint8_t *>(from.pBits), from.Pitch);
         src->UnlockRect();
         return written ? D3D_OK : D3DERR_INVALIDCALL;
     }
@@ -391,11 +434,11 @@ HRESULT Device9::UpdateSurface(IDirect3DSurface9 *srcSurface, const RECT *srcRec
             staging->unlock();
         }
         src->UnlockRect();
-        backend_->copy(*staging, nullptr, dst->surface(), &d);
+        backend_->copy(*staging, nullptr, dst->surface(), &d, backend::CopyFilter::Point);
         dst->touch();
         return D3D_OK;
     }
-    backend_->copy(src->surface(), &s, dst->surface(), &d);
+    backend_->copy(src->surface(), &s, dst->surface(), &d, backend::CopyFilter::Point);
     dst->touch();
     return D3D_OK;
 }
@@ -404,22 +447,40 @@ HRESULT Device9::ColorFill(IDirect3DSurface9 *surface, const RECT *rect, D3DCOLO
 {
     const auto guard = lock();
     auto *s = static_cast<Surface9 *>(surface);
-    if (!s || s->inFormatMemory() || s->pool() != D3DPOOL_DEFAULT || s->desc().depthStencil) return D3DERR_INVALIDCALL;
-    if (!backend::isRenderTargetFormat(s->desc().format)) return D3DERR_INVALIDCALL;
+    // Render targets and offscreen plain surfaces of the device's pool, no other texture's level.
+    if (!s || s->pool() != D3DPOOL_DEFAULT || (!isRenderTarget(*s) && !isOffscreenPlain(*s)))
+        return D3DERR_INVALIDCALL;
     const backend::SurfaceDesc &d = s->desc();
     const RECT r = rect ? *rect : RECT{0, 0, LONG(d.width), LONG(d.height)};
     if (r.left < 0 || r.top < 0 || r.left > r.right || r.top > r.bottom || UINT(r.right) > d.width ||
         UINT(r.bottom) > d.height)
         return D3DERR_INVALIDCALL;
-    const D3DRECT area = {r.left, r.top, r.right, r.bottom};
-    backend::ClearCall clear;
-    clear.renderTarget = &s->surface();
-    clear.rects = &area;
-    clear.rectCount = 1;
-    clear.flags = D3DCLEAR_TARGET;
-    clear.color = color;
-    backend_->clear(clear);
-    s->touch();
+    if (!s->inFormatMemory() && backend::isRenderTargetFormat(d.format)) {
+        const D3DRECT area = {r.left, r.top, r.right, r.bottom};
+        backend::ClearCall clear;
+        clear.renderTarget = &s->surface();
+        clear.rects = &area;
+        clear.rectCount = 1;
+        clear.flags = D3DCLEAR_TARGET;
+        clear.color = color;
+        backend_->clear(clear);
+        s->touch();
+        return D3D_OK;
+    }
+    // Any other format: the colour encoded in it (DXTn: a block of the one colour), written
+    // a row of pixels or blocks at a time. A compressed rectangle must be of whole blocks.
+    if (!validImageRect(d.format, d.width, d.height, &r)) return D3DERR_INVALIDCALL;
+    if (r.left == r.right || r.top == r.bottom) return D3D_OK;
+    const UINT width = UINT(r.right - r.left);
+    const LONG rows = textureFormatInfo(d.format).compressed ? 4 : 1;
+    const std::vector<uint32_t> argb(size_t(width) * UINT(rows), color);
+    const uint32_t pitch = levelPitch(d.format, width);
+    std::vector<uint8_t> strip(pitch);
+    encodeFromArgb(d.format, argb.data(), width, UINT(rows), strip.data(), pitch);
+    for (LONG y = r.top; y < r.bottom; y += rows) {
+        const RECT part = {r.left, y, r.right, std::min(y + rows, r.bottom)};
+        if (!writeSurfaceRect(*s, part, strip.data(), INT(pitch))) return D3DERR_INVALIDCALL;
+    }
     return D3D_OK;
 }
 

@@ -253,32 +253,32 @@ HRESULT Device9::SetTextureStageState(DWORD stage, D3DTEXTURESTAGESTATETYPE type
 HRESULT Device9::GetTexture(DWORD stage, IDirect3DBaseTexture9 **texture)
 {
     const auto guard = lock();
-    if (!texture || (stage >= kMaxTextureStages && samplerSlot(stage) < 0)) return D3DERR_INVALIDCALL;
+    const int slot = samplerSlot(stage);
+    if (!texture || slot < 0) return D3DERR_INVALIDCALL;
     *texture = nullptr;
-    if (stage < kMaxTextureStages && state_.textures[stage]) {
-        *texture = state_.textures[stage]->baseTexture();
+    if (TextureImages *t = state_.textures[size_t(slot)]) {
+        *texture = t->baseTexture();
         (*texture)->AddRef();
     }
     return D3D_OK;
 }
 
+// Samplers 8-15, the displacement map's and the vertex shaders' hold their textures as
+// Windows' do, for Get and state blocks; fixed function samples only stages 0-7.
 HRESULT Device9::SetTexture(DWORD stage, IDirect3DBaseTexture9 *texture)
 {
     const auto guard = lock();
-    if (stage >= kMaxTextureStages && samplerSlot(stage) < 0) return D3DERR_INVALIDCALL;
-    if (stage >= kMaxTextureStages) {
-        if (!texture) return D3D_OK;
-        notImplementedOnce("IDirect3DDevice9::SetTexture on samplers 8-15 and the vertex samplers");
-        return D3DERR_INVALIDCALL;
-    }
+    const int slot = samplerSlot(stage);
+    if (slot < 0) return D3DERR_INVALIDCALL;
     // Every texture this device makes is a TextureImages; one of another device is refused.
     TextureImages *t = textureImages(texture);
     if (t && (t->owner() != this || t->pool() == D3DPOOL_SYSTEMMEM || t->pool() == D3DPOOL_SCRATCH))
         return D3DERR_INVALIDCALL;
-    TextureImages *&slot = setTarget().textures[stage];
-    if (HeldStates *held = recordingHeld()) held->textures.set(stage);
-    else if ((slot != nullptr) != (t != nullptr) || (slot && slot->kind() != t->kind())) ffpDirty_ = true;
-    rebind<TextureImages>(slot, t);
+    TextureImages *&bound = setTarget().textures[size_t(slot)];
+    if (HeldStates *held = recordingHeld()) held->textures.set(size_t(slot));
+    else if (stage < kMaxTextureStages && ((bound != nullptr) != (t != nullptr) || (bound && bound->kind() != t->kind())))
+        ffpDirty_ = true;
+    rebind<TextureImages>(bound, t);
     return D3D_OK;
 }
 

@@ -144,7 +144,8 @@ HRESULT Direct3D9::CheckDepthStencilMatch(UINT adapter, D3DDEVTYPE type, D3DFORM
 HRESULT Direct3D9::CheckDeviceFormatConversion(UINT adapter, D3DDEVTYPE type, D3DFORMAT src, D3DFORMAT dst)
 {
     if (adapter != 0 || !isValidDeviceType(type)) return D3DERR_INVALIDCALL;
-    return src == dst && backend::isRenderTargetFormat(src) ? D3D_OK : D3DERR_NOTAVAILABLE;
+    // StretchRect converts between the render-target formats.
+    return backend::isRenderTargetFormat(src) && backend::isRenderTargetFormat(dst) ? D3D_OK : D3DERR_NOTAVAILABLE;
 }
 
 HRESULT Direct3D9::GetDeviceCaps(UINT adapter, D3DDEVTYPE type, D3DCAPS9 *caps)
@@ -260,7 +261,8 @@ void fillCaps(D3DCAPS9 &c, D3DDEVTYPE type)
     c.AdapterOrdinalInGroup = 0;
     c.NumberOfAdaptersInGroup = 1;
     c.NumSimultaneousRTs = 1;
-    c.StretchRectFilterCaps = D3DPTFILTERCAPS_MINFPOINT | D3DPTFILTERCAPS_MAGFPOINT;
+    c.StretchRectFilterCaps =
+        D3DPTFILTERCAPS_MINFPOINT | D3DPTFILTERCAPS_MAGFPOINT | D3DPTFILTERCAPS_MINFLINEAR | D3DPTFILTERCAPS_MAGFLINEAR;
 }
 
 } // namespace d3d9emu::api

@@ -146,8 +146,8 @@ void StateBlock9::capture(const DeviceState &from)
         }
         if (h.frequencies[s]) to.streams[s].frequency = from.streams[s].frequency;
     }
-    for (unsigned stage = 0; stage < kMaxTextureStages; ++stage)
-        if (h.textures[stage]) rebind<TextureImages>(to.textures[stage], from.textures[stage]);
+    for (unsigned slot = 0; slot < kMaxSamplers; ++slot)
+        if (h.textures[slot]) rebind<TextureImages>(to.textures[slot], from.textures[slot]);
     for (unsigned p = 0; p < kMaxClipPlanes; ++p)
         if (h.clipPlanes[p]) to.clipPlanes[p] = from.clipPlanes[p];
     if (h.material) to.material = from.material;
@@ -193,8 +193,9 @@ HRESULT StateBlock9::Apply()
         if (h.streams[s]) d->SetStreamSource(s, v.streams[s].buffer, v.streams[s].offset, v.streams[s].stride);
         if (h.frequencies[s]) d->SetStreamSourceFreq(s, v.streams[s].frequency);
     }
-    for (unsigned stage = 0; stage < kMaxTextureStages; ++stage)
-        if (h.textures[stage]) d->SetTexture(stage, v.textures[stage] ? v.textures[stage]->baseTexture() : nullptr);
+    for (unsigned slot = 0; slot < kMaxSamplers; ++slot)
+        if (h.textures[slot])
+            d->SetTexture(samplerNumber(slot), v.textures[slot] ? v.textures[slot]->baseTexture() : nullptr);
     for (unsigned p = 0; p < kMaxClipPlanes; ++p)
         if (h.clipPlanes[p]) d->SetClipPlane(p, v.clipPlanes[p].data());
     if (h.material) d->SetMaterial(&v.material);

@@ -25,7 +25,7 @@ struct HeldStates {
     std::array<std::bitset<kSamplerStateCount>, kMaxSamplers> samplerStates;
     std::set<DWORD> lights; // each one's D3DLIGHT9 and enable
     std::bitset<kMaxStreams> streams, frequencies;
-    std::bitset<kMaxTextureStages> textures;
+    std::bitset<kMaxSamplers> textures; // by samplerSlot
     std::bitset<kMaxClipPlanes> clipPlanes;
     bool material = false, viewport = false, scissor = false, indices = false, declaration = false;
 };

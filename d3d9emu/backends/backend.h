@@ -26,6 +26,9 @@ public:
     virtual void unlock() = 0;
 };
 
+// How a copy between rectangles of different sizes samples its source.
+enum class CopyFilter { Point, Linear };
+
 struct SurfaceDesc {
     UINT width = 0;
     UINT height = 0;
@@ -270,9 +273,9 @@ public:
     virtual std::unique_ptr<Texture> createTexture(const TextureDesc &desc) = 0;
     virtual void clear(const ClearCall &call) = 0;
     virtual void draw(const DrawCall &call) = 0;
-    // Copies src (or srcRect of it) to dst (or dstRect), point-sampled when sizes differ.
-    // Both surfaces have the same format, and the rectangles lie inside them.
-    virtual void copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect) = 0;
+    // Copies src (or srcRect of it) to dst (or dstRect), filtered and converted as
+    // copyPixels does. The rectangles lie inside the surfaces.
+    virtual void copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect, CopyFilter filter) = 0;
     // A render target's pixels (A8R8G8B8 or X8R8G8B8, the level's size) into a texture's
     // level of an image (a cube's face): what a render-target texture samples after being
     // drawn into; or a depth-stencil surface's depth into a Depth texture's level. This one
@@ -307,10 +310,14 @@ uint64_t surfaceBytes(const SurfaceDesc &desc);
 bool isDepthFormat(D3DFORMAT format);
 bool isRenderTargetFormat(D3DFORMAT format);
 
-// Copies src's pixels (srcRect of them, or all) to dst (dstRect, or all), point-sampled
-// when the sizes differ: the memory side of Backend::copy, for surfaces in D3D9's layout.
+// Copies src's pixels (srcRect of them, or all) to dst (dstRect, or all): the memory side of
+// Backend::copy, for surfaces in D3D9's layout (of two formats: converted through A8R8G8B8,
+// X8 read opaque). When the sizes differ, Point takes for destination pixel i the source
+// pixel i x source size / destination size; Linear blends the four nearest the destination
+// pixel's centre (StretchRect's D3DTEXF_LINEAR), never reading outside srcRect: its edge
+// pixels repeat.
 void copyPixels(const uint8_t *src, uint32_t srcPitch, const SurfaceDesc &srcDesc, const RECT *srcRect, uint8_t *dst,
-                uint32_t dstPitch, const SurfaceDesc &dstDesc, const RECT *dstRect);
+                uint32_t dstPitch, const SurfaceDesc &dstDesc, const RECT *dstRect, CopyFilter filter);
 
 // Makes the backend D3D9EMU_BACKEND names; null (with one line on stderr) if it is
 // unknown or cannot start on this machine.

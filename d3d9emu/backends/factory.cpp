@@ -4,6 +4,7 @@
 #include "formats/texture_formats.h"
 #include "util/log.h"
 
+#include <algorithm>
 #include <cstring>
 #include <vector>
 
@@ -69,15 +70,71 @@ bool isRenderTargetFormat(D3DFORMAT format)
     return format == D3DFMT_A8R8G8B8 || format == D3DFMT_X8R8G8B8;
 }
 
+namespace {
+
+// A destination pixel's source position, in 1/256 pixel, along one axis of `length` pixels
+// mapped onto `span`: its centre's, less half a pixel, kept inside the source.
+int32_t sourcePosition(LONG i, LONG length, LONG span)
+{
+    const int64_t p = ((2 * int64_t(i) + 1) * span * 256) / (2 * length) - 128;
+    return int32_t(std::clamp<int64_t>(p, 0, int64_t(span - 1) * 256));
+}
+
+// srcRect's pixels into dstRect through A8R8G8B8: bilinear (or point, as copyPixels picks
+// them) and from one format into another.
+void copyThroughArgb(const uint8_t *src, uint32_t srcPitch, D3DFORMAT srcFormat, const RECT &sr, uint8_t *dst,
+                     uint32_t dstPitch, D3DFORMAT dstFormat, const RECT &dr, CopyFilter filter)
+{
+    const unsigned srcBpp = bytesPerPixel(srcFormat), dstBpp = bytesPerPixel(dstFormat);
+    const LONG sw = sr.right - sr.left, sh = sr.bottom - sr.top;
+    const LONG dw = dr.right - dr.left, dh = dr.bottom - dr.top;
+    std::vector<uint32_t> in(size_t(sw) * sh), out(static_cast<size_t>(dw));
+    decodeToArgb(srcFormat, src + size_t(sr.top) * srcPitch + size_t(sr.left) * srcBpp, srcPitch, uint32_t(sw),
+                 uint32_t(sh), in.data());
+    for (LONG y = 0; y < dh; ++y) {
+        uint8_t *row = dst + size_t(dr.top + y) * dstPitch + size_t(dr.left) * dstBpp;
+        if (filter == CopyFilter::Point) {
+            const uint32_t *from = &in[size_t((int64_t(y) * sh) / dh) * sw];
+            for (LONG x = 0; x < dw; ++x) out[size_t(x)] = from[(int64_t(x) * sw) / dw];
+            encodeFromArgb(dstFormat, out.data(), uint32_t(dw), 1, row, dstPitch);
+            continue;
+        }
+        const int32_t v = sourcePosition(y, dh, sh);
+        const LONG y0 = v >> 8, y1 = std::min<LONG>(y0 + 1, sh - 1);
+        const uint32_t wy = uint32_t(v & 255);
+        for (LONG x = 0; x < dw; ++x) {
+            const int32_t u = sourcePosition(x, dw, sw);
+            const LONG x0 = u >> 8, x1 = std::min<LONG>(x0 + 1, sw - 1);
+            const uint32_t wx = uint32_t(u & 255);
+            const uint32_t c00 = in[size_t(y0) * sw + x0], c01 = in[size_t(y0) * sw + x1];
+            const uint32_t c10 = in[size_t(y1) * sw + x0], c11 = in[size_t(y1) * sw + x1];
+            uint32_t pixel = 0;
+            for (int shift = 0; shift < 32; shift += 8) {
+                auto ch = [shift](uint32_t c) { return (c >> shift) & 255u; };
+                const uint32_t top = ch(c00) * (256 - wx) + ch(c01) * wx;
+                const uint32_t bottom = ch(c10) * (256 - wx) + ch(c11) * wx;
+                pixel |= ((top * (256 - wy) + bottom * wy + 32768) >> 16) << shift;
+            }
+            out[size_t(x)] = pixel;
+        }
+        encodeFromArgb(dstFormat, out.data(), uint32_t(dw), 1, row, dstPitch);
+    }
+}
+
+} // namespace
+
 void copyPixels(const uint8_t *src, uint32_t srcPitch, const SurfaceDesc &srcDesc, const RECT *srcRect, uint8_t *dst,
-                uint32_t dstPitch, const SurfaceDesc &dstDesc, const RECT *dstRect)
+                uint32_t dstPitch, const SurfaceDesc &dstDesc, const RECT *dstRect, CopyFilter filter)
 {
     const RECT sr = srcRect ? *srcRect : RECT{0, 0, LONG(srcDesc.width), LONG(srcDesc.height)};
     const RECT dr = dstRect ? *dstRect : RECT{0, 0, LONG(dstDesc.width), LONG(dstDesc.height)};
     const unsigned bpp = bytesPerPixel(srcDesc.format);
     const LONG sw = sr.right - sr.left, sh = sr.bottom - sr.top;
     const LONG dw = dr.right - dr.left, dh = dr.bottom - dr.top;
-    if (sw <= 0 || sh <= 0 || dw <= 0 || dh <= 0 || bpp == 0) return;
+    if (sw <= 0 || sh <= 0 || dw <= 0 || dh <= 0 || bpp == 0 || bytesPerPixel(dstDesc.format) == 0) return;
+    const bool stretched = sw != dw || sh != dh;
+    if (srcDesc.format != dstDesc.format || (filter == CopyFilter::Linear && stretched))
+        return copyThroughArgb(src, srcPitch, srcDesc.format, sr, dst, dstPitch, dstDesc.format, dr, filter);
     for (LONG y = 0; y < dh; ++y) {
         const LONG sy = sr.top + LONG((int64_t(y) * sh) / dh);
         uint8_t *out = dst + size_t(dr.top + y) * dstPitch + size_t(dr.left) * bpp;

@@ -157,6 +157,8 @@ int samplerSlot(DWORD sampler)
     return -1;
 }
 
+DWORD samplerNumber(unsigned slot) { return slot < 16 ? slot : D3DDMAPSAMPLER + (slot - 16); }
+
 D3DLIGHT9 defaultLight()
 {
     D3DLIGHT9 light;

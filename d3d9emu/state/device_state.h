@@ -60,7 +60,9 @@ struct DeviceState {
     std::array<std::array<float, 4>, kMaxClipPlanes> clipPlanes{};
     std::array<api::Surface9 *, kMaxRenderTargets> renderTargets{};
     api::Surface9 *depthStencil = nullptr;
-    std::array<api::TextureImages *, kMaxTextureStages> textures{}; // pixel samplers 0-7
+    // By samplerSlot. Fixed function samples 0-7; the others are kept for Get and state
+    // blocks, as Windows keeps them for shaders.
+    std::array<api::TextureImages *, kMaxSamplers> textures{};
 
     // Every state at its documented default; hasAutoDepthStencil decides D3DRS_ZENABLE.
     void setDefaults(bool hasAutoDepthStencil);
@@ -72,8 +74,9 @@ bool isValidTextureStageState(DWORD type);
 bool isValidSamplerState(DWORD type);
 
 // Maps a sampler number as the API takes it (0-15, D3DDMAPSAMPLER, D3DVERTEXTEXTURESAMPLER0-3)
-// to an index into DeviceState::samplerStates, or -1.
+// to an index into DeviceState::samplerStates and textures, or -1; samplerNumber(slot) back.
 int samplerSlot(DWORD sampler);
+DWORD samplerNumber(unsigned slot);
 
 // The D3DLIGHT9 that LightEnable creates for an index that was never set.
 D3DLIGHT9 defaultLight();

@@ -95,13 +95,13 @@ void CpuBackend::copyToTexture(Surface &src, Texture &dst, unsigned image, unsig
     dst.update(image, level, depth.data());
 }
 
-void CpuBackend::copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect)
+void CpuBackend::copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect, CopyFilter filter)
 {
     auto &s = static_cast<CpuSurface &>(src);
     auto &d = static_cast<CpuSurface &>(dst);
     s.settle();
     d.settle();
-    copyPixels(s.row(0), s.pitch(), s.desc(), srcRect, d.row(0), d.pitch(), d.desc(), dstRect);
+    copyPixels(s.row(0), s.pitch(), s.desc(), srcRect, d.row(0), d.pitch(), d.desc(), dstRect, filter);
 }
 
 namespace {

@@ -1304,14 +1304,14 @@ void VulkanBackend::draw(const DrawCall &call)
     }
 }
 
-void VulkanBackend::copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect)
+void VulkanBackend::copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect, CopyFilter filter)
 {
     auto &s = static_cast<VulkanSurface &>(src);
     auto &d = static_cast<VulkanSurface &>(dst);
     if (s.desc().depthStencil || d.desc().depthStencil) return;
     readBack(s);
     readBack(d);
-    copyPixels(s.memory_.data(), s.pitch_, s.desc(), srcRect, d.memory_.data(), d.pitch_, d.desc(), dstRect);
+    copyPixels(s.memory_.data(), s.pitch_, s.desc(), srcRect, d.memory_.data(), d.pitch_, d.desc(), dstRect, filter);
     d.newer_ = VulkanSurface::Newer::Memory;
 }
 

@@ -108,7 +108,7 @@ public:
     std::unique_ptr<Texture> createTexture(const TextureDesc &desc) override;
     void clear(const ClearCall &call) override;
     void draw(const DrawCall &call) override;
-    void copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect) override;
+    void copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect, CopyFilter filter) override;
     void copyToTexture(Surface &src, Texture &dst, unsigned image, unsigned level) override;
     void wait() override;
     uint64_t fence() override;
