@@ -33,7 +33,9 @@ add_library(d3d9emu SHARED
   backends/vulkan/vulkan_backend.cpp
   backends/vulkan/vulkan_device.cpp
   backends/vulkan/vulkan_swapchain.cpp
+  d3dx/dds_file.cpp
   d3dx/d3dx_font.cpp
+  d3dx/d3dx_volume.cpp
   d3dx/d3dx_line.cpp
   d3dx/d3dx_surface.cpp
   d3dx/d3dx_math.cpp

@@ -132,14 +132,16 @@ HRESULT WINAPI D3DXCreateCubeTextureFromFileInMemoryEx(IDirect3DDevice9 *pDevice
                                                        D3DFORMAT Format, D3DPOOL Pool, DWORD Filter, DWORD MipFilter,
                                                        D3DCOLOR ColorKey, D3DXIMAGE_INFO *pSrcInfo,
                                                        PALETTEENTRY *pPalette, IDirect3DCubeTexture9 **ppCubeTexture);
-/* Writes a texture's top level to a file (a cube texture's positive x face). */
+/* Writes a texture to a file: a DDS file holds all of it (every level, face or slice) in its
+   format; the others its top level (a cube texture's positive x face). */
 HRESULT WINAPI D3DXSaveTextureToFileA(LPCSTR pDestFile, D3DXIMAGE_FILEFORMAT DestFormat,
                                       IDirect3DBaseTexture9 *pSrcTexture, const PALETTEENTRY *pSrcPalette);
 HRESULT WINAPI D3DXSaveTextureToFileW(LPCWSTR pDestFile, D3DXIMAGE_FILEFORMAT DestFormat,
                                       IDirect3DBaseTexture9 *pSrcTexture, const PALETTEENTRY *pSrcPalette);
 
-/* Writes the pSrcRect part of a surface (the whole surface when NULL) to a file; a render
-   target that cannot be locked (the back buffer) is read back first. */
+/* Writes the pSrcRect part of a surface (the whole surface when NULL) to a file (DDS: in the
+   surface's format, whole blocks of a compressed one; PFM: RGB floats); a render target that
+   cannot be locked (the back buffer) is read back first. */
 HRESULT WINAPI D3DXSaveSurfaceToFileA(LPCSTR pDestFile, D3DXIMAGE_FILEFORMAT DestFormat,
                                       IDirect3DSurface9 *pSrcSurface, const PALETTEENTRY *pSrcPalette,
                                       const RECT *pSrcRect);
@@ -174,6 +176,58 @@ HRESULT WINAPI D3DXLoadSurfaceFromMemory(IDirect3DSurface9 *pDestSurface, const 
                                          UINT SrcPitch, const PALETTEENTRY *pSrcPalette, const RECT *pSrcRect,
                                          DWORD Filter, D3DCOLOR ColorKey);
 
+/* Volumes: texels into pDestBox of a volume (the whole volume when NULL) from memory in any
+   texture format (pSrcBox required), from another volume, or from an image file (a DDS
+   volume texture, or any 2D image as one slice), converted as the surface loaders do and
+   scaled in each slice's plane by Filter, each destination slice taken from the source slice
+   under its centre in depth. The volume must lock (not D3DPOOL_DEFAULT); the volume texture
+   loaders fill D3DPOOL_DEFAULT textures through a system-memory one. Volumes are saved to
+   DDS files only. */
+HRESULT WINAPI D3DXLoadVolumeFromMemory(IDirect3DVolume9 *pDestVolume, const PALETTEENTRY *pDestPalette,
+                                        const D3DBOX *pDestBox, LPCVOID pSrcMemory, D3DFORMAT SrcFormat,
+                                        UINT SrcRowPitch, UINT SrcSlicePitch, const PALETTEENTRY *pSrcPalette,
+                                        const D3DBOX *pSrcBox, DWORD Filter, D3DCOLOR ColorKey);
+HRESULT WINAPI D3DXLoadVolumeFromVolume(IDirect3DVolume9 *pDestVolume, const PALETTEENTRY *pDestPalette,
+                                        const D3DBOX *pDestBox, IDirect3DVolume9 *pSrcVolume,
+                                        const PALETTEENTRY *pSrcPalette, const D3DBOX *pSrcBox, DWORD Filter,
+                                        D3DCOLOR ColorKey);
+HRESULT WINAPI D3DXLoadVolumeFromFileA(IDirect3DVolume9 *pDestVolume, const PALETTEENTRY *pDestPalette,
+                                       const D3DBOX *pDestBox, LPCSTR pSrcFile, const D3DBOX *pSrcBox, DWORD Filter,
+                                       D3DCOLOR ColorKey, D3DXIMAGE_INFO *pSrcInfo);
+HRESULT WINAPI D3DXLoadVolumeFromFileW(IDirect3DVolume9 *pDestVolume, const PALETTEENTRY *pDestPalette,
+                                       const D3DBOX *pDestBox, LPCWSTR pSrcFile, const D3DBOX *pSrcBox, DWORD Filter,
+                                       D3DCOLOR ColorKey, D3DXIMAGE_INFO *pSrcInfo);
+HRESULT WINAPI D3DXLoadVolumeFromFileInMemory(IDirect3DVolume9 *pDestVolume, const PALETTEENTRY *pDestPalette,
+                                              const D3DBOX *pDestBox, LPCVOID pSrcData, UINT SrcDataSize,
+                                              const D3DBOX *pSrcBox, DWORD Filter, D3DCOLOR ColorKey,
+                                              D3DXIMAGE_INFO *pSrcInfo);
+HRESULT WINAPI D3DXCreateVolumeTextureFromFileA(IDirect3DDevice9 *pDevice, LPCSTR pSrcFile,
+                                                IDirect3DVolumeTexture9 **ppVolumeTexture);
+HRESULT WINAPI D3DXCreateVolumeTextureFromFileW(IDirect3DDevice9 *pDevice, LPCWSTR pSrcFile,
+                                                IDirect3DVolumeTexture9 **ppVolumeTexture);
+HRESULT WINAPI D3DXCreateVolumeTextureFromFileExA(IDirect3DDevice9 *pDevice, LPCSTR pSrcFile, UINT Width,
+                                                  UINT Height, UINT Depth, UINT MipLevels, DWORD Usage,
+                                                  D3DFORMAT Format, D3DPOOL Pool, DWORD Filter, DWORD MipFilter,
+                                                  D3DCOLOR ColorKey, D3DXIMAGE_INFO *pSrcInfo,
+                                                  PALETTEENTRY *pPalette, IDirect3DVolumeTexture9 **ppVolumeTexture);
+HRESULT WINAPI D3DXCreateVolumeTextureFromFileExW(IDirect3DDevice9 *pDevice, LPCWSTR pSrcFile, UINT Width,
+                                                  UINT Height, UINT Depth, UINT MipLevels, DWORD Usage,
+                                                  D3DFORMAT Format, D3DPOOL Pool, DWORD Filter, DWORD MipFilter,
+                                                  D3DCOLOR ColorKey, D3DXIMAGE_INFO *pSrcInfo,
+                                                  PALETTEENTRY *pPalette, IDirect3DVolumeTexture9 **ppVolumeTexture);
+HRESULT WINAPI D3DXCreateVolumeTextureFromFileInMemory(IDirect3DDevice9 *pDevice, LPCVOID pSrcData,
+                                                       UINT SrcDataSize, IDirect3DVolumeTexture9 **ppVolumeTexture);
+HRESULT WINAPI D3DXCreateVolumeTextureFromFileInMemoryEx(IDirect3DDevice9 *pDevice, LPCVOID pSrcData,
+                                                         UINT SrcDataSize, UINT Width, UINT Height, UINT Depth,
+                                                         UINT MipLevels, DWORD Usage, D3DFORMAT Format, D3DPOOL Pool,
+                                                         DWORD Filter, DWORD MipFilter, D3DCOLOR ColorKey,
+                                                         D3DXIMAGE_INFO *pSrcInfo, PALETTEENTRY *pPalette,
+                                                         IDirect3DVolumeTexture9 **ppVolumeTexture);
+HRESULT WINAPI D3DXSaveVolumeToFileA(LPCSTR pDestFile, D3DXIMAGE_FILEFORMAT DestFormat, IDirect3DVolume9 *pSrcVolume,
+                                     const PALETTEENTRY *pSrcPalette, const D3DBOX *pSrcBox);
+HRESULT WINAPI D3DXSaveVolumeToFileW(LPCWSTR pDestFile, D3DXIMAGE_FILEFORMAT DestFormat, IDirect3DVolume9 *pSrcVolume,
+                                     const PALETTEENTRY *pSrcPalette, const D3DBOX *pSrcBox);
+
 /* Rebuilds the levels after SrcLevel (D3DX_DEFAULT: 0) from it by MipFilter (D3DX_DEFAULT:
    BOX), for 2D, cube and volume textures. */
 HRESULT WINAPI D3DXFilterTexture(IDirect3DBaseTexture9 *pBaseTexture, const PALETTEENTRY *pPalette, UINT SrcLevel,
@@ -191,6 +245,10 @@ HRESULT WINAPI D3DXFilterTexture(IDirect3DBaseTexture9 *pBaseTexture, const PALE
 #define D3DXCreateTextureFromFileEx D3DXCreateTextureFromFileExW
 #define D3DXCreateCubeTextureFromFile D3DXCreateCubeTextureFromFileW
 #define D3DXCreateCubeTextureFromFileEx D3DXCreateCubeTextureFromFileExW
+#define D3DXLoadVolumeFromFile D3DXLoadVolumeFromFileW
+#define D3DXCreateVolumeTextureFromFile D3DXCreateVolumeTextureFromFileW
+#define D3DXCreateVolumeTextureFromFileEx D3DXCreateVolumeTextureFromFileExW
+#define D3DXSaveVolumeToFile D3DXSaveVolumeToFileW
 #else
 #define D3DXGetImageInfoFromFile D3DXGetImageInfoFromFileA
 #define D3DXLoadSurfaceFromFile D3DXLoadSurfaceFromFileA
@@ -200,6 +258,10 @@ HRESULT WINAPI D3DXFilterTexture(IDirect3DBaseTexture9 *pBaseTexture, const PALE
 #define D3DXCreateTextureFromFileEx D3DXCreateTextureFromFileExA
 #define D3DXCreateCubeTextureFromFile D3DXCreateCubeTextureFromFileA
 #define D3DXCreateCubeTextureFromFileEx D3DXCreateCubeTextureFromFileExA
+#define D3DXLoadVolumeFromFile D3DXLoadVolumeFromFileA
+#define D3DXCreateVolumeTextureFromFile D3DXCreateVolumeTextureFromFileA
+#define D3DXCreateVolumeTextureFromFileEx D3DXCreateVolumeTextureFromFileExA
+#define D3DXSaveVolumeToFile D3DXSaveVolumeToFileA
 #endif
 
 #endif /* D3D9EMU_D3DX9TEX_H */

@@ -15,6 +15,7 @@ add_executable(d3d9emu_tests
   test_d3dx_objects.cpp
   test_d3dx_surface.cpp
   test_d3dx_vertex_format.cpp
+  test_d3dx_volume.cpp
   test_d3dx_xfile.cpp
   test_device.cpp
   test_fog.cpp

@@ -364,8 +364,11 @@ HRESULT Device9::StretchRect(IDirect3DSurface9 *srcSurface, const RECT *srcRect,
     if (!src || !dst || src == dst) return D3DERR_INVALIDCALL;
     if (filter != D3DTEXF_NONE && filter != D3DTEXF_POINT && filter != D3DTEXF_LINEAR) return D3DERR_INVALIDCALL;
     if (src->pool() != D3DPOOL_DEFAULT || dst->pool() != D3DPOOL_DEFAULT) return D3DERR_INVALIDCALL;
+    if (src->desc().depthStencil && dst->desc().depthStencil) {
+        notImplementedOnce("IDirect3DDevice9::StretchRect of depth-stencil surfaces");
+        return D3DERR_INVALIDCALL;
+    }
     // Into a render target from either kind; into an offscreen plain surface from another.
-    // (Depth-stencil surfaces are not copied in this build.)
     if (!isRenderTarget(*src) && !isOffscreenPlain(*src)) return D3DERR_INVALIDCALL;
     if (!isRenderTarget(*dst) && !(isOffscreenPlain(*dst) && isOffscreenPlain(*src))) return D3DERR_INVALIDCALL;
     const backend::SurfaceDesc &a = src->desc(), &b = dst->desc();

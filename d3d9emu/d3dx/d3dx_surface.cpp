@@ -1,5 +1,6 @@
 // D3DX surfaces: loaded from image files, memory and other surfaces of any format, saved
 // to image files, and what an image file holds (textures: d3dx_texture.cpp).
+#include "d3dx/dds_file.h"
 #include "d3dx/image_pixels.h"
 #include "d3dx/wide_path.h"
 #include "formats/texture_formats.h"
@@ -8,6 +9,7 @@
 #include <d3dx9.h>
 
 #include <cstdint>
+#include <cstring>
 #include <cwchar>
 #include <string>
 #include <vector>
@@ -69,6 +71,24 @@ HRESULT loadImage(IDirect3DSurface9 *dst, const RECT *dstRect, const DecodedImag
                       UINT(from.right - from.left), UINT(from.bottom - from.top), filter, colorKey);
 }
 
+// A surface's rectangle as a PFM file: RGB floats in [0, 1] (as D3D9 samples the format),
+// rows from the bottom up, little-endian (the negative scale).
+std::vector<uint8_t> pfmFile(const std::vector<uint32_t> &argb, UINT width, UINT height)
+{
+    const std::string header = "PF\n" + std::to_string(width) + " " + std::to_string(height) + "\n-1.0\n";
+    std::vector<uint8_t> file(header.begin(), header.end());
+    file.reserve(file.size() + size_t(width) * height * 12);
+    for (UINT y = height; y-- > 0;)
+        for (UINT x = 0; x < width; ++x)
+            for (int shift : {16, 8, 0}) {
+                const float v = float((argb[size_t(y) * width + x] >> shift) & 0xFF) / 255.0f;
+                uint8_t bytes[4];
+                std::memcpy(bytes, &v, 4);
+                file.insert(file.end(), bytes, bytes + 4);
+            }
+    return file;
+}
+
 } // namespace
 
 extern "C" HRESULT WINAPI D3DXSaveSurfaceToFileA(LPCSTR path, D3DXIMAGE_FILEFORMAT format, IDirect3DSurface9 *surface,
@@ -81,14 +101,26 @@ extern "C" HRESULT WINAPI D3DXSaveSurfaceToFileA(LPCSTR path, D3DXIMAGE_FILEFORM
     if (!info.supported) return D3DERR_INVALIDCALL; // depth formats
     const RECT area = rect ? *rect : wholeOf(desc.Width, desc.Height);
     if (!inside(area, desc.Width, desc.Height, false)) return D3DERR_INVALIDCALL;
+    const UINT w = UINT(area.right - area.left), h = UINT(area.bottom - area.top);
+    if (format == D3DXIFF_DDS) { // the surface's own format, its bytes as they are
+        d3d9emu::DdsImage image;
+        image.format = desc.Format;
+        image.width = w;
+        image.height = h;
+        image.data.emplace_back();
+        std::vector<uint8_t> file;
+        if (FAILED(d3d9emu::readSurfaceBytes(surface, area, image.data[0])) || !d3d9emu::encodeDds(image, file))
+            return D3DERR_INVALIDCALL;
+        return d3d9emu::writeFileBytes(path, file) ? D3D_OK : D3DERR_INVALIDCALL;
+    }
     const char *fileType = fileTypeOf(format);
-    if (!fileType) {
+    if (!fileType && format != D3DXIFF_PFM) {
         d3d9emu::logError("D3DXSaveSurfaceToFile: file format %d is not supported", int(format));
         return D3DERR_INVALIDCALL;
     }
     std::vector<uint32_t> argb; // as D3D9 samples the format
     if (FAILED(d3d9emu::readSurfaceArgb(surface, area, argb))) return D3DERR_INVALIDCALL;
-    const UINT w = UINT(area.right - area.left), h = UINT(area.bottom - area.top);
+    if (format == D3DXIFF_PFM) return d3d9emu::writeFileBytes(path, pfmFile(argb, w, h)) ? D3D_OK : D3DERR_INVALIDCALL;
     return d3d9emu::writeImageFile(path, reinterpret_cast<const uint8_t *>(argb.data()), w, h, int(w * 4),
                                    info.alpha ? D3DFMT_A8R8G8B8 : D3DFMT_X8R8G8B8, fileType)
                ? D3D_OK

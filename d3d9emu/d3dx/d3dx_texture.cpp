@@ -1,6 +1,7 @@
 // D3DX textures from image files and back: images are read through OpenImageIO, scaled
 // and converted here, and written into a texture through the public D3D9 API (a
 // D3DPOOL_DEFAULT texture is filled through a system-memory one and UpdateTexture).
+#include "d3dx/dds_file.h"
 #include "d3dx/image_pixels.h"
 #include "d3dx/wide_path.h"
 #include "formats/texture_formats.h"
@@ -17,13 +18,6 @@
 namespace {
 
 using d3d9emu::DecodedImage;
-
-UINT roundUpToPowerOfTwo(UINT v)
-{
-    UINT p = 1;
-    while (p < v) p <<= 1;
-    return p;
-}
 
 // Writes a level chain from its top level: `lock` gives level l's memory (or fails).
 template <class Lock, class Unlock>
@@ -62,19 +56,12 @@ struct Load {
     D3DCOLOR colorKey;
 };
 
-UINT resolveSize(UINT requested, UINT file)
-{
-    if (requested == 0 || requested == D3DX_DEFAULT) return roundUpToPowerOfTwo(file);
-    if (requested == D3DX_DEFAULT_NONPOW2 || requested == D3DX_FROM_FILE) return file;
-    return requested;
-}
-
 bool resolve(const DecodedImage &image, Load &load, D3DXIMAGE_INFO *info)
 {
     const D3DXIMAGE_INFO file = d3d9emu::imageInfoOf(image);
     if (info) *info = file;
-    load.width = resolveSize(load.width, image.width);
-    load.height = resolveSize(load.height, file.Height);
+    load.width = d3d9emu::resolveSize(load.width, image.width);
+    load.height = d3d9emu::resolveSize(load.height, file.Height);
     if (load.mipLevels == D3DX_DEFAULT) load.mipLevels = 0;
     else if (load.mipLevels == D3DX_FROM_FILE) load.mipLevels = 1;
     if (load.format == D3DFMT_UNKNOWN || load.format == D3DFMT_FROM_FILE) load.format = file.Format;
@@ -111,40 +98,12 @@ HRESULT fillFaces(IDirect3DCubeTexture9 *cube, const DecodedImage &image, const 
     return D3D_OK;
 }
 
-// Makes a texture by `create(levels, usage, pool, &texture)` and writes its levels by
-// `fill(texture)`: directly where it locks, else through a system-memory twin and
-// UpdateTexture (D3DPOOL_DEFAULT without DYNAMIC).
-template <class T, class Create, class Fill>
-HRESULT createFilled(IDirect3DDevice9 *device, UINT levels, DWORD usage, D3DPOOL pool, Create create, Fill fill,
-                     T **out)
-{
-    T *texture = nullptr;
-    HRESULT hr = create(levels, usage, pool, &texture);
-    if (FAILED(hr)) return hr;
-    if (pool == D3DPOOL_DEFAULT && !(usage & D3DUSAGE_DYNAMIC)) {
-        T *staging = nullptr;
-        const bool autoGen = (usage & D3DUSAGE_AUTOGENMIPMAP) != 0;
-        hr = create(autoGen ? 1 : texture->GetLevelCount(), 0, D3DPOOL_SYSTEMMEM, &staging);
-        if (SUCCEEDED(hr)) hr = fill(staging);
-        if (SUCCEEDED(hr)) hr = device->UpdateTexture(staging, texture);
-        if (staging) staging->Release();
-    } else {
-        hr = fill(texture);
-    }
-    if (FAILED(hr)) {
-        texture->Release();
-        return hr;
-    }
-    *out = texture;
-    return D3D_OK;
-}
-
 HRESULT createFromImage(IDirect3DDevice9 *device, const DecodedImage &image, Load load, DWORD usage, D3DPOOL pool,
                         D3DXIMAGE_INFO *info, IDirect3DTexture9 **out)
 {
     if (!resolve(image, load, info)) return D3DERR_INVALIDCALL;
     const std::vector<uint32_t> argb = keyed(image, load);
-    return createFilled(
+    return d3d9emu::createFilled(
         device, load.mipLevels, usage, pool,
         [&](UINT levels, DWORD u, D3DPOOL p, IDirect3DTexture9 **t) {
             return device->CreateTexture(load.width, load.height, levels, u, load.format, p, t, nullptr);
@@ -158,7 +117,7 @@ HRESULT createCubeFromImage(IDirect3DDevice9 *device, const DecodedImage &image,
 {
     if (!image.cube) return D3DXERR_INVALIDDATA; // a cube texture is made from a cube map file
     if (!resolve(image, load, info)) return D3DERR_INVALIDCALL;
-    return createFilled(
+    return d3d9emu::createFilled(
         device, load.mipLevels, usage, pool,
         [&](UINT levels, DWORD u, D3DPOOL p, IDirect3DCubeTexture9 **t) {
             return device->CreateCubeTexture(load.width, levels, u, load.format, p, t, nullptr);
@@ -544,11 +503,79 @@ extern "C" HRESULT WINAPI D3DXCreateCubeTexture(IDirect3DDevice9 *device, UINT s
     return device->CreateCubeTexture(size, mipLevels, usage, format, pool, out, nullptr);
 }
 
+namespace {
+
+// A whole texture as a DDS file holds it: every level of every face (or of the volume).
+HRESULT ddsOfTexture(IDirect3DBaseTexture9 *base, d3d9emu::DdsImage &image)
+{
+    IDirect3DTexture9 *texture = nullptr;
+    IDirect3DCubeTexture9 *cube = nullptr;
+    IDirect3DVolumeTexture9 *volume = nullptr;
+    image.levels = base->GetLevelCount();
+    HRESULT hr = D3DERR_INVALIDCALL;
+    auto surfaces = [&](UINT faces, auto level) {
+        hr = D3D_OK;
+        for (UINT f = 0; f < faces && SUCCEEDED(hr); ++f)
+            for (UINT l = 0; l < image.levels && SUCCEEDED(hr); ++l) {
+                IDirect3DSurface9 *s = nullptr;
+                D3DSURFACE_DESC desc;
+                hr = level(f, l, &s);
+                if (SUCCEEDED(hr)) hr = s->GetDesc(&desc);
+                if (SUCCEEDED(hr) && f == 0 && l == 0) {
+                    image.format = desc.Format;
+                    image.width = desc.Width;
+                    image.height = desc.Height;
+                }
+                image.data.emplace_back();
+                if (SUCCEEDED(hr))
+                    hr = d3d9emu::readSurfaceBytes(s, RECT{0, 0, LONG(desc.Width), LONG(desc.Height)}, image.data.back());
+                if (s) s->Release();
+            }
+    };
+    if (SUCCEEDED(base->QueryInterface(IID_IDirect3DTexture9, reinterpret_cast<void **>(&texture)))) {
+        surfaces(1, [&](UINT, UINT l, IDirect3DSurface9 **s) { return texture->GetSurfaceLevel(l, s); });
+        texture->Release();
+    } else if (SUCCEEDED(base->QueryInterface(IID_IDirect3DCubeTexture9, reinterpret_cast<void **>(&cube)))) {
+        image.kind = d3d9emu::DdsImage::Kind::Cube;
+        surfaces(6, [&](UINT f, UINT l, IDirect3DSurface9 **s) {
+            return cube->GetCubeMapSurface(D3DCUBEMAP_FACES(f), l, s);
+        });
+        cube->Release();
+    } else if (SUCCEEDED(base->QueryInterface(IID_IDirect3DVolumeTexture9, reinterpret_cast<void **>(&volume)))) {
+        image.kind = d3d9emu::DdsImage::Kind::Volume;
+        D3DVOLUME_DESC desc;
+        hr = volume->GetLevelDesc(0, &desc);
+        image.format = desc.Format;
+        image.width = desc.Width;
+        image.height = desc.Height;
+        image.depth = desc.Depth;
+        for (UINT l = 0; l < image.levels && SUCCEEDED(hr); ++l) {
+            IDirect3DVolume9 *level = nullptr;
+            D3DVOLUME_DESC d;
+            image.data.emplace_back();
+            hr = volume->GetVolumeLevel(l, &level);
+            if (SUCCEEDED(hr)) hr = level->GetDesc(&d);
+            if (SUCCEEDED(hr)) hr = d3d9emu::readVolumeBytes(level, D3DBOX{0, 0, d.Width, d.Height, 0, d.Depth}, image.data.back());
+            if (level) level->Release();
+        }
+        volume->Release();
+    }
+    return hr;
+}
+
+} // namespace
+
 extern "C" HRESULT WINAPI D3DXSaveTextureToFileA(LPCSTR path, D3DXIMAGE_FILEFORMAT format, IDirect3DBaseTexture9 *base,
                                                  const PALETTEENTRY *palette)
 {
     if (!path || !base) return D3DERR_INVALIDCALL;
-    // The top level, or a cube texture's positive x face's, as D3DX writes it.
+    if (format == D3DXIFF_DDS) { // the whole texture, in its format
+        d3d9emu::DdsImage image;
+        std::vector<uint8_t> file;
+        if (FAILED(ddsOfTexture(base, image)) || !d3d9emu::encodeDds(image, file)) return D3DERR_INVALIDCALL;
+        return d3d9emu::writeFileBytes(path, file) ? D3D_OK : D3DERR_INVALIDCALL;
+    }
+    // Other files hold the top level, or a cube texture's positive x face's, as D3DX writes it.
     IDirect3DSurface9 *top = nullptr;
     IDirect3DTexture9 *texture = nullptr;
     IDirect3DCubeTexture9 *cube = nullptr;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 
@@ -142,6 +143,54 @@ HRESULT d3d9emu::readSurfaceArgb(IDirect3DSurface9 *surface, const RECT &rect, s
     return D3D_OK;
 }
 
+HRESULT d3d9emu::readSurfaceBytes(IDirect3DSurface9 *surface, const RECT &rect, std::vector<uint8_t> &bytes)
+{
+    D3DSURFACE_DESC desc;
+    if (FAILED(surface->GetDesc(&desc)) || !textureFormatInfo(desc.Format).supported) return D3DERR_INVALIDCALL;
+    if (!validImageRect(desc.Format, desc.Width, desc.Height, &rect)) return D3DERR_INVALIDCALL;
+    const UINT w = widthOf(rect), h = heightOf(rect);
+    const uint32_t pitch = levelPitch(desc.Format, w);
+    bytes.assign(size_t(levelBytes(desc.Format, w, h)), 0);
+    D3DLOCKED_RECT locked;
+    if (SUCCEEDED(surface->LockRect(&locked, &rect, D3DLOCK_READONLY))) {
+        copyImageRect(desc.Format, RECT{0, 0, LONG(w), LONG(h)}, static_cast<const uint8_t *>(locked.pBits),
+                      size_t(locked.Pitch), bytes.data(), pitch);
+        surface->UnlockRect();
+        return D3D_OK;
+    }
+    std::vector<uint32_t> argb; // a render target: its formats are A8R8G8B8 and X8R8G8B8, so no loss
+    if (FAILED(readSurfaceArgb(surface, rect, argb))) return D3DERR_INVALIDCALL;
+    encodeFromArgb(desc.Format, argb.data(), w, h, bytes.data(), pitch);
+    return D3D_OK;
+}
+
+HRESULT d3d9emu::readVolumeBytes(IDirect3DVolume9 *volume, const D3DBOX &box, std::vector<uint8_t> &bytes)
+{
+    D3DVOLUME_DESC desc;
+    D3DLOCKED_BOX locked;
+    if (FAILED(volume->GetDesc(&desc)) || FAILED(volume->LockBox(&locked, &box, D3DLOCK_READONLY)))
+        return D3DERR_INVALIDCALL;
+    const UINT w = box.Right - box.Left, h = box.Bottom - box.Top, d = box.Back - box.Front;
+    const uint32_t pitch = levelPitch(desc.Format, w);
+    const size_t slice = size_t(levelBytes(desc.Format, w, h));
+    bytes.assign(slice * d, 0);
+    for (UINT z = 0; z < d; ++z)
+        copyImageRect(desc.Format, RECT{0, 0, LONG(w), LONG(h)},
+                      static_cast<const uint8_t *>(locked.pBits) + size_t(z) * locked.SlicePitch,
+                      size_t(locked.RowPitch), bytes.data() + z * slice, pitch);
+    volume->UnlockBox();
+    return D3D_OK;
+}
+
+bool d3d9emu::writeFileBytes(LPCSTR path, const std::vector<uint8_t> &bytes)
+{
+    std::FILE *f = std::fopen(path, "wb");
+    bool written = f && std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+    if (f && std::fclose(f) != 0) written = false;
+    if (!written) logError("D3DX: cannot write %s", path);
+    return written;
+}
+
 HRESULT d3d9emu::writeSurfaceArgb(IDirect3DSurface9 *surface, const RECT &rect, const std::vector<uint32_t> &argb)
 {
     D3DSURFACE_DESC desc;
@@ -187,16 +236,25 @@ bool d3d9emu::readNamedImage(LPCSTR path, DecodedImage &image)
     return readImageFile(file, image);
 }
 
+UINT d3d9emu::resolveSize(UINT requested, UINT file)
+{
+    if (requested == D3DX_DEFAULT_NONPOW2 || requested == D3DX_FROM_FILE) return file;
+    if (requested != 0 && requested != D3DX_DEFAULT) return requested;
+    UINT p = 1;
+    while (p < file) p <<= 1;
+    return p;
+}
+
 D3DXIMAGE_INFO d3d9emu::imageInfoOf(const DecodedImage &image)
 {
     D3DXIMAGE_INFO info{};
     info.Width = image.width;
     info.Height = image.cube ? image.width : image.height;
-    info.Depth = 1;
+    info.Depth = image.depth;
     info.MipLevels = 1;
     if (image.gray) info.Format = image.alpha ? D3DFMT_A8L8 : D3DFMT_L8;
     else info.Format = image.alpha ? D3DFMT_A8R8G8B8 : D3DFMT_X8R8G8B8;
-    info.ResourceType = image.cube ? D3DRTYPE_CUBETEXTURE : D3DRTYPE_TEXTURE;
+    info.ResourceType = image.cube ? D3DRTYPE_CUBETEXTURE : image.depth > 1 ? D3DRTYPE_VOLUMETEXTURE : D3DRTYPE_TEXTURE;
     const std::string &name = image.format;
     info.ImageFileFormat = name == "png"     ? D3DXIFF_PNG
                            : name == "jpeg"  ? D3DXIFF_JPG

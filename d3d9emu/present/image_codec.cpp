@@ -5,6 +5,7 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <unistd.h>
@@ -63,14 +64,16 @@ bool readFrom(std::unique_ptr<OIIO::ImageInput> in, const std::string &name, Dec
     const OIIO::ImageSpec &spec = in->spec();
     const int channels = spec.nchannels;
     const bool cube = spec.get_string_attribute("textureformat") == "CubeFace Environment";
+    const int depth = spec.get_string_attribute("textureformat") == "Volume Texture" ? spec.depth : 1;
     if (spec.width <= 0 || spec.height <= 0 || spec.width > 16384 || spec.height > (cube ? 6 : 1) * 16384 ||
-        channels < 1 || (cube && spec.height != 6 * spec.width)) {
+        channels < 1 || (cube && spec.height != 6 * spec.width) || depth < 1 || depth > 2048 ||
+        (depth > 1 && std::max(spec.width, spec.height) > 2048)) {
         error = cannot("read", name,
-                       "an image of " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " with " +
-                           std::to_string(channels) + " channels");
+                       "an image of " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + "x" +
+                           std::to_string(spec.depth) + " with " + std::to_string(channels) + " channels");
         return false;
     }
-    std::vector<uint8_t> pixels(size_t(spec.width) * spec.height * channels);
+    std::vector<uint8_t> pixels(size_t(spec.width) * spec.height * size_t(depth) * channels);
     if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels.data())) {
         error = cannot("read", name, in->geterror());
         return false;
@@ -79,9 +82,10 @@ bool readFrom(std::unique_ptr<OIIO::ImageInput> in, const std::string &name, Dec
     out.height = uint32_t(spec.height);
     out.format = in->format_name();
     out.cube = cube;
+    out.depth = uint32_t(depth);
     out.gray = channels <= 2;
     out.alpha = channels == 2 || channels >= 4;
-    out.argb.resize(size_t(out.width) * out.height);
+    out.argb.resize(size_t(out.width) * out.height * out.depth);
     for (size_t i = 0; i < out.argb.size(); ++i) {
         const uint8_t *p = pixels.data() + i * channels;
         const uint32_t r = p[0], g = out.gray ? p[0] : p[1], b = out.gray ? p[0] : p[2];

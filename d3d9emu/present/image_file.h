@@ -28,6 +28,9 @@ struct DecodedImage {
     // A cube map (a DDS file's): its six faces stacked top to bottom in D3DCUBEMAP_FACES
     // order, each width x width.
     bool cube = false;
+    // A volume's slices (a DDS volume texture's), each width x height, one after another in
+    // `argb`; 1 for any other image.
+    uint32_t depth = 1;
 };
 
 // Reads the first image of a file, or of `size` bytes in memory when `data` is set (the
