@@ -267,3 +267,67 @@ TEST(SurfaceCopies, CompressedPlainSurfacesStretchRectUnstretched)
     to->Release();
     from->Release();
 }
+
+// A depth-stencil surface copies whole into another of its size and format, depth and
+// stencil, outside a scene; a draw against the copy is tested by the copied values.
+TEST(SurfaceCopies, StretchRectCopiesDepthStencilSurfacesWhole)
+{
+    TestDevice dev(8, 8, D3DFMT_D24S8);
+    ASSERT_TRUE(dev);
+    IDirect3DSurface9 *automatic = nullptr, *copy = nullptr, *small = nullptr, *d16 = nullptr;
+    ASSERT_EQ(dev->GetDepthStencilSurface(&automatic), D3D_OK);
+    ASSERT_EQ(dev->CreateDepthStencilSurface(8, 8, D3DFMT_D24S8, D3DMULTISAMPLE_NONE, 0, FALSE, &copy, nullptr), D3D_OK);
+    ASSERT_EQ(dev->CreateDepthStencilSurface(4, 4, D3DFMT_D24S8, D3DMULTISAMPLE_NONE, 0, FALSE, &small, nullptr), D3D_OK);
+    ASSERT_EQ(dev->CreateDepthStencilSurface(8, 8, D3DFMT_D16, D3DMULTISAMPLE_NONE, 0, FALSE, &d16, nullptr), D3D_OK);
+    // Depth 0.25 and stencil 5 on the left half, 1.0 and 0 on the right.
+    const D3DRECT left = {0, 0, 4, 8};
+    ASSERT_EQ(dev->Clear(0, nullptr, D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL, 0, 1.0f, 0), D3D_OK);
+    ASSERT_EQ(dev->Clear(1, &left, D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL, 0, 0.25f, 5), D3D_OK);
+
+    const RECT part = {0, 0, 4, 4};
+    EXPECT_EQ(dev->StretchRect(automatic, &part, copy, &part, D3DTEXF_NONE), D3DERR_INVALIDCALL);
+    EXPECT_EQ(dev->StretchRect(automatic, nullptr, small, nullptr, D3DTEXF_NONE), D3DERR_INVALIDCALL);
+    EXPECT_EQ(dev->StretchRect(automatic, nullptr, d16, nullptr, D3DTEXF_NONE), D3DERR_INVALIDCALL);
+    IDirect3DSurface9 *back = nullptr;
+    dev->GetBackBuffer(0, 0, D3DBACKBUFFER_TYPE_MONO, &back);
+    EXPECT_EQ(dev->StretchRect(automatic, nullptr, back, nullptr, D3DTEXF_NONE), D3DERR_INVALIDCALL);
+    ASSERT_EQ(dev->BeginScene(), D3D_OK);
+    EXPECT_EQ(dev->StretchRect(automatic, nullptr, copy, nullptr, D3DTEXF_NONE), D3DERR_INVALIDCALL);
+    ASSERT_EQ(dev->EndScene(), D3D_OK);
+    ASSERT_EQ(dev->StretchRect(automatic, nullptr, copy, nullptr, D3DTEXF_NONE), D3D_OK);
+    // Cleared after the copy: the copy keeps what it was given.
+    ASSERT_EQ(dev->Clear(0, nullptr, D3DCLEAR_ZBUFFER | D3DCLEAR_STENCIL, 0, 1.0f, 0), D3D_OK);
+
+    ASSERT_EQ(dev->SetDepthStencilSurface(copy), D3D_OK);
+    dev->Clear(0, nullptr, D3DCLEAR_TARGET, 0xff000000, 0, 0);
+    dev->SetRenderState(D3DRS_ZENABLE, D3DZB_TRUE);
+    dev->SetRenderState(D3DRS_LIGHTING, FALSE);
+    auto quad = [&](float z, DWORD color) {
+        const TlVertex q[4] = {{-0.5f, -0.5f, z, 1, color}, {7.5f, -0.5f, z, 1, color},
+                               {-0.5f, 7.5f, z, 1, color}, {7.5f, 7.5f, z, 1, color}};
+        dev->BeginScene();
+        dev.drawTl(D3DPT_TRIANGLESTRIP, 2, q);
+        dev->EndScene();
+    };
+    quad(0.5f, 0xffff0000); // behind 0.25 on the left, in front of 1.0 on the right
+    std::vector<uint32_t> px = dev.readBack();
+    ASSERT_EQ(px.size(), 64u);
+    EXPECT_EQ(px[3 * 8 + 1] & 0xffffff, 0u);
+    EXPECT_EQ(px[3 * 8 + 6] & 0xffffff, 0xff0000u);
+    // The stencil came too: EQUAL 5 passes on the left only.
+    dev->SetRenderState(D3DRS_ZENABLE, D3DZB_FALSE);
+    dev->SetRenderState(D3DRS_STENCILENABLE, TRUE);
+    dev->SetRenderState(D3DRS_STENCILFUNC, D3DCMP_EQUAL);
+    dev->SetRenderState(D3DRS_STENCILREF, 5);
+    quad(0.5f, 0xff00ff00);
+    px = dev.readBack();
+    EXPECT_EQ(px[5 * 8 + 2] & 0xffffff, 0x00ff00u);
+    EXPECT_EQ(px[5 * 8 + 5] & 0xffffff, 0xff0000u);
+
+    dev->SetDepthStencilSurface(automatic);
+    back->Release();
+    d16->Release();
+    small->Release();
+    copy->Release();
+    automatic->Release();
+}

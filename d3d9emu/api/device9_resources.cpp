@@ -364,9 +364,21 @@ HRESULT Device9::StretchRect(IDirect3DSurface9 *srcSurface, const RECT *srcRect,
     if (!src || !dst || src == dst) return D3DERR_INVALIDCALL;
     if (filter != D3DTEXF_NONE && filter != D3DTEXF_POINT && filter != D3DTEXF_LINEAR) return D3DERR_INVALIDCALL;
     if (src->pool() != D3DPOOL_DEFAULT || dst->pool() != D3DPOOL_DEFAULT) return D3DERR_INVALIDCALL;
-    if (src->desc().depthStencil && dst->desc().depthStencil) {
-        notImplementedOnce("IDirect3DDevice9::StretchRect of depth-stencil surfaces");
-        return D3DERR_INVALIDCALL;
+    if (src->desc().depthStencil || dst->desc().depthStencil) {
+        // Depth-stencil surfaces (no texture's): whole into whole of the same size and format,
+        // outside a scene (Wine's d3d9 records Windows' refusals).
+        const backend::SurfaceDesc &a = src->desc(), &b = dst->desc();
+        auto whole = [](const RECT *r, const backend::SurfaceDesc &d) {
+            return !r || (r->left == 0 && r->top == 0 && UINT(r->right) == d.width && UINT(r->bottom) == d.height);
+        };
+        if (!a.depthStencil || !b.depthStencil || src->container() || dst->container() || inScene_ ||
+            a.width != b.width || a.height != b.height || a.format != b.format || !whole(srcRect, a) ||
+            !whole(dstRect, b))
+            return D3DERR_INVALIDCALL;
+        backend_->copy(src->surface(), nullptr, dst->surface(), nullptr, backend::CopyFilter::Point);
+        dst->uniformStencil = src->uniformStencil;
+        dst->touch();
+        return D3D_OK;
     }
     // Into a render target from either kind; into an offscreen plain surface from another.
     if (!isRenderTarget(*src) && !isOffscreenPlain(*src)) return D3DERR_INVALIDCALL;

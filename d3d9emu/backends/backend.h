@@ -274,7 +274,8 @@ public:
     virtual void clear(const ClearCall &call) = 0;
     virtual void draw(const DrawCall &call) = 0;
     // Copies src (or srcRect of it) to dst (or dstRect), filtered and converted as
-    // copyPixels does. The rectangles lie inside the surfaces.
+    // copyPixels does. The rectangles lie inside the surfaces. Depth-stencil surfaces: the
+    // whole of one into the whole of another of its size and format.
     virtual void copy(Surface &src, const RECT *srcRect, Surface &dst, const RECT *dstRect, CopyFilter filter) = 0;
     // A render target's pixels (A8R8G8B8 or X8R8G8B8, the level's size) into a texture's
     // level of an image (a cube's face): what a render-target texture samples after being

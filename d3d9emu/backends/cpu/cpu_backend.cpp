@@ -101,6 +101,10 @@ void CpuBackend::copy(Surface &src, const RECT *srcRect, Surface &dst, const REC
     auto &d = static_cast<CpuSurface &>(dst);
     s.settle();
     d.settle();
+    if (s.desc().depthStencil || d.desc().depthStencil) { // whole into whole, one format: the bits as they are
+        for (UINT y = 0; y < d.desc().height; ++y) std::memcpy(d.row(y), s.row(y), size_t(d.desc().width) * 4);
+        return;
+    }
     copyPixels(s.row(0), s.pitch(), s.desc(), srcRect, d.row(0), d.pitch(), d.desc(), dstRect, filter);
 }
 

@@ -1308,7 +1308,19 @@ void VulkanBackend::copy(Surface &src, const RECT *srcRect, Surface &dst, const 
 {
     auto &s = static_cast<VulkanSurface &>(src);
     auto &d = static_cast<VulkanSurface &>(dst);
-    if (s.desc().depthStencil || d.desc().depthStencil) return;
+    if (s.desc().depthStencil || d.desc().depthStencil) { // whole into whole, one format: image to image
+        if (!ensureImage(s) || !ensureImage(d) || s.format_ != d.format_) return;
+        endRendering();
+        barrier();
+        const VkImageAspectFlags aspect = VK_IMAGE_ASPECT_DEPTH_BIT | (hasStencil(s.format_) ? VK_IMAGE_ASPECT_STENCIL_BIT : 0);
+        VkImageCopy region{};
+        region.srcSubresource = region.dstSubresource = {aspect, 0, 0, 1};
+        region.extent = {d.desc().width, d.desc().height, 1};
+        vkCmdCopyImage(device_->commands(), s.image_, VK_IMAGE_LAYOUT_GENERAL, d.image_, VK_IMAGE_LAYOUT_GENERAL, 1,
+                       &region);
+        barrier();
+        return;
+    }
     readBack(s);
     readBack(d);
     copyPixels(s.memory_.data(), s.pitch_, s.desc(), srcRect, d.memory_.data(), d.pitch_, d.desc(), dstRect, filter);
