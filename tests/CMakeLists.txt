@@ -43,8 +43,15 @@ target_include_directories(d3d9emu_tests PRIVATE ${PROJECT_SOURCE_DIR}/d3d9emu $
 target_link_libraries(d3d9emu_tests PRIVATE d3d9emu GTest::gtest_main glm::glm hwy::hwy ZLIB::ZLIB meshoptimizer::meshoptimizer)
 # The invalid-call table runs as one test: a process per row would cost more than the rows.
 # The Vulkan backend's own tests run apart, with the other Vulkan tests' sanitizer options.
-gtest_discover_tests(d3d9emu_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-Table/InvalidCall.*:VulkanBackend.*")
+gtest_discover_tests(d3d9emu_tests DISCOVERY_TIMEOUT 60
+  TEST_FILTER "-Table/InvalidCall.*:VulkanBackend.*:D3DXFiles.TexturesSaveAsDdsWithEveryLevelAndReadBack")
 add_test(NAME invalid_call_table COMMAND d3d9emu_tests --gtest_filter=Table/InvalidCall.*)
+# Reading a DDS file with mip levels through OpenImageIO leaves a dynamic TLS entry that
+# GCC 12's LeakSanitizer crashes on when it walks the threads at exit (the test passes; the
+# leak check faults). Without TLS roots the check runs: apart, with use_tls=0.
+add_test(NAME dds_levels_read_back COMMAND d3d9emu_tests --gtest_filter=D3DXFiles.TexturesSaveAsDdsWithEveryLevelAndReadBack)
+set_tests_properties(dds_levels_read_back PROPERTIES ENVIRONMENT
+  "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:use_tls=0")
 
 # The Win32 layer, in its own executable: it brings the window functions, not main().
 find_package(SDL2 CONFIG REQUIRED)
