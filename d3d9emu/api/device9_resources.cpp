@@ -400,7 +400,7 @@ HRESULT Device9::StretchRect(IDirect3DSurface9 *srcSurface, const RECT *srcRect,
         // whole blocks, as drivers do; stretching them is refused, as many drivers refuse it.
         if (s.right - s.left != d.right - d.left || s.bottom - s.top != d.bottom - d.top) return D3DERR_INVALIDCALL;
         D3DLOCKED_RECT from;
-        if (dst->isLocked() || FAILED(src->LockRect(&from, &s, D3DLOCK_READONLY))) return D3DERR_INVALIDCALL;
+        if (FAILED(src->LockRect(&from, &s, D3DLOCK_READONLY))) return D3DERR_INVALIDCALL;
         const bool written = writeSurfaceRect(*dst, d, static_cast<const uint8_t *>(from.pBits), from.Pitch);
         src->UnlockRect();
         return written ? D3D_OK : D3DERR_INVALIDCALL;
@@ -482,21 +482,18 @@ HRESULT Device9::ColorFill(IDirect3DSurface9 *surface, const RECT *rect, D3DCOLO
         s->touch();
         return D3D_OK;
     }
-    // Any other format: the colour encoded in it (DXTn: a block of the one colour), written
-    // a row of pixels or blocks at a time. A compressed rectangle must be of whole blocks.
+    // Any other format: the colour encoded in it (DXTn: a block of the one colour) once, its
+    // row of pixels or blocks repeated down the rectangle. A compressed one must be of whole blocks.
     if (!validImageRect(d.format, d.width, d.height, &r)) return D3DERR_INVALIDCALL;
     if (r.left == r.right || r.top == r.bottom) return D3D_OK;
     const UINT width = UINT(r.right - r.left);
-    const LONG rows = textureFormatInfo(d.format).compressed ? 4 : 1;
-    const std::vector<uint32_t> argb(size_t(width) * UINT(rows), color);
+    const UINT rows = textureFormatInfo(d.format).compressed ? 4 : 1;
+    const std::vector<uint32_t> argb(size_t(width) * rows, color);
     const uint32_t pitch = levelPitch(d.format, width);
-    std::vector<uint8_t> strip(pitch);
-    encodeFromArgb(d.format, argb.data(), width, UINT(rows), strip.data(), pitch);
-    for (LONG y = r.top; y < r.bottom; y += rows) {
-        const RECT part = {r.left, y, r.right, std::min(y + rows, r.bottom)};
-        if (!writeSurfaceRect(*s, part, strip.data(), INT(pitch))) return D3DERR_INVALIDCALL;
-    }
-    return D3D_OK;
+    std::vector<uint8_t> bits(size_t(levelBytes(d.format, width, UINT(r.bottom - r.top))));
+    encodeFromArgb(d.format, argb.data(), width, rows, bits.data(), pitch);
+    for (size_t at = pitch; at < bits.size(); at += pitch) std::memcpy(&bits[at], bits.data(), pitch);
+    return writeSurfaceRect(*s, r, bits.data(), INT(pitch)) ? D3D_OK : D3DERR_INVALIDCALL;
 }
 
 HRESULT Device9::CreateAdditionalSwapChain(D3DPRESENT_PARAMETERS *params, IDirect3DSwapChain9 **swapChain)

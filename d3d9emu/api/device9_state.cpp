@@ -276,7 +276,8 @@ HRESULT Device9::SetTexture(DWORD stage, IDirect3DBaseTexture9 *texture)
         return D3DERR_INVALIDCALL;
     TextureImages *&bound = setTarget().textures[size_t(slot)];
     if (HeldStates *held = recordingHeld()) held->textures.set(size_t(slot));
-    else if (stage < kMaxTextureStages && ((bound != nullptr) != (t != nullptr) || (bound && bound->kind() != t->kind())))
+    else if (stage < kMaxTextureStages &&
+             ((bound != nullptr) != (t != nullptr) || (bound && bound->kind() != t->kind())))
         ffpDirty_ = true;
     rebind<TextureImages>(bound, t);
     return D3D_OK;

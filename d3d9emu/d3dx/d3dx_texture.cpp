@@ -518,7 +518,7 @@ HRESULT ddsOfTexture(IDirect3DBaseTexture9 *base, d3d9emu::DdsImage &image)
         for (UINT f = 0; f < faces && SUCCEEDED(hr); ++f)
             for (UINT l = 0; l < image.levels && SUCCEEDED(hr); ++l) {
                 IDirect3DSurface9 *s = nullptr;
-                D3DSURFACE_DESC desc;
+                D3DSURFACE_DESC desc{};
                 hr = level(f, l, &s);
                 if (SUCCEEDED(hr)) hr = s->GetDesc(&desc);
                 if (SUCCEEDED(hr) && f == 0 && l == 0) {
@@ -527,8 +527,8 @@ HRESULT ddsOfTexture(IDirect3DBaseTexture9 *base, d3d9emu::DdsImage &image)
                     image.height = desc.Height;
                 }
                 image.data.emplace_back();
-                if (SUCCEEDED(hr))
-                    hr = d3d9emu::readSurfaceBytes(s, RECT{0, 0, LONG(desc.Width), LONG(desc.Height)}, image.data.back());
+                const RECT whole = {0, 0, LONG(desc.Width), LONG(desc.Height)};
+                if (SUCCEEDED(hr)) hr = d3d9emu::readSurfaceBytes(s, whole, image.data.back());
                 if (s) s->Release();
             }
     };
@@ -555,7 +555,8 @@ HRESULT ddsOfTexture(IDirect3DBaseTexture9 *base, d3d9emu::DdsImage &image)
             image.data.emplace_back();
             hr = volume->GetVolumeLevel(l, &level);
             if (SUCCEEDED(hr)) hr = level->GetDesc(&d);
-            if (SUCCEEDED(hr)) hr = d3d9emu::readVolumeBytes(level, D3DBOX{0, 0, d.Width, d.Height, 0, d.Depth}, image.data.back());
+            if (SUCCEEDED(hr))
+                hr = d3d9emu::readVolumeBytes(level, D3DBOX{0, 0, d.Width, d.Height, 0, d.Depth}, image.data.back());
             if (level) level->Release();
         }
         volume->Release();
@@ -663,22 +664,20 @@ std::vector<uint32_t> halvedVolume(const std::vector<uint32_t> &src, UINT w, UIN
 HRESULT filterVolume(IDirect3DVolumeTexture9 *volume, UINT srcLevel, DWORD filter)
 {
     for (UINT l = srcLevel + 1; l < volume->GetLevelCount(); ++l) {
-        D3DVOLUME_DESC a, b;
-        volume->GetLevelDesc(l - 1, &a);
-        volume->GetLevelDesc(l, &b);
-        D3DLOCKED_BOX from, to;
-        if (FAILED(volume->LockBox(l - 1, &from, nullptr, D3DLOCK_READONLY))) return D3DERR_INVALIDCALL;
-        std::vector<uint32_t> argb(size_t(a.Width) * a.Height * a.Depth);
-        for (UINT z = 0; z < a.Depth; ++z)
-            d3d9emu::decodeToArgb(a.Format, static_cast<const uint8_t *>(from.pBits) + size_t(z) * from.SlicePitch,
-                                  uint32_t(from.RowPitch), a.Width, a.Height, &argb[size_t(z) * a.Width * a.Height]);
-        volume->UnlockBox(l - 1);
-        const std::vector<uint32_t> next = halvedVolume(argb, a.Width, a.Height, a.Depth, filter);
-        if (FAILED(volume->LockBox(l, &to, nullptr, 0))) return D3DERR_INVALIDCALL;
-        for (UINT z = 0; z < b.Depth; ++z)
-            d3d9emu::encodeFromArgb(b.Format, &next[size_t(z) * b.Width * b.Height], b.Width, b.Height,
-                                    static_cast<uint8_t *>(to.pBits) + size_t(z) * to.SlicePitch, uint32_t(to.RowPitch));
-        volume->UnlockBox(l);
+        IDirect3DVolume9 *from = nullptr, *to = nullptr;
+        D3DVOLUME_DESC a{}, b{};
+        std::vector<uint32_t> argb;
+        HRESULT hr = volume->GetVolumeLevel(l - 1, &from);
+        if (SUCCEEDED(hr)) hr = volume->GetVolumeLevel(l, &to);
+        if (SUCCEEDED(hr)) hr = from->GetDesc(&a);
+        if (SUCCEEDED(hr)) hr = to->GetDesc(&b);
+        if (SUCCEEDED(hr)) hr = d3d9emu::readVolumeArgb(from, D3DBOX{0, 0, a.Width, a.Height, 0, a.Depth}, argb);
+        if (SUCCEEDED(hr))
+            hr = d3d9emu::writeVolumeArgb(to, D3DBOX{0, 0, b.Width, b.Height, 0, b.Depth},
+                                          halvedVolume(argb, a.Width, a.Height, a.Depth, filter));
+        if (from) from->Release();
+        if (to) to->Release();
+        if (FAILED(hr)) return D3DERR_INVALIDCALL;
     }
     return D3D_OK;
 }

@@ -49,42 +49,6 @@ std::vector<uint32_t> scaledVolume(const std::vector<uint32_t> &src, UINT w, UIN
     return out;
 }
 
-// `box` of a volume as A8R8G8B8, slice after slice; the volume must lock.
-HRESULT readVolumeArgb(IDirect3DVolume9 *volume, const D3DBOX &box, std::vector<uint32_t> &argb)
-{
-    D3DVOLUME_DESC desc;
-    D3DLOCKED_BOX locked;
-    if (FAILED(volume->GetDesc(&desc)) || FAILED(volume->LockBox(&locked, &box, D3DLOCK_READONLY)))
-        return D3DERR_INVALIDCALL;
-    const UINT w = boxWidth(box), h = boxHeight(box);
-    argb.resize(size_t(w) * h * boxDepth(box));
-    for (UINT z = 0; z < boxDepth(box); ++z)
-        d3d9emu::decodeToArgb(desc.Format, static_cast<const uint8_t *>(locked.pBits) + size_t(z) * locked.SlicePitch,
-                              uint32_t(locked.RowPitch), w, h, &argb[size_t(z) * w * h]);
-    volume->UnlockBox();
-    return D3D_OK;
-}
-
-// `argb` (box's size) written into `box` of a volume in its format; the volume must lock
-// (the volume texture loaders fill a system-memory one for D3DPOOL_DEFAULT).
-HRESULT writeVolumeArgb(IDirect3DVolume9 *volume, const D3DBOX &box, const std::vector<uint32_t> &argb)
-{
-    D3DVOLUME_DESC desc;
-    D3DLOCKED_BOX locked;
-    if (FAILED(volume->GetDesc(&desc))) return D3DERR_INVALIDCALL;
-    if (FAILED(volume->LockBox(&locked, &box, 0))) {
-        d3d9emu::logError("D3DX: a volume that does not lock (D3DPOOL_DEFAULT) cannot be loaded");
-        return D3DERR_INVALIDCALL;
-    }
-    const UINT w = boxWidth(box), h = boxHeight(box);
-    for (UINT z = 0; z < boxDepth(box); ++z)
-        d3d9emu::encodeFromArgb(desc.Format, &argb[size_t(z) * w * h], w, h,
-                                static_cast<uint8_t *>(locked.pBits) + size_t(z) * locked.SlicePitch,
-                                uint32_t(locked.RowPitch));
-    volume->UnlockBox();
-    return D3D_OK;
-}
-
 // What every D3DXLoadVolumeFrom* does with its source texels (w x h x d): the colour key's
 // made transparent black, the rest scaled to `dstBox` (all of `dst` when null) and written.
 HRESULT loadVolume(IDirect3DVolume9 *dst, const D3DBOX *dstBox, std::vector<uint32_t> argb, UINT w, UINT h, UINT d,
@@ -96,7 +60,10 @@ HRESULT loadVolume(IDirect3DVolume9 *dst, const D3DBOX *dstBox, std::vector<uint
     const D3DBOX to = dstBox ? *dstBox : wholeBox(desc.Width, desc.Height, desc.Depth);
     if (!boxInside(to, desc.Width, desc.Height, desc.Depth)) return D3DERR_INVALIDCALL;
     d3d9emu::applyColorKey(argb, colorKey);
-    return writeVolumeArgb(dst, to, scaledVolume(argb, w, h, d, boxWidth(to), boxHeight(to), boxDepth(to), filter));
+    const HRESULT hr = d3d9emu::writeVolumeArgb(
+        dst, to, scaledVolume(argb, w, h, d, boxWidth(to), boxHeight(to), boxDepth(to), filter));
+    if (FAILED(hr)) d3d9emu::logError("D3DX: a volume that does not lock (D3DPOOL_DEFAULT) cannot be loaded");
+    return hr;
 }
 
 // `srcBox` of an image file's texels (all when null) into `dst`, what it holds in `info`.
@@ -185,7 +152,7 @@ extern "C" HRESULT WINAPI D3DXLoadVolumeFromVolume(IDirect3DVolume9 *dst, const 
     const D3DBOX from = srcBox ? *srcBox : wholeBox(desc.Width, desc.Height, desc.Depth);
     if (!boxInside(from, desc.Width, desc.Height, desc.Depth)) return D3DERR_INVALIDCALL;
     std::vector<uint32_t> argb;
-    if (FAILED(readVolumeArgb(src, from, argb))) return D3DERR_INVALIDCALL;
+    if (FAILED(d3d9emu::readVolumeArgb(src, from, argb))) return D3DERR_INVALIDCALL;
     return loadVolume(dst, dstBox, std::move(argb), boxWidth(from), boxHeight(from), boxDepth(from), filter,
                       colorKey);
 }
@@ -301,7 +268,8 @@ extern "C" HRESULT WINAPI D3DXSaveVolumeToFileA(LPCSTR path, D3DXIMAGE_FILEFORMA
     image.depth = boxDepth(b);
     image.kind = d3d9emu::DdsImage::Kind::Volume;
     image.data.emplace_back();
-    if (!boxInside(b, desc.Width, desc.Height, desc.Depth) || FAILED(d3d9emu::readVolumeBytes(volume, b, image.data[0])))
+    if (!boxInside(b, desc.Width, desc.Height, desc.Depth) ||
+        FAILED(d3d9emu::readVolumeBytes(volume, b, image.data[0])))
         return D3DERR_INVALIDCALL;
     std::vector<uint8_t> file;
     if (!d3d9emu::encodeDds(image, file)) return D3DERR_INVALIDCALL;

@@ -164,6 +164,34 @@ HRESULT d3d9emu::readSurfaceBytes(IDirect3DSurface9 *surface, const RECT &rect, 
     return D3D_OK;
 }
 
+HRESULT d3d9emu::readVolumeArgb(IDirect3DVolume9 *volume, const D3DBOX &box, std::vector<uint32_t> &argb)
+{
+    D3DVOLUME_DESC desc;
+    D3DLOCKED_BOX locked;
+    if (FAILED(volume->GetDesc(&desc)) || FAILED(volume->LockBox(&locked, &box, D3DLOCK_READONLY)))
+        return D3DERR_INVALIDCALL;
+    const UINT w = box.Right - box.Left, h = box.Bottom - box.Top, d = box.Back - box.Front;
+    argb.resize(size_t(w) * h * d);
+    for (UINT z = 0; z < d; ++z)
+        decodeToArgb(desc.Format, static_cast<const uint8_t *>(locked.pBits) + size_t(z) * locked.SlicePitch,
+                     uint32_t(locked.RowPitch), w, h, &argb[size_t(z) * w * h]);
+    volume->UnlockBox();
+    return D3D_OK;
+}
+
+HRESULT d3d9emu::writeVolumeArgb(IDirect3DVolume9 *volume, const D3DBOX &box, const std::vector<uint32_t> &argb)
+{
+    D3DVOLUME_DESC desc;
+    D3DLOCKED_BOX locked;
+    if (FAILED(volume->GetDesc(&desc)) || FAILED(volume->LockBox(&locked, &box, 0))) return D3DERR_INVALIDCALL;
+    const UINT w = box.Right - box.Left, h = box.Bottom - box.Top, d = box.Back - box.Front;
+    for (UINT z = 0; z < d; ++z)
+        encodeFromArgb(desc.Format, &argb[size_t(z) * w * h], w, h,
+                       static_cast<uint8_t *>(locked.pBits) + size_t(z) * locked.SlicePitch, uint32_t(locked.RowPitch));
+    volume->UnlockBox();
+    return D3D_OK;
+}
+
 HRESULT d3d9emu::readVolumeBytes(IDirect3DVolume9 *volume, const D3DBOX &box, std::vector<uint8_t> &bytes)
 {
     D3DVOLUME_DESC desc;

@@ -41,6 +41,11 @@ HRESULT readSurfaceArgb(IDirect3DSurface9 *surface, const RECT &rect, std::vecto
 // target read back. A compressed rectangle must be of whole blocks.
 HRESULT readSurfaceBytes(IDirect3DSurface9 *surface, const RECT &rect, std::vector<uint8_t> &bytes);
 
+// `box` of a volume as A8R8G8B8, slice after slice, and `argb` (box's size) written into it
+// in its format: the volume must lock.
+HRESULT readVolumeArgb(IDirect3DVolume9 *volume, const D3DBOX &box, std::vector<uint32_t> &argb);
+HRESULT writeVolumeArgb(IDirect3DVolume9 *volume, const D3DBOX &box, const std::vector<uint32_t> &argb);
+
 // `box` of a volume in its format's layout, slice after slice, each at levelPitch.
 HRESULT readVolumeBytes(IDirect3DVolume9 *volume, const D3DBOX &box, std::vector<uint8_t> &bytes);
 

@@ -1312,7 +1312,8 @@ void VulkanBackend::copy(Surface &src, const RECT *srcRect, Surface &dst, const 
         if (!ensureImage(s) || !ensureImage(d) || s.format_ != d.format_) return;
         endRendering();
         barrier();
-        const VkImageAspectFlags aspect = VK_IMAGE_ASPECT_DEPTH_BIT | (hasStencil(s.format_) ? VK_IMAGE_ASPECT_STENCIL_BIT : 0);
+        const VkImageAspectFlags aspect =
+            VK_IMAGE_ASPECT_DEPTH_BIT | (hasStencil(s.format_) ? VK_IMAGE_ASPECT_STENCIL_BIT : 0);
         VkImageCopy region{};
         region.srcSubresource = region.dstSubresource = {aspect, 0, 0, 1};
         region.extent = {d.desc().width, d.desc().height, 1};
